@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(locoid VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(LOCOID_SANITIZE "Build with ASan+UBSan" OFF)
+option(LOCOID_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Every dependency is a Debian package; nothing is downloaded (scripts/bootstrap.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # Eigen3::Eigen
+set(BLA_VENDOR OpenBLAS)
+find_package(LAPACK REQUIRED)  # LAPACK::LAPACK -> libopenblas
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)  # no CMake config in Debian
+find_package(HDF5 REQUIRED COMPONENTS C)  # hdf5::hdf5
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(rapidcheck REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(locoid_warnings INTERFACE)
+target_compile_options(locoid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(LOCOID_SANITIZE)
+  target_compile_options(locoid_warnings INTERFACE -fsanitize=address,undefined
+                                                   -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(locoid_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(reference)
+add_subdirectory(synthetic)
+add_subdirectory(metrics)
+add_subdirectory(cli)
+add_subdirectory(benchmarks)
+add_subdirectory(tests)

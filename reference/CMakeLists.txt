@@ -1,0 +1,6 @@
+# One library target per folder (DESIGN.md section 3).
+add_subdirectory(rotation)
+add_subdirectory(ident)
+add_subdirectory(skeleton)
+add_subdirectory(io)
+add_subdirectory(locomotion)

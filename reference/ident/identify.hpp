@@ -1,0 +1,93 @@
+/// @file
+/// Multi-dataset PO-MOESP (Verhaegen 1994; Suleiman et al., sections III-A to III-C): one LTI model
+/// identified from several experiments, each keeping its own initial state.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reference/ident/r_factor.hpp"
+#include "reference/ident/state_space.hpp"
+
+namespace locoid {
+
+/// How the order n is chosen from the singular values of L32 (see order_selection.hpp).
+enum class OrderRule {
+  kNoiseFloor,  ///< default: numerical rank on exact data, else Gavish-Donoho threshold
+  kLargestGap,  ///< SLICOT's rule (IB01AD with TOL < 0): the largest gap in log10(sigma)
+};
+
+/// How B and D are estimated once A and C are known.
+enum class BdMethod {
+  kJointLeastSquares,  ///< default: y_j = C A^t x0_j + conv(C A^k B, u_j) + D u_j over all j
+  kEq11,               ///< the paper's eq. (11): least squares on L31 L11^{-1} and U_n-perp
+};
+
+/// How each experiment's initial state is estimated.
+enum class X0Method {
+  kLeastSquares,  ///< default: least squares over the whole record
+  kEq16,          ///< the paper's eq. (16): pseudo-inverse on the first s samples
+};
+
+struct IdentifyOptions {
+  Eigen::Index block_rows = 0;  ///< s; 0 chooses s = max(2 n_max, ...) (see block_rows_default)
+  Eigen::Index order = 0;       ///< n; 0 chooses n automatically with order_rule
+  OrderRule order_rule = OrderRule::kNoiseFloor;
+  bool feedthrough = true;  ///< false fixes D = 0
+  BdMethod bd = BdMethod::kJointLeastSquares;
+  X0Method x0 = X0Method::kLeastSquares;
+  bool remove_operating_point = false;  ///< subtract per-channel means (over all experiments)
+  RFactorStrategy rfactor = RFactorStrategy::kDenseQr;
+};
+
+/// Outcome of an identification. Numerical trouble is reported, never thrown.
+enum class IdentifyStatus {
+  kSuccess,
+  kNotPersistentlyExciting,  ///< the inputs' Hankel rows are (numerically) rank deficient
+  kIllConditioned,           ///< a least-squares step had condition number above 1e12
+};
+
+/// Condition number estimates (2-norm) of each least-squares step.
+struct ConditionEstimates {
+  double ac = 0;  ///< Gamma_s(1:(s-1)p, :), the shift-invariance regressor
+  double bd = 0;  ///< the B/D regressor after eliminating x0 (or eq. 11's regressor)
+  double x0 = 0;  ///< the worst per-experiment x0 regressor
+};
+
+/// Wall time of each stage, in seconds.
+struct StageTimes {
+  double hankel = 0, rfactor = 0, svd = 0, ac = 0, bd = 0, x0 = 0, total = 0;
+};
+
+struct IdentifyResult {
+  StateSpaceModel model;              ///< unique only up to a similarity transform
+  std::vector<Eigen::VectorXd> x0;    ///< one initial state per experiment, in input order
+  Eigen::VectorXd singular_values;    ///< of L32, in decreasing order
+  Eigen::Index order = 0;             ///< the n used
+  Eigen::Index block_rows = 0;        ///< the s used
+  OperatingPoint operating_point;
+  ConditionEstimates condition;
+  StageTimes seconds;
+  RFactorStrategy rfactor_used = RFactorStrategy::kDenseQr;
+  IdentifyStatus status = IdentifyStatus::kSuccess;
+  std::string message;  ///< why, whenever status != kSuccess
+};
+
+/// Identifies one model from all experiments (u: m x N_j, y: p x N_j).
+/// Throws std::invalid_argument (message: which experiment, expected, got, hint) when:
+/// the experiments disagree in m or p; any value is NaN or Inf; m = 0 (output-only models are not
+/// supported yet); some N_j < 2s; the Hankel columns K = sum_j (N_j - 2s + 1) < 2s(m+p); or n >= s.
+IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options);
+
+/// The block rows used when options.block_rows == 0: s = 2n for a fixed order, otherwise the
+/// largest s <= 30 that the data allows (each N_j >= 2s and K >= 2s(m+p)).
+Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order);
+
+const char* to_string(IdentifyStatus status);
+const char* to_string(OrderRule rule);
+const char* to_string(BdMethod method);
+const char* to_string(X0Method method);
+
+}  // namespace locoid

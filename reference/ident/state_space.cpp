@@ -1,0 +1,83 @@
+#include "reference/ident/state_space.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <stdexcept>
+#include <string>
+
+namespace locoid {
+namespace {
+
+std::string shape(const Eigen::MatrixXd& M) {
+  return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
+}
+
+void expect_shape(const std::string& who,
+                  const char* name,
+                  const Eigen::MatrixXd& M,
+                  Eigen::Index rows,
+                  Eigen::Index cols) {
+  if (M.rows() != rows || M.cols() != cols)
+    throw std::invalid_argument(who + ": " + name + ": expected " + std::to_string(rows) + " x " +
+                                std::to_string(cols) + ", got " + shape(M) +
+                                " (hint: A is n x n, B n x m, C p x n, D p x m)");
+  if (!M.allFinite())
+    throw std::invalid_argument(who + ": " + name + " contains NaN or Inf");
+}
+
+}  // namespace
+
+void validate_model(const StateSpaceModel& model, const std::string& who) {
+  const Eigen::Index n = model.A.rows(), m = model.B.cols(), p = model.C.rows();
+  expect_shape(who, "A", model.A, n, n);
+  expect_shape(who, "B", model.B, n, m);
+  expect_shape(who, "C", model.C, p, n);
+  expect_shape(who, "D", model.D, p, m);
+}
+
+Eigen::MatrixXd simulate(const StateSpaceModel& model,
+                         const Eigen::Ref<const Eigen::MatrixXd>& u,
+                         const Eigen::Ref<const Eigen::VectorXd>& x0) {
+  if (u.rows() != model.inputs())
+    throw std::invalid_argument("simulate: expected " + std::to_string(model.inputs()) +
+                                " input rows, got " + std::to_string(u.rows()) +
+                                " (hint: u is m x N)");
+  if (x0.size() != model.states())
+    throw std::invalid_argument("simulate: expected x0 of size " + std::to_string(model.states()) +
+                                ", got " + std::to_string(x0.size()));
+  Eigen::MatrixXd y(model.outputs(), u.cols());
+  Eigen::VectorXd x = x0, next(model.states());
+  for (Eigen::Index t = 0; t < u.cols(); ++t) {
+    y.col(t).noalias() = model.C * x;
+    y.col(t).noalias() += model.D * u.col(t);
+    next.noalias() = model.A * x;
+    next.noalias() += model.B * u.col(t);
+    x.swap(next);
+  }
+  return y;
+}
+
+Eigen::MatrixXd simulate_free(const StateSpaceModel& model,
+                              const Eigen::Ref<const Eigen::VectorXd>& x0,
+                              Eigen::Index samples) {
+  return simulate(model, Eigen::MatrixXd::Zero(model.inputs(), samples), x0);
+}
+
+Eigen::MatrixXd markov_parameters(const StateSpaceModel& model, Eigen::Index count) {
+  const Eigen::Index p = model.outputs(), m = model.inputs();
+  Eigen::MatrixXd h(count * p, m);
+  if (count == 0) return h;
+  h.topRows(p) = model.D;
+  Eigen::MatrixXd AkB = model.B;  // A^{k-1} B
+  for (Eigen::Index k = 1; k < count; ++k) {
+    h.middleRows(k * p, p).noalias() = model.C * AkB;
+    AkB = model.A * AkB;
+  }
+  return h;
+}
+
+double spectral_radius(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  if (A.rows() == 0) return 0.0;
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace locoid
