@@ -1,0 +1,1 @@
+# BVH reader/writer sources: target_sources(locoid_io PRIVATE ...)
