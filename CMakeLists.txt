@@ -28,6 +28,11 @@ find_package(Threads REQUIRED)
 
 add_library(locoid_warnings INTERFACE)
 target_compile_options(locoid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12's -Wuse-after-free fires inside Eigen's aligned_free after inlining (a known false
+# positive, GCC PR 106075-style: the flow analysis does not see the resize that reallocates).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(locoid_warnings INTERFACE -Wno-use-after-free)
+endif()
 if(LOCOID_SANITIZE)
   target_compile_options(locoid_warnings INTERFACE -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
