@@ -1,4 +1,15 @@
+# locoid_ident: Hankel data, R factor, PO-MOESP, order, B/D/x0. Eigen + LAPACKE only (no I/O).
 add_library(locoid_ident
+  hankel.cpp
+  identify.cpp
+  identify_checks.cpp
+  initial_state.cpp
+  input_matrices.cpp
+  lapack.cpp
+  least_squares.cpp
+  order_selection.cpp
+  output_regressor.cpp
+  r_factor.cpp
   state_space.cpp
 )
 add_library(locoid::ident ALIAS locoid_ident)

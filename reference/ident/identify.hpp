@@ -62,11 +62,11 @@ struct StageTimes {
 };
 
 struct IdentifyResult {
-  StateSpaceModel model;              ///< unique only up to a similarity transform
-  std::vector<Eigen::VectorXd> x0;    ///< one initial state per experiment, in input order
-  Eigen::VectorXd singular_values;    ///< of L32, in decreasing order
-  Eigen::Index order = 0;             ///< the n used
-  Eigen::Index block_rows = 0;        ///< the s used
+  StateSpaceModel model;            ///< unique only up to a similarity transform
+  std::vector<Eigen::VectorXd> x0;  ///< one initial state per experiment, in input order
+  Eigen::VectorXd singular_values;  ///< of L32, in decreasing order
+  Eigen::Index order = 0;           ///< the n used
+  Eigen::Index block_rows = 0;      ///< the s used
   OperatingPoint operating_point;
   ConditionEstimates condition;
   StageTimes seconds;

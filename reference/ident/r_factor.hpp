@@ -16,12 +16,17 @@ enum class RFactorStrategy {
   kDenseQr,  ///< one LAPACK dgeqrf of the stacked, transposed Hankel matrix (K x r)
 };
 
-/// Returns L, r x r lower triangular with r = 2s(m+p) and a non-negative diagonal (sign
-/// normalized), for the row order [U_f; U_p; Y_p; Y_f].
+/// L with how it was obtained.
+struct RFactor {
+  Eigen::MatrixXd L;  ///< r x r lower triangular, r = 2s(m+p), diagonal >= 0
+  RFactorStrategy used = RFactorStrategy::kDenseQr;
+  double hankel_seconds = 0;  ///< building the Hankel data
+  double factor_seconds = 0;  ///< the factorization itself
+};
+
+/// L for the row order [U_f; U_p; Y_p; Y_f], sign normalized (non-negative diagonal).
 /// Precondition: experiments validated by identify() (same m, p; each N_j >= 2s).
-Eigen::MatrixXd r_factor(std::span<const Experiment> experiments,
-                         Eigen::Index s,
-                         RFactorStrategy strategy);
+RFactor r_factor(std::span<const Experiment> experiments, Eigen::Index s, RFactorStrategy strategy);
 
 const char* to_string(RFactorStrategy strategy);
 

@@ -20,8 +20,7 @@ void expect_shape(const std::string& who,
     throw std::invalid_argument(who + ": " + name + ": expected " + std::to_string(rows) + " x " +
                                 std::to_string(cols) + ", got " + shape(M) +
                                 " (hint: A is n x n, B n x m, C p x n, D p x m)");
-  if (!M.allFinite())
-    throw std::invalid_argument(who + ": " + name + " contains NaN or Inf");
+  if (!M.allFinite()) throw std::invalid_argument(who + ": " + name + " contains NaN or Inf");
 }
 
 }  // namespace

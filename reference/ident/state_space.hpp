@@ -19,7 +19,8 @@ struct StateSpaceModel {
   Eigen::Index outputs() const { return C.rows(); }
 };
 
-/// One experiment (a record with its own initial state). Columns are samples: u is m x N, y is p x N.
+/// One experiment (a record with its own initial state). Columns are samples: u is m x N, y is p x
+/// N.
 struct Experiment {
   Eigen::MatrixXd u;
   Eigen::MatrixXd y;

@@ -1,0 +1,65 @@
+#include "reference/ident/identify_checks.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "reference/ident/hankel.hpp"
+
+namespace locoid::detail {
+namespace {
+
+std::string str(Eigen::Index v) { return std::to_string(v); }
+
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument("identify: " + what);
+}
+
+}  // namespace
+
+void check_experiments(std::span<const Experiment> experiments) {
+  if (experiments.empty()) fail("no experiments given (hint: pass at least one record)");
+  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+  for (std::size_t j = 0; j < experiments.size(); ++j) {
+    const Experiment& e = experiments[j];
+    const std::string which = "experiment " + std::to_string(j) + ": ";
+    if (e.y.rows() != p)
+      fail(which + "expected " + str(p) + " outputs (as experiment 0), got " + str(e.y.rows()) +
+           " (hint: y is p x N, one column per sample)");
+    if (e.u.rows() != m)
+      fail(which + "expected " + str(m) + " inputs (as experiment 0), got " + str(e.u.rows()) +
+           " (hint: u is m x N, one column per sample)");
+    if (e.u.cols() != e.y.cols())
+      fail(which + "u has " + str(e.u.cols()) + " samples but y has " + str(e.y.cols()) +
+           " (hint: u and y need one column per sample each)");
+    if (!e.u.allFinite()) fail(which + "u contains NaN or Inf");
+    if (!e.y.allFinite()) fail(which + "y contains NaN or Inf");
+  }
+  if (p < 1) fail("expected at least 1 output, got 0");
+  if (m < 1)
+    fail(
+        "expected at least 1 input, got 0 (output-only identification, m = 0, is not supported "
+        "yet)");
+}
+
+void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order) {
+  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+  if (s < 2) fail("expected block rows s >= 2, got " + str(s));
+  if (order < 0) fail("expected order n >= 0 (0 = automatic), got " + str(order));
+  if (order >= s)
+    fail("order n = " + str(order) + " needs n < s, got block rows s = " + str(s) +
+         " (hint: use at least " + str(order + 1) + " block rows)");
+  Eigen::Index K = 0;
+  for (std::size_t j = 0; j < experiments.size(); ++j) {
+    const Eigen::Index N = experiments[j].samples();
+    if (N < 2 * s)
+      fail("experiment " + std::to_string(j) + ": expected at least 2s = " + str(2 * s) +
+           " samples, got " + str(N) + " (hint: fewer block rows, or drop the short record)");
+    K += hankel_columns(N, s);
+  }
+  const Eigen::Index rows = 2 * s * (m + p);
+  if (K < rows)
+    fail("expected at least 2s(m+p) = " + str(rows) + " Hankel columns in total, got K = " +
+         str(K) + " (hint: more or longer experiments, or fewer block rows)");
+}
+
+}  // namespace locoid::detail

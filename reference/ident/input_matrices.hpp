@@ -1,0 +1,44 @@
+/// @file
+/// B and D (and, for the joint method, every experiment's x0) once A and C are known.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "reference/ident/state_space.hpp"
+
+namespace locoid {
+
+struct InputMatrices {
+  Eigen::MatrixXd B, D;
+  std::vector<Eigen::VectorXd> x0;  ///< joint method only: one per experiment
+  double condition_bd = 0;          ///< of the B/D regressor (after eliminating x0)
+  double condition_x0 = 0;          ///< worst per-experiment x0 block
+};
+
+/// Joint least squares over all experiments of
+///   y_j(t) = C A^t x0_j + sum_{k<t} C A^{t-1-k} B u_j(k) + D u_j(t)
+/// with B, D shared and one x0_j each. Each experiment is QR-compressed with its x0 columns first;
+/// the rows below them involve only (B, D) and are stacked over experiments and solved, then each
+/// x0_j is back-substituted. This is exactly the full least-squares solution. D = 0 if
+/// !feedthrough.
+InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                   std::span<const Experiment> experiments,
+                                   bool feedthrough);
+
+/// The paper's eq. (11) (Verhaegen's MOESP B/D step): with U2 the orthogonal complement of
+/// Gamma_s's column space (s p x (s p - n)) and L11, L31 blocks of the R factor,
+///   U2^T L31 L11^{-1} = U2^T H_s,  H_s the block-Toeplitz matrix of D, CB, CAB, ...
+/// Block column i of that equation reads M_i D + sum_{k>i} M_k C A^{k-i-1} B = Xi_i with
+/// M_k = U2^T(:, kp:(k+1)p): linear in [D; B], solved by least squares. x0 is left empty.
+InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& U2,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& L11,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& L31,
+                                  Eigen::Index s,
+                                  bool feedthrough);
+
+}  // namespace locoid
