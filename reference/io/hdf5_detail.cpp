@@ -417,7 +417,7 @@ std::vector<std::string> indexed_members(const Hdf5Node& group, const std::strin
                            index_name(members[k].first) + " (indices start at 0, without gaps)",
            "number them 000, 001, ... in " + what + " order");
     }
-    names.push_back(std::move(members[k].second));
+    names.push_back(members[k].second);
   }
   return names;
 }

@@ -27,11 +27,20 @@ constexpr std::int64_t kVersion = 1;
 std::string str(Eigen::Index k) { return std::to_string(k); }
 
 // Shapes as they are on disk (numpy's notation).
+std::string pair_text(Eigen::Index first, Eigen::Index second) {
+  // Appending (not "(" + std::string&&) sidesteps a GCC 12 -Wrestrict false positive.
+  std::string text = "(";
+  text += str(first);
+  text += ", ";
+  text += str(second);
+  text += ")";
+  return text;
+}
 std::string samples_shape(const Eigen::MatrixXd& samples) {
-  return "(" + str(samples.cols()) + ", " + str(samples.rows()) + ")";
+  return pair_text(samples.cols(), samples.rows());
 }
 std::string matrix_shape(const Eigen::MatrixXd& matrix) {
-  return "(" + str(matrix.rows()) + ", " + str(matrix.cols()) + ")";
+  return pair_text(matrix.rows(), matrix.cols());
 }
 
 std::string non_finite_text(double value) { return std::isnan(value) ? "NaN" : "Inf"; }

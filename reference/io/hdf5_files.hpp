@@ -36,8 +36,8 @@ struct DatasetFile {
 /// `attributes` are written on /model (order, block_rows, status, solver reports, ...).
 struct ModelFile {
   StateSpaceModel model;
-  std::vector<Eigen::VectorXd> x0;        ///< may be empty (another implementation gave none)
-  Eigen::VectorXd singular_values;        ///< may be empty
+  std::vector<Eigen::VectorXd> x0;  ///< may be empty (another implementation gave none)
+  Eigen::VectorXd singular_values;  ///< may be empty
   std::string implementation = "reference";
   double seconds = 0;
   OperatingPoint operating_point;
