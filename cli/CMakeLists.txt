@@ -1,1 +1,26 @@
-# Filled in by the work that owns this folder.
+# The `locoid` command. Everything but main.cpp is a library so tests/cli can link the pieces.
+add_library(locoid_cli STATIC
+  atomic_file.cpp
+  option_values.cpp
+  synth_command.cpp
+  identify_command.cpp
+  score_json.cpp
+  score_command.cpp
+  suite_cases.cpp
+  suite_runner.cpp
+  results_json.cpp
+  summary_table.cpp
+  suite_command.cpp
+)
+target_include_directories(locoid_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(locoid_cli PUBLIC cxx_std_20)
+# CLI11 is header-only in Debian (/usr/include/CLI), without a CMake config in some versions.
+if(TARGET CLI11::CLI11)
+  target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)
+endif()
+target_link_libraries(locoid_cli
+  PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io nlohmann_json::nlohmann_json
+  PRIVATE locoid_warnings)
+
+add_executable(locoid main.cpp)
+target_link_libraries(locoid PRIVATE locoid_cli locoid_warnings)

@@ -1,1 +1,11 @@
-# Filled in by the work that owns this folder.
+# tests/cli: unit tests of the command's pieces (gtest) and end-to-end runs of the `locoid`
+# executable (shell scripts; h5py via Debian's /usr/bin/python3).
+add_executable(cli_tests option_values_test.cpp suite_runner_test.cpp)
+target_link_libraries(cli_tests PRIVATE locoid_cli GTest::gtest_main locoid_warnings)
+gtest_discover_tests(cli_tests)
+
+foreach(script acceptance malformed_inputs h5py_roundtrip)
+  add_test(NAME cli.${script}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
+  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300)
+endforeach()

@@ -1,0 +1,123 @@
+#include "cli/identify_command.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "cli/option_values.hpp"
+
+namespace locoid::cli {
+namespace {
+
+struct IdentifyCommandOptions {
+  std::string dataset, output;
+  std::string order = "auto", block_rows = "auto";
+  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "qr";
+  bool no_feedthrough = false, remove_mean = false;
+};
+
+IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
+  IdentifyOptions options;
+  options.order = parse_order(o.order, "--order");
+  options.block_rows = parse_block_rows(o.block_rows, "--block-rows");
+  if (options.order > 0 && options.block_rows > 0 && options.order >= options.block_rows)
+    throw std::invalid_argument(
+        "--order " + std::to_string(options.order) + " must be smaller than --block-rows " +
+        std::to_string(options.block_rows) + " (hint: raise --block-rows or leave it auto)");
+  options.order_rule = parse_order_rule(o.order_rule);
+  options.bd = parse_bd_method(o.bd);
+  options.x0 = parse_x0_method(o.x0);
+  options.rfactor = parse_rfactor(o.rfactor);
+  options.feedthrough = !o.no_feedthrough;
+  options.remove_operating_point = o.remove_mean;
+  return options;
+}
+
+void run_identify(const IdentifyCommandOptions& o) {
+  const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
+  const io::DatasetFile dataset = io::read_dataset(o.dataset);
+  const auto start = std::chrono::steady_clock::now();
+  const IdentifyResult result = identify(dataset.experiments, options);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  io::ModelFile model = make_model_file(result, options, wall);
+  io::write_model(o.output, model);
+  if (result.status != IdentifyStatus::kSuccess)
+    std::cerr << "locoid: warning: " << o.output << " written with status "
+              << to_string(result.status) << ": " << result.message << '\n';
+}
+
+}  // namespace
+
+io::ModelFile make_model_file(const IdentifyResult& result,
+                              const IdentifyOptions& options,
+                              double wall_seconds) {
+  const StateSpaceModel& m = result.model;
+  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.D.allFinite())
+    throw std::runtime_error("identification produced a model with NaN or Inf (status " +
+                             std::string(to_string(result.status)) + ": " + result.message +
+                             "); no model written");
+  for (const auto& x0 : result.x0)
+    if (!x0.allFinite())
+      throw std::runtime_error(
+          "identification produced an initial state with NaN or Inf; "
+          "no model written");
+
+  io::ModelFile file;
+  file.model = m;
+  file.x0 = result.x0;
+  file.singular_values = result.singular_values;
+  file.implementation = "reference";
+  file.seconds = wall_seconds;
+  file.operating_point = result.operating_point;
+  const StageTimes& t = result.seconds;
+  file.attributes = {
+      {"order", static_cast<std::int64_t>(result.order)},
+      {"block_rows", static_cast<std::int64_t>(result.block_rows)},
+      {"status", std::string(to_string(result.status))},
+      {"message", result.message},
+      {"condition_ac", result.condition.ac},
+      {"condition_bd", result.condition.bd},
+      {"condition_x0", result.condition.x0},
+      {"seconds_hankel", t.hankel},
+      {"seconds_rfactor", t.rfactor},
+      {"seconds_svd", t.svd},
+      {"seconds_ac", t.ac},
+      {"seconds_bd", t.bd},
+      {"seconds_x0", t.x0},
+      {"seconds_total", t.total},
+      {"rfactor", std::string(option_name(result.rfactor_used))},
+      {"order_rule", std::string(option_name(options.order_rule))},
+      {"order_requested", static_cast<std::int64_t>(options.order)},
+      {"block_rows_requested", static_cast<std::int64_t>(options.block_rows)},
+      {"bd_method", std::string(option_name(options.bd))},
+      {"x0_method", std::string(option_name(options.x0))},
+      {"feedthrough", static_cast<std::int64_t>(options.feedthrough ? 1 : 0)},
+      {"remove_mean", static_cast<std::int64_t>(options.remove_operating_point ? 1 : 0)},
+  };
+  return file;
+}
+
+void add_identify_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("identify", "Identify one LTI model from a dataset file");
+  auto o = std::make_shared<IdentifyCommandOptions>();
+  cmd->add_option("dataset", o->dataset, "the dataset file (.h5)")->required();
+  cmd->add_option("-o,--output", o->output, "the model file to write (.h5)")->required();
+  cmd->add_option("--order", o->order, "n, a positive integer, or auto")->capture_default_str();
+  cmd->add_option("--block-rows", o->block_rows, "s, a positive integer > n, or auto")
+      ->capture_default_str();
+  cmd->add_option("--order-rule", o->order_rule, "noise-floor|largest-gap (with --order auto)")
+      ->capture_default_str();
+  cmd->add_flag("--no-feedthrough", o->no_feedthrough, "fix D = 0");
+  cmd->add_option("--bd", o->bd, "B/D estimate: ls (joint least squares) or eq11")
+      ->capture_default_str();
+  cmd->add_option("--x0", o->x0, "x0 estimate: ls (whole record) or eq16 (first s samples)")
+      ->capture_default_str();
+  cmd->add_flag("--remove-mean", o->remove_mean, "subtract per-channel means first");
+  cmd->add_option("--rfactor", o->rfactor, "R factor strategy: qr")->capture_default_str();
+  cmd->callback([o] { run_identify(*o); });
+}
+
+}  // namespace locoid::cli

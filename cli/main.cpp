@@ -1,0 +1,51 @@
+/// @file
+/// The `locoid` command (DESIGN.md section 5). Each subcommand lives in its own file and registers
+/// itself on the app; this file only turns every failure into one line on stderr:
+/// usage errors found by CLI11 exit with 2, every other error (bad values, bad files, failed
+/// checks) with 1.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "cli/identify_command.hpp"
+#include "cli/score_command.hpp"
+#include "cli/suite_command.hpp"
+#include "cli/synth_command.hpp"
+
+namespace {
+
+/// Messages are printed as one line: embedded newlines become spaces.
+std::string one_line(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"locoid: multi-dataset PO-MOESP identification and its validation suite", "locoid"};
+  app.require_subcommand(1);
+  locoid::cli::add_suite_command(app);
+  locoid::cli::add_synth_command(app);
+  locoid::cli::add_identify_command(app);
+  locoid::cli::add_score_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "locoid: error: " << one_line(e.what()) << " (run 'locoid --help')\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "locoid: error: " << one_line(e.what()) << '\n';
+    return 1;
+  } catch (...) {
+    std::cerr << "locoid: error: unexpected failure\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,110 @@
+#include "cli/results_json.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdlib>
+#include <ctime>
+#include <thread>
+
+#include "cli/score_json.hpp"
+
+namespace locoid::cli {
+namespace {
+
+nlohmann::json optional_bound(const std::optional<double>& bound) {
+  return bound ? nlohmann::json(*bound) : nlohmann::json(nullptr);
+}
+
+nlohmann::json stage_json(const StageTimes& t) {
+  return {{"hankel", t.hankel},
+          {"rfactor", t.rfactor},
+          {"svd", t.svd},
+          {"ac", t.ac},
+          {"bd", t.bd},
+          {"x0", t.x0},
+          {"total", t.total}};
+}
+
+nlohmann::json run_json(const RunRecord& run) {
+  return {{"label", run.label},
+          {"order", run.order},
+          {"block_rows", run.block_rows},
+          {"status", run.status},
+          {"message", run.message},
+          {"singular_values", vector_json(run.singular_values)},
+          {"stage_seconds", stage_json(run.seconds)},
+          {"scores", run.scores}};
+}
+
+nlohmann::json implementation_json(const ImplementationResult& r) {
+  nlohmann::json scores = nlohmann::json::object();
+  for (const auto& [name, value] : r.outcome.scores) scores[name] = number_or_null(value);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunRecord& run : r.outcome.runs) runs.push_back(run_json(run));
+  return {{"implementation", r.implementation},
+          {"passed", r.passed},
+          {"message", r.message},
+          {"failures", r.failures},
+          {"seconds", r.seconds},
+          {"scores", scores},
+          {"runs", runs}};
+}
+
+nlohmann::json case_json(const CaseResult& result) {
+  const SuiteCase& c = *result.suite_case;
+  nlohmann::json thresholds = nlohmann::json::array();
+  for (const Threshold& t : c.thresholds)
+    thresholds.push_back(
+        {{"score", t.score}, {"min", optional_bound(t.min)}, {"max", optional_bound(t.max)}});
+  nlohmann::json implementations = nlohmann::json::array();
+  for (const ImplementationResult& r : result.implementations)
+    implementations.push_back(implementation_json(r));
+  return {{"name", c.name},
+          {"group", c.group},
+          {"description", c.description},
+          {"quick", c.quick},
+          {"parameters", c.parameters},
+          {"thresholds", thresholds},
+          {"passed", result.passed},
+          {"implementations", implementations}};
+}
+
+}  // namespace
+
+nlohmann::json machine_json() {
+  std::array<char, 256> host{};
+  if (::gethostname(host.data(), host.size() - 1) != 0) host[0] = '\0';
+  const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  std::array<char, 32> date{};
+  std::strftime(date.data(), date.size(), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return {{"hostname", std::string(host.data())},
+          {"nproc", std::thread::hardware_concurrency()},
+          {"openblas_num_threads", threads ? nlohmann::json(threads) : nlohmann::json(nullptr)},
+          {"date_utc", std::string(date.data())},
+          {"compiler", __VERSION__}};
+}
+
+nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteRunInfo& info) {
+  nlohmann::json cases = nlohmann::json::array();
+  std::size_t passed = 0;
+  for (const CaseResult& r : results) {
+    cases.push_back(case_json(r));
+    passed += r.passed ? 1 : 0;
+  }
+  return {
+      {"schema", "locoid-suite-results"},
+      {"schema_version", kResultsSchemaVersion},
+      {"generated_by", "locoid suite"},
+      {"machine", machine_json()},
+      {"run",
+       {{"quick", info.quick}, {"cases_pattern", info.cases_pattern}, {"seconds", info.seconds}}},
+      {"summary",
+       {{"cases", results.size()}, {"passed", passed}, {"failed", results.size() - passed}}},
+      {"cases", cases}};
+}
+
+}  // namespace locoid::cli

@@ -1,0 +1,433 @@
+#include "cli/suite_cases.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+
+#include "cli/option_values.hpp"
+#include "cli/score_json.hpp"
+#include "metrics/model_scores.hpp"
+#include "synthetic/random_system.hpp"
+
+namespace locoid::cli {
+namespace {
+
+using synthetic::ExperimentSpec;
+using synthetic::SystemSpec;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A ground-truth system and the experiments drawn from it.
+struct Problem {
+  StateSpaceModel truth;
+  synthetic::SyntheticData data;
+};
+
+/// The system comes from `system_seed`, the experiments (inputs, x0, noise) from `data_seed`, so
+/// that a sweep can redraw the data of one fixed system.
+Problem make_problem(std::uint64_t system_seed,
+                     std::uint64_t data_seed,
+                     const SystemSpec& system,
+                     const ExperimentSpec& spec) {
+  std::mt19937_64 system_rng(system_seed);
+  std::mt19937_64 data_rng(data_seed);
+  Problem problem;
+  problem.truth = synthetic::random_system(system_rng, system);
+  problem.data = synthetic::simulate_experiments(problem.truth, data_rng, spec);
+  return problem;
+}
+
+/// All experiments laid end to end as one record (what a single-dataset method would be fed).
+Experiment concatenate(std::span<const Experiment> experiments) {
+  Eigen::Index total = 0;
+  for (const Experiment& e : experiments) total += e.samples();
+  Experiment all;
+  all.u.resize(experiments.front().u.rows(), total);
+  all.y.resize(experiments.front().y.rows(), total);
+  Eigen::Index at = 0;
+  for (const Experiment& e : experiments) {
+    all.u.middleCols(at, e.samples()) = e.u;
+    all.y.middleCols(at, e.samples()) = e.y;
+    at += e.samples();
+  }
+  return all;
+}
+
+/// One identification of a case: a label (prefix of its scores), options and the data it gets.
+struct Variant {
+  std::string label;  ///< empty: the scores carry no prefix
+  IdentifyOptions options;
+  bool concatenate = false;  ///< identify from one concatenated record instead of K experiments
+};
+
+IdentifyOptions with_order(Eigen::Index order) {
+  IdentifyOptions options;
+  options.order = order;
+  return options;
+}
+
+/// Runs one variant, scores it against the truth on the data it was given, and adds its scores
+/// (prefixed "label.") to `scores`.
+RunRecord run_variant(const Implementation& implementation,
+                      const Problem& problem,
+                      const Variant& variant,
+                      std::map<std::string, double>& scores) {
+  std::vector<Experiment> concatenated;
+  std::span<const Experiment> experiments = problem.data.experiments;
+  if (variant.concatenate) {
+    concatenated.push_back(concatenate(problem.data.experiments));
+    experiments = concatenated;
+  }
+  const IdentifyResult result = implementation.identify(experiments, variant.options);
+
+  // Without one x0 per experiment (an implementation may give none) there is no fit to score.
+  const bool has_fit = result.x0.size() == experiments.size();
+  const std::vector<Eigen::VectorXd> x0 =
+      has_fit ? result.x0
+              : std::vector<Eigen::VectorXd>(experiments.size(),
+                                             Eigen::VectorXd::Zero(result.model.states()));
+  const metrics::ModelScores s =
+      metrics::score_model(problem.truth, result.model, experiments, x0, result.operating_point);
+
+  const std::string prefix = variant.label.empty() ? "" : variant.label + ".";
+  auto put = [&](const std::string& key, double value) { scores[prefix + key] = value; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  put("markov_rel_error", s.markov_rel_error.value_or(nan));
+  put("hinf_rel_error", s.hinf_rel_error.value_or(nan));
+  put("eig_match_error", s.eig_match_error.value_or(nan));
+  put("max_principal_angle_deg", s.max_principal_angle_deg.value_or(nan));
+  put("spectral_radius", s.spectral_radius);
+  if (has_fit) {
+    put("fit_percent_mean", s.fit.fit_percent_mean);
+    put("fit_percent_min", s.fit.fit_percent_min);
+    put("vaf_percent_mean", s.fit.vaf_percent_mean);
+  }
+  put("order", static_cast<double>(result.order));
+  put("order_error", std::abs(static_cast<double>(result.order - problem.truth.states())));
+  put("d_max_abs", result.model.D.size() == 0 ? 0.0 : result.model.D.cwiseAbs().maxCoeff());
+
+  RunRecord record;
+  record.label = variant.label;
+  record.order = result.order;
+  record.block_rows = result.block_rows;
+  record.status = to_string(result.status);
+  record.message = result.message;
+  record.singular_values = result.singular_values;
+  record.seconds = result.seconds;
+  record.scores = scores_json(s, has_fit);
+  return record;
+}
+
+nlohmann::json snr_json(double snr_db) { return number_or_null(snr_db); }  // inf: no noise
+
+nlohmann::json system_json(std::uint64_t seed,
+                           const SystemSpec& system,
+                           const ExperimentSpec& spec) {
+  return {{"seed", seed},
+          {"n", system.n},
+          {"m", system.m},
+          {"p", system.p},
+          {"pole_radius", {system.min_pole_radius, system.max_pole_radius}},
+          {"feedthrough", system.feedthrough},
+          {"experiments", spec.experiments},
+          {"samples", {spec.samples_min, spec.samples_max}},
+          {"input", option_name(spec.input)},
+          {"snr_db", snr_json(spec.snr_db)}};
+}
+
+nlohmann::json options_json(const IdentifyOptions& o) {
+  return {{"order", o.order == 0 ? nlohmann::json("auto") : nlohmann::json(o.order)},
+          {"block_rows", o.block_rows == 0 ? nlohmann::json("auto") : nlohmann::json(o.block_rows)},
+          {"order_rule", option_name(o.order_rule)},
+          {"feedthrough", o.feedthrough},
+          {"bd", option_name(o.bd)},
+          {"x0", option_name(o.x0)},
+          {"remove_mean", o.remove_operating_point},
+          {"rfactor", option_name(o.rfactor)}};
+}
+
+/// A case that identifies each variant from the same problem.
+SuiteCase variants_case(std::string name,
+                        std::string group,
+                        std::string description,
+                        bool quick,
+                        std::uint64_t seed,
+                        const SystemSpec& system,
+                        const ExperimentSpec& spec,
+                        std::vector<Variant> variants,
+                        std::vector<Threshold> thresholds) {
+  SuiteCase c;
+  c.name = std::move(name);
+  c.group = std::move(group);
+  c.description = std::move(description);
+  c.quick = quick;
+  c.parameters = system_json(seed, system, spec);
+  for (const Variant& v : variants) {
+    nlohmann::json options = options_json(v.options);
+    options["concatenate"] = v.concatenate;
+    c.parameters["variants"][v.label.empty() ? "default" : v.label] = options;
+  }
+  c.thresholds = std::move(thresholds);
+  c.run = [seed, system, spec, variants](const Implementation& implementation) {
+    const Problem problem = make_problem(seed, seed, system, spec);
+    CaseOutcome outcome;
+    for (const Variant& v : variants)
+      outcome.runs.push_back(run_variant(implementation, problem, v, outcome.scores));
+    return outcome;
+  };
+  return c;
+}
+
+SystemSpec system_spec(Eigen::Index n, Eigen::Index m, Eigen::Index p) {
+  SystemSpec s;
+  s.n = n;
+  s.m = m;
+  s.p = p;
+  return s;
+}
+
+ExperimentSpec experiment_spec(Eigen::Index k,
+                               Eigen::Index samples_min,
+                               Eigen::Index samples_max,
+                               double snr_db = kInf) {
+  ExperimentSpec e;
+  e.experiments = k;
+  e.samples_min = samples_min;
+  e.samples_max = samples_max;
+  e.snr_db = snr_db;
+  return e;
+}
+
+Threshold at_most(std::string score, double max) { return {std::move(score), std::nullopt, max}; }
+Threshold at_least(std::string score, double min) { return {std::move(score), min, std::nullopt}; }
+
+/// Noise-free data: every invariant must be recovered to rounding error.
+std::vector<Threshold> exact_thresholds(const std::string& prefix) {
+  return {at_most(prefix + "markov_rel_error", 1e-9),
+          at_most(prefix + "hinf_rel_error", 1e-8),
+          at_most(prefix + "eig_match_error", 1e-6),
+          at_most(prefix + "max_principal_angle_deg", 1e-4),
+          at_least(prefix + "fit_percent_min", 99.999),
+          at_most(prefix + "order_error", 0)};
+}
+
+void add_exactness_cases(std::vector<SuiteCase>& cases) {
+  struct Shape {
+    Eigen::Index n, m, p, samples_min, samples_max;
+    bool quick;
+  };
+  const Shape shapes[] = {{1, 1, 1, 200, 400, true},
+                          {4, 2, 3, 300, 600, true},
+                          {10, 3, 24, 500, 900, true},
+                          {6, 1, 1, 300, 600, false},
+                          {3, 4, 1, 300, 600, false},
+                          {8, 2, 2, 400, 800, false}};
+  std::uint64_t seed = 11;
+  for (const Shape& s : shapes) {
+    const std::string shape =
+        "n" + std::to_string(s.n) + "-m" + std::to_string(s.m) + "-p" + std::to_string(s.p);
+    cases.push_back(variants_case("exactness/" + shape,
+                                  "exactness",
+                                  "noise-free, K = 3 experiments of unequal length, order given",
+                                  s.quick,
+                                  seed++,
+                                  system_spec(s.n, s.m, s.p),
+                                  experiment_spec(3, s.samples_min, s.samples_max),
+                                  {{"", with_order(s.n), false}},
+                                  exact_thresholds("")));
+  }
+  cases.push_back(variants_case("exactness/auto-order-n6-m2-p3",
+                                "exactness",
+                                "noise-free, order chosen by the default rule: must be n exactly",
+                                true,
+                                seed++,
+                                system_spec(6, 2, 3),
+                                experiment_spec(3, 300, 600),
+                                {{"", IdentifyOptions{}, false}},
+                                exact_thresholds("")));
+}
+
+/// Markov error against N at a fixed SNR; the log-log slope of a consistent method is -1/2.
+SuiteCase consistency_case() {
+  const std::uint64_t seed = 31;
+  const SystemSpec system = system_spec(4, 2, 3);
+  const std::vector<Eigen::Index> lengths = {500, 2000, 8000};
+  const int repetitions = 4;
+  const double snr_db = 20;
+  SuiteCase c;
+  c.name = "consistency/snr20-n4-m2-p3";
+  c.group = "consistency";
+  c.description =
+      "20 dB output noise, K = 3 experiments of N = 500, 2000, 8000 samples (4 noise draws each); "
+      "geometric-mean Markov error and its log-log slope in N (about -1/2 when consistent)";
+  c.quick = true;
+  c.parameters =
+      system_json(seed, system, experiment_spec(3, lengths.front(), lengths.back(), snr_db));
+  c.parameters["samples"] = lengths;
+  c.parameters["repetitions"] = repetitions;
+  c.parameters["variants"]["default"] = options_json(with_order(system.n));
+  c.thresholds = {{"markov_slope", -0.8, -0.3}};
+  c.run = [=](const Implementation& implementation) {
+    CaseOutcome outcome;
+    Eigen::VectorXd log_n(lengths.size()), log_error(lengths.size());
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
+      const Eigen::Index N = lengths[i];
+      double sum_log = 0;
+      for (int r = 0; r < repetitions; ++r) {
+        const std::uint64_t data_seed = seed * 1000003u + static_cast<std::uint64_t>(N * 16 + r);
+        const Problem problem =
+            make_problem(seed, data_seed, system, experiment_spec(3, N, N, snr_db));
+        std::map<std::string, double> run_scores;
+        const Variant v{
+            "N=" + std::to_string(N) + " rep=" + std::to_string(r), with_order(system.n), false};
+        outcome.runs.push_back(run_variant(implementation, problem, v, run_scores));
+        sum_log += std::log10(run_scores[v.label + ".markov_rel_error"]);
+      }
+      log_n(static_cast<Eigen::Index>(i)) = std::log10(static_cast<double>(N));
+      log_error(static_cast<Eigen::Index>(i)) = sum_log / repetitions;
+      outcome.scores["markov_rel_error_N" + std::to_string(N)] =
+          std::pow(10.0, log_error(static_cast<Eigen::Index>(i)));
+    }
+    // Least-squares line log_error = a + slope log_n.
+    const Eigen::VectorXd dn = log_n.array() - log_n.mean();
+    const Eigen::VectorXd de = log_error.array() - log_error.mean();
+    outcome.scores["markov_slope"] = dn.dot(de) / dn.squaredNorm();
+    return outcome;
+  };
+  return c;
+}
+
+void add_order_selection_cases(std::vector<SuiteCase>& cases) {
+  SystemSpec system = system_spec(15, 2, 4);
+  system.min_pole_radius = 0.5;
+  system.max_pole_radius = 0.9;
+  IdentifyOptions noise_floor;  // order auto
+  noise_floor.order_rule = OrderRule::kNoiseFloor;
+  IdentifyOptions largest_gap;
+  largest_gap.order_rule = OrderRule::kLargestGap;
+  struct Level {
+    double snr_db;
+    std::optional<double> max_order_error;
+  };
+  // The largest-gap choice is reported beside the default rule, not judged.
+  const Level levels[] = {{30, 1}, {20, 3}, {10, std::nullopt}};
+  std::uint64_t seed = 41;
+  for (const Level& level : levels) {
+    std::vector<Threshold> thresholds = {at_least("noise-floor.order", 1)};
+    if (level.max_order_error)
+      thresholds.push_back(at_most("noise-floor.order_error", *level.max_order_error));
+    const int snr = static_cast<int>(level.snr_db);
+    cases.push_back(
+        variants_case("order-selection/snr" + std::to_string(snr) + "-n15",
+                      "order-selection",
+                      "n = 15 at " + std::to_string(snr) +
+                          " dB: the default noise-floor rule beside SLICOT's largest gap",
+                      snr == 20,
+                      seed++,
+                      system,
+                      experiment_spec(5, 1000, 1000, level.snr_db),
+                      {{"noise-floor", noise_floor, false}, {"largest-gap", largest_gap, false}},
+                      std::move(thresholds)));
+  }
+}
+
+void add_method_cases(std::vector<SuiteCase>& cases) {
+  // Multi-dataset against concatenation: only the former respects each experiment's own x0.
+  cases.push_back(variants_case(
+      "multi-dataset/vs-concatenation",
+      "multi-dataset",
+      "noise-free, K = 5 short experiments: multi-dataset is exact, one concatenated record is not",
+      true,
+      51,
+      system_spec(4, 2, 3),
+      experiment_spec(5, 200, 400),
+      {{"multi", with_order(4), false}, {"concatenated", with_order(4), true}},
+      {at_most("multi.markov_rel_error", 1e-9), at_least("concatenated.markov_rel_error", 1e-6)}));
+
+  SystemSpec no_d = system_spec(4, 2, 3);
+  no_d.feedthrough = false;
+  IdentifyOptions fixed = with_order(4);
+  fixed.feedthrough = false;
+  cases.push_back(
+      variants_case("feedthrough/off",
+                    "feedthrough",
+                    "noise-free, true D = 0: D fixed at 0, and D estimated (must be ~0)",
+                    true,
+                    52,
+                    no_d,
+                    experiment_spec(3, 300, 600),
+                    {{"fixed", fixed, false}, {"estimated", with_order(4), false}},
+                    {at_most("fixed.markov_rel_error", 1e-9),
+                     at_most("fixed.d_max_abs", 0),
+                     at_most("estimated.markov_rel_error", 1e-9),
+                     at_most("estimated.d_max_abs", 1e-8)}));
+
+  IdentifyOptions eq11 = with_order(4);
+  eq11.bd = BdMethod::kEq11;
+  IdentifyOptions eq16 = with_order(4);
+  eq16.x0 = X0Method::kEq16;
+  const std::vector<Variant> bd_variants = {{"ls", with_order(4), false}, {"eq11", eq11, false}};
+  const std::vector<Variant> x0_variants = {{"ls", with_order(4), false}, {"eq16", eq16, false}};
+  cases.push_back(variants_case(
+      "bd-method/exact",
+      "bd-method",
+      "noise-free: joint least squares and eq. (11) must both be exact",
+      true,
+      53,
+      system_spec(4, 2, 3),
+      experiment_spec(3, 300, 600),
+      bd_variants,
+      {at_most("ls.markov_rel_error", 1e-9), at_most("eq11.markov_rel_error", 1e-9)}));
+  cases.push_back(
+      variants_case("bd-method/snr20",
+                    "bd-method",
+                    "20 dB: joint least squares beside eq. (11)",
+                    false,
+                    54,
+                    system_spec(4, 2, 3),
+                    experiment_spec(5, 1000, 1000, 20),
+                    bd_variants,
+                    {at_most("ls.markov_rel_error", 0.2), at_most("eq11.markov_rel_error", 0.2)}));
+  cases.push_back(variants_case(
+      "x0-method/exact",
+      "x0-method",
+      "noise-free: x0 by least squares and by eq. (16) must both fit exactly",
+      true,
+      55,
+      system_spec(4, 2, 3),
+      experiment_spec(3, 300, 600),
+      x0_variants,
+      {at_least("ls.fit_percent_min", 99.999), at_least("eq16.fit_percent_min", 99.999)}));
+  cases.push_back(
+      variants_case("x0-method/snr20",
+                    "x0-method",
+                    "20 dB: x0 from the whole record beside eq. (16) from the first s samples",
+                    false,
+                    56,
+                    system_spec(4, 2, 3),
+                    experiment_spec(5, 1000, 1000, 20),
+                    x0_variants,
+                    {at_least("ls.fit_percent_mean", 85), at_least("eq16.fit_percent_mean", 70)}));
+}
+
+}  // namespace
+
+Implementation reference_implementation() {
+  return {"reference", [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
+            return identify(experiments, options);
+          }};
+}
+
+std::vector<SuiteCase> builtin_cases() {
+  std::vector<SuiteCase> cases;
+  add_exactness_cases(cases);
+  cases.push_back(consistency_case());
+  add_method_cases(cases);
+  add_order_selection_cases(cases);
+  return cases;
+}
+
+}  // namespace locoid::cli

@@ -1,0 +1,14 @@
+/// @file
+/// `locoid synth lti`: a random ground-truth system and its experiments, written as a dataset file
+/// (DESIGN.md section 4) with /truth, the generator's settings as truth attributes, and each
+/// experiment's true x0.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace locoid::cli {
+
+/// Registers `synth` (with its `lti` subcommand) on `app`.
+void add_synth_command(CLI::App& app);
+
+}  // namespace locoid::cli

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job on a fresh Debian 12 machine: install the packages, build, and run the validation
+# suite on its embedded defaults. Results: reports/out/results.json. Extra arguments go to
+# `locoid suite` (e.g. --quick).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/bootstrap.sh
+scripts/build.sh build
+exec build/cli/locoid suite -o reports/out "$@"

@@ -1,0 +1,50 @@
+#include "cli/option_values.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace locoid::cli {
+namespace {
+
+TEST(ParseOrder, AcceptsAutoAndPositiveIntegers) {
+  EXPECT_EQ(parse_order("auto", "--order"), 0);
+  EXPECT_EQ(parse_order("1", "--order"), 1);
+  EXPECT_EQ(parse_order("15", "--order"), 15);
+}
+
+TEST(ParseOrder, RejectsEverythingElseWithTheOptionName) {
+  for (const char* bad : {"", "0", "-3", "abc", "3.5", "4x", " 4", "1e3", "auto "}) {
+    try {
+      parse_order(bad, "--order");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--order"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ParseChoices, RoundTripThroughTheirNames) {
+  for (BdMethod m : {BdMethod::kJointLeastSquares, BdMethod::kEq11})
+    EXPECT_EQ(parse_bd_method(option_name(m)), m);
+  for (X0Method m : {X0Method::kLeastSquares, X0Method::kEq16})
+    EXPECT_EQ(parse_x0_method(option_name(m)), m);
+  for (OrderRule r : {OrderRule::kNoiseFloor, OrderRule::kLargestGap})
+    EXPECT_EQ(parse_order_rule(option_name(r)), r);
+  EXPECT_EQ(parse_rfactor("qr"), RFactorStrategy::kDenseQr);
+  using synthetic::InputKind;
+  for (InputKind k :
+       {InputKind::kWhiteGaussian, InputKind::kPrbs, InputKind::kMultisine, InputKind::kLowPass})
+    EXPECT_EQ(parse_input_kind(option_name(k)), k);
+}
+
+TEST(ParseChoices, RejectUnknownNames) {
+  EXPECT_THROW(parse_bd_method("eq12"), std::invalid_argument);
+  EXPECT_THROW(parse_x0_method(""), std::invalid_argument);
+  EXPECT_THROW(parse_order_rule("gap"), std::invalid_argument);
+  EXPECT_THROW(parse_rfactor("gram"), std::invalid_argument);
+  EXPECT_THROW(parse_input_kind("pink"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace locoid::cli
