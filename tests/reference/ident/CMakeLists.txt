@@ -1,1 +1,13 @@
-# Filled in by the work that owns this folder.
+add_executable(ident_tests
+  daisy_cd_player_test.cpp
+  identify_checks_test.cpp
+  identify_exact_test.cpp
+  identify_noise_test.cpp
+  r_factor_test.cpp
+)
+target_link_libraries(ident_tests PRIVATE
+  locoid::ident locoid::io locoid::synthetic locoid::metrics
+  GTest::gtest_main rapidcheck_gtest locoid_warnings)
+target_compile_definitions(ident_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
+# Fixed rapidcheck seed: a failure prints this seed and the shrunk case and reproduces exactly.
+gtest_discover_tests(ident_tests PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=60")
