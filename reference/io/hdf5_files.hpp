@@ -25,7 +25,9 @@ using Attributes = std::map<std::string, AttributeValue>;
 /// optional /truth/{A,B,C,D} with its attributes (seed, snr_db, ...).
 struct DatasetFile {
   std::vector<Experiment> experiments;
-  std::vector<std::optional<Eigen::VectorXd>> x0;  ///< per experiment, when stored
+  /// per experiment, when stored. read_dataset gives one entry per experiment (nullopt where
+  /// none is stored); write_dataset accepts that or an empty vector (no x0 at all).
+  std::vector<std::optional<Eigen::VectorXd>> x0;
   std::optional<double> dt;
   std::optional<StateSpaceModel> truth;
   Attributes truth_attributes;
@@ -46,6 +48,14 @@ struct ModelFile {
 
 /// Throws io::FileError (a std::runtime_error) naming the file, the path inside it, what was
 /// expected and what was found, plus a hint.
+///
+/// Reading checks the whole contract of docs/file_formats.md: groups, ranks, shapes, consistent m
+/// and p across experiments, truth and x0 shapes against the data, finite values, `format` and
+/// `version`. Float datasets of any precision (float32, float16, big-endian) are converted to
+/// double; integer, string and other datasets are rejected. Experiment (and x0) members must be
+/// named by decimal indices, are ordered numerically, and must be exactly 0..K-1.
+/// Writing checks the same contract first (nothing is created if it fails), then writes
+/// atomically: a temporary file in the same directory, renamed over `file` only on success.
 DatasetFile read_dataset(const std::filesystem::path& file);
 void write_dataset(const std::filesystem::path& file, const DatasetFile& dataset);
 

@@ -280,6 +280,7 @@ TEST_F(Hdf5AtomicWrite, ExceptionInsideTheWriterRemovesTheTemporary) {
                std::runtime_error);
   EXPECT_EQ(file_bytes(path("m.h5")), before);
   EXPECT_EQ(entries(), std::vector<std::string>{"m.h5"});
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << "HDF5 objects leaked on throw";
 }
 
 }  // namespace

@@ -111,7 +111,8 @@ inline ModelFile full_model(std::mt19937_64& rng,
   return f;
 }
 
-/// Runs `call`, expecting an io::FileError whose message contains every one of `parts`.
+/// Runs `call`, expecting an io::FileError whose message contains every one of `parts`, and
+/// no HDF5 object left open afterwards.
 inline void expect_file_error(const std::function<void()>& call,
                               const std::vector<std::string>& parts) {
   try {
@@ -126,6 +127,8 @@ inline void expect_file_error(const std::function<void()>& call,
   } catch (const std::exception& error) {
     ADD_FAILURE() << "expected io::FileError, got another exception: " << error.what();
   }
+  // The RAII handles closed every file, group, dataset and attribute on the way out.
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0) << "HDF5 objects leaked on throw";
 }
 
 // --- raw edits with the HDF5 C API ---------------------------------------------------------
