@@ -1,4 +1,8 @@
-# locoid_ident: Hankel data, R factor, PO-MOESP, order, B/D/x0. Eigen + LAPACKE only (no I/O).
+# locoid_ident: Hankel data, R factor, PO-MOESP, order, B/D/x0, stability. Eigen + LAPACKE + CSDP
+# (no I/O).
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
+find_library(CSDP_LIBRARY sdp REQUIRED)  # Debian libsdp-dev; needs BLAS/LAPACK
+
 add_library(locoid_ident
   hankel.cpp
   identify.cpp
@@ -10,9 +14,14 @@ add_library(locoid_ident
   order_selection.cpp
   output_regressor.cpp
   r_factor.cpp
+  sdp_solver.cpp
+  stability.cpp
   state_space.cpp
 )
 add_library(locoid::ident ALIAS locoid_ident)
 target_include_directories(locoid_ident PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(locoid_ident SYSTEM PRIVATE ${CSDP_INCLUDE_DIR})
 target_compile_features(locoid_ident PUBLIC cxx_std_20)
-target_link_libraries(locoid_ident PUBLIC Eigen3::Eigen PRIVATE PkgConfig::LAPACKE LAPACK::LAPACK locoid_warnings)
+target_link_libraries(locoid_ident
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK locoid_warnings)

@@ -2,6 +2,7 @@
 
 #include <lapacke.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,43 @@ Eigen::MatrixXd qr_r(Eigen::MatrixXd& A) {
   const lapack_int info = LAPACKE_dgeqrf(LAPACK_COL_MAJOR, rows, cols, A.data(), rows, tau.data());
   check_argument(info, "dgeqrf");
   return A.topRows(cols).triangularView<Eigen::Upper>();
+}
+
+void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows) {
+  const auto n = static_cast<lapack_int>(R.cols());
+  const auto rows = static_cast<lapack_int>(B.rows());
+  if (rows == 0) return;
+  // Block size of the compact WY update: LAPACK's nb for dtpqrt; 64 reaches ~90% of dgeqrf on
+  // this hardware (issue 7 measurements).
+  const lapack_int nb = std::max<lapack_int>(1, std::min<lapack_int>(64, n));
+  Eigen::MatrixXd T(nb, n);
+  const lapack_int info = LAPACKE_dtpqrt(LAPACK_COL_MAJOR,
+                                         rows,
+                                         n,
+                                         static_cast<lapack_int>(b_upper_rows),
+                                         nb,
+                                         R.data(),
+                                         static_cast<lapack_int>(R.rows()),
+                                         B.data(),
+                                         rows,
+                                         T.data(),
+                                         nb);
+  check_argument(info, "dtpqrt");
+}
+
+bool cholesky_lower(Eigen::MatrixXd& G, double& rcond) {
+  const auto n = static_cast<lapack_int>(G.rows());
+  const double anorm = G.cwiseAbs().colwise().sum().maxCoeff();  // 1-norm, before dpotrf
+  lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', n, G.data(), n);
+  check_argument(info, "dpotrf");
+  if (info > 0) {
+    rcond = 0;
+    return false;
+  }
+  info = LAPACKE_dpocon(LAPACK_COL_MAJOR, 'L', n, G.data(), n, anorm, &rcond);
+  check_argument(info, "dpocon");
+  G.triangularView<Eigen::StrictlyUpper>().setZero();
+  return true;
 }
 
 LeftSvd left_svd(Eigen::MatrixXd A) {

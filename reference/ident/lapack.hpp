@@ -12,6 +12,16 @@ namespace locoid::detail {
 /// cols x cols upper-triangular R (not sign normalized). Not rank revealing.
 Eigen::MatrixXd qr_r(Eigen::MatrixXd& A);
 
+/// Folds the rows of B (any count, R.cols() columns) into the upper-triangular R with dtpqrt:
+/// afterwards R^T R = R_old^T R_old + B^T B. B is overwritten. `b_upper_rows` is the number of
+/// rows of B that form an upper-triangular top (LAPACK's l): 0 for a dense block, R.cols() to
+/// merge another triangular factor.
+void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows = 0);
+
+/// Cholesky G = L L^T (dpotrf, lower) in place, with the reciprocal condition estimate (dpocon).
+/// Returns false (G is left partly overwritten) when G is not numerically positive definite.
+bool cholesky_lower(Eigen::MatrixXd& G, double& rcond);
+
 /// Thin SVD by dgesdd: A = U diag(sigma) V^T. Only U and sigma are returned (V is not needed).
 struct LeftSvd {
   Eigen::MatrixXd U;      ///< rows x min(rows, cols)

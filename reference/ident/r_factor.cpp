@@ -1,13 +1,24 @@
 #include "reference/ident/r_factor.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "reference/ident/hankel.hpp"
+#include "reference/ident/hankel_gram.hpp"
 #include "reference/ident/lapack.hpp"
 #include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
 namespace {
+
+// Windows per streamed chunk: 2048 rows keep dtpqrt in its level-3 regime (the chunk is much
+// taller than its nb = 64 panels) while the chunk stays small next to the r x r factor.
+constexpr Eigen::Index kChunkRows = 2048;
+// Cholesky of the Gram matrix squares the condition number: with rcond(G) >= 1e-10, cond(H) is at
+// most 1e5 and the smallest singular values of L keep at least ~6 significant digits.
+constexpr double kGramMinRcond = 1e-10;
 
 // The factor is unique up to the signs of L's columns; make the diagonal non-negative so that
 // every strategy returns the same matrix.
@@ -16,32 +27,106 @@ void normalize_signs(Eigen::MatrixXd& L) {
     if (L(j, j) < 0) L.col(j) = -L.col(j);
 }
 
+struct Chunk {
+  const Experiment* experiment;
+  Eigen::Index first, count;
+};
+
+std::vector<Chunk> chunks(std::span<const Experiment> experiments, Eigen::Index s) {
+  std::vector<Chunk> out;
+  for (const Experiment& e : experiments)
+    for (Eigen::Index k = 0, K = hankel_columns(e.samples(), s); k < K; k += kChunkRows)
+      out.push_back({&e, k, std::min(kChunkRows, K - k)});
+  return out;
+}
+
+// R^T R = sum of B^T B over the chunks worker, worker + workers, ...
+Eigen::MatrixXd fold_chunks(const std::vector<Chunk>& all,
+                            Eigen::Index s,
+                            Eigen::Index r,
+                            std::size_t worker,
+                            std::size_t workers) {
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(r, r), B;
+  for (std::size_t i = worker; i < all.size(); i += workers) {
+    B.resize(all[i].count, r);
+    hankel_rows_transposed(*all[i].experiment, s, all[i].first, B);
+    detail::fold_rows(R, B);
+  }
+  return R;
+}
+
+Eigen::MatrixXd stream_upper(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
+  const Eigen::Index r = 2 * s * (experiments.front().u.rows() + experiments.front().y.rows());
+  const std::vector<Chunk> all = chunks(experiments, s);
+  const std::size_t workers =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, all.size());
+  std::vector<Eigen::MatrixXd> partial(workers);
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w)
+    pool.emplace_back([&, w] { partial[w] = fold_chunks(all, s, r, w, workers); });
+  partial[0] = fold_chunks(all, s, r, 0, workers);
+  for (std::thread& t : pool) t.join();
+  // Merge: QR of [R_0; R_w] with R_w upper triangular (dtpqrt with l = r).
+  for (std::size_t w = 1; w < workers; ++w) detail::fold_rows(partial[0], partial[w], r);
+  return partial[0];
+}
+
 }  // namespace
 
 RFactor r_factor(std::span<const Experiment> experiments,
                  Eigen::Index s,
-                 RFactorStrategy strategy) {
+                 RFactorStrategy strategy,
+                 int threads) {
   RFactor out;
-  out.used = strategy;
   detail::Stopwatch clock;
+  if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
+    Eigen::MatrixXd G = hankel_gram(experiments, s);
+    out.hankel_seconds = clock.lap();
+    double rcond = 0;
+    const bool positive = detail::cholesky_lower(G, rcond);
+    out.factor_seconds = clock.lap();
+    if (positive && rcond >= kGramMinRcond) {
+      out.L = std::move(G);  // dpotrf's diagonal is positive: already sign normalized
+      out.used = RFactorStrategy::kGram;
+      return out;
+    }
+    out.note = positive ? "gram: reciprocal condition " + std::to_string(rcond) +
+                              " below 1e-10, fell back to stream"
+                        : "gram: Cholesky failed (Gram matrix not positive definite), fell back "
+                          "to stream";
+    strategy = RFactorStrategy::kStream;
+  }
   switch (strategy) {
     case RFactorStrategy::kDenseQr: {
       Eigen::MatrixXd Ht = stacked_hankel_transposed(experiments, s);
-      out.hankel_seconds = clock.lap();
+      out.hankel_seconds += clock.lap();
       // H = L Q^T  <=>  H^T = Q R with L = R^T (dgeqrf on the tall K x r form).
       out.L = detail::qr_r(Ht).transpose();
-      normalize_signs(out.L);
-      out.factor_seconds = clock.lap();
-      return out;
+      break;
     }
+    case RFactorStrategy::kStream:
+      out.L = stream_upper(experiments, s, threads).transpose();
+      break;
+    case RFactorStrategy::kGram:
+    case RFactorStrategy::kAuto:
+      throw std::logic_error("r_factor: unresolved strategy (bug in locoid)");
   }
-  throw std::logic_error("r_factor: unknown strategy (bug in locoid)");
+  normalize_signs(out.L);
+  out.used = strategy;
+  out.factor_seconds += clock.lap();
+  return out;
 }
 
 const char* to_string(RFactorStrategy strategy) {
   switch (strategy) {
     case RFactorStrategy::kDenseQr:
       return "qr";
+    case RFactorStrategy::kStream:
+      return "stream";
+    case RFactorStrategy::kGram:
+      return "gram";
+    case RFactorStrategy::kAuto:
+      return "auto";
   }
   return "unknown";
 }

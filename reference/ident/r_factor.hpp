@@ -1,32 +1,43 @@
 /// @file
 /// The "R factor" of multi-dataset PO-MOESP: the lower-triangular L of
-/// [U_f; U_p; Y_p; Y_f] = L Q^T over all experiments' Hankel columns side by side (DESIGN.md 2.1).
-/// Only L is needed; Q is never formed.
+/// [U_f; U_p; Y_p; Y_f] = L Q^T over all experiments' Hankel columns side by side (DESIGN.md 2.1,
+/// section 7 for the cost model). Only L is needed; Q is never formed.
 #pragma once
 
 #include <Eigen/Core>
 #include <span>
+#include <string>
 
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {
 
-/// How L is computed. All strategies give the same L up to the signs of its columns.
+/// How L is computed. All strategies give the same L (non-negative diagonal) up to rounding.
 enum class RFactorStrategy {
-  kDenseQr,  ///< one LAPACK dgeqrf of the stacked, transposed Hankel matrix (K x r)
+  kDenseQr,  ///< one LAPACK dgeqrf of the stacked, transposed Hankel matrix (K x r): O(K r) memory
+  kStream,   ///< windows folded in chunks into a running R with dtpqrt: O(r^2 + r chunk) memory
+  kGram,     ///< H H^T from lagged correlations, then Cholesky; falls back to kStream when that
+             ///< is unsafe (not positive definite, or reciprocal condition below 1e-10)
+  kAuto,     ///< the fastest safe choice: kGram with its fallback
 };
 
 /// L with how it was obtained.
 struct RFactor {
   Eigen::MatrixXd L;  ///< r x r lower triangular, r = 2s(m+p), diagonal >= 0
-  RFactorStrategy used = RFactorStrategy::kDenseQr;
-  double hankel_seconds = 0;  ///< building the Hankel data
+  RFactorStrategy used = RFactorStrategy::kDenseQr;  ///< the strategy that produced L
+  std::string note;                                  ///< why a fallback happened; empty otherwise
+  double hankel_seconds = 0;  ///< building the Hankel data (or the correlations)
   double factor_seconds = 0;  ///< the factorization itself
 };
 
 /// L for the row order [U_f; U_p; Y_p; Y_f], sign normalized (non-negative diagonal).
+/// `threads` > 1 splits the windows of kStream between threads, each folding its own factor, and
+/// merges the factors at the end (BLAS threads are set by OPENBLAS_NUM_THREADS, separately).
 /// Precondition: experiments validated by identify() (same m, p; each N_j >= 2s).
-RFactor r_factor(std::span<const Experiment> experiments, Eigen::Index s, RFactorStrategy strategy);
+RFactor r_factor(std::span<const Experiment> experiments,
+                 Eigen::Index s,
+                 RFactorStrategy strategy,
+                 int threads = 1);
 
 const char* to_string(RFactorStrategy strategy);
 

@@ -131,7 +131,9 @@ TEST(OrderSelection, NoiseFloorRuleTracksTheTrueOrderUnderNoise) {
     const IdentifyResult gap_rule = identify(c.data.experiments, options);
     const std::string why =
         std::to_string(snr) + " dB; largest gap chose " + std::to_string(gap_rule.order);
-    if (snr >= 20) EXPECT_NEAR(floor_rule.order, 15, 2) << why;
+    if (snr >= 20) {
+      EXPECT_NEAR(floor_rule.order, 15, 2) << why;
+    }
     EXPECT_GE(floor_rule.order, 10) << why;
     EXPECT_GE(floor_rule.order, gap_rule.order) << why;
     RecordProperty(

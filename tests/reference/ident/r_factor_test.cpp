@@ -51,5 +51,53 @@ RC_GTEST_PROP(RFactorProperty, ReproducesTheGramMatrixWithNonNegativeDiagonal, (
   RC_ASSERT((rf.L.diagonal().array() >= 0).all());
 }
 
+// Well-conditioned data (20 dB output noise keeps H full rank): every strategy gives the same L.
+// The Gram path squares cond(H) (~1e2 here), so agreement is ~eps cond(H)^2 ~ 1e-12; 1e-10 is the
+// issue's bound and leaves a margin.
+struct StrategyCase {
+  RFactorStrategy strategy;
+  int threads;
+};
+class RFactorStrategyTest : public ::testing::TestWithParam<StrategyCase> {};
+
+TEST_P(RFactorStrategyTest, AgreesWithDenseQrOnWellConditionedData) {
+  const testing::Case c = testing::make_case(51, 4, 2, 5, 6, 2500, 20.0);
+  const Eigen::Index s = 6;
+  const RFactor dense = r_factor(c.data.experiments, s, RFactorStrategy::kDenseQr);
+  const RFactor other = r_factor(c.data.experiments, s, GetParam().strategy, GetParam().threads);
+  EXPECT_TRUE(other.note.empty()) << other.note;
+  EXPECT_LT((other.L - dense.L).norm() / dense.L.norm(), 1e-10);
+  EXPECT_TRUE(other.L.isLowerTriangular(0.0));
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies,
+                         RFactorStrategyTest,
+                         ::testing::Values(StrategyCase{RFactorStrategy::kStream, 1},
+                                           StrategyCase{RFactorStrategy::kStream, 2},
+                                           StrategyCase{RFactorStrategy::kGram, 1},
+                                           StrategyCase{RFactorStrategy::kAuto, 1}));
+
+TEST(RFactor, GramFallsBackToStreamOnExactDataAndSaysSo) {
+  // Noise-free outputs of an order-3 system: the Y rows of H are linearly dependent, so H H^T is
+  // singular and its Cholesky factor would be garbage.
+  const testing::Case c = testing::make_case(52, 3, 1, 2, 4, 400);
+  const RFactor gram = r_factor(c.data.experiments, 6, RFactorStrategy::kAuto);
+  EXPECT_EQ(gram.used, RFactorStrategy::kStream);
+  EXPECT_NE(gram.note.find("fell back to stream"), std::string::npos) << gram.note;
+  const RFactor dense = r_factor(c.data.experiments, 6, RFactorStrategy::kDenseQr);
+  // Compare only the input and past blocks' Gram: L L^T is what all factors share exactly.
+  EXPECT_LT((gram.L * gram.L.transpose() - dense.L * dense.L.transpose()).norm() /
+                (dense.L * dense.L.transpose()).norm(),
+            1e-13);
+}
+
+TEST(RFactor, StreamSplitsLongExperimentsIntoChunks) {
+  // One record longer than a chunk (2048 windows) and a thread count above the chunk count.
+  const testing::Case c = testing::make_case(53, 2, 1, 1, 1, 5000, 30.0);
+  const RFactor dense = r_factor(c.data.experiments, 4, RFactorStrategy::kDenseQr);
+  const RFactor stream = r_factor(c.data.experiments, 4, RFactorStrategy::kStream, 8);
+  EXPECT_LT((stream.L - dense.L).norm() / dense.L.norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace locoid

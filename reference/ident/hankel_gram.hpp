@@ -1,0 +1,22 @@
+/// @file
+/// H H^T of the stacked block-Hankel matrix from lagged correlations (DESIGN.md section 7):
+/// O(N (m+p) r) flops instead of the O(N r^2) of a product of the Hankel matrix with itself.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+
+#include "reference/ident/state_space.hpp"
+
+namespace locoid {
+
+/// G = H H^T, r x r, for H = [U_f; U_p; Y_p; Y_f] over all experiments side by side.
+/// Every row of H is a signal z_c (z = [u; y]) at an offset o in [0, 2s), so
+///   G[(c1,o1),(c2,o2)] = sum_j sum_{k < K_j} z_c1(k + o1) z_c2(k + o2)
+/// is a lagged correlation. For each lag d = o2 - o1 >= 0 the o1 = 0 term is one GEMM
+/// Z(:, 0:K) Z(:, d:d+K)^T; each later o1 follows from the previous by removing the sample that
+/// leaves the window and adding the one that enters it. Experiments are summed with their own
+/// windows, so no window straddles two. Precondition: as stacked_hankel_transposed.
+Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s);
+
+}  // namespace locoid
