@@ -442,11 +442,15 @@ std::string to_bvh_string(const Skeleton& s, const Motion& m, const BvhWriteOpti
     int depth;
     bool close;
   };
+  // Joints in file (depth-first) order; the frame values are written in the same order, so a
+  // skeleton whose joints are stored in another parents-first order still reads back right.
+  std::vector<int> file_order;
   std::vector<Item> stack = {{0, 0, false}};
   while (!stack.empty()) {
     const Item it = stack.back();
     stack.pop_back();
     const Joint& j = s.joint(it.joint);
+    if (!it.close) file_order.push_back(it.joint);
     if (it.close) {
       if (j.end_site) {
         indent(it.depth + 1);
@@ -485,9 +489,14 @@ std::string to_bvh_string(const Skeleton& s, const Motion& m, const BvhWriteOpti
   append_number(out, m.frame_time_s, -1);
   out += '\n';
   for (int f = 0; f < m.frames(); ++f) {
-    for (Eigen::Index c = 0; c < m.values.cols(); ++c) {
-      if (c > 0) out += ' ';
-      append_number(out, m.values(f, c), options.precision);
+    bool first = true;
+    for (int j : file_order) {
+      const int c0 = s.first_channel(j);
+      for (std::size_t i = 0; i < s.joint(j).channels.size(); ++i) {
+        if (!first) out += ' ';
+        first = false;
+        append_number(out, m.values(f, c0 + static_cast<int>(i)), options.precision);
+      }
     }
     out += '\n';
   }

@@ -189,8 +189,9 @@ const NameMap* recognise(const Skeleton& s) {
   for (const NameMap& m : name_maps()) {
     int hits = 0;
     for (const Joint& j : s.joints()) hits += lookup(m, j.name) ? 1 : 0;
-    // A style is recognised when most of the skeleton's joints are in it.
-    if (hits > best_hits && 4 * hits >= 3 * s.size()) {
+    // A style is recognised when at least half of the skeleton's joints are in it (fingers are
+    // mostly not listed); the style with the most names wins.
+    if (hits > best_hits && 2 * hits >= s.size()) {
       best = &m;
       best_hits = hits;
     }
