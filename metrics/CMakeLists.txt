@@ -1,1 +1,9 @@
-# Filled in by the work that owns this folder.
+add_library(locoid_metrics
+  model_scores.cpp
+  simulation_fit.cpp
+  assignment.cpp
+)
+add_library(locoid::metrics ALIAS locoid_metrics)
+target_include_directories(locoid_metrics PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(locoid_metrics PUBLIC cxx_std_20)
+target_link_libraries(locoid_metrics PUBLIC locoid::ident Eigen3::Eigen PRIVATE locoid_warnings)
