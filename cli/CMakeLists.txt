@@ -11,6 +11,7 @@ add_library(locoid_cli STATIC
   results_json.cpp
   summary_table.cpp
   suite_command.cpp
+  bvh_command.cpp
 )
 target_include_directories(locoid_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(locoid_cli PUBLIC cxx_std_20)
@@ -19,7 +20,8 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)
 endif()
 target_link_libraries(locoid_cli
-  PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io nlohmann_json::nlohmann_json
+  PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io locoid::skeleton
+         locoid::rotation nlohmann_json::nlohmann_json
   PRIVATE locoid_warnings)
 
 add_executable(locoid main.cpp)

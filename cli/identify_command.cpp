@@ -15,6 +15,8 @@ struct IdentifyCommandOptions {
   std::string dataset, output;
   std::string order = "auto", block_rows = "auto";
   std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "qr";
+  std::string stability = "auto";
+  double stability_margin = 1e-3;
   bool no_feedthrough = false, remove_mean = false;
 };
 
@@ -30,6 +32,11 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
   options.bd = parse_bd_method(o.bd);
   options.x0 = parse_x0_method(o.x0);
   options.rfactor = parse_rfactor(o.rfactor);
+  options.stability = parse_stability(o.stability);
+  if (!(o.stability_margin >= 0 && o.stability_margin < 1))
+    throw std::invalid_argument("--stability-margin: expected a number in [0, 1), got " +
+                                std::to_string(o.stability_margin));
+  options.stability_margin = o.stability_margin;
   options.feedthrough = !o.no_feedthrough;
   options.remove_operating_point = o.remove_mean;
   return options;
@@ -87,8 +94,19 @@ io::ModelFile make_model_file(const IdentifyResult& result,
       {"seconds_ac", t.ac},
       {"seconds_bd", t.bd},
       {"seconds_x0", t.x0},
+      {"seconds_stability", t.stability},
       {"seconds_total", t.total},
       {"rfactor", std::string(option_name(result.rfactor_used))},
+      {"rfactor_requested", std::string(option_name(options.rfactor))},
+      {"stability", std::string(option_name(result.stability.method))},
+      {"stability_requested", std::string(option_name(options.stability))},
+      {"stability_margin", options.stability_margin},
+      {"stability_changed", static_cast<std::int64_t>(result.stability.changed ? 1 : 0)},
+      {"stability_success", static_cast<std::int64_t>(result.stability.success ? 1 : 0)},
+      {"stability_solver", result.stability.solver},
+      {"stability_message", result.stability.message},
+      {"rho_before", result.stability.rho_before},
+      {"rho_after", result.stability.rho_after},
       {"order_rule", std::string(option_name(options.order_rule))},
       {"order_requested", static_cast<std::int64_t>(options.order)},
       {"block_rows_requested", static_cast<std::int64_t>(options.block_rows)},
@@ -116,7 +134,13 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--x0", o->x0, "x0 estimate: ls (whole record) or eq16 (first s samples)")
       ->capture_default_str();
   cmd->add_flag("--remove-mean", o->remove_mean, "subtract per-channel means first");
-  cmd->add_option("--rfactor", o->rfactor, "R factor strategy: qr")->capture_default_str();
+  cmd->add_option("--rfactor", o->rfactor, "R factor strategy: qr, stream, gram or auto")
+      ->capture_default_str();
+  cmd->add_option("--stability", o->stability, "stability enforcement: auto, none, lmi, cg, pad")
+      ->capture_default_str();
+  cmd->add_option(
+         "--stability-margin", o->stability_margin, "enforced models get rho(A) <= 1 - margin")
+      ->capture_default_str();
   cmd->callback([o] { run_identify(*o); });
 }
 

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli/bvh_command.hpp"
 #include "cli/identify_command.hpp"
 #include "cli/score_command.hpp"
 #include "cli/suite_command.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   locoid::cli::add_synth_command(app);
   locoid::cli::add_identify_command(app);
   locoid::cli::add_score_command(app);
+  locoid::cli::add_bvh_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

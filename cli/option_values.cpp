@@ -57,8 +57,22 @@ OrderRule parse_order_rule(const std::string& value) {
 }
 
 RFactorStrategy parse_rfactor(const std::string& value) {
-  if (value == "qr") return RFactorStrategy::kDenseQr;
-  bad_choice("--rfactor", "qr", value);
+  for (RFactorStrategy strategy : {RFactorStrategy::kDenseQr,
+                                   RFactorStrategy::kStream,
+                                   RFactorStrategy::kGram,
+                                   RFactorStrategy::kAuto})
+    if (value == to_string(strategy)) return strategy;
+  bad_choice("--rfactor", "qr, stream, gram, auto", value);
+}
+
+StabilityMethod parse_stability(const std::string& value) {
+  for (StabilityMethod method : {StabilityMethod::kAuto,
+                                 StabilityMethod::kNone,
+                                 StabilityMethod::kLmi,
+                                 StabilityMethod::kConstraintGeneration,
+                                 StabilityMethod::kPad})
+    if (value == to_string(method)) return method;
+  bad_choice("--stability", "auto, none, lmi, cg, pad", value);
 }
 
 synthetic::InputKind parse_input_kind(const std::string& value) {
@@ -78,13 +92,9 @@ const char* option_name(OrderRule rule) {
   return rule == OrderRule::kLargestGap ? "largest-gap" : "noise-floor";
 }
 
-const char* option_name(RFactorStrategy strategy) {
-  switch (strategy) {
-    case RFactorStrategy::kDenseQr:
-      return "qr";
-  }
-  return "unknown";
-}
+const char* option_name(RFactorStrategy strategy) { return to_string(strategy); }
+
+const char* option_name(StabilityMethod method) { return to_string(method); }
 
 const char* option_name(synthetic::InputKind kind) {
   using synthetic::InputKind;

@@ -26,8 +26,11 @@ X0Method parse_x0_method(const std::string& value);
 /// "noise-floor" or "largest-gap".
 OrderRule parse_order_rule(const std::string& value);
 
-/// "qr" (the only strategy so far).
+/// "qr", "stream", "gram" or "auto".
 RFactorStrategy parse_rfactor(const std::string& value);
+
+/// "auto", "none", "lmi", "cg" or "pad".
+StabilityMethod parse_stability(const std::string& value);
 
 /// "white", "prbs", "multisine" or "lowpass".
 synthetic::InputKind parse_input_kind(const std::string& value);
@@ -37,6 +40,7 @@ const char* option_name(BdMethod method);
 const char* option_name(X0Method method);
 const char* option_name(OrderRule rule);
 const char* option_name(RFactorStrategy strategy);
+const char* option_name(StabilityMethod method);
 const char* option_name(synthetic::InputKind kind);
 
 /// Throws std::invalid_argument("<option>: expected <what>, got <value>") unless `ok`.

@@ -23,6 +23,7 @@ nlohmann::json stage_json(const StageTimes& t) {
           {"ac", t.ac},
           {"bd", t.bd},
           {"x0", t.x0},
+          {"stability", t.stability},
           {"total", t.total}};
 }
 
@@ -66,6 +67,7 @@ nlohmann::json case_json(const CaseResult& result) {
           {"quick", c.quick},
           {"parameters", c.parameters},
           {"thresholds", thresholds},
+          {"reported", c.reported},
           {"passed", result.passed},
           {"implementations", implementations}};
 }

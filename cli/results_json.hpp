@@ -4,7 +4,9 @@
 ///   { schema, schema_version, generated_by, machine {hostname, nproc, openblas_num_threads,
 ///     date_utc, compiler}, run {quick, cases_pattern, seconds},
 ///     summary {cases, passed, failed},
-///     cases: [ { name, group, description, parameters, thresholds [{score, min, max}], passed,
+///     cases: [ { name, group, description, parameters, thresholds [{score, min, max}], reported
+///     [score names],
+///                passed,
 ///                implementations: [ { implementation, passed, message, failures, seconds,
 ///                                     scores {name: number|null},
 ///                                     runs: [ {label, order, block_rows, status, message,

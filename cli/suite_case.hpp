@@ -56,6 +56,7 @@ struct SuiteCase {
   bool quick = false;  ///< part of `locoid suite --quick`
   nlohmann::json parameters;
   std::vector<Threshold> thresholds;
+  std::vector<std::string> reported;  ///< scores shown beside the judged ones, never judged
   std::function<CaseOutcome(const Implementation&)> run;
 };
 

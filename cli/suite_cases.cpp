@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -146,10 +147,14 @@ nlohmann::json options_json(const IdentifyOptions& o) {
           {"bd", option_name(o.bd)},
           {"x0", option_name(o.x0)},
           {"remove_mean", o.remove_operating_point},
-          {"rfactor", option_name(o.rfactor)}};
+          {"rfactor", option_name(o.rfactor)},
+          {"stability", option_name(o.stability)}};
 }
 
-/// A case that identifies each variant from the same problem.
+/// Adds scores computed from the variants' scores (e.g. a ratio of two errors).
+using DeriveScores = std::function<void(std::map<std::string, double>&)>;
+
+/// A case that identifies each variant from the same problem, then applies `derive` (if any).
 SuiteCase variants_case(std::string name,
                         std::string group,
                         std::string description,
@@ -158,7 +163,9 @@ SuiteCase variants_case(std::string name,
                         const SystemSpec& system,
                         const ExperimentSpec& spec,
                         std::vector<Variant> variants,
-                        std::vector<Threshold> thresholds) {
+                        std::vector<Threshold> thresholds,
+                        std::vector<std::string> reported = {},
+                        DeriveScores derive = {}) {
   SuiteCase c;
   c.name = std::move(name);
   c.group = std::move(group);
@@ -171,11 +178,13 @@ SuiteCase variants_case(std::string name,
     c.parameters["variants"][v.label.empty() ? "default" : v.label] = options;
   }
   c.thresholds = std::move(thresholds);
-  c.run = [seed, system, spec, variants](const Implementation& implementation) {
+  c.reported = std::move(reported);
+  c.run = [seed, system, spec, variants, derive](const Implementation& implementation) {
     const Problem problem = make_problem(seed, seed, system, spec);
     CaseOutcome outcome;
     for (const Variant& v : variants)
       outcome.runs.push_back(run_variant(implementation, problem, v, outcome.scores));
+    if (derive) derive(outcome.scores);
     return outcome;
   };
   return c;
@@ -308,29 +317,35 @@ void add_order_selection_cases(std::vector<SuiteCase>& cases) {
   noise_floor.order_rule = OrderRule::kNoiseFloor;
   IdentifyOptions largest_gap;
   largest_gap.order_rule = OrderRule::kLargestGap;
+  // Not every one of the 15 modes rises above the noise (the weakest decay fast), so the chosen
+  // order itself is reported, not judged. Judged: the default rule's model is at least as good
+  // as the largest-gap rule's, and its Markov error stays below a bound per noise level.
   struct Level {
-    double snr_db;
-    std::optional<double> max_order_error;
+    double snr_db, max_markov_rel_error;
   };
-  // The largest-gap choice is reported beside the default rule, not judged.
-  const Level levels[] = {{30, 1}, {20, 3}, {10, std::nullopt}};
+  const Level levels[] = {{30, 0.01}, {20, 0.05}, {10, 0.1}};
+  const DeriveScores ratio = [](std::map<std::string, double>& scores) {
+    scores["markov_ratio_noise_floor_to_largest_gap"] =
+        scores["noise-floor.markov_rel_error"] / scores["largest-gap.markov_rel_error"];
+  };
   std::uint64_t seed = 41;
   for (const Level& level : levels) {
-    std::vector<Threshold> thresholds = {at_least("noise-floor.order", 1)};
-    if (level.max_order_error)
-      thresholds.push_back(at_most("noise-floor.order_error", *level.max_order_error));
     const int snr = static_cast<int>(level.snr_db);
     cases.push_back(
         variants_case("order-selection/snr" + std::to_string(snr) + "-n15",
                       "order-selection",
                       "n = 15 at " + std::to_string(snr) +
-                          " dB: the default noise-floor rule beside SLICOT's largest gap",
+                          " dB, K = 5 x N = 1000: the default noise-floor rule beside SLICOT's "
+                          "largest gap",
                       snr == 20,
                       seed++,
                       system,
                       experiment_spec(5, 1000, 1000, level.snr_db),
                       {{"noise-floor", noise_floor, false}, {"largest-gap", largest_gap, false}},
-                      std::move(thresholds)));
+                      {at_most("noise-floor.markov_rel_error", level.max_markov_rel_error),
+                       at_most("markov_ratio_noise_floor_to_largest_gap", 1.0)},
+                      {"noise-floor.order", "largest-gap.order", "largest-gap.markov_rel_error"},
+                      ratio));
   }
 }
 
@@ -401,16 +416,25 @@ void add_method_cases(std::vector<SuiteCase>& cases) {
       experiment_spec(3, 300, 600),
       x0_variants,
       {at_least("ls.fit_percent_min", 99.999), at_least("eq16.fit_percent_min", 99.999)}));
-  cases.push_back(
-      variants_case("x0-method/snr20",
-                    "x0-method",
-                    "20 dB: x0 from the whole record beside eq. (16) from the first s samples",
-                    false,
-                    56,
-                    system_spec(4, 2, 3),
-                    experiment_spec(5, 1000, 1000, 20),
-                    x0_variants,
-                    {at_least("ls.fit_percent_mean", 85), at_least("eq16.fit_percent_mean", 70)}));
+  // Short records with large initial states, so that x0 matters for the fit.
+  ExperimentSpec short_records = experiment_spec(5, 150, 150, 20);
+  short_records.x0_scale = 10;
+  cases.push_back(variants_case(
+      "x0-method/snr20",
+      "x0-method",
+      "20 dB, K = 5 x N = 150, x0 ~ N(0, 100 I): x0 from the whole record beside eq. (16) from "
+      "the first s samples",
+      false,
+      56,
+      system_spec(4, 2, 3),
+      short_records,
+      x0_variants,
+      {at_least("ls.fit_percent_mean", 80), at_least("fit_gain_ls_over_eq16", -0.1)},
+      {"eq16.fit_percent_mean"},
+      [](std::map<std::string, double>& scores) {
+        scores["fit_gain_ls_over_eq16"] =
+            scores["ls.fit_percent_mean"] - scores["eq16.fit_percent_mean"];
+      }));
 }
 
 }  // namespace

@@ -1,26 +1,35 @@
 #include "cli/summary_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 namespace locoid::cli {
 namespace {
 
-std::string scientific(double value) {
+/// Short but readable: 3.1e-14, 0.062, 99.98, 13.
+std::string short_number(double value) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2g", value);
+  const double magnitude = std::abs(value);
+  const bool plain = value == 0 || (magnitude >= 1e-2 && magnitude < 1e5);
+  std::snprintf(buffer, sizeof buffer, plain ? "%.4g" : "%.2g", value);
   return buffer;
 }
 
-/// "score=value" for every threshold of the case, e.g. "markov_rel_error=3.1e-14".
+/// "score=value" for every judged score of the case, e.g. "markov_rel_error=3.1e-14", then the
+/// reported ones in brackets.
 std::string judged_scores(const SuiteCase& c, const ImplementationResult& r) {
   std::string text;
-  for (const Threshold& t : c.thresholds) {
-    const auto found = r.outcome.scores.find(t.score);
+  auto append = [&](const std::string& name, bool reported) {
+    const auto found = r.outcome.scores.find(name);
     if (!text.empty()) text += "  ";
-    text += t.score + "=" + (found == r.outcome.scores.end() ? "n/a" : scientific(found->second));
-  }
+    text += (reported ? "[" : "") + name + "=" +
+            (found == r.outcome.scores.end() ? "n/a" : short_number(found->second)) +
+            (reported ? "]" : "");
+  };
+  for (const Threshold& t : c.thresholds) append(t.score, false);
+  for (const std::string& name : c.reported) append(name, true);
   return text;
 }
 

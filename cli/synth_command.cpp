@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <iostream>
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "cli/option_values.hpp"
@@ -26,6 +26,12 @@ struct SynthLtiOptions {
   std::string output;
 };
 
+std::string format_value(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 void run_synth_lti(const SynthLtiOptions& o) {
   require(o.states >= 1, "--states", "a positive integer", std::to_string(o.states));
   require(o.inputs >= 0, "--inputs", "a non-negative integer", std::to_string(o.inputs));
@@ -40,11 +46,11 @@ void run_synth_lti(const SynthLtiOptions& o) {
   require(std::isfinite(o.pole_radius) && o.pole_radius > 0,
           "--pole-radius",
           "a positive number",
-          std::to_string(o.pole_radius));
+          format_value(o.pole_radius));
   require(o.min_pole_radius > 0 && o.min_pole_radius <= o.pole_radius,
           "--min-pole-radius",
           "a positive number no larger than --pole-radius",
-          std::to_string(o.min_pole_radius));
+          format_value(o.min_pole_radius));
   require(!std::isnan(o.snr_db), "--snr", "a number in dB (or inf)", "nan");
 
   synthetic::SystemSpec system;

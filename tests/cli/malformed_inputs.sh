@@ -69,7 +69,9 @@ expect_error 1 m.h5 -- identify good.h5 --order 3 --block-rows 200 -o m.h5  # N_
 expect_error 1 m.h5 -- identify short.h5 --order 4 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --bd eq12 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --x0 eq17 -o m.h5
-expect_error 1 m.h5 -- identify good.h5 --rfactor gram -o m.h5
+expect_error 1 m.h5 -- identify good.h5 --rfactor svd -o m.h5
+expect_error 1 m.h5 -- identify good.h5 --stability lyapunov -o m.h5
+expect_error 1 m.h5 -- identify good.h5 --stability-margin 1.5 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --order-rule gap -o m.h5
 expect_error 1 "" -- identify good.h5 --order 3 -o no_such_dir/m.h5
 # identify: command lines CLI11 rejects

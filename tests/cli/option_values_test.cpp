@@ -31,7 +31,17 @@ TEST(ParseChoices, RoundTripThroughTheirNames) {
     EXPECT_EQ(parse_x0_method(option_name(m)), m);
   for (OrderRule r : {OrderRule::kNoiseFloor, OrderRule::kLargestGap})
     EXPECT_EQ(parse_order_rule(option_name(r)), r);
-  EXPECT_EQ(parse_rfactor("qr"), RFactorStrategy::kDenseQr);
+  for (RFactorStrategy r : {RFactorStrategy::kDenseQr,
+                            RFactorStrategy::kStream,
+                            RFactorStrategy::kGram,
+                            RFactorStrategy::kAuto})
+    EXPECT_EQ(parse_rfactor(option_name(r)), r);
+  for (StabilityMethod m : {StabilityMethod::kAuto,
+                            StabilityMethod::kNone,
+                            StabilityMethod::kLmi,
+                            StabilityMethod::kConstraintGeneration,
+                            StabilityMethod::kPad})
+    EXPECT_EQ(parse_stability(option_name(m)), m);
   using synthetic::InputKind;
   for (InputKind k :
        {InputKind::kWhiteGaussian, InputKind::kPrbs, InputKind::kMultisine, InputKind::kLowPass})
@@ -42,7 +52,8 @@ TEST(ParseChoices, RejectUnknownNames) {
   EXPECT_THROW(parse_bd_method("eq12"), std::invalid_argument);
   EXPECT_THROW(parse_x0_method(""), std::invalid_argument);
   EXPECT_THROW(parse_order_rule("gap"), std::invalid_argument);
-  EXPECT_THROW(parse_rfactor("gram"), std::invalid_argument);
+  EXPECT_THROW(parse_rfactor("svd"), std::invalid_argument);
+  EXPECT_THROW(parse_stability("lyapunov"), std::invalid_argument);
   EXPECT_THROW(parse_input_kind("pink"), std::invalid_argument);
 }
 
