@@ -59,6 +59,7 @@ void BM_identify(benchmark::State& state) {
     sum.ac += t.ac;
     sum.bd += t.bd;
     sum.x0 += t.x0;
+    sum.stability += t.stability;
     sum.total += t.total;
   }
   const double n = static_cast<double>(state.iterations());
@@ -68,6 +69,7 @@ void BM_identify(benchmark::State& state) {
   state.counters["ac_s"] = sum.ac / n;
   state.counters["bd_s"] = sum.bd / n;
   state.counters["x0_s"] = sum.x0 / n;
+  state.counters["stability_s"] = sum.stability / n;
   state.counters["total_s"] = sum.total / n;
   state.counters["openblas_threads"] = openblas_get_num_threads();
   state.SetItemsProcessed(state.iterations() * state.range(0) * 10);  // samples per second
