@@ -5,5 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/bootstrap.sh
+# The matrices are small: BLAS threads only contend for the cores (10x slower on a busy machine).
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}"
 scripts/build.sh build
 exec build/cli/locoid suite -o reports/out "$@"

@@ -7,5 +7,5 @@ gtest_discover_tests(cli_tests)
 foreach(script acceptance malformed_inputs h5py_roundtrip)
   add_test(NAME cli.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
-  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300)
+  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
