@@ -98,6 +98,27 @@ expect_error 1 "" -- score good.h5 good.h5         # a dataset is not a model fi
 expect_error 1 "" -- score other.h5 good_model.h5  # 2 experiments, the model has 3 x0
 expect_error 1 "" -- score nan.h5 good_model.h5
 
+# A status other than success: the model is written, with one warning line and exit code 0.
+"$PY" - <<'PY'
+import h5py, numpy as np
+rng = np.random.default_rng(1)
+with h5py.File("constant_input.h5", "w") as f:
+    f.attrs["format"] = "locoid-dataset"
+    f.attrs["version"] = 1
+    for j in range(3):
+        g = f.create_group(f"experiments/{j:03d}")
+        g["u"] = np.ones((300, 1))
+        g["y"] = rng.standard_normal((300, 2))
+PY
+rc=0
+"$LOCOID" identify constant_input.h5 --order 2 -o warned.h5 2>stderr.txt || rc=$?
+if [[ $rc -ne 0 || $(wc -l <stderr.txt) -ne 1 ]] || ! grep -q '^locoid: warning: ' stderr.txt ||
+  [[ ! -f warned.h5 ]]; then
+  fail "constant input: expected exit 0, one warning line and a model; got $rc: $(cat stderr.txt)"
+else
+  echo "ok (0): warning -> $(cat stderr.txt)"
+fi
+
 # suite
 expect_error 1 suite_out -- suite --cases 'no-such-case*' -o suite_out
 finish
