@@ -5,6 +5,7 @@ find_library(CSDP_LIBRARY sdp REQUIRED)  # Debian libsdp-dev; needs BLAS/LAPACK
 
 add_library(locoid_ident
   hankel.cpp
+  hankel_gram.cpp
   identify.cpp
   identify_checks.cpp
   initial_state.cpp
@@ -24,4 +25,4 @@ target_include_directories(locoid_ident SYSTEM PRIVATE ${CSDP_INCLUDE_DIR})
 target_compile_features(locoid_ident PUBLIC cxx_std_20)
 target_link_libraries(locoid_ident
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK locoid_warnings)
+  PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK Threads::Threads locoid_warnings)

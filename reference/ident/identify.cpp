@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "reference/ident/identify_checks.hpp"
@@ -62,9 +63,91 @@ Centered remove_means(std::span<const Experiment> experiments) {
 
 // Numerical rank of the input block [U_f; U_p]: its R factor is L's leading 2sm x 2sm corner.
 Eigen::Index input_rank(const Eigen::MatrixXd& L, Eigen::Index input_rows) {
+  if (input_rows == 0) return 0;  // output-only: no input rows to excite
   const Eigen::VectorXd d = L.diagonal().head(input_rows);
   const double largest = d.maxCoeff();
   return (d.array() > kExcitationTolerance * largest).count();
+}
+
+struct InputsAndStates {
+  Eigen::MatrixXd B, D;
+  std::vector<Eigen::VectorXd> x0;
+  double condition_bd = 0, condition_x0 = 0;
+  double bd_seconds = 0, x0_seconds = 0;
+};
+
+// B, D (stage 4) and every experiment's x0 (stage 5) for the given A and C. With m = 0 there is
+// no B or D: only each record's z0 is estimated (eq. 20).
+InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
+                                const Eigen::MatrixXd& C,
+                                std::span<const Experiment> experiments,
+                                const Eigen::MatrixXd& L,
+                                const detail::LeftSvd& svd,
+                                Eigen::Index s,
+                                const IdentifyOptions& options) {
+  detail::Stopwatch clock;
+  const Eigen::Index n = A.rows(), m = experiments.front().u.rows(), p = C.rows();
+  InputsAndStates out;
+  const bool joint = m > 0 && options.bd == BdMethod::kJointLeastSquares;
+  if (m == 0) {
+    out.B = Eigen::MatrixXd::Zero(n, 0);
+    out.D = Eigen::MatrixXd::Zero(p, 0);
+  } else {
+    InputMatrices bd;
+    if (joint) {
+      bd = input_matrices_joint(A, C, experiments, options.feedthrough);
+    } else {
+      const Eigen::Index yf = 2 * s * m + s * p;
+      bd = input_matrices_eq11(A,
+                               C,
+                               svd.U.rightCols(s * p - n),
+                               L.topLeftCorner(s * m, s * m),
+                               L.block(yf, 0, s * p, s * m),
+                               s,
+                               options.feedthrough);
+    }
+    out.B = std::move(bd.B);
+    out.D = std::move(bd.D);
+    out.condition_bd = bd.condition_bd;
+    if (joint && options.x0 == X0Method::kLeastSquares) {
+      out.x0 = std::move(bd.x0);
+      out.condition_x0 = bd.condition_x0;
+    }
+  }
+  out.bd_seconds = clock.lap();
+  // The joint method already has every x0 unless eq. (16) is asked.
+  if (!(joint && options.x0 == X0Method::kLeastSquares)) {
+    const StateSpaceModel model{A, out.B, C, out.D};
+    for (const Experiment& e : experiments) {
+      const InitialState x0 = options.x0 == X0Method::kEq16 ? initial_state_eq16(model, e, s)
+                                                            : initial_state_least_squares(model, e);
+      out.x0.push_back(x0.x0);
+      out.condition_x0 = std::max(out.condition_x0, x0.condition);
+    }
+  }
+  out.x0_seconds = clock.lap();
+  return out;
+}
+
+StateSpaceModel with_inputs(const StateSpaceModel& model, const InputsAndStates& inputs) {
+  return {model.A, inputs.B, model.C, inputs.D};
+}
+
+// Relative output error over all records: ||y - y_sim||_F / ||y||_F with y_sim simulated from
+// each record's estimated x0 (a non-finite simulation counts as +inf).
+double fit_error(const StateSpaceModel& model,
+                 const std::vector<Eigen::VectorXd>& x0,
+                 std::span<const Experiment> experiments) {
+  double error = 0, energy = 0;
+  for (std::size_t j = 0; j < experiments.size(); ++j) {
+    const Experiment& e = experiments[j];
+    if (!x0[j].allFinite() || !model.B.allFinite() || !model.D.allFinite())
+      return std::numeric_limits<double>::infinity();
+    error += (e.y - simulate(model, e.u, x0[j])).squaredNorm();
+    energy += e.y.squaredNorm();
+  }
+  if (!std::isfinite(error)) return std::numeric_limits<double>::infinity();
+  return energy > 0 ? std::sqrt(error / energy) : std::sqrt(error);
 }
 
 bool model_finite(const IdentifyResult& r) {
@@ -101,6 +184,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
     throw std::invalid_argument("identify: expected block rows s >= 2 (or 0 = automatic), got " +
                                 std::to_string(options.block_rows));
   detail::check_dimensions(experiments, s, options.order);
+  detail::check_options(experiments, options);
 
   IdentifyResult result;
   result.block_rows = s;
@@ -147,38 +231,43 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   result.condition.ac = shift.condition;
   result.seconds.ac = clock.lap();
 
-  // Stage 4: B, D (and x0) for the estimated A, C.
-  InputMatrices bd;
-  if (options.bd == BdMethod::kJointLeastSquares) {
-    bd = input_matrices_joint(result.model.A, result.model.C, experiments, options.feedthrough);
-  } else {
-    bd = input_matrices_eq11(result.model.A,
-                             result.model.C,
-                             svd.U.rightCols(s * p - n),
-                             L.topLeftCorner(s * m, s * m),
-                             L.block(yf, 0, s * p, s * m),
-                             s,
-                             options.feedthrough);
-  }
-  result.model.B = bd.B;
-  result.model.D = bd.D;
-  result.condition.bd = bd.condition_bd;
-  result.seconds.bd = clock.lap();
+  // Stages 4-5: B, D and every x0 for the least-squares A.
+  InputsAndStates inputs =
+      estimate_inputs(result.model.A, result.model.C, experiments, L, svd, s, options);
+  result.seconds.bd = inputs.bd_seconds;
+  result.seconds.x0 = inputs.x0_seconds;
 
-  // Stage 5: x0 of each experiment. The joint method already has them unless eq. (16) is asked.
-  if (options.bd == BdMethod::kJointLeastSquares && options.x0 == X0Method::kLeastSquares) {
-    result.x0 = std::move(bd.x0);
-    result.condition.x0 = bd.condition_x0;
+  // Stage 6: stability (docs/stability.md). Whenever A changes, B, D and x0 are estimated again.
+  const StabilityMethod method = options.stability == StabilityMethod::kAuto
+                                     ? (m > 0 ? StabilityMethod::kLmi : StabilityMethod::kNone)
+                                     : options.stability;
+  StableA stable = enforce_stability(Gamma, p, result.model.A, method, options.stability_margin);
+  result.stability = stable.report;
+  result.stability.fit_before =
+      fit_error(with_inputs(result.model, inputs), inputs.x0, experiments);
+  if (result.stability.changed) {
+    InputsAndStates again =
+        estimate_inputs(stable.A, result.model.C, experiments, L, svd, s, options);
+    StateSpaceModel enforced = result.model;
+    enforced.A = stable.A;
+    result.stability.fit_after = fit_error(with_inputs(enforced, again), again.x0, experiments);
+    result.model.A = stable.A;
+    inputs = std::move(again);
   } else {
-    for (const Experiment& e : experiments) {
-      const InitialState x0 = options.x0 == X0Method::kEq16
-                                  ? initial_state_eq16(result.model, e, s)
-                                  : initial_state_least_squares(result.model, e);
-      result.x0.push_back(x0.x0);
-      result.condition.x0 = std::max(result.condition.x0, x0.condition);
-    }
+    result.stability.fit_after = result.stability.fit_before;
   }
-  result.seconds.x0 = clock.lap();
+  result.stability.fit_increase =
+      relative_increase(result.stability.fit_before, result.stability.fit_after);
+  result.model.B = inputs.B;
+  result.model.D = inputs.D;
+  result.x0 = std::move(inputs.x0);
+  result.condition.bd = inputs.condition_bd;
+  result.condition.x0 = inputs.condition_x0;
+  result.seconds.stability = clock.lap();
+  if (!result.stability.success)
+    flag(result,
+         IdentifyStatus::kStabilityNotEnforced,
+         std::string("stability (") + to_string(method) + "): " + result.stability.message);
 
   const double worst = std::max({result.condition.ac, result.condition.bd, result.condition.x0});
   if (!(worst <= kConditionLimit))
@@ -210,6 +299,8 @@ const char* to_string(IdentifyStatus status) {
       return "not_persistently_exciting";
     case IdentifyStatus::kIllConditioned:
       return "ill_conditioned";
+    case IdentifyStatus::kStabilityNotEnforced:
+      return "stability_not_enforced";
   }
   return "unknown";
 }

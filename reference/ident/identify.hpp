@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reference/ident/r_factor.hpp"
+#include "reference/ident/stability.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {
@@ -40,6 +41,11 @@ struct IdentifyOptions {
   X0Method x0 = X0Method::kLeastSquares;
   bool remove_operating_point = false;  ///< subtract per-channel means (over all experiments)
   RFactorStrategy rfactor = RFactorStrategy::kDenseQr;
+  /// Stability enforcement (docs/stability.md). kAuto: lmi when m >= 1, none when m = 0 (the
+  /// output-only model of eq. 20 is not stabilized). Every method leaves an A with
+  /// rho(A) <= 1 - stability_margin unchanged; whenever A changes, B, D and x0 are re-estimated.
+  StabilityMethod stability = StabilityMethod::kAuto;
+  double stability_margin = 1e-3;  ///< enforced models get rho(A) <= 1 - margin (pad: rho < 1)
 };
 
 /// Outcome of an identification. Numerical trouble is reported, never thrown.
@@ -47,6 +53,7 @@ enum class IdentifyStatus {
   kSuccess,
   kNotPersistentlyExciting,  ///< the inputs' Hankel rows are (numerically) rank deficient
   kIllConditioned,           ///< a least-squares step had condition number above 1e12
+  kStabilityNotEnforced,     ///< the stability step failed (solver failure, rho still >= 1)
 };
 
 /// Condition number estimates (2-norm) of each least-squares step.
@@ -58,7 +65,7 @@ struct ConditionEstimates {
 
 /// Wall time of each stage, in seconds.
 struct StageTimes {
-  double hankel = 0, rfactor = 0, svd = 0, ac = 0, bd = 0, x0 = 0, total = 0;
+  double hankel = 0, rfactor = 0, svd = 0, ac = 0, bd = 0, x0 = 0, stability = 0, total = 0;
 };
 
 struct IdentifyResult {
@@ -71,14 +78,18 @@ struct IdentifyResult {
   ConditionEstimates condition;
   StageTimes seconds;
   RFactorStrategy rfactor_used = RFactorStrategy::kDenseQr;
+  StabilityReport stability;  ///< method, solver, status, iterations, rho and fit before/after
   IdentifyStatus status = IdentifyStatus::kSuccess;
   std::string message;  ///< why, whenever status != kSuccess
 };
 
 /// Identifies one model from all experiments (u: m x N_j, y: p x N_j).
+/// m = 0 gives the output-only model of the paper's eq. (20), z_t = A z_{t-1}, y_t = C z_t + v_t,
+/// from the row space [Y_p; Y_f], with one z0 per record (B and D are n x 0 and p x 0).
 /// Throws std::invalid_argument (message: which experiment, expected, got, hint) when:
-/// the experiments disagree in m or p; any value is NaN or Inf; m = 0 (output-only models are not
-/// supported yet); some N_j < 2s; the Hankel columns K = sum_j (N_j - 2s + 1) < 2s(m+p); or n >= s.
+/// the experiments disagree in m or p; any value is NaN or Inf; p = 0; some N_j < 2s; the
+/// Hankel columns K = sum_j (N_j - 2s + 1) < 2s(m+p); n >= s; eq. (11) is asked with m = 0; or
+/// the stability margin is outside [0, 1).
 IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options);
 
 /// The block rows used when options.block_rows == 0: s = 2n for a fixed order, otherwise the

@@ -35,10 +35,17 @@ void check_experiments(std::span<const Experiment> experiments) {
     if (!e.y.allFinite()) fail(which + "y contains NaN or Inf");
   }
   if (p < 1) fail("expected at least 1 output, got 0");
-  if (m < 1)
+  (void)m;  // m = 0 is the output-only model (eq. 20)
+}
+
+void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options) {
+  if (experiments.front().u.rows() == 0 && options.bd == BdMethod::kEq11)
     fail(
-        "expected at least 1 input, got 0 (output-only identification, m = 0, is not supported "
-        "yet)");
+        "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
+        "the default --bd ls)");
+  if (!(options.stability_margin >= 0 && options.stability_margin < 1))
+    fail("expected a stability margin in [0, 1), got " + std::to_string(options.stability_margin) +
+         " (hint: rho(A) <= 1 - margin)");
 }
 
 void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order) {

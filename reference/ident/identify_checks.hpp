@@ -8,9 +8,12 @@
 
 namespace locoid::detail {
 
-/// Throws unless the experiments are non-empty, agree in m and p, have m >= 1 and p >= 1, and
-/// hold only finite values.
+/// Throws unless the experiments are non-empty, agree in m and p, have p >= 1 (m = 0 is allowed:
+/// output-only), and hold only finite values.
 void check_experiments(std::span<const Experiment> experiments);
+
+/// Throws on options that do not fit the data: eq. (11) with m = 0, a margin outside [0, 1).
+void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options);
 
 /// Throws unless s >= 2, n < s (when n is fixed), every N_j >= 2s and K >= 2s(m+p).
 void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order);

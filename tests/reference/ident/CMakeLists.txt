@@ -3,7 +3,9 @@ add_executable(ident_tests
   identify_checks_test.cpp
   identify_exact_test.cpp
   identify_noise_test.cpp
+  output_only_test.cpp
   r_factor_test.cpp
+  stability_test.cpp
 )
 target_link_libraries(ident_tests PRIVATE
   locoid::ident locoid::io locoid::synthetic locoid::metrics

@@ -77,12 +77,29 @@ TEST(IdentifyChecks, NaNAndInf) {
   expect_error(data, with(2, 4), "identify: experiment 0: u contains NaN or Inf");
 }
 
-TEST(IdentifyChecks, OutputOnlyIsNotSupportedYet) {
+TEST(IdentifyChecks, OutputOnlyRejectsEq11) {
   auto data = records(2, 0, 2, 100);
+  IdentifyOptions options = with(2, 4);
+  options.bd = BdMethod::kEq11;
   expect_error(data,
-               with(2, 4),
-               "identify: expected at least 1 input, got 0 (output-only identification, m = 0, is "
-               "not supported yet)");
+               options,
+               "identify: B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has "
+               "no B or D; use the default --bd ls)");
+}
+
+TEST(IdentifyChecks, OutputOnlyIsAccepted) {
+  const IdentifyResult r = identify(records(2, 0, 2, 100), with(2, 4));
+  EXPECT_EQ(r.model.inputs(), 0);
+  EXPECT_EQ(r.model.D.rows(), 2);
+}
+
+TEST(IdentifyChecks, StabilityMarginOutOfRange) {
+  IdentifyOptions options = with(2, 4);
+  options.stability_margin = 1;
+  expect_error(records(2, 1, 1, 100),
+               options,
+               "identify: expected a stability margin in [0, 1), got 1.000000 (hint: rho(A) <= 1 "
+               "- margin)");
 }
 
 TEST(IdentifyChecks, OrderMustBeBelowBlockRows) {

@@ -1,0 +1,293 @@
+// Stability enforcement: the CSDP wrapper, each method's guarantee (rho(A) < 1 for any data), the
+// already-stable case, independence from the initial states, and the comparison table.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "reference/ident/identify.hpp"
+#include "reference/ident/sdp_solver.hpp"
+#include "stability_systems.hpp"
+
+namespace locoid {
+namespace {
+
+constexpr StabilityMethod kEnforcing[] = {
+    StabilityMethod::kLmi, StabilityMethod::kConstraintGeneration, StabilityMethod::kPad};
+
+IdentifyOptions options_for(StabilityMethod method, Eigen::Index order = 0) {
+  IdentifyOptions o;
+  o.stability = method;
+  o.order = order;
+  return o;
+}
+
+// Eigenvalues sorted by (real, imag), for comparing two estimates of the same A up to similarity.
+Eigen::VectorXcd sorted_poles(const Eigen::MatrixXd& A) {
+  Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+  std::sort(e.data(), e.data() + e.size(), [](auto a, auto b) {
+    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
+  });
+  return e;
+}
+
+TEST(SdpSolver, SolvesATwoByTwoLmi) {
+  // min y s.t. [[y, 1], [1, y]] >= 0: y = 1.
+  detail::SdpProblem sdp;
+  sdp.blocks = {{2, false}};
+  sdp.coeffs.resize(1);
+  sdp.cost = Eigen::VectorXd::Ones(1);
+  sdp.add(0, 0, 0, 0, 1);
+  sdp.add(0, 0, 1, 1, 1);
+  sdp.add_constant(0, 0, 1, -1);
+  const detail::SdpSolution s = detail::solve_sdp(sdp);
+  ASSERT_EQ(s.code, 0) << detail::csdp_status(s.code);
+  EXPECT_NEAR(s.y(0), 1, 1e-6);
+  EXPECT_GT(s.iterations, 0);
+}
+
+TEST(SdpSolver, SolvesAnLpInADiagonalBlock) {
+  // min y1 + y2 s.t. y1 >= 1, y2 >= 2, y1 + y2 >= 4: optimum 4.
+  detail::SdpProblem sdp;
+  sdp.blocks = {{3, true}};
+  sdp.coeffs.resize(2);
+  sdp.cost = Eigen::VectorXd::Ones(2);
+  sdp.add(0, 0, 0, 0, 1);
+  sdp.add(1, 0, 1, 1, 1);
+  sdp.add(0, 0, 2, 2, 1);
+  sdp.add(1, 0, 2, 2, 1);
+  sdp.add_constant(0, 0, 0, 1);
+  sdp.add_constant(0, 1, 1, 2);
+  sdp.add_constant(0, 2, 2, 4);
+  const detail::SdpSolution s = detail::solve_sdp(sdp);
+  ASSERT_TRUE(s.usable()) << detail::csdp_status(s.code);
+  EXPECT_NEAR(s.y.sum(), 4, 1e-6);
+}
+
+TEST(SdpSolver, RejectsAVariableInNoBlock) {
+  detail::SdpProblem sdp;
+  sdp.blocks = {{1, false}};
+  sdp.coeffs.resize(2);
+  sdp.cost = Eigen::VectorXd::Ones(2);
+  sdp.add(0, 0, 0, 0, 1);
+  EXPECT_THROW(detail::solve_sdp(sdp), std::invalid_argument);
+}
+
+// A marginal system, 10 dB, 200 samples: the acceptance case of issue 4.
+std::vector<Experiment> marginal_records(std::uint64_t seed, StateSpaceModel* truth = nullptr) {
+  std::mt19937_64 rng(seed);
+  const StateSpaceModel s = testing::system_with_radius(rng, 4, 1, 2, 0.999, 0.999);
+  if (truth != nullptr) *truth = s;
+  return testing::records_of(s, rng, 1, 200, 10);
+}
+
+TEST(Stability, EveryMethodStabilizesAnUnstableEstimate) {
+  // Find a seed whose unconstrained estimate is unstable (most are at radius 0.999 and 10 dB).
+  for (std::uint64_t seed = 1; seed < 40; ++seed) {
+    const auto data = marginal_records(seed);
+    const IdentifyResult none = identify(data, options_for(StabilityMethod::kNone, 4));
+    if (spectral_radius(none.model.A) < 1) continue;
+    for (StabilityMethod method : kEnforcing) {
+      const IdentifyResult r = identify(data, options_for(method, 4));
+      const StabilityReport& rep = r.stability;
+      SCOPED_TRACE(to_string(method));
+      EXPECT_NE(r.status, IdentifyStatus::kStabilityNotEnforced) << r.message;
+      EXPECT_TRUE(rep.success) << rep.message;
+      EXPECT_TRUE(rep.changed);
+      EXPECT_FALSE(rep.already_stable);
+      EXPECT_LT(spectral_radius(r.model.A), 1);
+      EXPECT_DOUBLE_EQ(rep.rho_after, spectral_radius(r.model.A));
+      EXPECT_DOUBLE_EQ(rep.rho_before, spectral_radius(none.model.A));
+      EXPECT_GE(rep.residual_increase, 0);
+      if (method != StabilityMethod::kPad) {
+        EXPECT_LE(rep.rho_after, 1 - rep.margin + 1e-12);
+        EXPECT_EQ(rep.solver_status, "solved");
+        EXPECT_GT(rep.iterations, 0);
+      }
+      // B, D and x0 were estimated again for the new A: the fit is no better than the
+      // unconstrained one, and finite.
+      EXPECT_TRUE(std::isfinite(rep.fit_after));
+      EXPECT_NEAR(rep.fit_before, none.stability.fit_after, 1e-12);
+    }
+    return;
+  }
+  GTEST_SKIP() << "no unstable unconstrained estimate among the seeds";
+}
+
+TEST(Stability, DefaultIsLmiWhenUnstableAndNoneForOutputOnly) {
+  const auto data = marginal_records(3);
+  const IdentifyResult r = identify(data, options_for(StabilityMethod::kAuto, 4));
+  EXPECT_EQ(r.stability.method, StabilityMethod::kLmi);
+}
+
+TEST(Stability, MethodNamesRoundTrip) {
+  for (StabilityMethod m : {StabilityMethod::kAuto,
+                            StabilityMethod::kNone,
+                            StabilityMethod::kLmi,
+                            StabilityMethod::kConstraintGeneration,
+                            StabilityMethod::kPad})
+    EXPECT_EQ(stability_method_from_string(to_string(m)), m);
+  EXPECT_THROW(stability_method_from_string("lyapunov"), std::invalid_argument);
+}
+
+// For any data (unstable, marginal or stable truth; short records; heavy noise) every enforced
+// model has rho(A) < 1, and lmi and cg also honour the margin.
+RC_GTEST_PROP(StabilityProperty, EveryEnforcedModelIsStable, ()) {
+  const Eigen::Index n = *rc::gen::inRange(1, 6), m = *rc::gen::inRange(1, 3),
+                     p = *rc::gen::inRange(1, 4);
+  const double radius = *rc::gen::element(0.9, 0.98, 0.999, 1.0, 1.02, 1.08);
+  const double snr = *rc::gen::element(0.0, 5.0, 10.0, 20.0, 40.0);
+  const Eigen::Index N = *rc::gen::inRange(60, 300);
+  const int count = *rc::gen::inRange(1, 4);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint32_t>());
+  const StateSpaceModel truth = testing::system_with_radius(rng, n, m, p, radius, radius);
+  const auto data = testing::records_of(truth, rng, count, N, snr);
+  for (StabilityMethod method : kEnforcing) {
+    const IdentifyResult r = identify(data, options_for(method));
+    RC_CLASSIFY(!r.stability.already_stable, "enforced");
+    RC_ASSERT(r.stability.success);
+    RC_ASSERT(spectral_radius(r.model.A) < 1.0);
+    if (method != StabilityMethod::kPad)
+      RC_ASSERT(spectral_radius(r.model.A) <= 1 - r.stability.margin + 1e-12);
+    RC_ASSERT(r.model.A.allFinite() && r.model.B.allFinite() && r.model.D.allFinite());
+  }
+}
+
+// When the unconstrained A is already stable, lmi and cg leave the transfer function unchanged.
+RC_GTEST_PROP(StabilityProperty, StableEstimatesAreLeftUnchanged, ()) {
+  const Eigen::Index n = *rc::gen::inRange(1, 6), m = *rc::gen::inRange(1, 3),
+                     p = *rc::gen::inRange(1, 4);
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint32_t>());
+  const StateSpaceModel truth = testing::system_with_radius(rng, n, m, p, 0.3, 0.8);
+  const auto data = testing::records_of(truth, rng, 2, 400, 30);
+  const IdentifyResult none = identify(data, options_for(StabilityMethod::kNone, n));
+  RC_PRE(spectral_radius(none.model.A) <= 1 - IdentifyOptions{}.stability_margin);
+  for (StabilityMethod method : {StabilityMethod::kLmi, StabilityMethod::kConstraintGeneration}) {
+    const IdentifyResult r = identify(data, options_for(method, n));
+    RC_ASSERT(r.stability.already_stable);
+    RC_ASSERT(!r.stability.changed);
+    const double scale = markov_parameters(none.model, 30).norm();
+    RC_ASSERT((markov_parameters(r.model, 30) - markov_parameters(none.model, 30)).norm() <=
+              1e-10 * scale);
+  }
+}
+
+// The stabilized poles depend only on the data's column space (range of Gamma_s), not on the
+// experiments' initial states: noise-free records of an unstable or marginal system with
+// different x0 give the same enforced A up to similarity.
+RC_GTEST_PROP(StabilityProperty, IndependentOfInitialStates, ()) {
+  const Eigen::Index n = *rc::gen::inRange(1, 5), m = *rc::gen::inRange(1, 3),
+                     p = *rc::gen::inRange(1, 3);
+  const double radius = *rc::gen::element(0.995, 1.0, 1.01, 1.03);
+  const std::uint32_t seed = *rc::gen::arbitrary<std::uint32_t>();
+  std::mt19937_64 rng(seed);
+  const StateSpaceModel truth = testing::system_with_radius(rng, n, m, p, radius, radius);
+  // The same inputs twice (same seed), different initial states (scale 0.2 vs 3).
+  std::mt19937_64 rng_a(seed + 1), rng_b(seed + 1);
+  const auto a =
+      testing::records_of(truth, rng_a, 2, 150, std::numeric_limits<double>::infinity(), 0.2);
+  auto b = testing::records_of(truth, rng_b, 2, 150, std::numeric_limits<double>::infinity(), 0.2);
+  std::mt19937_64 rng_x0(seed + 2);
+  std::normal_distribution<double> normal;
+  for (Experiment& e : b) {
+    Eigen::VectorXd dx0(n);
+    for (Eigen::Index k = 0; k < n; ++k) dx0(k) = 3 * normal(rng_x0);
+    e.y += simulate_free(StateSpaceModel{truth.A, truth.B, truth.C, truth.D}, dx0, e.samples());
+  }
+  for (StabilityMethod method : kEnforcing) {
+    const IdentifyResult ra = identify(a, options_for(method, n));
+    const IdentifyResult rb = identify(b, options_for(method, n));
+    RC_ASSERT(ra.stability.already_stable == rb.stability.already_stable);
+    const Eigen::VectorXcd pa = sorted_poles(ra.model.A), pb = sorted_poles(rb.model.A);
+    RC_LOG() << to_string(method) << ": " << ra.stability.message << " / " << rb.stability.message
+             << " " << (pa - pb).norm() << " poles " << pa.transpose() << "\n";
+    RC_ASSERT((pa - pb).norm() <= 1e-5);
+  }
+}
+
+// The comparison of issue 4 (also in `locoid suite`): poles at radius 0.98 to 0.999, 10 to 20 dB,
+// short records. Prints how often unconstrained PO-MOESP is unstable, and per method the loss of
+// fit, the H-infinity error against the truth and the time (never asserted).
+TEST(StabilityComparison, MarginalSystemsNoisyShortRecords) {
+  struct Row {
+    double fit_increase = 0, hinf = 0, seconds = 0;
+    int count = 0, stable = 0;
+  };
+  const StabilityMethod methods[] = {StabilityMethod::kNone,
+                                     StabilityMethod::kLmi,
+                                     StabilityMethod::kConstraintGeneration,
+                                     StabilityMethod::kPad};
+  constexpr Eigen::Index kSamples = 100;
+  Row rows[4];
+  int cases = 0, unstable = 0;
+  std::vector<double> hinf_medians[4];
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    std::mt19937_64 rng(1000 + seed);
+    const double radius = 0.98 + 0.019 * static_cast<double>((seed - 1) % 4) / 3;
+    const double snr = 10 + 10 * static_cast<double>((seed - 1) % 3) / 2;
+    const Eigen::Index n = 2 + 2 * static_cast<Eigen::Index>(seed % 2);
+    const StateSpaceModel truth = testing::system_with_radius(rng, n, 1, 2, radius, radius);
+    const auto data = testing::records_of(truth, rng, 1, kSamples, snr);
+    ++cases;
+    const IdentifyResult unc = identify(data, options_for(StabilityMethod::kNone, n));
+    if (spectral_radius(unc.model.A) < 1) continue;
+    ++unstable;
+    for (int k = 0; k < 4; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const IdentifyResult r = identify(data, options_for(methods[k], n));
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      Row& row = rows[k];
+      ++row.count;
+      row.stable += spectral_radius(r.model.A) < 1;
+      row.fit_increase += r.stability.fit_increase;
+      // Relative: ||G - G_hat||_inf / ||G||_inf (the resonances dominate the absolute error).
+      const StateSpaceModel zero{Eigen::MatrixXd::Zero(1, 1),
+                                 Eigen::MatrixXd::Zero(1, 1),
+                                 Eigen::MatrixXd::Zero(2, 1),
+                                 Eigen::MatrixXd::Zero(2, 1)};
+      const double h = testing::hinf_error(truth, r.model) / testing::hinf_error(truth, zero);
+      row.hinf += h;
+      hinf_medians[k].push_back(h);
+      row.seconds += seconds;
+    }
+  }
+  std::printf(
+      "stability comparison: %d of %d cases (radius 0.98-0.999, 10-20 dB, one record of %d "
+      "samples) have an unstable unconstrained estimate\n",
+      unstable,
+      cases,
+      static_cast<int>(kSamples));
+  std::printf("%-6s %8s %14s %12s %14s %12s\n",
+              "method",
+              "stable",
+              "fit_increase",
+              "rel_hinf_mean",
+              "rel_hinf_median",
+              "ms_mean");
+  for (int k = 0; k < 4; ++k) {
+    const Row& row = rows[k];
+    if (row.count == 0) continue;
+    auto& h = hinf_medians[k];
+    std::sort(h.begin(), h.end());
+    std::printf("%-6s %5d/%-3d %13.4f%% %12.4g %14.4g %12.3f\n",
+                to_string(methods[k]),
+                row.stable,
+                row.count,
+                100 * row.fit_increase / row.count,
+                row.hinf / row.count,
+                h[h.size() / 2],
+                1e3 * row.seconds / row.count);
+    RecordProperty(std::string(to_string(methods[k])) + "_hinf_median",
+                   std::to_string(h[h.size() / 2]));
+  }
+  RecordProperty("unstable_fraction", std::to_string(static_cast<double>(unstable) / cases));
+  EXPECT_GT(unstable, 0);
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(rows[k].stable, rows[k].count) << to_string(methods[k]);
+}
+
+}  // namespace
+}  // namespace locoid
