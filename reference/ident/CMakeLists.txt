@@ -13,6 +13,7 @@ add_library(locoid_ident
   lapack.cpp
   least_squares.cpp
   order_selection.cpp
+  output_gram.cpp
   output_regressor.cpp
   r_factor.cpp
   sdp_solver.cpp

@@ -1,29 +1,113 @@
 #include "reference/ident/input_matrices.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
 
 #include "reference/ident/least_squares.hpp"
+#include "reference/ident/output_gram.hpp"
 #include "reference/ident/output_regressor.hpp"
 
 namespace locoid {
+namespace {
 
-InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
-                                   std::span<const Experiment> experiments,
-                                   bool feedthrough) {
-  const Eigen::Index n = A.rows(), p = C.rows(), m = experiments.front().u.rows();
+// The normal equations square the regressor's condition number. Below 1e6 (after Jacobi
+// scaling) the solution keeps about 10 significant digits, far below any noise-induced error and
+// within the 1e-10 exactness bound; above it the QR fold is used.
+constexpr double kNormalEquationsMaxCondition = 1e6;
+
+struct JointProblem {
+  StateSpaceModel known_ac;  ///< A, C with zero B, D: the regression's fixed part
+  detail::RegressorUnknowns unknowns;
+  Eigen::Index n, m, p;
+  Eigen::Index q;   ///< regression columns [x0 | vec B | vec D | y]
+  Eigen::Index nb;  ///< entries of vec B (and vec D)
+};
+
+JointProblem joint_problem(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                           const Eigen::Ref<const Eigen::MatrixXd>& C,
+                           Eigen::Index m,
+                           bool feedthrough) {
+  const Eigen::Index n = A.rows(), p = C.rows();
   const auto unknowns =
       feedthrough ? detail::RegressorUnknowns::kX0BD : detail::RegressorUnknowns::kX0BNoFeedthrough;
   const Eigen::Index q = detail::regressor_columns(n, m, p, unknowns);
-  const Eigen::Index nb = q - n - 1;  // entries of vec B (and vec D)
-  const StateSpaceModel known_ac{A, Eigen::MatrixXd::Zero(n, m), C, Eigen::MatrixXd::Zero(p, m)};
+  return {{A, Eigen::MatrixXd::Zero(n, m), C, Eigen::MatrixXd::Zero(p, m)},
+          unknowns,
+          n,
+          m,
+          p,
+          q,
+          q - n - 1};
+}
 
-  // Per experiment: [O_j | Phi_j | y_j] = Q_j [R_oo R_ob r_o; 0 R_bb r_b; 0 0 r_e].
+void unpack_theta(const JointProblem& jp, const Eigen::VectorXd& theta, InputMatrices& out) {
+  out.B = Eigen::Map<const Eigen::MatrixXd>(theta.data(), jp.n, jp.m);
+  out.D = jp.unknowns == detail::RegressorUnknowns::kX0BD
+              ? Eigen::MatrixXd(
+                    Eigen::Map<const Eigen::MatrixXd>(theta.data() + jp.n * jp.m, jp.p, jp.m))
+              : Eigen::MatrixXd::Zero(jp.p, jp.m);
+}
+
+// Condition number of a symmetric positive matrix from its extreme eigenvalues; inf unless
+// positive definite.
+double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S, Eigen::EigenvaluesOnly);
+  const double lo = eig.eigenvalues()(0), hi = eig.eigenvalues()(S.rows() - 1);
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
+// The joint least squares through the normal equations of the structured Gram matrices
+// (output_gram.hpp), each x0_j eliminated by its Schur complement:
+//   N = sum_j G_bb - G_bo G_oo^{-1} G_ob,  N theta = sum_j g_b - G_bo G_oo^{-1} g_o,
+//   x0_j = G_oo^{-1} (g_o - G_ob theta).
+// Empty when the conditioning makes the squared problem unsafe.
+std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
+                                                       std::span<const Experiment> experiments) {
+  const Eigen::Index n = jp.n, nb = jp.nb, y = jp.q - 1;
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(nb, nb);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nb);
+  std::vector<Eigen::MatrixXd> grams;
+  InputMatrices out;
+  for (const Experiment& e : experiments) {
+    Eigen::MatrixXd G = detail::output_regression_gram(jp.known_ac, e, jp.unknowns);
+    const double condition_oo = spd_condition(G.topLeftCorner(n, n));
+    if (!(condition_oo <= kNormalEquationsMaxCondition)) return std::nullopt;
+    out.condition_x0 = std::max(out.condition_x0, std::sqrt(condition_oo));
+    const Eigen::LLT<Eigen::MatrixXd> Goo(G.topLeftCorner(n, n));
+    N.noalias() += G.block(n, n, nb, nb) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, n, n, nb));
+    rhs.noalias() += G.block(n, y, nb, 1) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, y, n, 1));
+    grams.push_back(std::move(G));
+  }
+  // Jacobi scaling, so that the condition number measures the problem and not the units.
+  const Eigen::VectorXd scale = N.diagonal().cwiseMax(0).cwiseSqrt().cwiseInverse();
+  if (!scale.allFinite()) return std::nullopt;
+  const Eigen::MatrixXd Ns = scale.asDiagonal() * N * scale.asDiagonal();
+  const double condition_bd = spd_condition(Ns);
+  if (!(condition_bd <= kNormalEquationsMaxCondition)) return std::nullopt;
+  out.condition_bd = std::sqrt(condition_bd);
+  const Eigen::VectorXd theta =
+      scale.asDiagonal() * Eigen::LLT<Eigen::MatrixXd>(Ns).solve(scale.asDiagonal() * rhs);
+  unpack_theta(jp, theta, out);
+  for (const Eigen::MatrixXd& G : grams)
+    out.x0.push_back(Eigen::LLT<Eigen::MatrixXd>(G.topLeftCorner(n, n))
+                         .solve(G.block(0, y, n, 1) - G.block(0, n, n, nb) * theta));
+  return out;
+}
+
+// The same least squares by QR: per experiment [O_j | Phi_j | y_j] = Q_j [R_oo R_ob r_o;
+// 0 R_bb r_b; 0 0 r_e], the [R_bb r_b] rows of all experiments stacked and solved, then
+// R_oo x0_j = r_o - R_ob theta. Accurate for any conditioning, ~30x the flops.
+InputMatrices joint_by_qr(const JointProblem& jp, std::span<const Experiment> experiments) {
+  const Eigen::Index n = jp.n, q = jp.q, nb = jp.nb;
   std::vector<Eigen::MatrixXd> top_rows;  // [R_oo R_ob r_o] of each experiment
   detail::QrAccumulator shared(nb + 1);   // the stacked [R_bb r_b] rows of all experiments
   for (const Experiment& e : experiments) {
     detail::QrAccumulator acc(q);
-    detail::fold_output_regression(known_ac, e, unknowns, acc);
+    detail::fold_output_regression(jp.known_ac, e, jp.unknowns, acc);
     top_rows.push_back(acc.r().topRows(n));
     shared.add_rows(acc.r().bottomRightCorner(q - n, nb + 1));
   }
@@ -32,18 +116,25 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
       shared.r().topLeftCorner(nb, nb), shared.r().topRightCorner(nb, 1));
   out.condition_bd = bd.condition;
   const Eigen::VectorXd theta = bd.solution.col(0);
-  out.B = Eigen::Map<const Eigen::MatrixXd>(theta.data(), n, m);
-  out.D = feedthrough
-              ? Eigen::MatrixXd(Eigen::Map<const Eigen::MatrixXd>(theta.data() + n * m, p, m))
-              : Eigen::MatrixXd::Zero(p, m);
+  unpack_theta(jp, theta, out);
   for (const Eigen::MatrixXd& top : top_rows) {
-    // R_oo x0 = r_o - R_ob theta
     const Eigen::VectorXd rhs = top.col(q - 1) - top.middleCols(n, nb) * theta;
     const detail::LeastSquares x0 = detail::solve_triangular_least_squares(top.leftCols(n), rhs);
     out.x0.push_back(x0.solution.col(0));
     out.condition_x0 = std::max(out.condition_x0, x0.condition);
   }
   return out;
+}
+
+}  // namespace
+
+InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                   std::span<const Experiment> experiments,
+                                   bool feedthrough) {
+  const JointProblem jp = joint_problem(A, C, experiments.front().u.rows(), feedthrough);
+  if (std::optional<InputMatrices> fast = joint_by_normal_equations(jp, experiments)) return *fast;
+  return joint_by_qr(jp, experiments);
 }
 
 InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,

@@ -1,0 +1,24 @@
+/// @file
+/// The Gram matrix sum_t R_t^T R_t of the output regression of output_regressor.hpp, accumulated
+/// from its structure instead of from its rows. Row block t of the regression is
+///   R_t = [C W_t | kron(u_t^T, I_p) | y_t],   W_t = [A^t | dx_t/dvecB]   (n x (n + nm)),
+/// so every block of R_t^T R_t is a product of n-sized quantities:
+///   W^T (C^T C) W,  sum_t u_b W^T C^T,  W^T C^T y,  kron(sum u u^T, I_p),  sum y u^T,  sum y^T y.
+/// That is O(n^2 (n + nm)) flops per sample instead of the O(p q^2) of folding the rows
+/// (q = n + nm + pm + 1), about 30x fewer for the (n, m, p) = (10, 3, 24) chains.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "reference/ident/output_regressor.hpp"
+#include "reference/ident/state_space.hpp"
+
+namespace locoid::detail {
+
+/// G = sum_t R_t^T R_t for one experiment, q x q with q = regressor_columns(n, m, p, unknowns),
+/// in the column order of fold_output_regression. Only kX0BD and kX0BNoFeedthrough.
+Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
+                                       const Experiment& experiment,
+                                       RegressorUnknowns unknowns);
+
+}  // namespace locoid::detail
