@@ -1,7 +1,7 @@
 #include "synthetic/random_system.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -105,26 +105,38 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> draw_basis(std::mt19937_64& rng,
   return {U * s.asDiagonal() * V.transpose(), V * s.cwiseInverse().asDiagonal() * U.transpose()};
 }
 
-/// min over the poles of sigma_min of the PBH pencil, relative to the norm of [A, M] (or [A; M]).
+/// PBH controllability margin of (A, B): min over the poles lambda of sigma_min([A - lambda I, B])
+/// relative to sigma_max([A, B]). Observability of (A, C) is this for (A^T, C^T), since
+/// [A^T - lambda I, C^T] is the transpose of [A - lambda I; C].
+///
+/// sigma_min^2 is taken as the smallest eigenvalue of the Hermitian n x n Gram matrix
+/// (A - lambda I)(A - lambda I)^H + B B^H: a few times cheaper than an SVD of the pencil, and
+/// accurate (to ~eps sigma_max^2 absolute) far below the kPbhTol^2 = 1e-12 it is compared with.
+/// Poles with a negative imaginary part are skipped: their pencil is the conjugate of their
+/// partner's and has the same singular values.
 double pbh_margin(const Eigen::MatrixXd& A,
-                  const Eigen::MatrixXd& M,
-                  const std::vector<std::complex<double>>& poles,
-                  bool controllability) {
+                  const Eigen::MatrixXd& B,
+                  const std::vector<std::complex<double>>& poles) {
   const Eigen::Index n = A.rows();
-  const Eigen::Index rows = controllability ? n : n + M.rows();
-  const Eigen::Index cols = controllability ? n + M.cols() : n;
-  // The comma initializer stacks side by side when the first block fills the rows, else below.
-  const Eigen::MatrixXd stacked = (Eigen::MatrixXd(rows, cols) << A, M).finished();
-  const double scale = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues()(0);
-  Eigen::MatrixXcd pencil = stacked.cast<std::complex<double>>();
-  double worst = std::numeric_limits<double>::infinity();
+  const Eigen::MatrixXd BBt = B * B.transpose();
+  const Eigen::MatrixXd scale_gram = A * A.transpose() + BBt;
+  const double scale_sq =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scale_gram, Eigen::EigenvaluesOnly)
+          .eigenvalues()(n - 1);
+  const Eigen::MatrixXcd A_c = A.cast<std::complex<double>>();
+  Eigen::MatrixXcd shifted(n, n), gram(n, n);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> solver(n);
+  double worst_sq = std::numeric_limits<double>::infinity();
   for (const auto& lambda : poles) {
-    pencil.topLeftCorner(n, n) = A.cast<std::complex<double>>();
-    pencil.topLeftCorner(n, n).diagonal().array() -= lambda;
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXcd>(pencil).singularValues();
-    worst = std::min(worst, sv(n - 1) / scale);
+    if (lambda.imag() < 0) continue;
+    shifted = A_c;
+    shifted.diagonal().array() -= lambda;
+    gram.noalias() = shifted * shifted.adjoint();
+    gram += BBt.cast<std::complex<double>>();
+    solver.compute(gram, Eigen::EigenvaluesOnly);
+    worst_sq = std::min(worst_sq, solver.eigenvalues()(0));
   }
-  return worst;
+  return std::sqrt(std::max(0.0, worst_sq) / scale_sq);
 }
 
 }  // namespace
@@ -141,9 +153,9 @@ StateSpaceModel random_system(std::mt19937_64& rng, const SystemSpec& spec) {
     model.B = detail::gaussian_matrix(rng, n, m);
     model.C = detail::gaussian_matrix(rng, p, n);
     model.D = spec.feedthrough ? detail::gaussian_matrix(rng, p, m) : Eigen::MatrixXd::Zero(p, m);
-    const double observable = pbh_margin(model.A, model.C, layout.poles, false);
+    const double observable = pbh_margin(model.A.transpose(), model.C.transpose(), layout.poles);
     const double controllable = m == 0 ? std::numeric_limits<double>::infinity()
-                                       : pbh_margin(model.A, model.B, layout.poles, true);
+                                       : pbh_margin(model.A, model.B, layout.poles);
     const double margin = std::min(observable, controllable);
     if (margin > kPbhTol) return model;
     worst_margin = std::max(worst_margin, margin);
