@@ -1,5 +1,19 @@
-# Google Benchmark executables (results: reports/bench/<host>-<date>.json, see README.md).
-add_executable(identify_benchmark identify_benchmark.cpp)
-# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR); linked directly for openblas_get_num_threads().
-target_link_libraries(identify_benchmark PRIVATE
-  locoid::ident locoid::synthetic benchmark::benchmark LAPACK::LAPACK Threads::Threads locoid_warnings)
+# The Google Benchmark suite: one executable, locoid_benchmarks (see README.md for how to run it
+# and for the flop formulas; results: reports/bench/<host>-<date>.json).
+find_library(SLICOT_LIBRARY slicot REQUIRED)  # Debian libslicot-dev (Fortran, no header)
+
+add_executable(locoid_benchmarks
+  main.cpp
+  bench_util.cpp
+  r_factor_benchmark.cpp
+  stages_benchmark.cpp
+  identify_benchmark.cpp
+  slicot_benchmark.cpp
+  slicot_ib01.cpp
+)
+target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
+# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT is
+# benchmark-only: it is linked here and nowhere else.
+target_link_libraries(locoid_benchmarks PRIVATE
+  locoid::ident locoid::synthetic benchmark::benchmark ${SLICOT_LIBRARY} PkgConfig::LAPACKE
+  LAPACK::LAPACK Threads::Threads locoid_warnings)

@@ -1,67 +1,38 @@
 /// @file
-/// End-to-end and per-stage cost of locoid::identify on the paper-sized problem
-/// (n = 10, m = 3, p = 24, K = 10 experiments of N = 1000 samples, s = 20), plus a sweep in N.
-/// The stage times are identify()'s own StageTimes, averaged over the iterations and reported
-/// as counters (seconds). OPENBLAS_NUM_THREADS and OpenBLAS's thread count go into the context.
-/// Timings are never asserted anywhere; see benchmarks/README.md for how to record them.
+/// locoid::identify end to end: the SLICOT case (n = 10, m = 3, p = 24, K = 10 experiments of
+/// N = 1000, s = 20) on exact and 30 dB data for each R-factor strategy, a sweep in N, and the
+/// paper's seven-model workload (workload.hpp). Counters: the mean seconds of each stage as
+/// identify() measures them (StageTimes), so the suite's report can show the breakdown.
 
-#include <benchmark/benchmark.h>
-
-#include <cstdlib>
-#include <random>
 #include <string>
-#include <vector>
 
+#include "benchmarks/bench_util.hpp"
+#include "benchmarks/benchmarks.hpp"
+#include "benchmarks/workload.hpp"
 #include "reference/ident/identify.hpp"
-#include "reference/ident/r_factor.hpp"
-#include "synthetic/random_system.hpp"
 
-extern "C" int openblas_get_num_threads(void);  // OpenBLAS's own API (no header in Debian's -dev)
+namespace locoid::bench {
+
+const std::vector<WorkloadModel>& paper_workload() {
+  static const std::vector<WorkloadModel> models = [] {
+    std::vector<WorkloadModel> out{{"preprocessing", 10, 0, 3, {}},
+                                   {"ps", 10, 3, 3, {}},
+                                   {"s1_right_leg", 15, 3, 12, {}},
+                                   {"s2_left_leg", 15, 3, 12, {}},
+                                   {"s3_spine", 10, 3, 18, {}},
+                                   {"s4_right_arm", 10, 3, 12, {}},
+                                   {"s5_left_arm", 10, 3, 12, {}}};
+    std::uint64_t seed = 100;
+    for (WorkloadModel& model : out)
+      model.experiments = system_data(model.n, model.m, model.p, 10, 1000, 30, seed++).experiments;
+    return out;
+  }();
+  return models;
+}
 
 namespace {
 
-struct Problem {
-  std::vector<locoid::Experiment> experiments;
-  locoid::IdentifyOptions options;
-};
-
-/// The benchmark problem: a fixed-seed system and K noisy (20 dB) experiments of N samples.
-Problem make_problem(Eigen::Index samples, Eigen::Index block_rows) {
-  std::mt19937_64 rng(1);
-  locoid::synthetic::SystemSpec system;
-  system.n = 10;
-  system.m = 3;
-  system.p = 24;
-  const locoid::StateSpaceModel truth = locoid::synthetic::random_system(rng, system);
-  locoid::synthetic::ExperimentSpec spec;
-  spec.experiments = 10;
-  spec.samples_min = samples;
-  spec.samples_max = samples;
-  spec.snr_db = 20;
-  Problem problem;
-  problem.experiments = locoid::synthetic::simulate_experiments(truth, rng, spec).experiments;
-  problem.options.order = system.n;
-  problem.options.block_rows = block_rows;
-  return problem;
-}
-
-/// identify() end to end; counters are the mean seconds of each stage.
-void BM_identify(benchmark::State& state) {
-  const Problem problem = make_problem(state.range(0), state.range(1));
-  locoid::StageTimes sum;
-  for (auto _ : state) {
-    const locoid::IdentifyResult result = locoid::identify(problem.experiments, problem.options);
-    benchmark::DoNotOptimize(result.model.A.data());
-    const locoid::StageTimes& t = result.seconds;
-    sum.hankel += t.hankel;
-    sum.rfactor += t.rfactor;
-    sum.svd += t.svd;
-    sum.ac += t.ac;
-    sum.bd += t.bd;
-    sum.x0 += t.x0;
-    sum.stability += t.stability;
-    sum.total += t.total;
-  }
+void add_stage_counters(benchmark::State& state, const StageTimes& sum) {
   const double n = static_cast<double>(state.iterations());
   state.counters["hankel_s"] = sum.hankel / n;
   state.counters["rfactor_s"] = sum.rfactor / n;
@@ -71,51 +42,115 @@ void BM_identify(benchmark::State& state) {
   state.counters["x0_s"] = sum.x0 / n;
   state.counters["stability_s"] = sum.stability / n;
   state.counters["total_s"] = sum.total / n;
-  state.counters["openblas_threads"] = openblas_get_num_threads();
-  state.SetItemsProcessed(state.iterations() * state.range(0) * 10);  // samples per second
 }
 
-/// The R factor alone (Hankel data + QR), the dominant stage by the cost model (DESIGN.md 7).
-void BM_r_factor(benchmark::State& state) {
-  const Problem problem = make_problem(state.range(0), state.range(1));
+void accumulate(StageTimes& sum, const StageTimes& t) {
+  sum.hankel += t.hankel;
+  sum.rfactor += t.rfactor;
+  sum.svd += t.svd;
+  sum.ac += t.ac;
+  sum.bd += t.bd;
+  sum.x0 += t.x0;
+  sum.stability += t.stability;
+  sum.total += t.total;
+}
+
+/// identify() on K = 10 experiments of N samples of the (10, 3, 24) system, order 10.
+void BM_identify(benchmark::State& state,
+                 Eigen::Index N,
+                 Eigen::Index s,
+                 double snr_db,
+                 RFactorStrategy strategy) {
+  const std::vector<Experiment> data = system_data(10, 3, 24, 10, N, snr_db, 1).experiments;
+  IdentifyOptions options;
+  options.order = 10;
+  options.block_rows = s;
+  options.rfactor = strategy;
+  StageTimes sum;
+  IdentifyResult result;
+  const double rss = reset_peak_rss();
   for (auto _ : state) {
-    const locoid::RFactor r =
-        locoid::r_factor(problem.experiments, state.range(1), locoid::RFactorStrategy::kDenseQr);
-    benchmark::DoNotOptimize(r.L.data());
+    result = identify(data, options);
+    benchmark::DoNotOptimize(result.model.A.data());
+    accumulate(sum, result.seconds);
   }
-  // Dense QR of a K x r matrix: about 2 K r^2 flops (DESIGN.md section 7).
-  const double r = 2.0 * static_cast<double>(state.range(1)) * (3 + 24);
-  const double k = 10.0 * static_cast<double>(state.range(0) - 2 * state.range(1) + 1);
-  state.counters["qr_flops"] = benchmark::Counter(
-      2 * k * r * r * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["openblas_threads"] = openblas_get_num_threads();
+  add_peak_memory(state, rss);
+  add_stage_counters(state, sum);
+  state.counters["rfactor_threads"] = 1;  // identify() runs r_factor with its default 1 thread
+  state.counters["used_gram"] = result.rfactor_used == RFactorStrategy::kGram ? 1 : 0;
+  state.counters["status_ok"] = result.status == IdentifyStatus::kSuccess ? 1 : 0;
+  if (result.rfactor_used != strategy)
+    state.SetLabel(std::string("rfactor used: ") + to_string(result.rfactor_used));
+  state.SetItemsProcessed(state.iterations() * N * 10);  // samples per second
+  finish(state, 0);
 }
 
-// {N, s}: the paper-sized case first, then a sweep in N at s = 20.
-BENCHMARK(BM_identify)
-    ->ArgNames({"N", "s"})
-    ->Args({1000, 20})
-    ->Args({250, 20})
-    ->Args({4000, 20})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_r_factor)
-    ->ArgNames({"N", "s"})
-    ->Args({1000, 20})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+/// All seven models of the paper's workload, one identify() each (s = 2n, default options but
+/// the R-factor strategy).
+void BM_workload(benchmark::State& state, RFactorStrategy strategy) {
+  const std::vector<WorkloadModel>& models = paper_workload();
+  StageTimes sum;
+  int failures = 0;
+  const double rss = reset_peak_rss();
+  for (auto _ : state) {
+    for (const WorkloadModel& model : models) {
+      IdentifyOptions options;
+      options.order = model.n;
+      options.block_rows = 2 * model.n;
+      options.rfactor = strategy;
+      const IdentifyResult result = identify(model.experiments, options);
+      benchmark::DoNotOptimize(result.model.A.data());
+      accumulate(sum, result.seconds);
+      failures += result.status == IdentifyStatus::kSuccess ? 0 : 1;
+    }
+  }
+  add_peak_memory(state, rss);
+  add_stage_counters(state, sum);
+  state.counters["models"] = static_cast<double>(models.size());
+  state.counters["non_success"] = failures;
+  state.counters["rfactor_threads"] = 1;
+  finish(state, 0);
+}
+
+std::string snr_name(double snr_db) {
+  return snr_db == std::numeric_limits<double>::infinity()
+             ? "exact"
+             : std::to_string(static_cast<int>(snr_db)) + "dB";
+}
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
-  benchmark::AddCustomContext("OPENBLAS_NUM_THREADS", threads ? threads : "unset");
-  benchmark::AddCustomContext("openblas_get_num_threads",
-                              std::to_string(openblas_get_num_threads()));
-  benchmark::AddCustomContext("problem", "n=10 m=3 p=24 K=10 SNR=20dB order=10");
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+void register_identify_benchmarks(bool /*full*/) {
+  const double exact = std::numeric_limits<double>::infinity();
+  for (const double snr : {exact, 30.0})
+    for (const RFactorStrategy strategy : {RFactorStrategy::kDenseQr,
+                                           RFactorStrategy::kStream,
+                                           RFactorStrategy::kGram,
+                                           RFactorStrategy::kAuto}) {
+      const std::string name =
+          "BM_identify/slicot_case/" + snr_name(snr) + "/rfactor:" + to_string(strategy);
+      benchmark::RegisterBenchmark(name.c_str(), BM_identify, 1000, 20, snr, strategy)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+  // Sweep in N (per experiment) at s = 20, 20 dB, default strategy.
+  for (const Eigen::Index N : {250, 4000})
+    benchmark::RegisterBenchmark(
+        ("BM_identify/sweep/N:" + std::to_string(N) + "/s:20/20dB").c_str(),
+        BM_identify,
+        N,
+        20,
+        20.0,
+        RFactorStrategy::kDenseQr)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  for (const RFactorStrategy strategy : {RFactorStrategy::kDenseQr, RFactorStrategy::kAuto})
+    benchmark::RegisterBenchmark(
+        (std::string("BM_workload/seven_models/30dB/rfactor:") + to_string(strategy)).c_str(),
+        BM_workload,
+        strategy)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
 }
+
+}  // namespace locoid::bench

@@ -1,0 +1,339 @@
+#include "benchmarks/slicot_ib01.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+#include <stdexcept>
+
+#include "reference/ident/stopwatch.hpp"
+
+// SLICOT 5.0 entry points (gfortran: every argument by reference, INTEGER = int, LOGICAL = int,
+// then one hidden size_t length per CHARACTER argument, in order). Argument lists from the
+// routines' own documentation (IB01AD.f, IB01BD.f, IB01CD.f).
+extern "C" {
+void ib01ad_(const char* meth,
+             const char* alg,
+             const char* jobd,
+             const char* batch,
+             const char* conct,
+             const char* ctrl,
+             const int* nobr,
+             const int* m,
+             const int* l,
+             const int* nsmp,
+             const double* u,
+             const int* ldu,
+             const double* y,
+             const int* ldy,
+             int* n,
+             double* r,
+             const int* ldr,
+             double* sv,
+             const double* rcond,
+             const double* tol,
+             int* iwork,
+             double* dwork,
+             const int* ldwork,
+             int* iwarn,
+             int* info,
+             std::size_t,
+             std::size_t,
+             std::size_t,
+             std::size_t,
+             std::size_t,
+             std::size_t);
+void ib01bd_(const char* meth,
+             const char* job,
+             const char* jobck,
+             const int* nobr,
+             const int* n,
+             const int* m,
+             const int* l,
+             const int* nsmpl,
+             double* r,
+             const int* ldr,
+             double* a,
+             const int* lda,
+             double* c,
+             const int* ldc,
+             double* b,
+             const int* ldb,
+             double* d,
+             const int* ldd,
+             double* q,
+             const int* ldq,
+             double* ry,
+             const int* ldry,
+             double* s,
+             const int* lds,
+             double* k,
+             const int* ldk,
+             const double* tol,
+             int* iwork,
+             double* dwork,
+             const int* ldwork,
+             int* bwork,
+             int* iwarn,
+             int* info,
+             std::size_t,
+             std::size_t,
+             std::size_t);
+void ib01cd_(const char* jobx0,
+             const char* comuse,
+             const char* job,
+             const int* n,
+             const int* m,
+             const int* l,
+             const int* nsmp,
+             const double* a,
+             const int* lda,
+             const double* b,
+             const int* ldb,
+             const double* c,
+             const int* ldc,
+             const double* d,
+             const int* ldd,
+             double* u,
+             const int* ldu,
+             const double* y,
+             const int* ldy,
+             double* x0,
+             double* v,
+             const int* ldv,
+             const double* tol,
+             int* iwork,
+             double* dwork,
+             const int* ldwork,
+             int* iwarn,
+             int* info,
+             std::size_t,
+             std::size_t,
+             std::size_t);
+
+/// Replaces LAPACK's XERBLA for the whole benchmark process: the reference one may STOP the
+/// program, this one prints the routine and argument and returns, so that the caller sees
+/// INFO < 0 (SLICOT and LAPACK routines return right after calling XERBLA).
+void xerbla_(const char* name, const int* info, std::size_t length) {
+  std::fprintf(stderr,
+               "xerbla: %.*s: parameter %d has an illegal value\n",
+               static_cast<int>(length),
+               name,
+               *info);
+}
+}
+
+namespace locoid::bench {
+namespace {
+
+int to_int(Eigen::Index v) { return static_cast<int>(v); }
+
+// Column-major N x channels copy (SLICOT's layout: one column per channel); at least 1 x 1 so
+// that a pointer and LD >= 1 exist for m = 0.
+Eigen::MatrixXd samples_by_channels(const Eigen::MatrixXd& x) {
+  if (x.rows() == 0) return Eigen::MatrixXd::Zero(std::max<Eigen::Index>(x.cols(), 1), 1);
+  return x.transpose();
+}
+
+std::string failure(const char* routine, int info) {
+  return std::string(routine) + " returned INFO = " + std::to_string(info);
+}
+
+}  // namespace
+
+SlicotResult slicot_moesp(std::span<const Experiment> experiments,
+                          Eigen::Index n_in,
+                          Eigen::Index s_in,
+                          SlicotAlgorithm algorithm) {
+  if (experiments.empty()) throw std::invalid_argument("slicot_moesp: no experiments");
+  if (!(n_in > 0 && n_in < s_in))
+    throw std::invalid_argument("slicot_moesp: expected 0 < n < s, got n = " +
+                                std::to_string(n_in) + ", s = " + std::to_string(s_in));
+  SlicotResult out;
+  detail::Stopwatch clock;
+  const int m = to_int(experiments.front().u.rows()), l = to_int(experiments.front().y.rows());
+  const int s = to_int(s_in), n = to_int(n_in);
+  const int nr = 2 * (m + l) * s;
+  const int ldr = std::max(nr, 3 * m * s);
+  Eigen::Index longest = 0, total = 0;
+  for (const Experiment& e : experiments) {
+    longest = std::max(longest, e.samples());
+    total += e.samples();
+  }
+  // ALG = Q: (NS + 2) NR is SLICOT's recommendation; 130 NR more lets DGEQRF run blocked
+  // (notes/SLICOT.md 3). Far above every ALG = C minimum as well.
+  const int ns = to_int(longest) - 2 * s + 1;
+  const int ldwork_a = std::max((ns + 2) * nr + 130 * nr, 6 * (m + l) * s);
+  std::vector<double> dwork(static_cast<std::size_t>(ldwork_a));  // kept across all batches
+  std::vector<int> iwork(static_cast<std::size_t>((m + l) * s + 3));
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(ldr, nr);
+  Eigen::VectorXd sv(l * s);
+  const double rcond = 0, tol = 0;
+  const char alg = algorithm == SlicotAlgorithm::kQr ? 'Q' : 'C';
+  int n_estimated = 0, iwarn = 0, info = 0;
+  const std::size_t count = experiments.size();
+  for (std::size_t j = 0; j < count; ++j) {
+    const char batch = count == 1 ? 'O' : j == 0 ? 'F' : j + 1 == count ? 'L' : 'I';
+    const Eigen::MatrixXd U = samples_by_channels(experiments[j].u);
+    const Eigen::MatrixXd Y = experiments[j].y.transpose();
+    const int nsmp = to_int(Y.rows()), ldu = to_int(U.rows()), ldy = nsmp;
+    ib01ad_("M",
+            &alg,
+            "M",
+            &batch,
+            "N",
+            "N",
+            &s,
+            &m,
+            &l,
+            &nsmp,
+            U.data(),
+            &ldu,
+            Y.data(),
+            &ldy,
+            &n_estimated,
+            R.data(),
+            &ldr,
+            sv.data(),
+            &rcond,
+            &tol,
+            iwork.data(),
+            dwork.data(),
+            &ldwork_a,
+            &iwarn,
+            &info,
+            1,
+            1,
+            1,
+            1,
+            1,
+            1);
+    if (info != 0) {
+      out.info = info;
+      out.message = failure("IB01AD", info) + " at experiment " + std::to_string(j) +
+                    (info == 1 ? " (the fast algorithm failed; redo with ALG = Q)" : "");
+      out.rfactor_seconds = clock.lap();
+      return out;
+    }
+  }
+  out.rfactor_seconds = clock.lap();
+
+  // IB01BD, METH = M, JOB = A, JOBCK = N (the documented LDWORK is right without covariances).
+  const int lsl = l * s - l, nsmpl = to_int(total);
+  int ldw1 = std::max(2 * lsl * n + 2 * n, lsl * n + n * n + 7 * n);
+  if (m > 0)
+    ldw1 = std::max({2 * lsl * n + n * n + 7 * n,
+                     lsl * n + n + 6 * m * s,
+                     lsl * n + n + std::max(l + m * s, l * s + std::max(3 * l * s, m))});
+  int ldwork_b = 2 * ldw1 + 64 * nr;  // "should be larger" for good performance
+  std::vector<double> dwork_b(static_cast<std::size_t>(ldwork_b));
+  std::vector<int> iwork_b(static_cast<std::size_t>(std::max({l * s, m * s + n, m * (n + l)}) + n));
+  int bwork = 0, one = 1;
+  double dummy = 0;
+  Eigen::MatrixXd A(n, n), C(l, n), B = Eigen::MatrixXd::Zero(n, std::max(m, 1)),
+                                    D = Eigen::MatrixXd::Zero(l, std::max(m, 1));
+  const int lda = n, ldc = l, ldb = n, ldd = l;
+  ib01bd_("M",
+          "A",
+          "N",
+          &s,
+          &n,
+          &m,
+          &l,
+          &nsmpl,
+          R.data(),
+          &ldr,
+          A.data(),
+          &lda,
+          C.data(),
+          &ldc,
+          B.data(),
+          &ldb,
+          D.data(),
+          &ldd,
+          &dummy,
+          &one,
+          &dummy,
+          &one,
+          &dummy,
+          &one,
+          &dummy,
+          &one,
+          &tol,
+          iwork_b.data(),
+          dwork_b.data(),
+          &ldwork_b,
+          &bwork,
+          &iwarn,
+          &info,
+          1,
+          1,
+          1);
+  out.system_seconds = clock.lap();
+  if (info != 0) {
+    out.info = info;
+    out.message = failure("IB01BD", info);
+    return out;
+  }
+  out.model = {A, B.leftCols(m), C, D.leftCols(m)};
+
+  // IB01CD per experiment: x0 with the identified (A, B, C, D) (COMUSE = U; N for m = 0).
+  Eigen::MatrixXd V(n, n);
+  Eigen::VectorXd x0(n);
+  std::vector<int> iwork_c(static_cast<std::size_t>(n));
+  for (std::size_t j = 0; j < count; ++j) {
+    Eigen::MatrixXd U = samples_by_channels(experiments[j].u);
+    const Eigen::MatrixXd Y = experiments[j].y.transpose();
+    const int nsmp = to_int(Y.rows()), ldu = to_int(U.rows()), ldy = nsmp;
+    const int ldw2 = nsmp * l * (n + 1) + 2 * n + std::max(2 * n * n, 4 * n);
+    const int ldw3 = n * (n + 1) + 2 * n + std::max(n * l * (n + 1) + 2 * n * n + l * n, 4 * n);
+    int ldwork_c = 2 + n * (n + m + l) + std::max({5 * n, 2, ldw2, ldw3});
+    std::vector<double> dwork_c(static_cast<std::size_t>(ldwork_c));
+    const char* comuse = m > 0 ? "U" : "N";
+    ib01cd_("X",
+            comuse,
+            "D",
+            &n,
+            &m,
+            &l,
+            &nsmp,
+            A.data(),
+            &lda,
+            B.data(),
+            &ldb,
+            C.data(),
+            &ldc,
+            D.data(),
+            &ldd,
+            U.data(),
+            &ldu,
+            Y.data(),
+            &ldy,
+            x0.data(),
+            V.data(),
+            &lda,
+            &tol,
+            iwork_c.data(),
+            dwork_c.data(),
+            &ldwork_c,
+            &iwarn,
+            &info,
+            1,
+            1,
+            1);
+    if (info != 0) {
+      out.info = info;
+      out.message = failure("IB01CD", info) + " at experiment " + std::to_string(j);
+      out.x0_seconds = clock.lap();
+      return out;
+    }
+    out.x0.push_back(x0);
+  }
+  out.x0_seconds = clock.lap();
+  return out;
+}
+
+const char* to_string(SlicotAlgorithm algorithm) {
+  return algorithm == SlicotAlgorithm::kQr ? "Q" : "C";
+}
+
+}  // namespace locoid::bench
