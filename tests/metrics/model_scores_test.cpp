@@ -5,11 +5,13 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
 
+#include "synthetic/detail/random.hpp"
 #include "synthetic/random_system.hpp"
 
 namespace locoid::metrics {
@@ -207,28 +209,36 @@ TEST(ModelScores, WithoutTruthOrData) {
 }
 
 // Similarity invariance. Every score compares invariants, so a change of basis T changes them
-// only by rounding: the Markov parameters C T^-1 (T A T^-1)^k T B pick up ~ k cond(T) eps, the
-// frequency response an LU solve's cond(zI - A) cond(T) eps, the eigenvalues cond(T J T^-1's
-// eigenvectors) eps. With cond(T) up to ~1e3 here (rcond > 1e-3) these reach ~1e-11 (a seen
-// worst case: 1.3e-11 for the H-inf error), so the bounds are 1e-10.
+// only by rounding, and rounding grows with the conditioning: C T^-1 (T A T^-1)^k T B, the LU solve
+// of z I - T A T^-1 and the eigenvalues of T A T^-1 all carry errors ~ cond(T)^2 eps (measured over
+// 300 random cases with n <= 8 and a truth of basis condition 10: Markov 1.5e-14, 7.4e-13, 5.2e-11;
+// H-inf 4.8e-14, 2.0e-12, 1.8e-10; eigenvalues 5.0e-15, 2.3e-13, 1.5e-11 at cond(T) = 1, 10, 100).
+// The bounds are 1e-12 (1 + cond(T)^2), a factor >= 20 above the worst seen. The principal angle
+// has a floor of ~1e-9 degrees from the ill-conditioned observability matrix itself (3.8e-8 at
+// cond(T) = 100), bounded by 1e-7 (1 + cond(T)) degrees.
 RC_GTEST_PROP(ModelScoresProperty, SimilarityInvariant, ()) {
   synthetic::SystemSpec spec;
   spec.n = *rc::gen::inRange<Eigen::Index>(1, 9);
   spec.m = *rc::gen::inRange<Eigen::Index>(1, 4);
   spec.p = *rc::gen::inRange<Eigen::Index>(1, 4);
   spec.max_pole_radius = 0.9;
+  const double cond = *rc::gen::element(1.0, 10.0, 100.0);
   std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
   const StateSpaceModel truth = synthetic::random_system(rng, spec);
-  Eigen::MatrixXd T(spec.n, spec.n);
-  for (Eigen::Index j = 0; j < spec.n; ++j)
-    for (Eigen::Index i = 0; i < spec.n; ++i) T(i, j) = *rc::gen::inRange(-100, 101) / 50.0;
-  T += 3.0 * Eigen::MatrixXd::Identity(spec.n, spec.n);  // keep T comfortably invertible
-  RC_PRE(Eigen::FullPivLU<Eigen::MatrixXd>(T).rcond() > 1e-3);
+  // T = U diag(s) V^T with cond(T) = cond exactly, as random_system builds its own basis.
+  const Eigen::MatrixXd U = synthetic::detail::random_orthogonal(rng, spec.n);
+  const Eigen::MatrixXd V = synthetic::detail::random_orthogonal(rng, spec.n);
+  Eigen::VectorXd s(spec.n);
+  for (Eigen::Index i = 0; i < spec.n; ++i)
+    s(i) = spec.n == 1 ? 1.0
+                       : std::pow(cond, static_cast<double>(i) / static_cast<double>(spec.n - 1));
+  const Eigen::MatrixXd T = U * s.asDiagonal() * V.transpose();
   const StateSpaceModel other = transformed(truth, T);
-  RC_ASSERT(markov_rel_error(truth, other) < 1e-10);
-  RC_ASSERT(hinf_rel_error(truth, other) < 1e-10);
-  RC_ASSERT(eig_match_error(truth, other) < 1e-9);
-  RC_ASSERT(max_principal_angle_deg(truth, other, spec.n + 1) < 1e-5);
+  const double tol = 1e-12 * (1 + cond * cond);
+  RC_ASSERT(markov_rel_error(truth, other) < tol);
+  RC_ASSERT(hinf_rel_error(truth, other, 64) < tol);  // invariance holds point by point
+  RC_ASSERT(eig_match_error(truth, other) < tol);
+  RC_ASSERT(max_principal_angle_deg(truth, other, spec.n + 1) < 1e-7 * (1 + cond));
   // Fit with the transformed x0 is the same number as with the original.
   synthetic::ExperimentSpec experiment_spec;
   experiment_spec.experiments = 2;

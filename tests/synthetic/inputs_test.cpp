@@ -16,16 +16,17 @@ constexpr double kTol = 1e-12;
 constexpr InputKind kAllKinds[] = {
     InputKind::kWhiteGaussian, InputKind::kPrbs, InputKind::kMultisine, InputKind::kLowPass};
 
-/// |DFT_k|^2 of a real signal, naive O(N^2): an oracle, not an FFT.
+/// |DFT_k|^2 of a real signal, naive O(N^2) with a twiddle table: an oracle, not an FFT.
 Eigen::VectorXd periodogram(const Eigen::RowVectorXd& x) {
   const Eigen::Index N = x.size();
+  Eigen::VectorXcd twiddle(N);
+  for (Eigen::Index t = 0; t < N; ++t)
+    twiddle(t) =
+        std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(t) / static_cast<double>(N));
   Eigen::VectorXd P(N);
   for (Eigen::Index k = 0; k < N; ++k) {
     std::complex<double> sum = 0;
-    for (Eigen::Index t = 0; t < N; ++t)
-      sum += x(t) * std::polar(1.0,
-                               -2.0 * std::numbers::pi * static_cast<double>((k * t) % N) /
-                                   static_cast<double>(N));
+    for (Eigen::Index t = 0; t < N; ++t) sum += x(t) * twiddle((k * t) % N);
     P(k) = std::norm(sum);
   }
   return P;
