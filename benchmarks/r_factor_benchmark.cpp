@@ -128,8 +128,8 @@ void BM_dgemm(benchmark::State& state) {
 /// stream on 1e7 samples, (m, p) = (3, 24), s = 20: peak resident memory *in excess of the
 /// input data* (VmHWM reset after the 2.2 GB input is built), next to what dense qr's K x r copy
 /// would take (never run).
-void BM_r_factor_stream_memory(benchmark::State& state, int threads) {
-  const Shape shape{10'000'000, 20, 24};
+void BM_r_factor_stream_memory(benchmark::State& state, Eigen::Index N, int threads) {
+  const Shape shape{N, 20, 24};
   const std::vector<Experiment> data{random_experiment(kInputs, shape.p, shape.N, 13)};
   const double rss = reset_peak_rss();
   for (auto _ : state) {
@@ -187,16 +187,20 @@ void register_r_factor_benchmarks(bool full) {
         add(RFactorStrategy::kGram, 1);
         add(RFactorStrategy::kAuto, 1);
       }
+  // Stream's working set is O(r^2 + r chunk) per thread, independent of N: N = 1e6 checks that
+  // quickly (2.3e12 flops), 1e7 (2.3e13 flops, tens of minutes on 2 cores) is the target case.
   if (full)
-    for (const int threads : {1, 2})
-      benchmark::RegisterBenchmark(
-          ("BM_r_factor_stream_memory/N:10000000/s:20/p:24/threads:" + std::to_string(threads))
-              .c_str(),
-          BM_r_factor_stream_memory,
-          threads)
-          ->Iterations(1)
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+    for (const Eigen::Index N : {1'000'000, 10'000'000})
+      for (const int threads : {1, 2})
+        benchmark::RegisterBenchmark(("BM_r_factor_stream_memory/N:" + std::to_string(N) +
+                                      "/s:20/p:24/threads:" + std::to_string(threads))
+                                         .c_str(),
+                                     BM_r_factor_stream_memory,
+                                     N,
+                                     threads)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
 }
 
 }  // namespace locoid::bench

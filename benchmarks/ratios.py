@@ -18,7 +18,7 @@ def load(path):
     for b in doc["benchmarks"]:
         if b.get("run_type", "iteration") != "iteration":
             continue
-        runs[re.sub(r"/real_time$", "", b["name"])] = b
+        runs[re.sub(r"(/iterations:\d+)?/real_time$", "", b["name"])] = b
     return doc.get("context", {}), runs
 
 
@@ -45,7 +45,7 @@ def main():
         ratio = seconds(s) / seconds(f)
         verdict = "met" if ratio >= target else "MISSED"
         print(f"{label}: {seconds(s):.3f} s / {seconds(f):.3f} s = {ratio:.2f}x "
-              f"(target >= {target}x: {verdict})")
+              f"(target >= {target:.1f}x: {verdict})")
 
     case = "BM_identify/slicot_case"
     for strategy in ("qr", "stream", "gram", "auto"):
@@ -70,15 +70,16 @@ def main():
                   f"GFLOP/s = {100 * frac:.0f}% (target >= 80%: {verdict})")
 
     for threads in (1, 2):
-        b = runs.get(f"BM_r_factor_stream_memory/N:10000000/s:20/p:24/threads:{threads}")
+      for N in (1000000, 10000000):
+        b = runs.get(f"BM_r_factor_stream_memory/N:{N}/s:20/p:24/threads:{threads}")
         if ok(b):
             extra = b["peak_extra_MiB"]
             verdict = "met" if extra < 1024 else "MISSED"
-            print(f"stream 1e7 threads:{threads}: peak {extra:.1f} MiB above the input "
+            print(f"stream N={N} threads:{threads}: peak {extra:.1f} MiB above the input "
                   f"({b['input_MiB']:.0f} MiB input; dense qr would need "
                   f"{b['qr_would_need_GiB']:.1f} GiB) (target < 1024 MiB: {verdict})")
         else:
-            print(f"stream 1e7 threads:{threads}: not measured (LOCOID_BENCH_FULL=1)")
+            print(f"stream N={N} threads:{threads}: not measured (LOCOID_BENCH_FULL=1)")
 
     for strategy in ("qr", "auto"):
         b = runs.get(f"BM_workload/seven_models/30dB/rfactor:{strategy}")
