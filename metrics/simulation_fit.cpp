@@ -73,7 +73,11 @@ FitScores simulation_fit(const StateSpaceModel& model,
                                 ": expected at least one sample, got experiments of length 0");
   const Eigen::VectorXd mean_y = sum_y / static_cast<double>(total);
   Eigen::VectorXd err_sq = Eigen::VectorXd::Zero(p), dev_sq = Eigen::VectorXd::Zero(p);
-  Eigen::VectorXd err_sum = Eigen::VectorXd::Zero(p);
+  // The error's mean and sum of squared deviations, merged across experiments (Chan, Golub and
+  // LeVeque 1979) rather than mean(e^2) - mean(e)^2, which cancels when the error has a large
+  // constant part.
+  Eigen::VectorXd err_mean = Eigen::VectorXd::Zero(p), err_m2 = Eigen::VectorXd::Zero(p);
+  Eigen::Index merged = 0;
   for (std::size_t j = 0; j < experiments.size(); ++j) {
     const Experiment& e = experiments[j];
     const Eigen::Index N = e.y.cols();
@@ -88,7 +92,15 @@ FitScores simulation_fit(const StateSpaceModel& model,
     if (y_mean.size() != 0) yhat.colwise() += y_mean;
     const Eigen::MatrixXd err = e.y - yhat;
     err_sq += err.rowwise().squaredNorm();
-    err_sum += err.rowwise().sum();
+    if (N > 0) {
+      const Eigen::VectorXd mean_j = err.rowwise().mean();
+      const Eigen::VectorXd m2_j = (err.colwise() - mean_j).rowwise().squaredNorm();
+      const auto a = static_cast<double>(merged), b = static_cast<double>(N);
+      const Eigen::VectorXd delta = mean_j - err_mean;
+      err_m2 += m2_j + delta.cwiseAbs2() * (a * b / (a + b));
+      err_mean += delta * (b / (a + b));
+      merged += N;
+    }
     dev_sq += (e.y.colwise() - mean_y).rowwise().squaredNorm();
   }
   FitScores scores;
@@ -97,9 +109,7 @@ FitScores simulation_fit(const StateSpaceModel& model,
   const auto count = static_cast<double>(total);
   for (Eigen::Index i = 0; i < p; ++i) {
     scores.fit_percent(i) = percent(std::sqrt(err_sq(i)), std::sqrt(dev_sq(i)));
-    // var(e) = mean(e^2) - mean(e)^2, clamped at 0 against rounding.
-    const double err_var = std::max(0.0, err_sq(i) / count - std::pow(err_sum(i) / count, 2));
-    scores.vaf_percent(i) = percent(err_var, dev_sq(i) / count);
+    scores.vaf_percent(i) = percent(err_m2(i) / count, dev_sq(i) / count);
   }
   scores.fit_percent_mean = scores.fit_percent.mean();
   scores.fit_percent_min = scores.fit_percent.minCoeff();

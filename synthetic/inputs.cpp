@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -9,7 +10,11 @@
 namespace locoid::synthetic {
 namespace {
 
-constexpr Eigen::Index kLowPassBurnIn = 200;
+/// Samples discarded before a low-pass record starts: at least 200, and 20 / cutoff so that the
+/// filter's start-up transient (time constant ~ 1 / cutoff samples) has died out.
+Eigen::Index low_pass_burn_in(double cutoff) {
+  return std::max<Eigen::Index>(200, static_cast<Eigen::Index>(std::ceil(20.0 / cutoff)));
+}
 
 /// Zero sample mean, unit sample variance (divisor N) per row; constant rows become zeros.
 void standardize_rows(Eigen::MatrixXd& u) {
@@ -75,7 +80,7 @@ Eigen::MatrixXd low_pass(std::mt19937_64& rng, Eigen::Index m, Eigen::Index N, d
   Eigen::MatrixXd u(m, N);
   for (Eigen::Index i = 0; i < m; ++i) {
     double x1 = 0, x2 = 0, y1 = 0, y2 = 0;
-    for (Eigen::Index t = -kLowPassBurnIn; t < N; ++t) {
+    for (Eigen::Index t = -low_pass_burn_in(cutoff); t < N; ++t) {
       const double x = detail::gaussian(rng);
       const double y = b0 * x + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
       x2 = x1;

@@ -53,7 +53,8 @@ struct InputOptions {
   /// so the signal is exactly periodic over the record and its DFT is zero off those bins.
   Eigen::Index multisine_max_lines = 128;
   /// Low-pass: white Gaussian noise through a 2nd-order Butterworth filter (bilinear transform,
-  /// -3 dB at this frequency in rad/sample, in (0, pi)), after a 200-sample burn-in.
+  /// -3 dB at this frequency in rad/sample, in (0, pi)), after a burn-in of max(200,
+  /// 20 / cutoff) samples so that the filter's start-up transient is gone.
   double low_pass_cutoff_rad = 0.25 * 3.14159265358979323846;
 };
 

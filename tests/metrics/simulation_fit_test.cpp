@@ -60,6 +60,18 @@ TEST(SimulationFit, VafIgnoresAConstantOffsetFitDoesNot) {
   EXPECT_NEAR(s.fit_percent(0), 100.0 * (1 - 5.0 / 2.0), kTol);
 }
 
+TEST(SimulationFit, VafStableUnderALargeOffset) {
+  // A constant error of 1e8 on a unit-variance signal: mean(e^2) - mean(e)^2 would lose all the
+  // digits (1e16 - 1e16); the merged deviations give var(e) = 0 exactly.
+  const std::vector<Experiment> data = {alternating(100, 1.0, 1e8), alternating(37, 1.0, 1e8)};
+  const std::vector<Eigen::VectorXd> x0(2, Eigen::VectorXd(0));
+  EXPECT_NEAR(simulation_fit(static_gain(1.0), data, x0).vaf_percent(0), 100.0, kTol);
+  // Different offsets per experiment: the error takes two values, its variance is known.
+  const std::vector<Experiment> two = {alternating(100, 1.0, 1e8), alternating(100, 1.0, 1e8 + 2)};
+  // var(u) over both = 1 (mean 0); var(y) = 1 + 1 = 2; the error is 1e8 or 1e8 + 2: variance 1.
+  EXPECT_NEAR(simulation_fit(static_gain(1.0), two, x0).vaf_percent(0), 50.0, 1e-6);
+}
+
 TEST(SimulationFit, OperatingPointIsAddedBack) {
   // Data around u = 1, y = 3: y - 3 = 2 (u - 1).
   std::vector<Experiment> data = {alternating(100, 2.0)};
