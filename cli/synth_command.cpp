@@ -99,10 +99,11 @@ void add_synth_command(CLI::App& app) {
   synth->require_subcommand(1);
   CLI::App* lti = synth->add_subcommand("lti", "A random stable LTI system and its experiments");
   auto o = std::make_shared<SynthLtiOptions>();
-  lti->add_option("--states", o->states, "n, the number of states")->required();
-  lti->add_option("--inputs", o->inputs, "m, the number of inputs")->required();
-  lti->add_option("--outputs", o->outputs, "p, the number of outputs")->required();
-  lti->add_option("--experiments", o->experiments, "K, the number of experiments")->required();
+  lti->add_option("--states", o->states, "n, the number of states")->capture_default_str();
+  lti->add_option("--inputs", o->inputs, "m, the number of inputs")->capture_default_str();
+  lti->add_option("--outputs", o->outputs, "p, the number of outputs")->capture_default_str();
+  lti->add_option("--experiments", o->experiments, "K, the number of experiments")
+      ->capture_default_str();
   lti->add_option(
          "--samples", o->samples, "N_j, samples per experiment (the minimum with --samples-max)")
       ->required();

@@ -69,19 +69,6 @@ Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& A) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
 }
 
-/// [C; CA; ...; CA^{s-1}].
-Eigen::MatrixXd observability(const StateSpaceModel& model, Eigen::Index s) {
-  const Eigen::Index p = model.outputs(), n = model.states();
-  Eigen::MatrixXd O(s * p, n);
-  if (n == 0) return O;
-  Eigen::MatrixXd CAk = model.C;
-  for (Eigen::Index k = 0; k < s; ++k) {
-    O.middleRows(k * p, p) = CAk;
-    if (k + 1 < s) CAk = CAk * model.A;
-  }
-  return O;
-}
-
 /// Orthonormal basis of the column space (numerical rank with tolerance max(rows, cols) eps s_1).
 Eigen::MatrixXd range_basis(const Eigen::MatrixXd& M) {
   if (M.cols() == 0 || M.rows() == 0) return Eigen::MatrixXd(M.rows(), 0);
@@ -152,8 +139,8 @@ double max_principal_angle_deg(const StateSpaceModel& truth,
     throw std::invalid_argument("max_principal_angle_deg: block_rows: expected >= 1, got " +
                                 std::to_string(block_rows) +
                                 " (hint: use s >= n so that the subspace has dimension n)");
-  Eigen::MatrixXd Q1 = range_basis(observability(truth, block_rows));
-  Eigen::MatrixXd Q2 = range_basis(observability(estimate, block_rows));
+  Eigen::MatrixXd Q1 = range_basis(observability_matrix(truth, block_rows));
+  Eigen::MatrixXd Q2 = range_basis(observability_matrix(estimate, block_rows));
   if (Q1.cols() > Q2.cols()) Q1.swap(Q2);
   if (Q1.cols() == 0) return Q2.cols() == 0 ? 0.0 : 90.0;
   // Largest angle theta of span Q1 from span Q2: sin = ||(I - Q2 Q2^T) Q1||_2, cos = the smallest

@@ -40,7 +40,7 @@ struct IdentifyOptions {
   BdMethod bd = BdMethod::kJointLeastSquares;
   X0Method x0 = X0Method::kLeastSquares;
   bool remove_operating_point = false;  ///< subtract per-channel means (over all experiments)
-  RFactorStrategy rfactor = RFactorStrategy::kDenseQr;
+  RFactorStrategy rfactor = RFactorStrategy::kAuto;  ///< gram, falling back to stream
   /// Stability enforcement (docs/stability.md). kAuto: lmi when m >= 1, none when m = 0 (the
   /// output-only model of eq. 20 is not stabilized). Every method leaves an A with
   /// rho(A) <= 1 - stability_margin unchanged; whenever A changes, B, D and x0 are re-estimated.

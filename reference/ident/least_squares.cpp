@@ -54,16 +54,4 @@ void QrAccumulator::add_rows(const Eigen::Ref<const Eigen::MatrixXd>& rows) {
   R_ = qr_r(stacked);
 }
 
-Eigen::MatrixXd observability(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                              const Eigen::Ref<const Eigen::MatrixXd>& C,
-                              Eigen::Index blocks) {
-  const Eigen::Index p = C.rows();
-  Eigen::MatrixXd O(blocks * p, A.cols());
-  if (blocks == 0) return O;
-  O.topRows(p) = C;
-  for (Eigen::Index k = 1; k < blocks; ++k)
-    O.middleRows(k * p, p).noalias() = O.middleRows((k - 1) * p, p) * A;
-  return O;
-}
-
 }  // namespace locoid::detail

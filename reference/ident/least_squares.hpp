@@ -36,9 +36,4 @@ class QrAccumulator {
   Eigen::MatrixXd R_;
 };
 
-/// The extended observability matrix [C; CA; ...; C A^{blocks-1}], (blocks p) x n.
-Eigen::MatrixXd observability(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                              const Eigen::Ref<const Eigen::MatrixXd>& C,
-                              Eigen::Index blocks);
-
 }  // namespace locoid::detail

@@ -16,9 +16,12 @@ namespace {
 // Windows per streamed chunk: 2048 rows keep dtpqrt in its level-3 regime (the chunk is much
 // taller than its nb = 64 panels) while the chunk stays small next to the r x r factor.
 constexpr Eigen::Index kChunkRows = 2048;
-// Cholesky of the Gram matrix squares the condition number: with rcond(G) >= 1e-10, cond(H) is at
-// most 1e5 and the smallest singular values of L keep at least ~6 significant digits.
-constexpr double kGramMinRcond = 1e-10;
+// Cholesky of the Gram matrix: G = H H^T carries absolute rounding errors of ~eps ||H||^2, so the
+// i-th singular value of L keeps a relative accuracy of ~eps (sigma_1 / sigma_i)^2. At
+// rcond(G) >= 1e-13 (cond(H) <= 3e6) that is 1e-3 or better for every singular value, and far
+// better for the signal ones that carry the model; noisy records down to ~40 dB pass. Below it
+// the factor is at rounding level (noise-free data, where H is rank deficient) and stream is used.
+constexpr double kGramMinRcond = 1e-13;
 
 // The factor is unique up to the signs of L's columns; make the diagonal non-negative so that
 // every strategy returns the same matrix.
@@ -91,7 +94,7 @@ RFactor r_factor(std::span<const Experiment> experiments,
       return out;
     }
     out.note = positive ? "gram: reciprocal condition " + std::to_string(rcond) +
-                              " below 1e-10, fell back to stream"
+                              " below 1e-13, fell back to stream"
                         : "gram: Cholesky failed (Gram matrix not positive definite), fell back "
                           "to stream";
     strategy = RFactorStrategy::kStream;

@@ -17,7 +17,7 @@ enum class RFactorStrategy {
   kDenseQr,  ///< one LAPACK dgeqrf of the stacked, transposed Hankel matrix (K x r): O(K r) memory
   kStream,   ///< windows folded in chunks into a running R with dtpqrt: O(r^2 + r chunk) memory
   kGram,     ///< H H^T from lagged correlations, then Cholesky; falls back to kStream when that
-             ///< is unsafe (not positive definite, or reciprocal condition below 1e-10)
+             ///< is unsafe (not positive definite, or reciprocal condition below 1e-13)
   kAuto,     ///< the fastest safe choice: kGram with its fallback
 };
 

@@ -74,6 +74,16 @@ Eigen::MatrixXd markov_parameters(const StateSpaceModel& model, Eigen::Index cou
   return h;
 }
 
+Eigen::MatrixXd observability_matrix(const StateSpaceModel& model, Eigen::Index blocks) {
+  const Eigen::Index p = model.outputs();
+  Eigen::MatrixXd O(blocks * p, model.states());
+  if (blocks == 0) return O;
+  O.topRows(p) = model.C;
+  for (Eigen::Index k = 1; k < blocks; ++k)
+    O.middleRows(k * p, p).noalias() = O.middleRows((k - 1) * p, p) * model.A;
+  return O;
+}
+
 double spectral_radius(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   if (A.rows() == 0) return 0.0;
   return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();

@@ -53,6 +53,9 @@ Eigen::MatrixXd simulate_free(const StateSpaceModel& model,
 /// The Markov parameters D, CB, CAB, ..., C A^{count-2} B, stacked vertically: (count p) x m.
 Eigen::MatrixXd markov_parameters(const StateSpaceModel& model, Eigen::Index count);
 
+/// The extended observability matrix [C; CA; ...; C A^{blocks-1}], (blocks p) x n.
+Eigen::MatrixXd observability_matrix(const StateSpaceModel& model, Eigen::Index blocks);
+
 /// Largest eigenvalue modulus of A (0 for n = 0).
 double spectral_radius(const Eigen::Ref<const Eigen::MatrixXd>& A);
 

@@ -88,7 +88,7 @@ expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments
 expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100 --snr nan -o d.h5
 expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100 --input pink -o d.h5
 expect_error 2 d.h5 -- synth lti --states two --inputs 1 --outputs 1 --experiments 1 --samples 100 -o d.h5
-expect_error 2 d.h5 -- synth lti --inputs 1 --outputs 1 --experiments 1 --samples 100 -o d.h5
+expect_error 2 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 -o d.h5
 
 # score: bad files and mismatches
 expect_error 1 "" -- score missing.h5 good_model.h5
