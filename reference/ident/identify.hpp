@@ -93,7 +93,7 @@ struct IdentifyResult {
 IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options);
 
 /// The block rows used when options.block_rows == 0: s = 2n for a fixed order, otherwise the
-/// largest s <= 30 that the data allows (each N_j >= 2s and K >= 2s(m+p)).
+/// largest s <= 20 that the data allows (each N_j >= 2s and K >= 2s(m+p)).
 Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order);
 
 const char* to_string(IdentifyStatus status);
