@@ -11,6 +11,7 @@ endif()
 
 option(LOCOID_SANITIZE "Build with ASan+UBSan" OFF)
 option(LOCOID_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(LOCOID_BENCHMARKS "Build the Google Benchmark suite" ON)
 
 # Every dependency is a Debian package; nothing is downloaded (scripts/bootstrap.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # Eigen3::Eigen
@@ -46,7 +47,9 @@ add_subdirectory(reference)
 add_subdirectory(synthetic)
 add_subdirectory(metrics)
 add_subdirectory(cli)
-add_subdirectory(benchmarks)
+if(LOCOID_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 add_subdirectory(tests)
 if(LOCOID_FUZZ)
   add_subdirectory(fuzz)
