@@ -202,7 +202,7 @@ TEST(BvhRegressions, EveryKeptInputParsesOrFailsCleanly) {
   const std::filesystem::path dir = LOCOID_BVH_REGRESSIONS;
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() != ".bvh") continue;
+    if (e.path().extension() != ".bvh-snippet") continue;  // hand-written, not captures
     ++n;
     try {
       const BvhFile f = read_bvh(e.path());
@@ -211,6 +211,7 @@ TEST(BvhRegressions, EveryKeptInputParsesOrFailsCleanly) {
     } catch (const FileError&) {
     }
   }
+  EXPECT_GT(n, 0) << "no regression inputs found in " << dir;
   RecordProperty("inputs", n);
 }
 
