@@ -1,0 +1,132 @@
+"""What every plot family shares: the Agg backend, one colour per implementation, small-multiple
+grids with a bounded number of panels, the section record the HTML page shows, and atomic saving.
+"""
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: files only (and no Tk import, which is slow)
+import matplotlib.pyplot as plt  # noqa: E402  (after use())
+
+# One figure per plot family, never one per run: a family with more panels shows the first
+# MAX_PANELS and says so, which keeps a full-suite render to a few seconds.
+MAX_PANELS = 24
+DPI = 80
+
+plt.rcParams.update(
+    {
+        "font.size": 8,
+        "axes.titlesize": 8,
+        "axes.labelsize": 8,
+        "legend.fontsize": 7,
+        "xtick.labelsize": 7,
+        "ytick.labelsize": 7,
+        "axes.grid": True,
+        "grid.alpha": 0.3,
+    }
+)
+
+
+@dataclass
+class PlotSection:
+    """One plot family on the page: a figure, or a one-line note when the run has no data for it."""
+
+    anchor: str  # HTML id
+    title: str
+    shows: str  # one sentence: what the figure shows and how to read it
+    image: str = None  # file name inside OUT, None when the section is not in this run
+    note: str = ""  # e.g. "first 24 of 30 cases shown", or why the section is not in this run
+
+
+def absent(anchor, title, shows, why):
+    return PlotSection(anchor, title, shows, None, f"Not in this run: {why}.")
+
+
+class ImplementationColors:
+    """The same colour for an implementation in every figure (matplotlib's tab10 cycle)."""
+
+    def __init__(self, results):
+        names = []
+        for case in results["cases"]:
+            for impl in case["implementations"]:
+                if impl["implementation"] not in names:
+                    names.append(impl["implementation"])
+        cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        self._colors = {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
+        self.names = names
+
+    def __call__(self, name):
+        return self._colors.get(name, "black")
+
+
+def implementations(results):
+    """(case, implementation result) pairs, in file order."""
+    for case in results["cases"]:
+        for impl in case["implementations"]:
+            yield case, impl
+
+
+def runs(results):
+    """(case, implementation result, run) triples, in file order."""
+    for case, impl in implementations(results):
+        for run in impl["runs"]:
+            yield case, impl, run
+
+
+def bounded(items, what):
+    """The first MAX_PANELS items and a note when some were left out."""
+    if len(items) <= MAX_PANELS:
+        return items, ""
+    return items[:MAX_PANELS], f"The first {MAX_PANELS} of {len(items)} {what} are shown."
+
+
+def panel_grid(count, columns, panel_width, panel_height):
+    """A figure with `count` panels in rows of `columns`; unused cells are hidden."""
+    columns = max(1, min(columns, count))
+    rows = math.ceil(count / columns)
+    fig, axes = plt.subplots(
+        rows, columns, figsize=(panel_width * columns, panel_height * rows), squeeze=False
+    )
+    flat = [ax for row in axes for ax in row]
+    for ax in flat[count:]:
+        ax.set_visible(False)
+    return fig, flat[:count]
+
+
+def save_figure(fig, out_dir, name):
+    """Writes `fig` as OUT/name (PNG) through a temporary file and a rename; returns name."""
+    fig.tight_layout()
+    fd, temp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out_dir)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", dpi=DPI)
+        os.chmod(temp, 0o644)
+        os.replace(temp, os.path.join(out_dir, name))
+    except BaseException:
+        os.unlink(temp)
+        raise
+    finally:
+        plt.close(fig)
+    return name
+
+
+def short_case_name(name, limit=38):
+    return name if len(name) <= limit else name[: limit - 1] + "\u2026"
+
+
+def locomotion(results, key):
+    """(case, implementation result, plots.locomotion) for each result whose locomotion plot data
+    has `key` (joint_curves, footskate or stick_figure)."""
+    return [
+        (case, impl, impl["plots"]["locomotion"])
+        for case, impl in implementations(results)
+        if key in impl.get("plots", {}).get("locomotion", {})
+    ]
+
+
+def entry_title(case, impl, limit=38):
+    return f"{short_case_name(case['name'], limit)} ({impl['implementation']})"

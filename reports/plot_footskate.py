@@ -1,0 +1,53 @@
+"""Footskate per foot, the synthesized walk (model) against the capture, from
+plots.locomotion.footskate of each locomotion result."""
+
+import numpy as np
+
+from plot_common import (
+    PlotSection,
+    absent,
+    bounded,
+    locomotion,
+    panel_grid,
+    save_figure,
+    short_case_name,
+)
+
+ANCHOR, TITLE = "footskate", "Footskate per foot: model against capture"
+SHOWS = (
+    "Per locomotion case and implementation, for each foot: the footskate ratio the case "
+    "reports (left) and the foot's sliding speed while it should be planted, in cm/s (right), "
+    "for the walk synthesized by the identified model (colour) beside the captured walk (grey). "
+    "Lower is better; the capture shows the level that the measurement itself reaches."
+)
+FEET = ("left", "right")
+QUANTITIES = (("model", "captured", "footskate ratio"),
+              ("model_speed_cm_s", "captured_speed_cm_s", "sliding speed (cm/s)"))
+
+
+def render(results, out_dir, colors):
+    entries = locomotion(results, "footskate")
+    if not entries:
+        return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.locomotion.footskate")
+    entries, note = bounded(entries, "locomotion results")
+    groups = [(case, impl, foot, loco["footskate"][foot])
+              for case, impl, loco in entries for foot in FEET if foot in loco["footskate"]]
+    fig, axes = panel_grid(2, 2, max(3.2, 1.1 * len(groups) + 1.0), 3.0)
+    x = np.arange(len(groups))
+    for ax, (model_key, captured_key, ylabel) in zip(axes, QUANTITIES):
+        labelled = set()
+        for i, (case, impl, foot, record) in enumerate(groups):
+            for dx, key, colour, label in ((-0.18, model_key, colors(impl["implementation"]), "model"),
+                                           (0.18, captured_key, "0.6", "captured")):
+                value = record[key]
+                if value is None:
+                    ax.text(i + dx, 0, "n/a", ha="center", va="bottom", fontsize=6)
+                else:
+                    ax.bar(i + dx, value, 0.34, color=colour,
+                           label=None if label in labelled else label)
+                    labelled.add(label)
+        ax.set_xticks(x, [f"{foot}\n{short_case_name(case['name'], 18)}\n{impl['implementation']}"
+                          for case, impl, foot, _ in groups], fontsize=6)
+        ax.set_ylabel(ylabel)
+        ax.legend(loc="upper right")
+    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-footskate.png"), note)

@@ -1,0 +1,47 @@
+"""Singular values (log scale) with the chosen order marked: one panel per case, showing each
+implementation's first run that reports singular values."""
+
+import math
+
+from plot_common import PlotSection, absent, bounded, panel_grid, save_figure, short_case_name
+
+ANCHOR, TITLE = "singular-values", "Singular values and the chosen order"
+SHOWS = (
+    "Per case, the singular values sigma_i that the order was read from (log scale), for each "
+    "implementation's first run; the dashed line sits between sigma_n and sigma_n+1, where n is "
+    "the order that run chose. A clear drop at the line is a well-determined order."
+)
+
+
+def _representative_runs(case):
+    """(implementation name, run) of each implementation's first run with singular values."""
+    picked = []
+    for impl in case["implementations"]:
+        for run in impl["runs"]:
+            if any(v is not None and v > 0 for v in run.get("singular_values", [])):
+                picked.append((impl["implementation"], run))
+                break
+    return picked
+
+
+def render(results, out_dir, colors):
+    panels = [(case, picked) for case in results["cases"] if (picked := _representative_runs(case))]
+    if not panels:
+        return absent(ANCHOR, TITLE, SHOWS, "no run reports singular values")
+    panels, note = bounded(panels, "cases")
+    fig, axes = panel_grid(len(panels), 4, 3.0, 2.2)
+    for ax, (case, picked) in zip(axes, panels):
+        for name, run in picked:
+            values = [v if v is not None and v > 0 else math.nan for v in run["singular_values"]]
+            index = range(1, len(values) + 1)
+            ax.semilogy(index, values, "o-", ms=3, lw=1, color=colors(name), label=name)
+            if run.get("order", 0) > 0:
+                ax.axvline(run["order"] + 0.5, ls="--", lw=1, color=colors(name))
+        orders = ", ".join(f"{name} n={run.get('order', '?')}" for name, run in picked)
+        label = picked[0][1]["label"]
+        ax.set_title(f"{short_case_name(case['name'])}{' [' + label + ']' if label else ''}\n{orders}")
+        ax.set_xlabel("i")
+        ax.set_ylabel("sigma_i")
+        if len(picked) > 1:
+            ax.legend(loc="upper right")
+    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-singular-values.png"), note)

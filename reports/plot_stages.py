@@ -1,0 +1,61 @@
+"""Time per identification stage: stacked bars per case and implementation, summed over the runs'
+stage_seconds, in seconds and as a share of the implementation's time on the case."""
+
+import numpy as np
+
+from plot_common import PlotSection, absent, implementations, panel_grid, save_figure, short_case_name
+
+ANCHOR, TITLE = "stages", "Time per stage"
+SHOWS = (
+    "Per case and implementation, the seconds spent in each stage of identification (Hankel "
+    "matrices, R factor, SVD, A and C, B and D, x0, stability), summed over the case's runs; "
+    "'rest' is the implementation's time on the case outside those stages (scoring, file I/O, "
+    "an external process). Left in seconds, right as a share of the total."
+)
+STAGES = ("hankel", "rfactor", "svd", "ac", "bd", "x0", "stability")
+MAX_BARS = 120
+
+
+def _bars(results):
+    """[(label, {stage: seconds}, rest)] for each case and implementation with timing."""
+    bars = []
+    for case, impl in implementations(results):
+        timed = [run["stage_seconds"] for run in impl["runs"] if "stage_seconds" in run]
+        if not timed and "seconds" not in impl:
+            continue
+        names = list(STAGES) + sorted({k for t in timed for k in t} - set(STAGES) - {"total"})
+        stages = {name: sum(t.get(name, 0.0) for t in timed) for name in names}
+        rest = max(0.0, impl.get("seconds", 0.0) - sum(stages.values()))
+        bars.append((f"{short_case_name(case['name'], 34)} | {impl['implementation']}", stages, rest))
+    return bars
+
+
+def render(results, out_dir, colors):
+    bars = _bars(results)
+    if not bars:
+        return absent(ANCHOR, TITLE, SHOWS, "no run reports stage_seconds")
+    note = ""
+    if len(bars) > MAX_BARS:
+        note = f"The first {MAX_BARS} of {len(bars)} case/implementation pairs are shown."
+        bars = bars[:MAX_BARS]
+    names = list(dict.fromkeys(name for _, stages, _ in bars for name in stages)) + ["rest"]
+    seconds = np.array([[stages.get(n, 0.0) for n in names[:-1]] + [rest] for _, stages, rest in bars])
+    totals = seconds.sum(axis=1, keepdims=True)
+    shares = np.divide(seconds, totals, out=np.zeros_like(seconds), where=totals > 0)
+    fig, (abs_ax, share_ax) = panel_grid(2, 2, 4.8, 0.8 + 0.17 * len(bars))
+    y = np.arange(len(bars))
+    palette = [f"C{i}" for i in range(len(names) - 1)] + ["0.8"]
+    for ax, values in ((abs_ax, seconds), (share_ax, 100 * shares)):
+        left = np.zeros(len(bars))
+        for k, name in enumerate(names):
+            ax.barh(y, values[:, k], left=left, color=palette[k % len(palette)], height=0.8, label=name)
+            left += values[:, k]
+        ax.set_ylim(len(bars) - 0.5, -0.5)
+        ax.grid(axis="y", visible=False)
+    abs_ax.set_yticks(y, [label for label, _, _ in bars], fontsize=6)
+    share_ax.set_yticks(y, [""] * len(bars))
+    abs_ax.set_xlabel("seconds")
+    share_ax.set_xlabel("percent of the total")
+    share_ax.set_xlim(0, 100)
+    share_ax.legend(loc="lower left", bbox_to_anchor=(1.0, 0.0), ncol=1)
+    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-stages.png"), note)

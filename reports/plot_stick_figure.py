@@ -1,0 +1,108 @@
+"""A stick-figure strip of a synthesized walk, seen from above and from the side, from
+plots.locomotion.stick_figure (world positions in metres, Y up, a few frames over the walk)."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from plot_common import PlotSection, absent, entry_title, locomotion, save_figure
+
+ANCHOR, TITLE = "stick-figure", "Stick figures of a synthesized walk"
+SHOWS = (
+    "Per locomotion case and implementation, the skeleton of the synthesized walk at a few frames "
+    "spread over it, early frames dark and late frames light: from above (top strip; walking "
+    "direction across, sideways up) and from the side (bottom strip; walking direction across, "
+    "height up), in metres, to scale."
+)
+MAX_ROWS = 3
+IN_PLACE_M = 0.2  # a root travelling less than this is a walk in place: frames are spaced apart
+
+
+def _strip_coordinates(sketch):
+    """frames x joints x 3 -> (along, sideways, up) per point, and whether frames were spaced.
+
+    'along' is the root's main horizontal direction of travel (the principal axis of its x-z
+    positions), so a walk in any direction reads left to right."""
+    points = np.array(sketch["frames"], dtype=float)  # F x J x 3, Y up
+    root = sketch["parents"].index(-1) if -1 in sketch["parents"] else 0
+    path = points[:, root, :][:, [0, 2]]
+    travel = path - path[0]
+    direction = np.array([1.0, 0.0])
+    if len(path) > 1 and np.linalg.norm(travel, axis=1).max() >= IN_PLACE_M:
+        _, _, vt = np.linalg.svd(travel - travel.mean(axis=0))
+        direction = vt[0] if vt[0] @ (travel[-1]) >= 0 else -vt[0]
+    side = np.array([-direction[1], direction[0]])
+    horizontal = points[:, :, [0, 2]] - path[0]
+    along = horizontal @ direction
+    sideways = horizontal @ side
+    up = points[:, :, 1]
+    spaced = np.abs(along[:, root] - along[0, root]).max() < IN_PLACE_M
+    if spaced:
+        span = max(1e-3, float(np.ptp(along, axis=1).max()), float(np.ptp(up, axis=1).max()) * 0.4)
+        along = along + 1.3 * span * np.arange(len(points))[:, None]
+    return along, sideways, up, spaced
+
+
+def _draw(ax, xs, ys, parents):
+    shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(xs)))
+    for frame, colour in enumerate(shades):
+        for joint, parent in enumerate(parents):
+            if parent >= 0:
+                ax.plot([xs[frame, parent], xs[frame, joint]], [ys[frame, parent], ys[frame, joint]],
+                        "-", color=colour, lw=1.4, solid_capstyle="round")
+        ax.plot(xs[frame], ys[frame], ".", color=colour, ms=2.5)
+
+
+def _extent(values, pad=0.05, minimum=0.3):
+    low, high = float(values.min()) - pad, float(values.max()) + pad
+    if high - low < minimum:
+        middle = (low + high) / 2
+        low, high = middle - minimum / 2, middle + minimum / 2
+    return low, high
+
+
+def _panel_heights(along, sideways, up):
+    """Axes heights (inches) that draw both views to the same scale as the strip's width, within
+    [MIN_HEIGHT_IN, MAX_HEIGHT_IN]; outside that range the aspect is kept by widening the limits."""
+    x_low, x_high = _extent(along)
+    scale = STRIP_WIDTH_IN / (x_high - x_low)
+    heights = []
+    for values in (sideways, up):
+        low, high = _extent(values)
+        heights.append(min(MAX_HEIGHT_IN, max(MIN_HEIGHT_IN, (high - low) * scale)))
+    return heights
+
+
+STRIP_WIDTH_IN, MIN_HEIGHT_IN, MAX_HEIGHT_IN = 8.5, 0.9, 4.5
+
+
+def render(results, out_dir, colors):
+    entries = locomotion(results, "stick_figure")
+    if not entries:
+        return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.locomotion.stick_figure")
+    note = ""
+    if len(entries) > MAX_ROWS:
+        note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
+        entries = entries[:MAX_ROWS]
+    strips = [(case, impl, loco["stick_figure"], _strip_coordinates(loco["stick_figure"]))
+              for case, impl, loco in entries]
+    heights = [h for *_, (along, sideways, up, _) in strips for h in _panel_heights(along, sideways, up)]
+    titles_in = 0.45  # room per panel for its title and tick labels
+    fig, axes = plt.subplots(
+        len(heights), 1, squeeze=False, gridspec_kw={"height_ratios": heights},
+        figsize=(STRIP_WIDTH_IN + 1.0, sum(heights) + titles_in * len(heights) + 0.4),
+    )
+    for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
+        top, profile = axes[2 * row][0], axes[2 * row + 1][0]
+        _draw(top, along, sideways, sketch["parents"])
+        _draw(profile, along, up, sketch["parents"])
+        for ax, vertical in ((top, sideways), (profile, up)):
+            ax.set_xlim(*_extent(along))
+            ax.set_ylim(*_extent(vertical))
+            ax.set_aspect("equal", adjustable="datalim")
+        where = " (a walk in place: frames spaced apart)" if spaced else ""
+        top.set_title(f"{entry_title(case, impl, 60)}: from above, {len(along)} frames{where}")
+        profile.set_title("from the side")
+        top.set_ylabel("sideways (m)")
+        profile.set_ylabel("height (m)")
+        profile.set_xlabel("along the walk (m)")
+    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-stick-figure.png"), note)

@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Renders OUT/index.html (and its plot images beside it) from OUT/results.json of `locoid suite`.
+
+    /usr/bin/python3 reports/render_report.py OUT [--results FILE]
+
+The page is static: inline CSS, no script, no network; the images are PNG files in OUT. Bad input
+(a missing file, not JSON, another schema, a field of the wrong type) ends with one line
+`render_report: error: FILE: FIELD: expected ..., found ... (hint: ...)` on stderr and exit code 1;
+no index.html is written then. See reports/README.md for what each section shows.
+"""
+
+import argparse
+import os
+import sys
+
+import html_page
+import plot_common
+import plot_consistency
+import plot_footskate
+import plot_joint_curves
+import plot_poles
+import plot_singular_values
+import plot_stability
+import plot_stages
+import plot_stick_figure
+from results_loader import ResultsError, load_results
+
+# The plot families, in page order.
+PLOT_FAMILIES = (
+    plot_singular_values,
+    plot_poles,
+    plot_consistency,
+    plot_stability,
+    plot_joint_curves,
+    plot_footskate,
+    plot_stick_figure,
+    plot_stages,
+)
+
+
+def render(out_dir, results_path):
+    """Loads results_path, writes the images and OUT/index.html; returns the page's path."""
+    results = load_results(results_path)
+    colors = plot_common.ImplementationColors(results)
+    sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
+    index = os.path.join(out_dir, "index.html")
+    html_page.write_atomic(index, html_page.page(results, sections, colors.names))
+    return index
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(
+        prog="render_report", description="Render OUT/index.html from OUT/results.json."
+    )
+    parser.add_argument("out", metavar="OUT", help="the output directory of `locoid suite -o OUT`")
+    parser.add_argument("--results", help="results.json to render (default OUT/results.json)")
+    args = parser.parse_args(argv)
+    if not os.path.isdir(args.out):
+        print(f"render_report: error: {args.out}: expected a directory (the suite's OUT), found "
+              f"{'a file' if os.path.exists(args.out) else 'nothing'} "
+              "(hint: run `locoid suite -o OUT` first, then render OUT)", file=sys.stderr)
+        return 1
+    try:
+        index = render(args.out, args.results or os.path.join(args.out, "results.json"))
+    except ResultsError as e:
+        print(f"render_report: error: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        print(f"render_report: error: {e.filename or args.out}: cannot write the report: "
+              f"{e.strerror or e} (hint: OUT must be writable)", file=sys.stderr)
+        return 1
+    print(f"report: {index}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

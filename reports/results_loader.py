@@ -1,0 +1,354 @@
+"""Loads and validates the results.json that `locoid suite` writes (schema in cli/results_json.hpp
+and docs/results_schema.md).
+
+Every field the report reads is checked here, so the plotting and HTML modules can trust what they
+get. A violation raises ResultsError, whose text is one line in the style of locoid's own file
+errors: the file, the field (a JSON path such as cases[3].implementations[0].runs[2].order), what
+was expected, what was found, and a hint. Fields the report does not read are left alone, and every
+field that a later schema version added is optional: a run without it simply has no data for the
+sections that use it.
+"""
+
+import json
+import math
+
+SCHEMA_NAME = "locoid-suite-results"
+# Version 1 is the first suite; version 2 added samples/snr_db/poles/stability per run and
+# plots/stderr per implementation, all optional, so both are read by the same code.
+SUPPORTED_VERSIONS = (1, 2)
+
+
+class ResultsError(Exception):
+    """Bad input: one line naming the file, the field, what was expected, what was found."""
+
+    def __init__(self, file, field, expected, found, hint):
+        where = f"{file}: {field}: " if field else f"{file}: "
+        super().__init__(f"{where}expected {expected}, found {found} (hint: {hint})")
+
+
+def _describe(value):
+    """A short rendering of a wrong value for an error message."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, list):
+        return f"an array of {len(value)} items"
+    if isinstance(value, dict):
+        return f"an object with keys {sorted(value)[:5]}"
+    text = json.dumps(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _is_number(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+class _Checker:
+    """Type checks with the JSON path of each value, for the error messages."""
+
+    def __init__(self, file):
+        self.file = file
+
+    def fail(self, path, expected, value, hint):
+        raise ResultsError(self.file, path, expected, _describe(value), hint)
+
+    def object(self, value, path, hint="the suite writes a JSON object here"):
+        if not isinstance(value, dict):
+            self.fail(path, "an object", value, hint)
+        return value
+
+    def array(self, value, path, hint="the suite writes a JSON array here"):
+        if not isinstance(value, list):
+            self.fail(path, "an array", value, hint)
+        return value
+
+    def string(self, value, path, hint="the suite writes a string here"):
+        if not isinstance(value, str):
+            self.fail(path, "a string", value, hint)
+        return value
+
+    def boolean(self, value, path, hint="the suite writes true or false here"):
+        if not isinstance(value, bool):
+            self.fail(path, "true or false", value, hint)
+        return value
+
+    def integer(self, value, path, minimum=None, hint="the suite writes an integer here"):
+        if not isinstance(value, int) or isinstance(value, bool):
+            self.fail(path, "an integer", value, hint)
+        if minimum is not None and value < minimum:
+            self.fail(path, f"an integer >= {minimum}", value, hint)
+        return value
+
+    def number(self, value, path, hint="the suite writes a number here"):
+        if not _is_number(value) or not math.isfinite(value):
+            self.fail(path, "a finite number", value, hint)
+        return float(value)
+
+    def number_or_null(self, value, path, hint="NaN and Inf are written as null"):
+        """A number, or None for null (the suite's NaN, Inf or 'not computed')."""
+        if value is None:
+            return None
+        if not _is_number(value):
+            self.fail(path, "a number or null", value, hint)
+        return float(value)
+
+    def require(self, obj, key, path):
+        if key not in obj:
+            raise ResultsError(
+                self.file,
+                f"{path}.{key}" if path else key,
+                "this field",
+                "nothing",
+                "the file is not a complete results.json of `locoid suite`",
+            )
+        return obj[key]
+
+    def numbers(self, value, path, allow_null):
+        self.array(value, path)
+        check = self.number_or_null if allow_null else self.number
+        return [check(v, f"{path}[{i}]") for i, v in enumerate(value)]
+
+
+def _check_points(c, value, path, dimension, what):
+    """[[x, y(, z)], ...] (`dimension` numbers each) as a list of tuples of floats."""
+    expected = "[re, im]" if dimension == 2 else "[x, y, z]"
+    points = []
+    for i, point in enumerate(c.array(value, path)):
+        if not isinstance(point, list) or len(point) != dimension:
+            c.fail(f"{path}[{i}]", expected, point, what)
+        points.append(tuple(c.number(x, f"{path}[{i}][{k}]") for k, x in enumerate(point)))
+    return points
+
+
+def _check_stability(c, value, path):
+    c.object(value, path)
+    out = {"method": c.string(c.require(value, "method", path), f"{path}.method")}
+    for key in ("rho_before", "rho_after", "fit_before", "fit_after"):
+        out[key] = c.number_or_null(c.require(value, key, path), f"{path}.{key}")
+    out["iterations"] = c.integer(value.get("iterations", 0), f"{path}.iterations", minimum=0)
+    out["status"] = c.string(value.get("status", ""), f"{path}.status")
+    return out
+
+
+def _check_run(c, run, path):
+    c.object(run, path)
+    c.string(c.require(run, "label", path), f"{path}.label")
+    for key in ("order", "block_rows"):
+        if key in run:
+            c.integer(run[key], f"{path}.{key}", minimum=0)
+    for key in ("status", "message"):
+        if key in run:
+            c.string(run[key], f"{path}.{key}")
+    if "singular_values" in run:
+        run["singular_values"] = c.numbers(run["singular_values"], f"{path}.singular_values", True)
+    if "stage_seconds" in run:
+        stages = c.object(run["stage_seconds"], f"{path}.stage_seconds")
+        for stage, seconds in stages.items():
+            c.number(seconds, f"{path}.stage_seconds.{stage}")
+    if "scores" in run and run["scores"] is not None:
+        c.object(run["scores"], f"{path}.scores")
+    if "samples" in run:
+        c.integer(run["samples"], f"{path}.samples", minimum=1)
+    if "snr_db" in run:
+        run["snr_db"] = c.number_or_null(run["snr_db"], f"{path}.snr_db", "null means no noise")
+    for key in ("poles_true", "poles_estimated"):
+        if key in run:
+            run[key] = _check_points(c, run[key], f"{path}.{key}", 2, "a pole is [re, im]")
+    if "stability" in run:
+        run["stability"] = _check_stability(c, run["stability"], f"{path}.stability")
+
+
+def _check_joint_curve(c, curve, path):
+    c.object(curve, path)
+    c.string(c.require(curve, "joint", path), f"{path}.joint")
+    component = c.string(c.require(curve, "component", path), f"{path}.component")
+    if component not in ("x", "y", "z", "angle"):
+        c.fail(f"{path}.component", '"x", "y", "z" or "angle"', component,
+               "an exp-map component or the rotation angle")
+    captured = c.numbers(c.require(curve, "captured_deg", path), f"{path}.captured_deg", False)
+    model = c.numbers(c.require(curve, "model_deg", path), f"{path}.model_deg", False)
+    if len(model) != len(captured) or not captured:
+        c.fail(f"{path}.model_deg", f"{len(captured)} values (as captured_deg, at least 1)",
+               model, "both curves are sampled on the same frames")
+    curve["captured_deg"], curve["model_deg"] = captured, model
+
+
+def _check_footskate(c, value, path):
+    c.object(value, path)
+    for foot in ("left", "right"):
+        if foot not in value:
+            continue
+        record = c.object(value[foot], f"{path}.{foot}")
+        for key in ("model", "captured", "model_speed_cm_s", "captured_speed_cm_s"):
+            record[key] = c.number_or_null(record.get(key), f"{path}.{foot}.{key}")
+    if not any(foot in value for foot in ("left", "right")):
+        c.fail(path, 'a "left" or "right" foot', value, "footskate is given per foot")
+
+
+def _check_stick_figure(c, value, path):
+    c.object(value, path)
+    names = c.array(c.require(value, "joint_names", path), f"{path}.joint_names")
+    for i, name in enumerate(names):
+        c.string(name, f"{path}.joint_names[{i}]")
+    parents = c.array(c.require(value, "parents", path), f"{path}.parents")
+    if len(parents) != len(names) or not names:
+        c.fail(f"{path}.parents", f"{len(names)} entries (one per joint name, at least 1)",
+               parents, "parents[j] is the index of joint j's parent, -1 for the root")
+    for j, parent in enumerate(parents):
+        c.integer(parent, f"{path}.parents[{j}]", minimum=-1)
+        if parent >= len(names) or parent == j:
+            c.fail(f"{path}.parents[{j}]", f"-1 or a joint index in [0, {len(names)}) other than {j}",
+                   parent, "parents[j] is the index of joint j's parent, -1 for the root")
+    frames = c.array(c.require(value, "frames", path), f"{path}.frames")
+    if not frames:
+        c.fail(f"{path}.frames", "at least one frame", frames, "about 8-12 frames of the walk")
+    for f, frame in enumerate(frames):
+        points = _check_points(c, frame, f"{path}.frames[{f}]", 3, "a joint position is [x, y, z]")
+        if len(points) != len(names):
+            c.fail(f"{path}.frames[{f}]", f"{len(names)} joint positions (one per joint name)",
+                   frame, "each frame lists every joint, in the order of joint_names")
+        frames[f] = points
+
+
+def _check_locomotion(c, value, path):
+    c.object(value, path)
+    if "frame_time_s" in value:
+        dt = c.number(value["frame_time_s"], f"{path}.frame_time_s")
+        if dt <= 0:
+            c.fail(f"{path}.frame_time_s", "a positive number", dt, "seconds per frame")
+    if "joint_curves" in value:
+        for i, curve in enumerate(c.array(value["joint_curves"], f"{path}.joint_curves")):
+            _check_joint_curve(c, curve, f"{path}.joint_curves[{i}]")
+    if "footskate" in value:
+        _check_footskate(c, value["footskate"], f"{path}.footskate")
+    if "stick_figure" in value:
+        _check_stick_figure(c, value["stick_figure"], f"{path}.stick_figure")
+
+
+def _check_implementation(c, impl, path):
+    c.object(impl, path)
+    c.string(c.require(impl, "implementation", path), f"{path}.implementation")
+    c.boolean(c.require(impl, "passed", path), f"{path}.passed")
+    for key in ("message", "stderr"):
+        if key in impl:
+            c.string(impl[key], f"{path}.{key}")
+    if "failures" in impl:
+        for i, line in enumerate(c.array(impl["failures"], f"{path}.failures")):
+            c.string(line, f"{path}.failures[{i}]")
+    if "seconds" in impl:
+        c.number(impl["seconds"], f"{path}.seconds")
+    scores = c.object(impl.get("scores", {}), f"{path}.scores")
+    for name, value in scores.items():
+        c.number_or_null(value, f"{path}.scores.{name}")
+    impl.setdefault("runs", [])
+    for i, run in enumerate(c.array(impl["runs"], f"{path}.runs")):
+        _check_run(c, run, f"{path}.runs[{i}]")
+    plots = c.object(impl.get("plots", {}), f"{path}.plots")
+    if "locomotion" in plots:
+        _check_locomotion(c, plots["locomotion"], f"{path}.plots.locomotion")
+
+
+def _check_case(c, case, path):
+    c.object(case, path)
+    c.string(c.require(case, "name", path), f"{path}.name")
+    c.string(case.setdefault("group", ""), f"{path}.group")
+    c.string(case.setdefault("description", ""), f"{path}.description")
+    c.boolean(c.require(case, "passed", path), f"{path}.passed")
+    for i, t in enumerate(c.array(case.setdefault("thresholds", []), f"{path}.thresholds")):
+        c.object(t, f"{path}.thresholds[{i}]")
+        c.string(c.require(t, "score", f"{path}.thresholds[{i}]"), f"{path}.thresholds[{i}].score")
+        for bound in ("min", "max"):
+            t[bound] = c.number_or_null(t.get(bound), f"{path}.thresholds[{i}].{bound}",
+                                        "an absent bound is null")
+    for i, name in enumerate(c.array(case.setdefault("reported", []), f"{path}.reported")):
+        c.string(name, f"{path}.reported[{i}]")
+    impls = c.array(c.require(case, "implementations", path), f"{path}.implementations")
+    for i, impl in enumerate(impls):
+        _check_implementation(c, impl, f"{path}.implementations[{i}]")
+
+
+def _check_baseline(c, value):
+    """The --baseline comparison (cli/baseline.hpp, BaselineComparison::to_json), or null."""
+    if value is None:
+        return
+    c.object(value, "baseline")
+    c.string(c.require(value, "file", "baseline"), "baseline.file")
+    c.integer(value.setdefault("compared", 0), "baseline.compared", minimum=0)
+    for i, r in enumerate(c.array(value.setdefault("regressions", []), "baseline.regressions")):
+        path = f"baseline.regressions[{i}]"
+        c.object(r, path)
+        for key in ("case", "implementation", "score", "rule"):
+            c.string(c.require(r, key, path), f"{path}.{key}")
+    for i, note in enumerate(c.array(value.setdefault("notes", []), "baseline.notes")):
+        c.string(note, f"baseline.notes[{i}]")
+
+
+def _check_run_info(c, run):
+    c.object(run, "run")
+    for i, impl in enumerate(c.array(run.get("implementations", []), "run.implementations")):
+        c.object(impl, f"run.implementations[{i}]")
+        c.string(c.require(impl, "name", f"run.implementations[{i}]"), f"run.implementations[{i}].name")
+        if impl.get("command") is not None:
+            c.string(impl["command"], f"run.implementations[{i}].command")
+
+
+def validate(results, file):
+    """Checks a parsed results.json in place (nulls in number lists become None) and returns it."""
+    c = _Checker(file)
+    c.object(results, "", "results.json is one JSON object")
+    schema = c.require(results, "schema", "")
+    if schema != SCHEMA_NAME:
+        c.fail("schema", f'"{SCHEMA_NAME}"', schema,
+               "render the results.json that `locoid suite -o OUT` writes")
+    version = c.require(results, "schema_version", "")
+    if not isinstance(version, int) or isinstance(version, bool) or version not in SUPPORTED_VERSIONS:
+        c.fail("schema_version", " or ".join(str(v) for v in SUPPORTED_VERSIONS), version,
+               "this renderer and the suite come from different versions of locoid; "
+               "render with reports/render_report.py of the same checkout")
+    c.object(results.setdefault("machine", {}), "machine")
+    _check_run_info(c, results.setdefault("run", {}))
+    _check_baseline(c, results.setdefault("baseline", None))
+    summary = c.object(c.require(results, "summary", ""), "summary")
+    for key in ("cases", "passed", "failed"):
+        c.integer(c.require(summary, key, "summary"), f"summary.{key}", minimum=0)
+    for i, case in enumerate(c.array(c.require(results, "cases", ""), "cases")):
+        _check_case(c, case, f"cases[{i}]")
+    return results
+
+
+class _NonJsonConstant(ValueError):
+    pass
+
+
+def _reject_constant(name):
+    # Python's json accepts NaN and Infinity, JSON does not; the suite writes null for them.
+    raise _NonJsonConstant(name)
+
+
+def load_results(path):
+    """Reads and validates results.json at `path`; raises ResultsError with one line on bad input."""
+    try:
+        with open(path, "rb") as f:
+            raw = f.read()
+    except FileNotFoundError:
+        raise ResultsError(path, "", "a results.json file", "no such file",
+                           "run `locoid suite -o OUT` first, then render OUT") from None
+    except IsADirectoryError:
+        raise ResultsError(path, "", "a results.json file", "a directory",
+                           "pass the suite's output directory OUT, not OUT/results.json/") from None
+    except OSError as e:
+        raise ResultsError(path, "", "a readable file", e.strerror or str(e),
+                           "check the file's permissions") from None
+    try:
+        results = json.loads(raw.decode("utf-8"), parse_constant=_reject_constant)
+    except UnicodeDecodeError as e:
+        raise ResultsError(path, "", "UTF-8 JSON text", f"a byte that is not UTF-8 at offset {e.start}",
+                           "results.json is written by `locoid suite`; the file may be corrupt") from None
+    except json.JSONDecodeError as e:
+        raise ResultsError(path, f"line {e.lineno} column {e.colno}", "JSON", f"invalid JSON ({e.msg.lower()})",
+                           "the file is truncated or not a results.json; rerun `locoid suite`") from None
+    except _NonJsonConstant as e:
+        raise ResultsError(path, "", "JSON numbers", str(e),
+                           "NaN and Infinity are not JSON; the suite writes null for them") from None
+    return validate(results, path)

@@ -1,0 +1,124 @@
+"""The rendered report in headless Chromium: it loads with every image and no console error, and
+a screenshot is written; the checker itself fails on a page with a broken image or a script error.
+
+Outputs stay in the current directory (ctest runs this in the build tree) for a person to open:
+report-fixture/ and report-quick/ (index.html, plots, screenshot.png).
+
+    LOCOID_EXE=build/cli/locoid /usr/bin/python3 -m unittest test_report_page   # from tests/reports
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPORTS = os.path.join(HERE, "..", "..", "reports")
+sys.path.insert(0, HERE)
+sys.path.insert(0, REPORTS)
+
+import check_page  # noqa: E402
+import render_report  # noqa: E402
+
+# Every plot family of the page; the fixture fills all of them.
+PLOT_FAMILIES = len(render_report.PLOT_FAMILIES)
+# The quick suite lasts ~10 s on an idle 2-core machine; the limit allows for a loaded one.
+SUITE_TIMEOUT_S = 240
+
+
+def fresh_directory(name):
+    path = os.path.abspath(name)
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+    return path
+
+
+def page_images(index):
+    with open(index, encoding="utf-8") as f:
+        text = f.read()
+    parser = check_page._Resources()
+    parser.feed(text)
+    return text, parser.images
+
+
+class Checker(unittest.TestCase):
+    """check_page must fail for real on the two kinds of broken page."""
+
+    def check_copy(self, fixture):
+        with tempfile.TemporaryDirectory(prefix="locoid-bad-page-") as directory:
+            page = os.path.join(directory, fixture)
+            shutil.copy(os.path.join(HERE, "fixtures", fixture), page)
+            return check_page.check(page, os.path.join(directory, "shot.png"))[0]
+
+    def test_catches_a_broken_image(self):
+        problems = self.check_copy("broken_image.html")
+        # Both the static check and Chromium itself must see it.
+        self.assertIn('<img src="plot-that-was-never-written.png">: no such file beside the page',
+                      problems)
+        self.assertIn("image did not load: img plot-that-was-never-written.png", problems)
+
+    def test_catches_a_script_error(self):
+        problems = self.check_copy("script_error.html")
+        self.assertTrue(any(p.startswith("script error: Uncaught ReferenceError") for p in problems),
+                        problems)
+        self.assertTrue(any(p.startswith("console: ") and "Uncaught" in p for p in problems),
+                        problems)
+
+    def test_catches_an_external_resource(self):
+        problems = check_page.static_problems(
+            "page.html", '<link rel="stylesheet" href="https://cdn.example/x.css"><img src="/abs.png">'
+        )
+        self.assertEqual(len(problems), 3, problems)  # the CSS link, the absolute path, no such file
+
+
+class RenderedPages(unittest.TestCase):
+    def render_and_check(self, out_dir, min_images):
+        index = render_report.render(out_dir, os.path.join(out_dir, "results.json"))
+        text, images = page_images(index)
+        self.assertGreaterEqual(len(images), min_images)
+        problems, loaded = check_page.check(index, os.path.join(out_dir, "screenshot.png"))
+        self.assertEqual(problems, [])
+        self.assertEqual(loaded, len(images))
+        self.assertGreater(os.path.getsize(os.path.join(out_dir, "screenshot.png")), 10000)
+        return text
+
+    def test_fixture_report(self):
+        out_dir = fresh_directory("report-fixture")
+        shutil.copy(os.path.join(HERE, "fixtures", "results.json"), out_dir)
+        text = self.render_and_check(out_dir, PLOT_FAMILIES)
+        self.assertNotIn("Not in this run", text)
+        for name in ("exactness/n4-m2-p3", "broken on purpose", "command exited with status 1"):
+            self.assertIn(name, text)
+
+    def test_results_without_optional_sections(self):
+        """Schema version 1 without any optional field: every plot section says so, none fails."""
+        out_dir = fresh_directory("report-minimal")
+        with open(os.path.join(out_dir, "results.json"), "w", encoding="utf-8") as f:
+            f.write('{"schema": "locoid-suite-results", "schema_version": 1, "summary": '
+                    '{"cases": 1, "passed": 0, "failed": 1}, "cases": [{"name": "empty/case", '
+                    '"passed": false, "implementations": [{"implementation": "mine", '
+                    '"passed": false, "message": "crashed"}]}]}')
+        index = render_report.render(out_dir, os.path.join(out_dir, "results.json"))
+        text, images = page_images(index)
+        self.assertEqual(images, [])
+        self.assertEqual(text.count("Not in this run:"), PLOT_FAMILIES)
+
+    @unittest.skipUnless(os.environ.get("LOCOID_EXE"), "LOCOID_EXE (the locoid executable) not set")
+    def test_quick_suite_report(self):
+        out_dir = fresh_directory("report-quick")
+        suite = subprocess.run(
+            [os.environ["LOCOID_EXE"], "suite", "--quick", "-o", out_dir],
+            capture_output=True, text=True, timeout=SUITE_TIMEOUT_S,
+            env=dict(os.environ, OPENBLAS_NUM_THREADS="1"),
+        )
+        # Exit code 1 is a case that missed a threshold: the report must show it, not fail.
+        self.assertIn(suite.returncode, (0, 1), suite.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(out_dir, "results.json")), suite.stderr)
+        # Singular values and stage times are in every suite run.
+        self.render_and_check(out_dir, 2)
+
+
+if __name__ == "__main__":
+    unittest.main()

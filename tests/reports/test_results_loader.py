@@ -1,0 +1,231 @@
+"""The results.json loader's error messages: one line naming the file, the field, what was
+expected, what was found, and a hint; and render_report.py's exit code and stderr on bad input."""
+
+import copy
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPORTS = os.path.join(HERE, "..", "..", "reports")
+sys.path.insert(0, REPORTS)
+
+from results_loader import ResultsError, load_results, validate  # noqa: E402
+
+FIXTURE = os.path.join(HERE, "fixtures", "results.json")
+
+
+def fixture():
+    with open(FIXTURE, encoding="utf-8") as f:
+        return json.load(f)
+
+
+class LoaderErrors(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory(prefix="locoid-loader-test-")
+        self.path = os.path.join(self.dir.name, "results.json")
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def write(self, text):
+        with open(self.path, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    def error_of(self, results):
+        """The message validate() gives for `results`, checked to be one line with a hint."""
+        with self.assertRaises(ResultsError) as caught:
+            validate(results, "r.json")
+        message = str(caught.exception)
+        self.assertNotIn("\n", message)
+        self.assertTrue(message.startswith("r.json: "), message)
+        self.assertIn("(hint: ", message)
+        return message
+
+    def test_fixture_is_valid(self):
+        results = load_results(FIXTURE)
+        self.assertEqual(results["schema_version"], 2)
+        self.assertEqual(len(results["cases"]), results["summary"]["cases"])
+
+    def test_missing_file(self):
+        with self.assertRaises(ResultsError) as caught:
+            load_results(os.path.join(self.dir.name, "absent.json"))
+        message = str(caught.exception)
+        self.assertIn("absent.json: expected a results.json file, found no such file", message)
+        self.assertIn("locoid suite -o OUT", message)
+
+    def test_directory(self):
+        with self.assertRaises(ResultsError) as caught:
+            load_results(self.dir.name)
+        self.assertIn("found a directory", str(caught.exception))
+
+    def test_truncated_json_names_line_and_column(self):
+        self.write('{"schema": "locoid-suite-results",\n "cases": [')
+        with self.assertRaises(ResultsError) as caught:
+            load_results(self.path)
+        message = str(caught.exception)
+        self.assertIn(f"{self.path}: line 2 column 12: expected JSON, found ", message)
+        self.assertIn("truncated", message)
+
+    def test_nan_literal_is_not_json(self):
+        self.write('{"schema": NaN}')
+        with self.assertRaises(ResultsError) as caught:
+            load_results(self.path)
+        self.assertIn("expected JSON numbers, found NaN", str(caught.exception))
+
+    def test_not_utf8(self):
+        with open(self.path, "wb") as f:
+            f.write(b'{"schema": "\xff"}')
+        with self.assertRaises(ResultsError) as caught:
+            load_results(self.path)
+        self.assertIn("expected UTF-8 JSON text, found a byte that is not UTF-8 at offset 12",
+                      str(caught.exception))
+
+    def test_not_an_object(self):
+        self.assertIn("expected an object, found an array of 0 items", self.error_of([]))
+
+    def test_wrong_schema_name(self):
+        results = fixture()
+        results["schema"] = "google-benchmark"
+        self.assertIn('schema: expected "locoid-suite-results", found "google-benchmark"',
+                      self.error_of(results))
+
+    def test_wrong_schema_version(self):
+        results = fixture()
+        results["schema_version"] = 99
+        message = self.error_of(results)
+        self.assertIn("schema_version: expected 1 or 2, found 99", message)
+        self.assertIn("same checkout", message)
+
+    def test_version_as_string(self):
+        results = fixture()
+        results["schema_version"] = "2"
+        self.assertIn('schema_version: expected 1 or 2, found "2"', self.error_of(results))
+
+    def test_missing_required_field(self):
+        results = fixture()
+        del results["summary"]["failed"]
+        self.assertIn("summary.failed: expected this field, found nothing", self.error_of(results))
+
+    def test_deep_path_of_a_wrong_number(self):
+        results = fixture()
+        results["cases"][1]["implementations"][0]["runs"][2]["singular_values"][3] = "big"
+        self.assertIn(
+            'cases[1].implementations[0].runs[2].singular_values[3]: expected a number or null, '
+            'found "big"',
+            self.error_of(results),
+        )
+
+    def test_boolean_is_not_an_order(self):
+        results = fixture()
+        results["cases"][0]["implementations"][0]["runs"][0]["order"] = True
+        self.assertIn("runs[0].order: expected an integer, found true", self.error_of(results))
+
+    def test_pole_shape(self):
+        results = fixture()
+        results["cases"][0]["implementations"][0]["runs"][0]["poles_estimated"][1] = [0.5]
+        self.assertIn("poles_estimated[1]: expected [re, im], found an array of 1 items",
+                      self.error_of(results))
+
+    def test_stability_record_needs_rho(self):
+        results = fixture()
+        del results["cases"][2]["implementations"][0]["runs"][1]["stability"]["rho_after"]
+        self.assertIn("runs[1].stability.rho_after: expected this field", self.error_of(results))
+
+    def test_joint_curves_of_unequal_length(self):
+        results = fixture()
+        loco = results["cases"][3]["implementations"][0]["plots"]["locomotion"]
+        loco["joint_curves"][2]["model_deg"].pop()
+        message = self.error_of(results)
+        self.assertIn("plots.locomotion.joint_curves[2].model_deg: expected 60 values", message)
+        self.assertIn("same frames", message)
+
+    def test_joint_curve_component(self):
+        results = fixture()
+        loco = results["cases"][3]["implementations"][0]["plots"]["locomotion"]
+        loco["joint_curves"][0]["component"] = "w"
+        self.assertIn('component: expected "x", "y", "z" or "angle", found "w"',
+                      self.error_of(results))
+
+    def test_stick_figure_frame_with_a_joint_missing(self):
+        results = fixture()
+        sketch = results["cases"][3]["implementations"][0]["plots"]["locomotion"]["stick_figure"]
+        sketch["frames"][4].pop()
+        self.assertIn("stick_figure.frames[4]: expected 8 joint positions", self.error_of(results))
+
+    def test_stick_figure_parent_out_of_range(self):
+        results = fixture()
+        sketch = results["cases"][3]["implementations"][0]["plots"]["locomotion"]["stick_figure"]
+        sketch["parents"][3] = 8
+        self.assertIn("stick_figure.parents[3]: expected -1 or a joint index in [0, 8) other than 3",
+                      self.error_of(results))
+
+    def test_footskate_without_feet(self):
+        results = fixture()
+        results["cases"][3]["implementations"][0]["plots"]["locomotion"]["footskate"] = {}
+        self.assertIn('footskate: expected a "left" or "right" foot', self.error_of(results))
+
+    def test_optional_sections_may_be_absent(self):
+        results = fixture()
+        for case in results["cases"]:
+            for impl in case["implementations"]:
+                impl.pop("plots", None)
+                impl.pop("stderr", None)
+                for run in impl["runs"]:
+                    for key in ("samples", "snr_db", "poles_true", "poles_estimated", "stability"):
+                        run.pop(key, None)
+        results["schema_version"] = 1
+        validate(copy.deepcopy(results), "r.json")
+
+
+class RenderCommandErrors(unittest.TestCase):
+    """render_report.py: one stderr line `render_report: error: ...`, exit code 1, no page."""
+
+    def run_renderer(self, out_dir):
+        return subprocess.run(
+            [sys.executable, os.path.join(REPORTS, "render_report.py"), out_dir],
+            capture_output=True, text=True, timeout=120,
+        )
+
+    def assert_one_error_line(self, result, *fragments):
+        self.assertEqual(result.returncode, 1, result.stderr)
+        self.assertEqual(result.stdout, "")
+        lines = result.stderr.splitlines()
+        self.assertEqual(len(lines), 1, result.stderr)
+        self.assertTrue(lines[0].startswith("render_report: error: "), lines[0])
+        for fragment in fragments:
+            self.assertIn(fragment, lines[0])
+
+    def test_missing_results(self):
+        with tempfile.TemporaryDirectory() as out:
+            result = self.run_renderer(out)
+            self.assert_one_error_line(result, "results.json: expected a results.json file",
+                                       "no such file")
+            self.assertFalse(os.path.exists(os.path.join(out, "index.html")))
+
+    def test_missing_directory(self):
+        with tempfile.TemporaryDirectory() as parent:
+            result = self.run_renderer(os.path.join(parent, "nope"))
+            self.assert_one_error_line(result, "nope: expected a directory", "found nothing")
+
+    def test_bad_schema_leaves_an_old_page_untouched(self):
+        with tempfile.TemporaryDirectory() as out:
+            index = os.path.join(out, "index.html")
+            with open(index, "w") as f:
+                f.write("previous page")
+            results = fixture()
+            results["schema"] = "something-else"
+            with open(os.path.join(out, "results.json"), "w") as f:
+                json.dump(results, f)
+            result = self.run_renderer(out)
+            self.assert_one_error_line(result, 'schema: expected "locoid-suite-results"')
+            with open(index) as f:
+                self.assertEqual(f.read(), "previous page")
+            self.assertEqual(sorted(os.listdir(out)), ["index.html", "results.json"])
+
+
+if __name__ == "__main__":
+    unittest.main()
