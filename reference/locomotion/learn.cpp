@@ -1,0 +1,182 @@
+#include "reference/locomotion/learn.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/lowpass.hpp"
+#include "reference/skeleton/motion_ops.hpp"
+
+namespace locoid {
+namespace {
+
+// Step frequencies of walking (about 1.6-2.2 Hz) lie well inside this band.
+constexpr double kStepBandMinHz = 1.0;
+constexpr double kStepBandMaxHz = 3.5;
+
+void check_same_layout(const Skeleton& first, const Capture& c, const std::string& first_name) {
+  const Skeleton& s = c.skeleton;
+  const std::string hint = "every training capture must use one skeleton (" + first_name + "'s)";
+  if (s.size() != first.size())
+    throw std::invalid_argument("learn: " + c.name + ": expected " + std::to_string(first.size()) +
+                                " joints (as " + first_name + "), got " + std::to_string(s.size()) +
+                                " (hint: " + hint + ")");
+  for (int j = 0; j < s.size(); ++j) {
+    const Joint& a = first.joint(j);
+    const Joint& b = s.joint(j);
+    if (a.name != b.name || a.parent != b.parent || a.channels != b.channels)
+      throw std::invalid_argument("learn: " + c.name + ": joint " + std::to_string(j) +
+                                  ": expected '" + a.name + "' with the parent and channels of " +
+                                  first_name + ", got '" + b.name + "'" +
+                                  (a.name == b.name ? " with another parent or channel list" : "") +
+                                  " (hint: " + hint + ")");
+  }
+}
+
+SubModel identify_sub_model(SubModelId id,
+                            const std::vector<Experiment>& experiments,
+                            const LearnOptions& options,
+                            double frame_time_s) {
+  const std::size_t k = static_cast<std::size_t>(id);
+  IdentifyOptions o;
+  o.order = options.orders[k];
+  o.block_rows = options.block_rows[k];
+  o.remove_operating_point = true;
+  if (id != SubModelId::kPreprocessing)
+    o.stability_margin = 1.0 - std::exp(-frame_time_s / options.state_memory_s);
+  const Eigen::Index s = o.block_rows > 0 ? o.block_rows : block_rows_default(experiments, o.order);
+  for (std::size_t j = 0; j < experiments.size(); ++j)
+    if (experiments[j].samples() < 2 * s)
+      throw std::invalid_argument(
+          std::string("learn: ") + to_string(id) + ": capture " + std::to_string(j) + " has " +
+          std::to_string(experiments[j].samples()) + " frames, expected at least 2 s = " +
+          std::to_string(2 * s) + " (s = " + std::to_string(s) +
+          " block rows) (hint: lower --orders or --block-rows, or leave the short capture out)");
+  IdentifyResult r;
+  try {
+    r = identify(experiments, o);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("learn: ") + to_string(id) + ": " + e.what());
+  }
+  SubModel m;
+  m.model = std::move(r.model);
+  m.operating_point = std::move(r.operating_point);
+  m.x0 = std::move(r.x0);
+  m.singular_values = std::move(r.singular_values);
+  m.block_rows = r.block_rows;
+  m.status = to_string(r.status);
+  m.message = r.message;
+  return m;
+}
+
+double mean_horizontal_speed(const Eigen::Matrix3Xd& smooth, double frame_time_s) {
+  if (smooth.cols() < 2) return 0;
+  double length = 0;
+  for (Eigen::Index t = 1; t < smooth.cols(); ++t)
+    length += std::hypot(smooth(0, t) - smooth(0, t - 1), smooth(2, t) - smooth(2, t - 1));
+  return length / (frame_time_s * static_cast<double>(smooth.cols() - 1));
+}
+
+}  // namespace
+
+std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& g,
+                                                             int lower_neck,
+                                                             double frame_time_s) {
+  const Eigen::Index N = g.pelvis_position.cols();
+  const Eigen::MatrixXd& spine = g.chains[static_cast<std::size_t>(Chain::kSpine)];
+  const Eigen::MatrixXd neck = spine.middleRows(3 * lower_neck, 3);
+  return {Experiment{Eigen::MatrixXd(0, N), g.path.zigzag_local},
+          Experiment{pelvis_motion_inputs(g.pelvis_position, g.path.heading_rad, frame_time_s),
+                     g.pelvis_rotation},
+          Experiment{g.pelvis_rotation, g.chains[0]},
+          Experiment{g.pelvis_rotation, g.chains[1]},
+          Experiment{g.pelvis_rotation, spine},
+          Experiment{neck, g.chains[3]},
+          Experiment{neck, g.chains[4]}};
+}
+
+LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnOptions& options) {
+  if (input.empty()) throw std::invalid_argument("learn: expected at least one capture, got none");
+  if (!(options.state_memory_s > 0 && std::isfinite(options.state_memory_s)))
+    throw std::invalid_argument("learn: expected a state memory > 0 s, got " +
+                                std::to_string(options.state_memory_s));
+  if (!(options.frame_time_s >= 0 && std::isfinite(options.frame_time_s)))
+    throw std::invalid_argument("learn: expected a frame time >= 0, got " +
+                                std::to_string(options.frame_time_s));
+  std::vector<Capture> captures = input;
+  for (Capture& c : captures) {
+    check_same_layout(captures.front().skeleton, c, captures.front().name);
+    if (options.frame_time_s > 0) c.motion = resample(c.skeleton, c.motion, options.frame_time_s);
+    if (std::abs(c.motion.frame_time_s - captures.front().motion.frame_time_s) > 1e-9)
+      throw std::invalid_argument(
+          "learn: " + c.name + ": expected the frame time of " + captures.front().name + " (" +
+          std::to_string(captures.front().motion.frame_time_s) + " s), got " +
+          std::to_string(c.motion.frame_time_s) + " s (hint: resample all with --fps)");
+  }
+  LocomotionModel model;
+  const Capture& first = captures.front();
+  model.skeleton = first.skeleton;
+  model.chains = assign_chains(first.skeleton, &first.motion);
+  check_drivable(model.skeleton, model.chains, "learn: " + first.name);
+  model.lower_neck = lower_neck_position(model.skeleton, model.chains);
+  const UnitsEstimate units = estimate_units(first.skeleton, first.motion, model.chains);
+  model.meters_per_unit = units.meters_per_unit;
+  model.unit = units.unit;
+  model.frame_time_s = first.motion.frame_time_s;
+
+  // Step frequency from the pelvis bob (the vertical oscillation is at the step frequency).
+  std::vector<Eigen::VectorXd> heights;
+  for (const Capture& c : captures) {
+    Eigen::VectorXd h(c.motion.frames());
+    for (int t = 0; t < c.motion.frames(); ++t)
+      h(t) = forward_kinematics(c.skeleton, c.motion, t)
+                 .world_p[static_cast<std::size_t>(model.chains.pelvis)]
+                 .y();
+    if (h.size() < 4)
+      throw std::invalid_argument("learn: " + c.name + ": expected a walk of many frames, got " +
+                                  std::to_string(h.size()));
+    heights.push_back(std::move(h));
+  }
+  const double max_hz = std::min(kStepBandMaxHz, 0.45 / model.frame_time_s);
+  model.step_frequency_hz =
+      dominant_frequency_hz(heights, model.frame_time_s, kStepBandMinHz, max_hz);
+  model.cutoff_hz = kCutoffPerStepFrequency * model.step_frequency_hz;
+
+  std::array<std::vector<Experiment>, kSubModelCount> experiments;
+  model.template_frame = Eigen::VectorXd::Zero(model.skeleton.channel_count());
+  double frames = 0, height_sum = 0, speed_sum = 0;
+  for (const Capture& c : captures) {
+    const GaitSignals g = extract_gait_signals(c.skeleton,
+                                               model.chains,
+                                               c.motion,
+                                               model.meters_per_unit,
+                                               model.cutoff_hz,
+                                               "learn: " + c.name);
+    const Eigen::Index N = c.motion.frames();
+    std::array<Experiment, kSubModelCount> e =
+        sub_model_experiments(g, model.lower_neck, model.frame_time_s);
+    for (std::size_t k = 0; k < kSubModelCount; ++k) experiments[k].push_back(std::move(e[k]));
+    TrainingTrial trial;
+    trial.name = c.name;
+    trial.speed_m_s = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
+    trial.zigzag_local = g.path.zigzag_local;
+    trial.pelvis_rotation = g.pelvis_rotation;
+    trial.chains = g.chains;
+    model.trials.push_back(std::move(trial));
+    model.template_frame += c.motion.values.colwise().sum().transpose();
+    frames += static_cast<double>(N);
+    height_sum += g.path.smooth.row(1).sum();
+    speed_sum += model.trials.back().speed_m_s;
+  }
+  model.template_frame /= frames;
+  model.pelvis_height_m = height_sum / frames;
+  model.mean_speed_m_s = speed_sum / static_cast<double>(captures.size());
+  for (std::size_t k = 0; k < kSubModelCount; ++k)
+    model.models[k] =
+        identify_sub_model(static_cast<SubModelId>(k), experiments[k], options, model.frame_time_s);
+  validate_locomotion_model(model);
+  return model;
+}
+
+}  // namespace locoid

@@ -1,0 +1,66 @@
+/// @file
+/// Learning the locomotion model from motion captures (Suleiman et al., section IV; DESIGN.md
+/// 2.6): the preprocessing split and its output-only model, PS and S1..S5, each identified by
+/// multi-dataset PO-MOESP over all captures (one experiment per capture).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
+
+namespace locoid {
+
+/// One training capture.
+struct Capture {
+  std::string name;  ///< for messages and the baselines (e.g. the file name)
+  Skeleton skeleton;
+  Motion motion;
+};
+
+struct LearnOptions {
+  /// preprocessing, PS, S1..S5 (the paper's orders by default).
+  std::array<Eigen::Index, kSubModelCount> orders = kPaperOrders;
+  /// Block rows s per sub-model; 0 takes identify's default (s = 2n).
+  std::array<Eigen::Index, kSubModelCount> block_rows = {0, 0, 0, 0, 0, 0, 0};
+  /// Resample every capture to this frame time first (0 keeps the captures' own, which must
+  /// then agree).
+  double frame_time_s = 0;
+  /// PS and S1..S5 are identified with rho(A) <= exp(-frame time / state_memory_s): their free
+  /// response decays by e within this time (0.15 s: rho <= 0.80 at 30 fps). Why: with the
+  /// stability step's usual margin (rho up to 0.999) the marginally stable modes replay each
+  /// training capture's periodic gait from its own initial state, and the identified models all
+  /// but ignore their input (on the Bandai walks, started from x0 = 0 they stay near the mean
+  /// pose, from another trial's x0 they are off by 30-100 degrees). A short memory makes the gait
+  /// follow the pelvis, as the cascade intends (docs/locomotion.md has the measurements).
+  double state_memory_s = 0.15;
+};
+
+/// The input and output signals of each sub-model for one capture (its experiment in the
+/// multi-dataset identification), in SubModelId order; see learn_locomotion.
+std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& signals,
+                                                             int lower_neck,
+                                                             double frame_time_s);
+
+/// Learns the model.
+///  1. Every capture is resampled (options.frame_time_s) and must have the first capture's
+///     skeleton layout (joint names, parents, channels) and frame time.
+///  2. The chains and the length unit come from the first capture (assign_chains,
+///     estimate_units); check_drivable must pass.
+///  3. The step frequency is the dominant frequency in [1, 3.5] Hz of all pelvis heights; the
+///     preprocessing cutoff is kCutoffPerStepFrequency of it.
+///  4. Signals (extract_gait_signals) and the seven identifications, each with the operating
+///     point removed and stored, stability enforced for PS and S1..S5 (identify's default for
+///     m >= 1; the output-only model is left as identified, eq. 20):
+///       preprocessing: y = X_tilde in the heading frame (m = 0);
+///       PS: u = pelvis velocity in the heading frame and height, y = pelvis exp-map without
+///       heading; S1, S2, S3: u = the pelvis exp-map, y = the exp-maps of the legs and the spine;
+///       S4, S5: u = the lower-neck exp-map (an output of S3), y = the exp-maps of the arms.
+/// Throws std::invalid_argument (naming the capture) for no captures, mismatched layouts or frame
+/// times, a skeleton that cannot be driven, a capture that does not walk, or captures too short
+/// for the block rows.
+LocomotionModel learn_locomotion(const std::vector<Capture>& captures, const LearnOptions& options);
+
+}  // namespace locoid

@@ -1,0 +1,129 @@
+#include "reference/locomotion/synthesis.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "reference/ident/initial_state.hpp"
+#include "reference/locomotion/learn.hpp"
+
+namespace locoid {
+namespace {
+
+// y = G(u - u_mean) + y_mean from x0.
+Eigen::MatrixXd run(const SubModel& s,
+                    const Eigen::Ref<const Eigen::MatrixXd>& u,
+                    const Eigen::VectorXd& x0) {
+  const Eigen::MatrixXd centred = u.colwise() - s.operating_point.u_mean;
+  Eigen::MatrixXd y = simulate(s.model, centred, x0);
+  y.colwise() += s.operating_point.y_mean;
+  return y;
+}
+
+void check_states(const LocomotionModel& model, const InitialStates& x0) {
+  for (std::size_t k = 0; k < kSubModelCount; ++k)
+    if (x0.x0[k].size() != model.models[k].model.states())
+      throw std::invalid_argument(std::string("walk: initial state of ") +
+                                  to_string(static_cast<SubModelId>(k)) + ": expected " +
+                                  std::to_string(model.models[k].model.states()) +
+                                  " entries, got " + std::to_string(x0.x0[k].size()));
+}
+
+}  // namespace
+
+InitialStates nearest_trial_initial_states(const LocomotionModel& model,
+                                           double speed_m_s,
+                                           std::size_t* trial) {
+  std::size_t best = 0;
+  double best_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < model.trials.size(); ++j) {
+    const double gap = std::abs(model.trials[j].speed_m_s - speed_m_s);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = j;
+    }
+  }
+  InitialStates x0;
+  for (std::size_t k = 0; k < kSubModelCount; ++k) x0.x0[k] = model.models[k].x0.at(best);
+  if (trial != nullptr) *trial = best;
+  return x0;
+}
+
+InitialStates start_pose_initial_states(const LocomotionModel& model, const GaitSignals& clip) {
+  const std::array<Experiment, kSubModelCount> data =
+      sub_model_experiments(clip, model.lower_neck, model.frame_time_s);
+  InitialStates x0;
+  for (std::size_t k = 0; k < kSubModelCount; ++k) {
+    const SubModel& s = model.models[k];
+    if (data[k].samples() < s.block_rows)
+      throw std::invalid_argument(
+          std::string("walk: start pose: ") + to_string(static_cast<SubModelId>(k)) +
+          " needs s = " + std::to_string(s.block_rows) + " frames for eq. (16), the clip has " +
+          std::to_string(data[k].samples()) +
+          " (hint: give a start clip of at least that many frames)");
+    Experiment centred{data[k].u.colwise() - s.operating_point.u_mean,
+                       data[k].y.colwise() - s.operating_point.y_mean};
+    x0.x0[k] = initial_state_eq16(s.model, centred, s.block_rows).x0;
+  }
+  return x0;
+}
+
+Walk walk_from_pelvis(const LocomotionModel& model,
+                      const Eigen::Matrix3Xd& pelvis_position,
+                      const Eigen::VectorXd& heading_rad,
+                      const InitialStates& x0) {
+  check_states(model, x0);
+  if (heading_rad.size() != pelvis_position.cols())
+    throw std::invalid_argument("walk: expected one heading per pelvis position (" +
+                                std::to_string(pelvis_position.cols()) + "), got " +
+                                std::to_string(heading_rad.size()));
+  const auto x = [&x0](SubModelId id) { return x0.x0[static_cast<std::size_t>(id)]; };
+  Walk w;
+  w.pelvis_position = pelvis_position;
+  w.heading_rad = heading_rad;
+  w.pelvis_rotation = run(model.sub(SubModelId::kPs),
+                          pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s),
+                          x(SubModelId::kPs));
+  w.chains[0] = run(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
+  w.chains[1] = run(model.sub(SubModelId::kS2), w.pelvis_rotation, x(SubModelId::kS2));
+  w.chains[2] = run(model.sub(SubModelId::kS3), w.pelvis_rotation, x(SubModelId::kS3));
+  const Eigen::MatrixXd neck = w.chains[2].middleRows(3 * model.lower_neck, 3);
+  w.chains[3] = run(model.sub(SubModelId::kS4), neck, x(SubModelId::kS4));
+  w.chains[4] = run(model.sub(SubModelId::kS5), neck, x(SubModelId::kS5));
+  return w;
+}
+
+Walk walk_along_smooth_path(const LocomotionModel& model,
+                            const Eigen::Matrix3Xd& smooth_path,
+                            const Eigen::VectorXd& heading_rad,
+                            const InitialStates& x0) {
+  check_states(model, x0);
+  if (heading_rad.size() != smooth_path.cols())
+    throw std::invalid_argument("walk: expected one heading per path point (" +
+                                std::to_string(smooth_path.cols()) + "), got " +
+                                std::to_string(heading_rad.size()));
+  const SubModel& pre = model.sub(SubModelId::kPreprocessing);
+  // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
+  Eigen::MatrixXd zigzag = simulate_free(
+      pre.model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], smooth_path.cols());
+  zigzag.colwise() += pre.operating_point.y_mean;
+  Eigen::Matrix3Xd X(3, smooth_path.cols());
+  for (Eigen::Index t = 0; t < X.cols(); ++t)
+    X.col(t) = smooth_path.col(t) + heading_rotation(heading_rad(t)) * zigzag.col(t);
+  return walk_from_pelvis(model, X, heading_rad, x0);
+}
+
+Motion walk_motion(const LocomotionModel& model, const Walk& walk) {
+  return compose_motion(model.skeleton,
+                        model.chains,
+                        model.template_frame,
+                        model.meters_per_unit,
+                        model.frame_time_s,
+                        walk.pelvis_position,
+                        walk.heading_rad,
+                        walk.pelvis_rotation,
+                        walk.chains);
+}
+
+}  // namespace locoid

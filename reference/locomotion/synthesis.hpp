@@ -1,0 +1,58 @@
+/// @file
+/// Synthesis with a learned locomotion model (Suleiman et al., section IV, Figs. 3 and 4): the
+/// cascade preprocessing -> PS -> S1, S2, S3 -> (lower neck) -> S4, S5, run frame by frame as
+/// a few small matrix-vector products, and the result as a motion on the learned skeleton.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
+
+namespace locoid {
+
+/// One initial state per sub-model (indexed by SubModelId).
+struct InitialStates {
+  std::array<Eigen::VectorXd, kSubModelCount> x0;
+};
+
+/// The documented default when no start pose is given: the identified initial states (all
+/// seven, so their gait phases agree) of the training trial whose speed is nearest `speed_m_s`.
+/// Also returns that trial's index through `trial` when not null.
+InitialStates nearest_trial_initial_states(const LocomotionModel& model,
+                                           double speed_m_s,
+                                           std::size_t* trial = nullptr);
+
+/// The paper's eq. (16) for every sub-model, from the first s frames (s: that sub-model's block
+/// rows) of a reference clip on the learned skeleton (its signals by extract_gait_signals).
+/// Throws std::invalid_argument if the clip is shorter than the largest s.
+InitialStates start_pose_initial_states(const LocomotionModel& model, const GaitSignals& clip);
+
+/// A synthesized walk: everything compose_motion needs.
+struct Walk {
+  Eigen::Matrix3Xd pelvis_position;  ///< X, world metres
+  Eigen::VectorXd heading_rad;
+  Eigen::Matrix3Xd pelvis_rotation;       ///< PS output: exp-map without heading
+  std::array<Eigen::MatrixXd, 5> chains;  ///< S1..S5 outputs
+};
+
+/// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
+/// drive PS and S1..S5; no preprocessing.
+Walk walk_from_pelvis(const LocomotionModel& model,
+                      const Eigen::Matrix3Xd& pelvis_position,
+                      const Eigen::VectorXd& heading_rad,
+                      const InitialStates& x0);
+
+/// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
+/// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then
+/// walk_from_pelvis.
+Walk walk_along_smooth_path(const LocomotionModel& model,
+                            const Eigen::Matrix3Xd& smooth_path,
+                            const Eigen::VectorXd& heading_rad,
+                            const InitialStates& x0);
+
+/// The walk as a motion on the model's skeleton (compose_motion with the template frame).
+Motion walk_motion(const LocomotionModel& model, const Walk& walk);
+
+}  // namespace locoid
