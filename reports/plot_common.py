@@ -11,6 +11,7 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display: files only (and no Tk import, which is slow)
 import matplotlib.pyplot as plt  # noqa: E402  (after use())
+from matplotlib.ticker import LogLocator, NullLocator  # noqa: E402
 
 # One figure per plot family, never one per run: a family with more panels shows the first
 # MAX_PANELS and says so, which keeps a full-suite render to a few seconds.
@@ -84,12 +85,34 @@ def bounded(items, what):
     return items[:MAX_PANELS], f"The first {MAX_PANELS} of {len(items)} {what} are shown."
 
 
-def panel_grid(count, columns, panel_width, panel_height):
-    """A figure with `count` panels in rows of `columns`; unused cells are hidden."""
+@dataclass
+class Margins:
+    """Space around and between the panels of a grid, in inches (room for labels and titles)."""
+
+    left: float = 0.6
+    right: float = 0.15
+    bottom: float = 0.45
+    top: float = 0.45
+    between_x: float = 0.65
+    between_y: float = 0.8
+
+
+def panel_grid(count, columns, panel_width, panel_height, margins=Margins()):
+    """A figure with `count` panels (axes of panel_width x panel_height inches) in rows of
+    `columns`; unused cells are hidden. The margins are fixed rather than found by tight_layout,
+    which would lay out every tick label of every panel once more (a third of the drawing time)."""
     columns = max(1, min(columns, count))
     rows = math.ceil(count / columns)
-    fig, axes = plt.subplots(
-        rows, columns, figsize=(panel_width * columns, panel_height * rows), squeeze=False
+    width = margins.left + margins.right + columns * panel_width + (columns - 1) * margins.between_x
+    height = margins.bottom + margins.top + rows * panel_height + (rows - 1) * margins.between_y
+    fig, axes = plt.subplots(rows, columns, figsize=(width, height), squeeze=False)
+    fig.subplots_adjust(
+        left=margins.left / width,
+        right=1 - margins.right / width,
+        bottom=margins.bottom / height,
+        top=1 - margins.top / height,
+        wspace=margins.between_x / panel_width,
+        hspace=margins.between_y / panel_height,
     )
     flat = [ax for row in axes for ax in row]
     for ax in flat[count:]:
@@ -97,9 +120,18 @@ def panel_grid(count, columns, panel_width, panel_height):
     return fig, flat[:count]
 
 
+def log_scale(ax, x=False, y=True):
+    """Log axes with a few major ticks and no minor ones: matplotlib's default minor ticks on log
+    axes cost most of the drawing time of a grid of small panels."""
+    for use, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
+        if use:
+            set_scale("log")
+            axis.set_major_locator(LogLocator(numticks=6))
+            axis.set_minor_locator(NullLocator())
+
+
 def save_figure(fig, out_dir, name):
     """Writes `fig` as OUT/name (PNG) through a temporary file and a rename; returns name."""
-    fig.tight_layout()
     fd, temp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out_dir)
     try:
         with os.fdopen(fd, "wb") as f:

@@ -6,7 +6,15 @@ from collections import defaultdict
 
 import numpy as np
 
-from plot_common import PlotSection, absent, bounded, panel_grid, save_figure, short_case_name
+from plot_common import (
+    PlotSection,
+    absent,
+    bounded,
+    log_scale,
+    panel_grid,
+    save_figure,
+    short_case_name,
+)
 
 ANCHOR, TITLE = "consistency", "Markov error against N"
 SHOWS = (
@@ -42,21 +50,22 @@ def render(results, out_dir, colors):
         return absent(ANCHOR, TITLE, SHOWS,
                       'no case has runs with "samples" at two or more N and a Markov error')
     panels, note = bounded(panels, "cases")
-    fig, axes = panel_grid(len(panels), 3, 3.4, 2.6)
+    fig, axes = panel_grid(len(panels), 3, 3.0, 2.1)
     for ax, (case, sweeps) in zip(axes, panels):
         anchor = None
         for name, by_n in sweeps:
             ns = sorted(by_n)
             for n in ns:
-                ax.loglog([n] * len(by_n[n]), by_n[n], ".", color=colors(name), alpha=0.5, ms=4)
+                ax.plot([n] * len(by_n[n]), by_n[n], ".", color=colors(name), alpha=0.5, ms=4)
             mean = [math.exp(np.mean(np.log(by_n[n]))) for n in ns]
             slope = np.polyfit(np.log10(ns), np.log10(mean), 1)[0]
-            ax.loglog(ns, mean, "o-", color=colors(name), ms=4, lw=1.2,
+            ax.plot(ns, mean, "o-", color=colors(name), ms=4, lw=1.2,
                       label=f"{name} (fitted slope {slope:.2f})")
             anchor = anchor or (ns, mean[0])
         ns, start = anchor
         reference = [start * math.sqrt(ns[0] / n) for n in ns]
-        ax.loglog(ns, reference, "--", color="0.5", lw=1, label="slope -1/2")
+        ax.plot(ns, reference, "--", color="0.5", lw=1, label="slope -1/2")
+        log_scale(ax, x=True)
         ax.set_title(short_case_name(case["name"], 48))
         ax.set_xlabel("N (samples per experiment)")
         ax.set_ylabel("Markov relative error")

@@ -4,6 +4,7 @@ plots.locomotion.footskate of each locomotion result."""
 import numpy as np
 
 from plot_common import (
+    Margins,
     PlotSection,
     absent,
     bounded,
@@ -32,7 +33,7 @@ def render(results, out_dir, colors):
     entries, note = bounded(entries, "locomotion results")
     groups = [(case, impl, foot, loco["footskate"][foot])
               for case, impl, loco in entries for foot in FEET if foot in loco["footskate"]]
-    fig, axes = panel_grid(2, 2, max(3.2, 1.1 * len(groups) + 1.0), 3.0)
+    fig, axes = panel_grid(2, 2, max(2.6, 1.0 * len(groups)), 2.2, Margins(bottom=0.75, top=0.2))
     x = np.arange(len(groups))
     for ax, (model_key, captured_key, ylabel) in zip(axes, QUANTITIES):
         labelled = set()

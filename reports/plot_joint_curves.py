@@ -24,7 +24,7 @@ def render(results, out_dir, colors):
     columns = min(MAX_CURVES, max(len(loco["joint_curves"]) for _, _, loco in entries))
     if any(len(loco["joint_curves"]) > MAX_CURVES for _, _, loco in entries):
         notes.append(f"At most {MAX_CURVES} curves per result are shown.")
-    fig, axes = panel_grid(len(entries) * columns, columns, 2.6, 2.0)
+    fig, axes = panel_grid(len(entries) * columns, columns, 2.2, 1.5)
     for row, (case, impl, loco) in enumerate(entries):
         dt = loco.get("frame_time_s")
         curves = loco["joint_curves"][:columns]

@@ -29,7 +29,7 @@ def render(results, out_dir, colors):
     if not panels:
         return absent(ANCHOR, TITLE, SHOWS, "no run carries both poles_true and poles_estimated")
     panels, note = bounded(panels, "cases")
-    fig, axes = panel_grid(len(panels), 5, 2.4, 2.5)
+    fig, axes = panel_grid(len(panels), 5, 1.9, 1.9)
     circle = np.exp(1j * np.linspace(0, 2 * np.pi, 241))
     for ax, (case, picked) in zip(axes, panels):
         ax.plot(circle.real, circle.imag, color="0.6", lw=0.8)
@@ -44,7 +44,7 @@ def render(results, out_dir, colors):
         ax.set_ylim(-extent, extent)
         ax.set_aspect("equal")
         label = picked[0][1]["label"]
-        ax.set_title(f"{short_case_name(case['name'], 30)}{' [' + label + ']' if label else ''}")
+        ax.set_title(f"{short_case_name(case['name'], 30)}\n{'[' + label + ']' if label else ''}")
         ax.set_xlabel("Re")
         ax.set_ylabel("Im")
     axes[0].legend(loc="lower left")

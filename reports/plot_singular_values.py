@@ -3,13 +3,22 @@ implementation's first run that reports singular values."""
 
 import math
 
-from plot_common import PlotSection, absent, bounded, panel_grid, save_figure, short_case_name
+from plot_common import (
+    PlotSection,
+    absent,
+    bounded,
+    log_scale,
+    panel_grid,
+    save_figure,
+    short_case_name,
+)
 
 ANCHOR, TITLE = "singular-values", "Singular values and the chosen order"
 SHOWS = (
     "Per case, the singular values sigma_i that the order was read from (log scale), for each "
     "implementation's first run; the dashed line sits between sigma_n and sigma_n+1, where n is "
-    "the order that run chose. A clear drop at the line is a well-determined order."
+    "the order that run chose. A clear drop at the line is a well-determined order. For real "
+    "data with published results (DaISy), the published singular values are dotted."
 )
 
 
@@ -24,24 +33,37 @@ def _representative_runs(case):
     return picked
 
 
+def _published(case):
+    """Published singular values of a real-data case (plots.singular_values_published), if any."""
+    for impl in case["implementations"]:
+        values = impl.get("plots", {}).get("singular_values_published")
+        if values:
+            return [v if v is not None and v > 0 else math.nan for v in values]
+    return None
+
+
 def render(results, out_dir, colors):
     panels = [(case, picked) for case in results["cases"] if (picked := _representative_runs(case))]
     if not panels:
         return absent(ANCHOR, TITLE, SHOWS, "no run reports singular values")
     panels, note = bounded(panels, "cases")
-    fig, axes = panel_grid(len(panels), 4, 3.0, 2.2)
+    fig, axes = panel_grid(len(panels), 4, 2.6, 1.7)
     for ax, (case, picked) in zip(axes, panels):
         for name, run in picked:
             values = [v if v is not None and v > 0 else math.nan for v in run["singular_values"]]
             index = range(1, len(values) + 1)
-            ax.semilogy(index, values, "o-", ms=3, lw=1, color=colors(name), label=name)
+            ax.plot(index, values, "o-", ms=3, lw=1, color=colors(name), label=name)
             if run.get("order", 0) > 0:
                 ax.axvline(run["order"] + 0.5, ls="--", lw=1, color=colors(name))
+        published = _published(case)
+        if published:
+            ax.plot(range(1, len(published) + 1), published, "k:", lw=1.2, label="published")
+        log_scale(ax)
         orders = ", ".join(f"{name} n={run.get('order', '?')}" for name, run in picked)
         label = picked[0][1]["label"]
         ax.set_title(f"{short_case_name(case['name'])}{' [' + label + ']' if label else ''}\n{orders}")
         ax.set_xlabel("i")
         ax.set_ylabel("sigma_i")
-        if len(picked) > 1:
+        if len(picked) > 1 or published:
             ax.legend(loc="upper right")
     return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-singular-values.png"), note)

@@ -1,11 +1,13 @@
-"""The stability methods' loss of fit and spectral radius before/after, per method, over every run
-that carries a "stability" record (StabilityReport of reference/ident/stability.hpp)."""
+"""The stability methods' loss of fit and spectral radius before/after, per method, over the cases
+that compare methods: those whose runs carry "stability" records (StabilityReport of
+reference/ident/stability.hpp) of at least two methods. (Every identification reports its
+stability step; a case that ran one method only says nothing about the methods.)"""
 
 from collections import defaultdict
 
 import numpy as np
 
-from plot_common import PlotSection, absent, panel_grid, runs, save_figure
+from plot_common import PlotSection, absent, implementations, panel_grid, save_figure
 
 ANCHOR, TITLE = "stability", "Stability methods: loss of fit and spectral radius"
 SHOWS = (
@@ -20,9 +22,11 @@ SHOWS = (
 def _by_method(results):
     """{method: [(implementation, stability record), ...]} in order of first appearance."""
     methods = defaultdict(list)
-    for _, impl, run in runs(results):
-        if "stability" in run:
-            methods[run["stability"]["method"]].append((impl["implementation"], run["stability"]))
+    for case, impl in implementations(results):
+        records = [run["stability"] for run in impl["runs"] if "stability" in run]
+        if len({s["method"] for s in records}) >= 2:
+            for s in records:
+                methods[s["method"]].append((impl["implementation"], s))
     return methods
 
 
@@ -37,9 +41,10 @@ def _offsets(names, width=0.5):
 def render(results, out_dir, colors):
     methods = _by_method(results)
     if not methods:
-        return absent(ANCHOR, TITLE, SHOWS, 'no run carries a "stability" record')
+        return absent(ANCHOR, TITLE, SHOWS,
+                      'no case has runs with "stability" records of two or more methods')
     offsets = _offsets([name for records in methods.values() for name, _ in records])
-    fig, (loss_ax, rho_ax) = panel_grid(2, 2, 4.6, 3.0)
+    fig, (loss_ax, rho_ax) = panel_grid(2, 2, 4.0, 2.4)
     labelled = set()
     for x, (method, records) in enumerate(methods.items()):
         losses = []
@@ -55,7 +60,9 @@ def render(results, out_dir, colors):
                 rho_ax.plot([x + dx - 0.08, x + dx + 0.08], [s["rho_before"], s["rho_after"]],
                             "-", color=colors(name), lw=0.8, alpha=0.7)
                 rho_ax.plot(x + dx - 0.08, s["rho_before"], "o", mfc="none", mec=colors(name), ms=4)
-                rho_ax.plot(x + dx + 0.08, s["rho_after"], "o", color=colors(name), ms=4)
+                failed = s["status"] == "failed"
+                rho_ax.plot(x + dx + 0.08, s["rho_after"], "X" if failed else "o",
+                            color="red" if failed else colors(name), ms=6 if failed else 4)
         if losses:
             loss_ax.hlines(np.median(losses), x - 0.35, x + 0.35, color="black", lw=1.5)
     for ax in (loss_ax, rho_ax):
@@ -68,5 +75,5 @@ def render(results, out_dir, colors):
     loss_ax.legend(loc="upper left")
     rho_ax.axhline(1, color="0.4", ls="--", lw=1)
     rho_ax.set_ylabel("spectral radius rho(A)")
-    rho_ax.set_title("rho before (open) and after (filled)")
+    rho_ax.set_title("rho before (open) and after (filled; red X: the step failed)")
     return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-stability.png"))

@@ -3,7 +3,15 @@ stage_seconds, in seconds and as a share of the implementation's time on the cas
 
 import numpy as np
 
-from plot_common import PlotSection, absent, implementations, panel_grid, save_figure, short_case_name
+from plot_common import (
+    Margins,
+    PlotSection,
+    absent,
+    implementations,
+    panel_grid,
+    save_figure,
+    short_case_name,
+)
 
 ANCHOR, TITLE = "stages", "Time per stage"
 SHOWS = (
@@ -42,7 +50,9 @@ def render(results, out_dir, colors):
     seconds = np.array([[stages.get(n, 0.0) for n in names[:-1]] + [rest] for _, stages, rest in bars])
     totals = seconds.sum(axis=1, keepdims=True)
     shares = np.divide(seconds, totals, out=np.zeros_like(seconds), where=totals > 0)
-    fig, (abs_ax, share_ax) = panel_grid(2, 2, 4.8, 0.8 + 0.17 * len(bars))
+    # Room on the left for "case | implementation" and on the right for the legend.
+    margins = Margins(left=2.5, right=1.0, top=0.15, between_x=0.15)
+    fig, (abs_ax, share_ax) = panel_grid(2, 2, 3.8, 0.3 + 0.17 * len(bars), margins)
     y = np.arange(len(bars))
     palette = [f"C{i}" for i in range(len(names) - 1)] + ["0.8"]
     for ax, values in ((abs_ax, seconds), (share_ax, 100 * shares)):

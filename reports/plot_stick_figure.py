@@ -86,11 +86,15 @@ def render(results, out_dir, colors):
     strips = [(case, impl, loco["stick_figure"], _strip_coordinates(loco["stick_figure"]))
               for case, impl, loco in entries]
     heights = [h for *_, (along, sideways, up, _) in strips for h in _panel_heights(along, sideways, up)]
-    titles_in = 0.45  # room per panel for its title and tick labels
+    between, top, bottom, left, right = 0.6, 0.3, 0.45, 0.7, 0.2  # inches: titles, labels
+    width = STRIP_WIDTH_IN + left + right
+    height = sum(heights) + between * (len(heights) - 1) + top + bottom
     fig, axes = plt.subplots(
         len(heights), 1, squeeze=False, gridspec_kw={"height_ratios": heights},
-        figsize=(STRIP_WIDTH_IN + 1.0, sum(heights) + titles_in * len(heights) + 0.4),
+        figsize=(width, height),
     )
+    fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height,
+                        top=1 - top / height, hspace=between / (sum(heights) / len(heights)))
     for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
         top, profile = axes[2 * row][0], axes[2 * row + 1][0]
         _draw(top, along, sideways, sketch["parents"])

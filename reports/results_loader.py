@@ -244,7 +244,10 @@ def _check_implementation(c, impl, path):
     impl.setdefault("runs", [])
     for i, run in enumerate(c.array(impl["runs"], f"{path}.runs")):
         _check_run(c, run, f"{path}.runs[{i}]")
-    plots = c.object(impl.get("plots", {}), f"{path}.plots")
+    plots = c.object(impl.setdefault("plots", {}), f"{path}.plots")
+    if "singular_values_published" in plots:
+        plots["singular_values_published"] = c.numbers(
+            plots["singular_values_published"], f"{path}.plots.singular_values_published", True)
     if "locomotion" in plots:
         _check_locomotion(c, plots["locomotion"], f"{path}.plots.locomotion")
 
