@@ -1,0 +1,245 @@
+#include "synthetic/walker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "reference/rotation/euler.hpp"
+#include "reference/skeleton/chains.hpp"
+#include "synthetic/walker_gait.hpp"
+
+namespace locoid {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kToeOffPhase = 0.6 * 2 * kPi;  // stance is 60 % of the cycle (Winter)
+// The old stance foot hands the anchor to the new one at this phase of the old foot (54 %, 4 %
+// into the new foot's stance): of 50, 52, 54, 55, 56, 57 and 60 % it gave the smallest GMD
+// footskate ratio of the ground truth (0.26 % on a 5 m line and a 90 degree arc, noise 0).
+constexpr double kAnchorSwitchPhase = 0.54 * 2 * kPi;
+// Pure pursuit: look this far ahead along the path, turn towards it with this time constant.
+constexpr double kLookahead_m = 0.8;
+constexpr double kSteerTimeConstant_s = 0.4;
+// Sole points in the ankle and toe frames (canonical skeleton: the ankle is 0.09 m and the toe
+// joint 0.02 m above the ground in the rest pose): heel, ball, toe tip.
+const Eigen::Vector3d kHeelInAnkle(0, -0.09, -0.03);
+const Eigen::Vector3d kBallInToe(0, -0.02, 0);
+const Eigen::Vector3d kTipInToe(0, -0.02, 0.05);
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+void require_range(double value, double lo, double hi, const char* field, const char* hint) {
+  if (!(value >= lo && value <= hi))
+    throw std::invalid_argument(std::string("walker: ") + field + ": expected a value in [" +
+                                number(lo) + ", " + number(hi) + "], got " + number(value) +
+                                " (hint: " + hint + ")");
+}
+
+double wrap_2pi(double a) {
+  const double r = std::fmod(a, 2 * kPi);
+  return r < 0 ? r + 2 * kPi : r;
+}
+
+struct Feet {
+  int hip[2], ankle[2], toe[2];  // [0] right, [1] left
+};
+
+// The foot whose toe joint holds its ground position: from 4 % after its own heel strike to 4 %
+// after the other foot's (in double support the older stance keeps the anchor while the new
+// heel lands and the new foot comes flat).
+int anchored_foot(double phase) {
+  const double right = wrap_2pi(phase - (kAnchorSwitchPhase - kPi));
+  return right < kPi ? 0 : 1;
+}
+
+bool in_stance(double leg_phase) { return wrap_2pi(leg_phase) < kToeOffPhase; }
+
+// One frame of the canonical skeleton with the pelvis at (0, 0, 0): channel values (rotations
+// continuous with `previous`), the toe joints relative to the pelvis, and the lowest sole point.
+class PoseBuilder {
+ public:
+  PoseBuilder(const Skeleton& skeleton, GaitShape shape)
+      : skeleton_(skeleton), shape_(std::move(shape)) {
+    for (int k = 0; k < 2; ++k) {
+      const std::string side = k == 0 ? "right_" : "left_";
+      feet_.ankle[k] = *skeleton.find(side + "ankle");
+      feet_.toe[k] = *skeleton.find(side + "toe");
+    }
+  }
+
+  struct Result {
+    Eigen::VectorXd frame;
+    std::array<Eigen::Vector3d, 2> toe;  // relative to the pelvis, world axes
+    double lowest_sole_y = 0;
+  };
+
+  Result build(double phase, double t_s, double heading, const Eigen::VectorXd* previous) const {
+    const std::vector<Eigen::Quaterniond> local = gait_rotations(skeleton_, phase, t_s, shape_);
+    Result r;
+    r.frame = Eigen::VectorXd::Zero(skeleton_.channel_count());
+    for (int j = 0; j < skeleton_.size(); ++j) {
+      Eigen::Quaterniond q = local[static_cast<std::size_t>(j)];
+      if (j == 0) q = facing_rotation(heading) * q;
+      const int first = skeleton_.first_channel(j) + (j == 0 ? 3 : 0);
+      const Eigen::Vector3d reference =
+          previous ? Eigen::Vector3d(previous->segment<3>(first) * kPi / 180)
+                   : Eigen::Vector3d::Zero();
+      const EulerAngles e = to_euler_closest(q.toRotationMatrix(), EulerOrder::kZXY, reference);
+      r.frame.segment<3>(first) = e.angles_rad * 180 / kPi;
+    }
+    const Pose pose = forward_kinematics(skeleton_, r.frame);
+    r.lowest_sole_y = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 2; ++k) {
+      const auto a = static_cast<std::size_t>(feet_.ankle[k]);
+      const auto t = static_cast<std::size_t>(feet_.toe[k]);
+      r.toe[static_cast<std::size_t>(k)] = pose.world_p[t];
+      for (const Eigen::Vector3d& p :
+           {Eigen::Vector3d(pose.world_p[a] + pose.world_q[a] * kHeelInAnkle),
+            Eigen::Vector3d(pose.world_p[t] + pose.world_q[t] * kBallInToe),
+            Eigen::Vector3d(pose.world_p[t] + pose.world_q[t] * kTipInToe)})
+        r.lowest_sole_y = std::min(r.lowest_sole_y, p.y());
+    }
+    return r;
+  }
+
+  GaitShape& shape() { return shape_; }
+
+ private:
+  const Skeleton& skeleton_;
+  GaitShape shape_;
+  Feet feet_{};
+};
+
+// Ground distance the pelvis advances in one gait cycle on a straight line: during each foot's
+// anchored half cycle the pelvis moves by minus the change of that toe relative to the pelvis.
+double stride_length(const PoseBuilder& builder) {
+  double stride = 0;
+  for (int k = 0; k < 2; ++k) {
+    const double begin = (kAnchorSwitchPhase - kPi) + (k == 0 ? 0.0 : kPi);
+    const auto a = builder.build(begin, 0, 0, nullptr).toe[static_cast<std::size_t>(k)];
+    const auto b = builder.build(begin + kPi, 0, 0, nullptr).toe[static_cast<std::size_t>(k)];
+    stride += path_from_world(a - b).x();  // heading 0 walks along path +x
+  }
+  return stride;
+}
+
+// The leg_scale whose stride is two steps, by bisection (the stride grows with the hip and
+// knee amplitudes).
+double calibrate_leg_scale(PoseBuilder builder, double step_length_m) {
+  builder.shape().noise.clear();
+  double lo = 0.3, hi = 1.8;
+  auto stride_at = [&](double scale) {
+    builder.shape().leg_scale = scale;
+    return stride_length(builder);
+  };
+  if (stride_at(lo) > 2 * step_length_m || stride_at(hi) < 2 * step_length_m)
+    throw std::invalid_argument("walker: step_length_m: expected a step the legs can make, got " +
+                                number(step_length_m) + " m (hint: 0.4 .. 0.9 m)");
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (stride_at(mid) < 2 * step_length_m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Arc length of the path point nearest to `ground`, searched around the previous one (the walker
+// moves forward along the path, so a window suffices and crossings of the path do not confuse it).
+double track(const SampledPath& path, const Eigen::Vector2d& ground, double previous_s) {
+  double best_s = previous_s, best_d = (path.at(previous_s).position - ground).squaredNorm();
+  for (double s = previous_s - 0.2; s <= previous_s + 0.6; s += 0.01) {
+    const double d = (path.at(s).position - ground).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best_s = std::clamp(s, 0.0, path.length_m());
+    }
+  }
+  return best_s;
+}
+
+}  // namespace
+
+WalkTrial make_walk_trial(const WalkerParams& params) {
+  require_range(params.speed_m_s, 0.3, 2.5, "speed_m_s", "metres per second");
+  require_range(params.step_length_m, 0.4, 0.9, "step_length_m", "metres per step");
+  require_range(params.frame_time_s, 1e-4, 0.1, "frame_time_s", "1 / fps, e.g. 1/60");
+  require_range(params.noise_deg, 0, 10, "noise_deg", "degrees; 0 for none");
+  const SampledPath path(params.path);
+  require_range(path.length_m(), 1.0, 1e4, "path length", "a walk of at least 1 m");
+
+  WalkTrial trial;
+  trial.params = params;
+  trial.skeleton = canonical_skeleton();
+  const Skeleton& skeleton = trial.skeleton;
+  GaitShape shape;
+  shape.arm_scale = params.speed_m_s / 1.3;
+  shape.noise = draw_gait_noise(skeleton.size(), params.noise_deg, params.seed);
+  PoseBuilder builder(skeleton, shape);
+  builder.shape().leg_scale = calibrate_leg_scale(builder, params.step_length_m);
+
+  // One gait cycle is two steps: the phase advances 2 pi every 2 step_length / speed seconds.
+  const double omega = 2 * kPi * params.speed_m_s / (2 * params.step_length_m);
+  const double dt = params.frame_time_s;
+  const double walk_time_s = path.length_m() / params.speed_m_s;
+  const int max_frames = static_cast<int>(std::ceil(2 * walk_time_s / dt)) + 2;
+
+  std::vector<Eigen::VectorXd> frames;
+  std::vector<double> phases;
+  double heading = params.path.start.heading_rad;
+  double s_tracked = 0;
+  int anchor_foot = -1;
+  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector2d, 2> previous_toe;
+  for (int f = 0;; ++f) {
+    if (f >= max_frames)
+      throw std::invalid_argument(
+          "walker: path: expected a path the walker can follow, got one "
+          "it did not finish in " +
+          number(2 * walk_time_s) + " s (hint: arcs of radius >= 0.5 m and Beziers without cusps)");
+    const double phase = omega * f * dt;
+    const auto pose =
+        builder.build(phase, f * dt, heading, frames.empty() ? nullptr : &frames.back());
+    const int foot = anchored_foot(phase);
+    const auto k = static_cast<std::size_t>(foot);
+    if (anchor_foot < 0)  // the first frame: the pelvis starts on the path's start
+      anchor = params.path.start.position + path_from_world(pose.toe[k]);
+    else if (foot != anchor_foot)  // the new anchor keeps where it was in the previous frame
+      anchor = previous_toe[k];
+    anchor_foot = foot;
+    const Eigen::Vector2d pelvis = anchor - path_from_world(pose.toe[k]);
+    Eigen::VectorXd frame = pose.frame;
+    frame.head<3>() = world_from_path(pelvis, -pose.lowest_sole_y);
+    for (std::size_t i = 0; i < 2; ++i) previous_toe[i] = pelvis + path_from_world(pose.toe[i]);
+    frames.push_back(frame);
+    phases.push_back(phase);
+
+    s_tracked = track(path, pelvis, s_tracked);
+    if (s_tracked >= path.length_m() - 1e-3 ||
+        (path.at(path.length_m()).position - pelvis).norm() < 0.05)
+      break;
+    // Pure pursuit towards the point kLookahead_m ahead, as a first-order lag on the heading.
+    const Eigen::Vector2d to_target = path.at(s_tracked + kLookahead_m).position - pelvis;
+    double desired = std::atan2(to_target.y(), to_target.x());
+    desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
+    heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
+  }
+
+  trial.motion.frame_time_s = dt;
+  trial.motion.values.resize(static_cast<Eigen::Index>(frames.size()), skeleton.channel_count());
+  trial.phase.resize(static_cast<Eigen::Index>(frames.size()));
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    trial.motion.values.row(static_cast<Eigen::Index>(f)) = frames[f].transpose();
+    trial.phase[static_cast<Eigen::Index>(f)] = phases[f];
+    trial.contact[0].push_back(in_stance(phases[f]));
+    trial.contact[1].push_back(in_stance(phases[f] + kPi));
+  }
+  return trial;
+}
+
+}  // namespace locoid
