@@ -5,12 +5,15 @@ set(LOCOID_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and m
 
 add_test(NAME reports.loader
          COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_results_loader.py -v)
+add_test(NAME reports.plot_sections
+         COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sections.py -v)
 add_test(NAME reports.page_checker
          COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_page.py -v Checker)
 add_test(NAME reports.fixture_page
          COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_page.py -v
                  RenderedPages.test_fixture_report RenderedPages.test_results_without_optional_sections)
-set_tests_properties(reports.loader reports.page_checker reports.fixture_page PROPERTIES
+set_tests_properties(reports.loader reports.plot_sections reports.page_checker reports.fixture_page
+                     PROPERTIES
                      TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 if(TARGET locoid)

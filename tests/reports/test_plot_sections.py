@@ -1,0 +1,113 @@
+"""Which data each plot family draws, and when it says "Not in this run" instead."""
+
+import copy
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "reports"))
+
+import plot_common  # noqa: E402
+import plot_consistency  # noqa: E402
+import plot_footskate  # noqa: E402
+import plot_singular_values  # noqa: E402
+import plot_stability  # noqa: E402
+import plot_stick_figure  # noqa: E402
+from results_loader import load_results  # noqa: E402
+
+FIXTURE = os.path.join(HERE, "fixtures", "results.json")
+
+
+class PlotSections(unittest.TestCase):
+    def setUp(self):
+        self.results = load_results(FIXTURE)
+        self.colors = plot_common.ImplementationColors(self.results)
+        self.out = tempfile.TemporaryDirectory(prefix="locoid-plot-test-")
+
+    def tearDown(self):
+        self.out.cleanup()
+
+    def render(self, family, results=None):
+        section = family.render(results or self.results, self.out.name, self.colors)
+        if section.image:
+            self.assertTrue(os.path.isfile(os.path.join(self.out.name, section.image)))
+        return section
+
+    def case(self, prefix):
+        return next(c for c in self.results["cases"] if c["name"].startswith(prefix))
+
+    def test_colors_are_stable_per_implementation(self):
+        self.assertEqual(self.colors.names, ["reference", "slicot", "broken"])
+        self.assertNotEqual(self.colors("reference"), self.colors("slicot"))
+
+    def test_consistency_needs_two_record_lengths(self):
+        self.assertIsNotNone(self.render(plot_consistency).image)
+        for impl in self.case("consistency/")["implementations"]:
+            for run in impl["runs"]:
+                run["samples"] = 1000  # an SNR sweep at one N is not a consistency plot
+        section = self.render(plot_consistency)
+        self.assertIsNone(section.image)
+        self.assertTrue(section.note.startswith("Not in this run: "), section.note)
+
+    def test_stability_needs_two_methods_in_a_case(self):
+        self.assertIsNotNone(self.render(plot_stability).image)
+        impl = self.case("stability/")["implementations"][0]
+        impl["runs"] = impl["runs"][1:2]  # only lmi, as every identify reports
+        self.assertIsNone(self.render(plot_stability).image)
+
+    def test_panels_are_bounded(self):
+        many = copy.deepcopy(self.results)
+        template = self.case("exactness/")
+        many["cases"] = []
+        for k in range(plot_common.MAX_PANELS + 6):
+            case = copy.deepcopy(template)
+            case["name"] = f"exactness/copy-{k}"
+            many["cases"].append(case)
+        section = self.render(plot_singular_values, many)
+        self.assertEqual(
+            section.note,
+            f"The first {plot_common.MAX_PANELS} of {plot_common.MAX_PANELS + 6} cases are shown.",
+        )
+
+    def test_footskate_with_a_null_value(self):
+        record = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"]["footskate"]
+        record["right"]["model"] = None
+        del record["left"]
+        self.assertIsNotNone(self.render(plot_footskate).image)
+
+    def test_stick_figure_along_the_direction_of_travel(self):
+        sketch = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"][
+            "stick_figure"
+        ]
+        along, sideways, up, spaced = plot_stick_figure._strip_coordinates(sketch)
+        self.assertFalse(spaced)
+        # The fixture walks along +x at 1.2 m/s: the root moves forward, not sideways.
+        self.assertGreater(along[-1, 0] - along[0, 0], 1.5)
+        self.assertLess(np.abs(sideways[:, 0]).max(), 1e-9)
+        # Rotated 90 degrees (walking along -z) it reads the same.
+        turned = copy.deepcopy(sketch)
+        turned["frames"] = [[(z, y, -x) for x, y, z in frame] for frame in sketch["frames"]]
+        along_turned, _, up_turned, _ = plot_stick_figure._strip_coordinates(turned)
+        np.testing.assert_allclose(along_turned, along, atol=1e-9)
+        np.testing.assert_allclose(up_turned, up)
+
+    def test_stick_figure_in_place_is_spaced(self):
+        sketch = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"][
+            "stick_figure"
+        ]
+        root = sketch["parents"].index(-1)
+        sketch["frames"] = [
+            [(x - frame[root][0], y, z) for x, y, z in frame] for frame in sketch["frames"]
+        ]
+        along, _, _, spaced = plot_stick_figure._strip_coordinates(sketch)
+        self.assertTrue(spaced)
+        self.assertTrue(np.all(np.diff(along[:, root]) > 0))
+        self.assertIsNotNone(self.render(plot_stick_figure).image)
+
+
+if __name__ == "__main__":
+    unittest.main()
