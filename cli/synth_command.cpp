@@ -2,15 +2,24 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include "cli/atomic_file.hpp"
 #include "cli/option_values.hpp"
+#include "reference/io/bvh.hpp"
 #include "reference/io/hdf5_files.hpp"
+#include "reference/io/path_json.hpp"
+#include "reference/locomotion/path.hpp"
 #include "synthetic/random_system.hpp"
+#include "synthetic/walker.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -92,6 +101,104 @@ void run_synth_lti(const SynthLtiOptions& o) {
   io::write_dataset(o.output, file);
 }
 
+struct SynthWalkOptions {
+  std::string path;  // empty: a 5 m line, then a 90 degree left arc of radius 2 m
+  double speed_m_s = 1.3, step_length_m = 0.7, fps = 60, noise_deg = 0;
+  std::uint64_t seed = 1;
+  int trials = 0;  // > 0: that many random trials (random_walker_params) into the -o directory
+  std::string output;
+};
+
+/// The ground truth a trial was made from, for the JSON sidecar (docs/locomotion_data.md).
+nlohmann::json walk_truth_json(const WalkTrial& trial) {
+  const WalkerParams& p = trial.params;
+  nlohmann::json root_path = nlohmann::json::array(), height = nlohmann::json::array(),
+                 heading = nlohmann::json::array(), right = nlohmann::json::array(),
+                 left = nlohmann::json::array();
+  for (int f = 0; f < trial.motion.frames(); ++f) {
+    const Pose pose = forward_kinematics(trial.skeleton, trial.motion, f);
+    const Eigen::Vector2d ground = path_from_world(pose.world_p[0]);
+    root_path.push_back({ground.x(), ground.y()});
+    height.push_back(pose.world_p[0].y());
+    // Path heading of the pelvis's twist: facing_rotation adds pi/2 to the heading.
+    const Eigen::Quaterniond twist = heading_twist(pose.world_q[0]);
+    heading.push_back((2 * std::atan2(twist.y(), twist.w()) - std::numbers::pi / 2) * 180 /
+                      std::numbers::pi);
+    right.push_back(trial.contact[0][static_cast<std::size_t>(f)] ? 1 : 0);
+    left.push_back(trial.contact[1][static_cast<std::size_t>(f)] ? 1 : 0);
+  }
+  return {{"format", "locoid-walk-truth"},
+          {"version", 1},
+          {"generator", "locoid synth walk"},
+          {"params",
+           {{"speed_m_s", p.speed_m_s},
+            {"step_length_m", p.step_length_m},
+            {"frame_time_s", p.frame_time_s},
+            {"noise_deg", p.noise_deg},
+            {"seed", p.seed},
+            {"path", io::path_to_json(p.path)}}},
+          {"frames", trial.motion.frames()},
+          {"frame_time_s", trial.motion.frame_time_s},
+          {"phase_rad", std::vector<double>(trial.phase.begin(), trial.phase.end())},
+          {"contact", {{"right", right}, {"left", left}}},
+          {"root_path_m", root_path},
+          {"root_height_m", height},
+          {"root_heading_deg", heading}};
+}
+
+/// OUT.bvh -> OUT.truth.json beside it.
+std::filesystem::path sidecar_path(const std::filesystem::path& bvh) {
+  std::filesystem::path p = bvh;
+  p.replace_extension(".truth.json");
+  return p;
+}
+
+/// Writes the sidecar, then the BVH (both atomically); if the BVH fails the sidecar is removed,
+/// so no half trial is left behind.
+void write_trial(const WalkTrial& trial, const std::filesystem::path& bvh) {
+  const std::filesystem::path truth = sidecar_path(bvh);
+  write_text_atomic(truth, walk_truth_json(trial).dump() + "\n");
+  try {
+    io::write_bvh_file(bvh, trial.skeleton, trial.motion);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(truth, ignored);
+    throw;
+  }
+}
+
+void run_synth_walk(const SynthWalkOptions& o) {
+  require(std::isfinite(o.fps) && o.fps >= 10 && o.fps <= 1000,
+          "--fps",
+          "a rate in [10, 1000]",
+          format_value(o.fps));
+  require(o.trials >= 0, "--trials", "a non-negative integer", std::to_string(o.trials));
+  if (o.trials > 0) {
+    require(o.path.empty(), "--path", "no path with --trials (each trial draws its own)", o.path);
+    const std::filesystem::path dir = o.output;
+    std::filesystem::create_directories(dir);
+    int index = 0;
+    for (WalkerParams p : random_walker_params(o.trials, o.seed)) {
+      p.frame_time_s = 1.0 / o.fps;
+      char name[32];
+      std::snprintf(name, sizeof name, "walk_%03d.bvh", index++);
+      write_trial(make_walk_trial(p), dir / name);
+    }
+    return;
+  }
+  WalkerParams p;
+  p.speed_m_s = o.speed_m_s;
+  p.step_length_m = o.step_length_m;
+  p.frame_time_s = 1.0 / o.fps;
+  p.noise_deg = o.noise_deg;
+  p.seed = o.seed;
+  if (o.path.empty())
+    p.path.segments = {LineSegment{5.0}, ArcSegment{2.0, std::numbers::pi / 2}};
+  else
+    p.path = io::read_path_json(o.path);
+  write_trial(make_walk_trial(p), o.output);
+}
+
 }  // namespace
 
 void add_synth_command(CLI::App& app) {
@@ -119,6 +226,20 @@ void add_synth_command(CLI::App& app) {
   lti->add_option("--input", o->input, "white|prbs|multisine|lowpass")->capture_default_str();
   lti->add_option("-o,--output", o->output, "the dataset file to write (.h5)")->required();
   lti->callback([o] { run_synth_lti(*o); });
+  CLI::App* walk = synth->add_subcommand(
+      "walk", "Procedural walking trials on the canonical skeleton: BVH + ground-truth JSON");
+  auto w = std::make_shared<SynthWalkOptions>();
+  walk->add_option("--path", w->path, "path JSON file (default: a 5 m line, then a 90 deg arc)");
+  walk->add_option("--speed", w->speed_m_s, "walking speed, m/s")->capture_default_str();
+  walk->add_option("--step-length", w->step_length_m, "step length, m")->capture_default_str();
+  walk->add_option("--fps", w->fps, "frames per second")->capture_default_str();
+  walk->add_option("--noise", w->noise_deg, "smooth joint-angle noise, degrees")
+      ->capture_default_str();
+  walk->add_option("--seed", w->seed, "seed of the noise (and of --trials)")->capture_default_str();
+  walk->add_option("--trials", w->trials, "N random trials (speed, step, path, noise) into -o DIR");
+  walk->add_option("-o,--output", w->output, "OUT.bvh (and OUT.truth.json), or DIR with --trials")
+      ->required();
+  walk->callback([w] { run_synth_walk(*w); });
 }
 
 }  // namespace locoid::cli

@@ -224,7 +224,15 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
         (path.at(path.length_m()).position - pelvis).norm() < 0.05)
       break;
     // Pure pursuit towards the point kLookahead_m ahead, as a first-order lag on the heading.
-    const Eigen::Vector2d to_target = path.at(s_tracked + kLookahead_m).position - pelvis;
+    // Beyond the end the target continues along the end tangent, so the last steps walk straight.
+    const double ahead = s_tracked + kLookahead_m;
+    const PathPose end = path.at(path.length_m());
+    const Eigen::Vector2d target =
+        ahead <= path.length_m()
+            ? path.at(ahead).position
+            : end.position + (ahead - path.length_m()) * Eigen::Vector2d(std::cos(end.heading_rad),
+                                                                         std::sin(end.heading_rad));
+    const Eigen::Vector2d to_target = target - pelvis;
     double desired = std::atan2(to_target.y(), to_target.x());
     desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
     heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
