@@ -12,6 +12,9 @@ add_library(locoid_cli STATIC
   summary_table.cpp
   suite_command.cpp
   bvh_command.cpp
+  learn_command.cpp
+  walk_command.cpp
+  eval_command.cpp
 )
 target_include_directories(locoid_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(locoid_cli PUBLIC cxx_std_20)

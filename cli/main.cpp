@@ -10,10 +10,13 @@
 #include <string>
 
 #include "cli/bvh_command.hpp"
+#include "cli/eval_command.hpp"
 #include "cli/identify_command.hpp"
+#include "cli/learn_command.hpp"
 #include "cli/score_command.hpp"
 #include "cli/suite_command.hpp"
 #include "cli/synth_command.hpp"
+#include "cli/walk_command.hpp"
 
 namespace {
 
@@ -35,6 +38,9 @@ int main(int argc, char** argv) {
   locoid::cli::add_identify_command(app);
   locoid::cli::add_score_command(app);
   locoid::cli::add_bvh_command(app);
+  locoid::cli::add_learn_command(app);
+  locoid::cli::add_walk_command(app);
+  locoid::cli::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

@@ -7,6 +7,8 @@ add_library(locoid_locomotion
   locomotion_model.cpp
   learn.cpp
   synthesis.cpp
+  path_walk.cpp
+  baselines.cpp
 )
 add_library(locoid::locomotion ALIAS locoid_locomotion)
 target_include_directories(locoid_locomotion PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,12 +15,20 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-// Continuous exp-map signal (3 x N) of a rotation sequence.
-Eigen::Matrix3Xd exp_map_signal(std::vector<Eigen::Quaterniond>& q) {
+// Continuous exp-map signal (3 x N) of a rotation sequence, its first frame on the branch
+// nearest `reference` when there is one.
+Eigen::Matrix3Xd exp_map_signal(std::vector<Eigen::Quaterniond>& q,
+                                const Eigen::Vector3d* reference) {
   make_sign_continuous(q);
   const std::vector<Eigen::Vector3d> v = exp_map_series(q);
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(v.size()));
-  for (std::size_t t = 0; t < v.size(); ++t) out.col(static_cast<Eigen::Index>(t)) = v[t];
+  for (std::size_t t = 0; t < v.size(); ++t) {
+    const auto i = static_cast<Eigen::Index>(t);
+    if (reference == nullptr)
+      out.col(i) = v[t];
+    else
+      out.col(i) = unwrap_exp_map(v[t], t == 0 ? *reference : Eigen::Vector3d(out.col(i - 1)));
+  }
   return out;
 }
 
@@ -155,7 +163,8 @@ GaitSignals extract_gait_signals(const Skeleton& skeleton,
                                  const Motion& motion,
                                  double meters_per_unit,
                                  double cutoff_hz,
-                                 const std::string& who) {
+                                 const std::string& who,
+                                 const ExpMapReference* reference) {
   const int N = motion.frames();
   GaitSignals g;
   g.pelvis_position.resize(3, N);
@@ -177,14 +186,19 @@ GaitSignals extract_gait_signals(const Skeleton& skeleton,
     pelvis_q[static_cast<std::size_t>(t)] =
         Eigen::Quaterniond(heading_rotation(g.path.heading_rad(t)).transpose()) *
         pelvis_q[static_cast<std::size_t>(t)];
-  g.pelvis_rotation = exp_map_signal(pelvis_q);
+  g.pelvis_rotation = exp_map_signal(pelvis_q, reference ? &reference->pelvis : nullptr);
   for (Chain c : kAllChains) {
     const std::vector<int>& joints = chains.chain(c);
     Eigen::MatrixXd& s = g.chains[static_cast<std::size_t>(c)];
     s.resize(3 * static_cast<Eigen::Index>(joints.size()), N);
-    for (std::size_t i = 0; i < joints.size(); ++i)
-      s.middleRows(3 * static_cast<Eigen::Index>(i), 3) =
-          exp_map_signal(local_q[static_cast<std::size_t>(joints[i])]);
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const auto row = 3 * static_cast<Eigen::Index>(i);
+      Eigen::Vector3d ref = Eigen::Vector3d::Zero();
+      if (reference != nullptr)
+        ref = reference->chains[static_cast<std::size_t>(c)].segment<3>(row);
+      s.middleRows(row, 3) =
+          exp_map_signal(local_q[static_cast<std::size_t>(joints[i])], reference ? &ref : nullptr);
+    }
   }
   return g;
 }

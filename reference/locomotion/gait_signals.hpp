@@ -73,15 +73,26 @@ void check_drivable(const Skeleton& skeleton,
                     const ChainAssignment& chains,
                     const std::string& who);
 
+/// Exp-maps that choose the branch of each signal's first frame: a rotation near pi has two
+/// exp-maps of nearly opposite direction, and captures that start on different sides of it
+/// would give the linear models signals far apart for the same pose.
+struct ExpMapReference {
+  Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();
+  std::array<Eigen::VectorXd, 5> chains;  ///< 3 entries per chain joint
+};
+
 /// The signals of a motion. Every rotation goes through make_sign_continuous and
 /// exp_map_series (reference/rotation/series.hpp), so the exp-maps have no sign flips and no
-/// 2 pi jumps. Positions are scaled by meters_per_unit.
+/// 2 pi jumps; with a `reference`, each signal's first frame is then moved to its 2 pi-equivalent
+/// nearest the reference (unwrap_exp_map) and the rest unwrapped from there. Positions are
+/// scaled by meters_per_unit.
 GaitSignals extract_gait_signals(const Skeleton& skeleton,
                                  const ChainAssignment& chains,
                                  const Motion& motion,
                                  double meters_per_unit,
                                  double cutoff_hz,
-                                 const std::string& who);
+                                 const std::string& who,
+                                 const ExpMapReference* reference = nullptr);
 
 /// The inverse: a motion whose frames start as `template_frame` (channel values for the joints
 /// the model does not drive, e.g. a static root or fingers) with the pelvis position and

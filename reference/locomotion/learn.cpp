@@ -15,25 +15,6 @@ namespace {
 constexpr double kStepBandMinHz = 1.0;
 constexpr double kStepBandMaxHz = 3.5;
 
-void check_same_layout(const Skeleton& first, const Capture& c, const std::string& first_name) {
-  const Skeleton& s = c.skeleton;
-  const std::string hint = "every training capture must use one skeleton (" + first_name + "'s)";
-  if (s.size() != first.size())
-    throw std::invalid_argument("learn: " + c.name + ": expected " + std::to_string(first.size()) +
-                                " joints (as " + first_name + "), got " + std::to_string(s.size()) +
-                                " (hint: " + hint + ")");
-  for (int j = 0; j < s.size(); ++j) {
-    const Joint& a = first.joint(j);
-    const Joint& b = s.joint(j);
-    if (a.name != b.name || a.parent != b.parent || a.channels != b.channels)
-      throw std::invalid_argument("learn: " + c.name + ": joint " + std::to_string(j) +
-                                  ": expected '" + a.name + "' with the parent and channels of " +
-                                  first_name + ", got '" + b.name + "'" +
-                                  (a.name == b.name ? " with another parent or channel list" : "") +
-                                  " (hint: " + hint + ")");
-  }
-}
-
 SubModel identify_sub_model(SubModelId id,
                             const std::vector<Experiment>& experiments,
                             const LearnOptions& options,
@@ -70,6 +51,29 @@ SubModel identify_sub_model(SubModelId id,
   return m;
 }
 
+}  // namespace
+
+void check_same_layout(const Skeleton& first,
+                       const std::string& first_name,
+                       const Skeleton& s,
+                       const std::string& who) {
+  const std::string hint = "every capture must use one skeleton (" + first_name + "'s)";
+  if (s.size() != first.size())
+    throw std::invalid_argument(who + ": expected " + std::to_string(first.size()) +
+                                " joints (as " + first_name + "), got " + std::to_string(s.size()) +
+                                " (hint: " + hint + ")");
+  for (int j = 0; j < s.size(); ++j) {
+    const Joint& a = first.joint(j);
+    const Joint& b = s.joint(j);
+    if (a.name != b.name || a.parent != b.parent || a.channels != b.channels)
+      throw std::invalid_argument(who + ": joint " + std::to_string(j) + ": expected '" + a.name +
+                                  "' with the parent and channels of " + first_name + ", got '" +
+                                  b.name + "'" +
+                                  (a.name == b.name ? " with another parent or channel list" : "") +
+                                  " (hint: " + hint + ")");
+  }
+}
+
 double mean_horizontal_speed(const Eigen::Matrix3Xd& smooth, double frame_time_s) {
   if (smooth.cols() < 2) return 0;
   double length = 0;
@@ -78,7 +82,26 @@ double mean_horizontal_speed(const Eigen::Matrix3Xd& smooth, double frame_time_s
   return length / (frame_time_s * static_cast<double>(smooth.cols() - 1));
 }
 
-}  // namespace
+GaitSignals model_signals(const LocomotionModel& model, const Capture& capture, Motion* resampled) {
+  check_same_layout(model.skeleton, "the model", capture.skeleton, capture.name);
+  Motion motion = capture.motion;
+  if (std::abs(motion.frame_time_s - model.frame_time_s) > 1e-9)
+    motion = resample(capture.skeleton, motion, model.frame_time_s);
+  ExpMapReference reference;
+  reference.pelvis = model.sub(SubModelId::kPs).operating_point.y_mean;
+  for (std::size_t c = 0; c < 5; ++c)
+    reference.chains[c] =
+        model.models[static_cast<std::size_t>(SubModelId::kS1) + c].operating_point.y_mean;
+  GaitSignals g = extract_gait_signals(capture.skeleton,
+                                       model.chains,
+                                       motion,
+                                       model.meters_per_unit,
+                                       model.cutoff_hz,
+                                       capture.name,
+                                       &reference);
+  if (resampled != nullptr) *resampled = std::move(motion);
+  return g;
+}
 
 std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& g,
                                                              int lower_neck,
@@ -106,7 +129,8 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
                                 std::to_string(options.frame_time_s));
   std::vector<Capture> captures = input;
   for (Capture& c : captures) {
-    check_same_layout(captures.front().skeleton, c, captures.front().name);
+    check_same_layout(
+        captures.front().skeleton, captures.front().name, c.skeleton, "learn: " + c.name);
     if (options.frame_time_s > 0) c.motion = resample(c.skeleton, c.motion, options.frame_time_s);
     if (std::abs(c.motion.frame_time_s - captures.front().motion.frame_time_s) > 1e-9)
       throw std::invalid_argument(
@@ -145,14 +169,21 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
 
   std::array<std::vector<Experiment>, kSubModelCount> experiments;
   model.template_frame = Eigen::VectorXd::Zero(model.skeleton.channel_count());
+  ExpMapReference reference;
   double frames = 0, height_sum = 0, speed_sum = 0;
   for (const Capture& c : captures) {
+    // The first capture's first frame picks every joint's exp-map branch for all of them.
     const GaitSignals g = extract_gait_signals(c.skeleton,
                                                model.chains,
                                                c.motion,
                                                model.meters_per_unit,
                                                model.cutoff_hz,
-                                               "learn: " + c.name);
+                                               "learn: " + c.name,
+                                               model.trials.empty() ? nullptr : &reference);
+    if (model.trials.empty()) {
+      reference.pelvis = g.pelvis_rotation.col(0);
+      for (std::size_t k = 0; k < 5; ++k) reference.chains[k] = g.chains[k].col(0);
+    }
     const Eigen::Index N = c.motion.frames();
     std::array<Experiment, kSubModelCount> e =
         sub_model_experiments(g, model.lower_neck, model.frame_time_s);

@@ -38,6 +38,24 @@ struct LearnOptions {
   double state_memory_s = 0.15;
 };
 
+/// Throws std::invalid_argument ("<who>: ...", expected/got/hint) unless `got` has the joints
+/// (names, parents, channels) of `expected`, the skeleton of `expected_name`.
+void check_same_layout(const Skeleton& expected,
+                       const std::string& expected_name,
+                       const Skeleton& got,
+                       const std::string& who);
+
+/// Mean horizontal speed (m/s) along a path (3 x N, world metres) sampled every frame_time_s:
+/// its XZ length over its duration (0 for fewer than 2 points).
+double mean_horizontal_speed(const Eigen::Matrix3Xd& path, double frame_time_s);
+
+/// A capture's signals as the model sees them: its layout checked against the model's
+/// skeleton, resampled to the model's frame time if needed, and extract_gait_signals with the
+/// model's units and cutoff. The resampled motion is returned through `resampled` if not null.
+GaitSignals model_signals(const LocomotionModel& model,
+                          const Capture& capture,
+                          Motion* resampled = nullptr);
+
 /// The input and output signals of each sub-model for one capture (its experiment in the
 /// multi-dataset identification), in SubModelId order; see learn_locomotion.
 std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& signals,

@@ -32,6 +32,13 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
 
 }  // namespace
 
+InitialStates zero_initial_states(const LocomotionModel& model) {
+  InitialStates x0;
+  for (std::size_t k = 0; k < kSubModelCount; ++k)
+    x0.x0[k] = Eigen::VectorXd::Zero(model.models[k].model.states());
+  return x0;
+}
+
 InitialStates nearest_trial_initial_states(const LocomotionModel& model,
                                            double speed_m_s,
                                            std::size_t* trial) {

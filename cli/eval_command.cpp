@@ -1,0 +1,134 @@
+#include "cli/eval_command.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/option_values.hpp"
+#include "metrics/motion_scores.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/io/locomotion_model_file.hpp"
+#include "reference/locomotion/baselines.hpp"
+#include "reference/locomotion/synthesis.hpp"
+
+namespace locoid::cli {
+namespace {
+
+using nlohmann::json;
+
+struct EvalArgs {
+  std::string model;
+  std::vector<std::string> captures;
+  FootskateParams params;
+};
+
+// NaN (no contact frames) becomes null.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json stats_json(const AngleStats& s) {
+  return {{"mean", s.mean_deg}, {"rms", s.rms_deg}, {"p95", s.p95_deg}, {"max", s.max_deg}};
+}
+
+json footskate_json(const Footskate& f) {
+  const auto foot = [](const FootScore& s) {
+    return json{{"ratio", s.skate_ratio},
+                {"contact_speed_cm_s", number(s.contact_speed_cm_s)},
+                {"contact_frames", s.contact_frames}};
+  };
+  return {{"ratio", f.skate_ratio},
+          {"contact_speed_cm_s", number(f.contact_speed_cm_s)},
+          {"left", foot(f.left)},
+          {"right", foot(f.right)}};
+}
+
+json scores_json(const LocomotionModel& model,
+                 const Motion& truth,
+                 const Motion& estimate,
+                 const FootskateParams& params) {
+  const JointAngleError e = joint_angle_error(model.skeleton, model.chains, truth, estimate);
+  json angles = stats_json(e.all);
+  angles["per_joint"] = json::object();
+  for (const auto& [name, s] : e.per_joint) angles["per_joint"][name] = stats_json(s);
+  angles["per_chain"] = json::object();
+  for (const auto& [name, s] : e.per_chain) angles["per_chain"][name] = stats_json(s);
+  return {{"joint_angle_deg", angles},
+          {"position_error_mm",
+           mean_joint_position_error_mm(
+               model.skeleton, model.chains, truth, estimate, model.meters_per_unit)},
+          {"footskate",
+           footskate_json(
+               footskate(model.skeleton, model.chains, estimate, model.meters_per_unit, params))}};
+}
+
+void run_eval(const EvalArgs& a) {
+  require(a.params.contact_height_m > 0,
+          "--contact-height",
+          "a height > 0 m",
+          std::to_string(a.params.contact_height_m));
+  require(a.params.skate_speed_m_s > 0,
+          "--skate-speed",
+          "a speed > 0 m/s",
+          std::to_string(a.params.skate_speed_m_s));
+  require(a.params.moving_average_frames >= 1,
+          "--average-frames",
+          "an integer >= 1",
+          std::to_string(a.params.moving_average_frames));
+  const LocomotionModel model = io::read_locomotion_model(a.model);
+  json out = json::array();
+  for (const std::string& file : a.captures) {
+    io::BvhFile f = io::read_bvh(file);
+    out.push_back(
+        evaluate_capture(model, {file, std::move(f.skeleton), std::move(f.motion)}, a.params));
+  }
+  std::cout << (out.size() == 1 ? out[0] : out).dump(2) << "\n";
+}
+
+}  // namespace
+
+json evaluate_capture(const LocomotionModel& model,
+                      const Capture& capture,
+                      const FootskateParams& params) {
+  Motion truth;
+  const GaitSignals g = model_signals(model, capture, &truth);
+  const double speed = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
+  const Walk synthesized =
+      walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, zero_initial_states(model));
+  std::string trial;
+  const Walk nearest = nearest_trial_walk(
+      model, g.pelvis_position, g.path.heading_rad, g.path.zigzag_local, speed, &trial);
+  const Walk mean = mean_pose_walk(model, g.pelvis_position, g.path.heading_rad);
+  json r;
+  r["capture"] = capture.name;
+  r["frames"] = truth.frames();
+  r["speed_m_s"] = speed;
+  r["model"] = scores_json(model, truth, walk_motion(model, synthesized), params);
+  r["baseline_mean_pose"] = scores_json(model, truth, walk_motion(model, mean), params);
+  r["baseline_nearest_trial"] = scores_json(model, truth, walk_motion(model, nearest), params);
+  r["baseline_nearest_trial"]["trial"] = trial;
+  r["captured"] = {{"footskate",
+                    footskate_json(footskate(
+                        model.skeleton, model.chains, truth, model.meters_per_unit, params))}};
+  return r;
+}
+
+void add_eval_command(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Score a locomotion model on held-out captures against two baselines (JSON)");
+  cmd->add_option("WALK", args->model, "locomotion model file (from locoid learn)")->required();
+  cmd->add_option("BVH", args->captures, "held-out captures on the learned skeleton")->required();
+  cmd->add_option("--contact-height",
+                  args->params.contact_height_m,
+                  "footskate: contact below this height above the clip's floor (m)");
+  cmd->add_option("--skate-speed",
+                  args->params.skate_speed_m_s,
+                  "footskate: skating above this horizontal foot speed (m/s)");
+  cmd->add_option("--average-frames",
+                  args->params.moving_average_frames,
+                  "footskate: moving-average window (frames)");
+  cmd->callback([args] { run_eval(*args); });
+}
+
+}  // namespace locoid::cli

@@ -1,0 +1,97 @@
+#include "cli/walk_command.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "cli/option_values.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/io/locomotion_model_file.hpp"
+#include "reference/io/path_json.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/path_walk.hpp"
+#include "reference/locomotion/synthesis.hpp"
+#include "reference/skeleton/motion_ops.hpp"
+
+namespace locoid::cli {
+namespace {
+
+struct WalkArgs {
+  std::string model, path, pelvis_from, start_pose, out;
+  double speed = 0;  // 0: the model's mean training speed
+  double fps = 0;    // 0: the model's frame rate
+};
+
+Capture read_capture(const std::string& file) {
+  io::BvhFile f = io::read_bvh(file);
+  return {file, std::move(f.skeleton), std::move(f.motion)};
+}
+
+void run_walk(const WalkArgs& a) {
+  if (a.path.empty() == a.pelvis_from.empty())
+    throw std::invalid_argument(
+        "walk: expected exactly one of --path PATH.json and --pelvis-from CAPTURE.bvh, got " +
+        std::string(a.path.empty() ? "neither" : "both"));
+  require(std::isfinite(a.speed) && a.speed >= 0,
+          "--speed",
+          "a speed > 0 m/s",
+          std::to_string(a.speed));
+  require(std::isfinite(a.fps) && a.fps >= 0, "--fps", "a frame rate > 0", std::to_string(a.fps));
+  if (!a.pelvis_from.empty() && a.speed > 0)
+    throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
+  const LocomotionModel model = io::read_locomotion_model(a.model);
+  // Default initial states: zero (the operating point) for PS and S1..S5; the zig-zag
+  // oscillator of the preprocessing model starts from the training trial nearest in speed
+  // (from zero it would stay at zero).
+  InitialStates x0 = zero_initial_states(model);
+  if (!a.start_pose.empty())
+    x0 = start_pose_initial_states(model, model_signals(model, read_capture(a.start_pose)));
+  Walk walk;
+  if (!a.path.empty()) {
+    const Path path = io::read_path_json(a.path);
+    const double speed = a.speed > 0 ? a.speed : model.mean_speed_m_s;
+    const SmoothPath smooth =
+        sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
+    const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
+    if (a.start_pose.empty()) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
+    walk = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0);
+  } else {
+    const GaitSignals g = model_signals(model, read_capture(a.pelvis_from));
+    walk = walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, x0);
+  }
+  const std::string initial = a.start_pose.empty() ? "zero (zig-zag: nearest training trial)"
+                                                   : "eq. (16) on " + a.start_pose;
+  Motion motion = walk_motion(model, walk);
+  if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
+  io::write_bvh_file(a.out, model.skeleton, motion);
+  std::cerr << "locoid: wrote " << a.out << " (" << motion.frames() << " frames at "
+            << std::setprecision(4) << 1.0 / motion.frame_time_s << " fps, initial states "
+            << initial << ")\n";
+}
+
+}  // namespace
+
+void add_walk_command(CLI::App& app) {
+  auto args = std::make_shared<WalkArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "walk", "Synthesize walking along a path (or a captured pelvis trajectory) as BVH");
+  cmd->add_option("WALK", args->model, "locomotion model file (from locoid learn)")->required();
+  cmd->add_option("--path", args->path, "path JSON: lines, arcs, Beziers (see README)");
+  cmd->add_option("--pelvis-from",
+                  args->pelvis_from,
+                  "BVH capture whose pelvis trajectory drives the model (no preprocessing)");
+  cmd->add_option("--start-pose",
+                  args->start_pose,
+                  "BVH clip on the learned skeleton: initial states by eq. (16) from its first "
+                  "frames (default: the training trial nearest in speed)");
+  cmd->add_option("-o,--output", args->out, "output BVH (written atomically)")->required();
+  cmd->add_option(
+      "--speed", args->speed, "walking speed along --path, m/s (default: training mean)");
+  cmd->add_option("--fps", args->fps, "output frame rate (default: the model's)");
+  cmd->callback([args] { run_walk(*args); });
+}
+
+}  // namespace locoid::cli

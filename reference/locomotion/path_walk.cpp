@@ -1,0 +1,40 @@
+#include "reference/locomotion/path_walk.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace locoid {
+
+SmoothPath sample_path_walk(const Path& path,
+                            double speed_m_s,
+                            double frame_time_s,
+                            double height_m) {
+  if (!(std::isfinite(speed_m_s) && speed_m_s > 0))
+    throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s, got " +
+                                std::to_string(speed_m_s));
+  if (!(std::isfinite(frame_time_s) && frame_time_s > 0))
+    throw std::invalid_argument("walk: expected a frame time > 0 s, got " +
+                                std::to_string(frame_time_s));
+  const SampledPath sampled(path);
+  const double length = sampled.length_m();
+  if (!(length > 0))
+    throw std::invalid_argument("walk: the path has no length (hint: give at least one segment)");
+  const double step = speed_m_s * frame_time_s;
+  std::vector<double> s;
+  for (double a = 0; a <= length + 1e-12; a = step * static_cast<double>(s.size())) s.push_back(a);
+  if (length - s.back() > 1e-9) s.push_back(length);
+  SmoothPath out;
+  out.points.resize(3, static_cast<Eigen::Index>(s.size()));
+  out.heading_rad.resize(static_cast<Eigen::Index>(s.size()));
+  for (std::size_t t = 0; t < s.size(); ++t) {
+    const PathPose pose = sampled.at(s[t]);
+    out.points.col(static_cast<Eigen::Index>(t)) = world_from_path(pose.position, height_m);
+    out.heading_rad(static_cast<Eigen::Index>(t)) = pose.heading_rad + std::numbers::pi / 2;
+  }
+  return out;
+}
+
+}  // namespace locoid

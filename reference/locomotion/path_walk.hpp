@@ -1,0 +1,26 @@
+/// @file
+/// An artificial path as the smooth pelvis path X_bar of a walk: the path walked at a constant
+/// speed, one point per frame, at the learned pelvis height (the input of
+/// walk_along_smooth_path in synthesis.hpp).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "reference/locomotion/path.hpp"
+
+namespace locoid {
+
+struct SmoothPath {
+  Eigen::Matrix3Xd points;      ///< X_bar, world metres (ground (a, b) -> (a, height, -b))
+  Eigen::VectorXd heading_rad;  ///< theta = psi + pi / 2 (facing_rotation), unwrapped
+};
+
+/// Frames t = 0 .. floor(length / (speed dt)) at arc length s = speed dt t, plus a last frame at
+/// the end of the path when the last step falls short. Throws std::invalid_argument for a speed
+/// or frame time that is not positive and finite, or a path of zero length.
+SmoothPath sample_path_walk(const Path& path,
+                            double speed_m_s,
+                            double frame_time_s,
+                            double height_m);
+
+}  // namespace locoid
