@@ -1,0 +1,113 @@
+// The HDF5 locomotion-model file: round trip and its error messages.
+#include "reference/io/locomotion_model_file.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "reference/io/hdf5_files.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "synthetic/walker.hpp"
+
+namespace locoid {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() / ("locoid_loco_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// A small model learned from four short procedural trials (orders lowered: short records).
+const LocomotionModel& small_model() {
+  static const LocomotionModel model = [] {
+    std::vector<Capture> captures;
+    for (WalkerParams p : random_walker_params(4, 3)) {
+      p.frame_time_s = 1.0 / 30.0;
+      WalkTrial t = make_walk_trial(p);
+      captures.push_back({"trial", t.skeleton, t.motion});
+    }
+    LearnOptions o;
+    o.orders = {4, 4, 4, 4, 4, 4, 4};
+    return learn_locomotion(captures, o);
+  }();
+  return model;
+}
+
+std::string error_of(const fs::path& file) {
+  try {
+    io::read_locomotion_model(file);
+  } catch (const io::FileError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
+  const LocomotionModel& m = small_model();
+  const fs::path file = temp_file("round_trip.h5");
+  io::write_locomotion_model(file, m);
+  const LocomotionModel r = io::read_locomotion_model(file);
+  fs::remove(file);
+  ASSERT_EQ(r.skeleton.size(), m.skeleton.size());
+  for (int j = 0; j < m.skeleton.size(); ++j) {
+    EXPECT_EQ(r.skeleton.joint(j).name, m.skeleton.joint(j).name);
+    EXPECT_EQ(r.skeleton.joint(j).parent, m.skeleton.joint(j).parent);
+    EXPECT_EQ(r.skeleton.joint(j).channels, m.skeleton.joint(j).channels);
+    EXPECT_EQ(r.skeleton.joint(j).offset, m.skeleton.joint(j).offset);
+    EXPECT_EQ(r.skeleton.joint(j).end_site.has_value(), m.skeleton.joint(j).end_site.has_value());
+  }
+  EXPECT_EQ(r.chains.pelvis, m.chains.pelvis);
+  EXPECT_EQ(r.chains.chains, m.chains.chains);
+  EXPECT_EQ(r.frame_time_s, m.frame_time_s);
+  EXPECT_EQ(r.meters_per_unit, m.meters_per_unit);
+  EXPECT_EQ(r.lower_neck, m.lower_neck);
+  EXPECT_EQ(r.template_frame, m.template_frame);
+  for (std::size_t k = 0; k < kSubModelCount; ++k) {
+    EXPECT_EQ(r.models[k].model.A, m.models[k].model.A);
+    EXPECT_EQ(r.models[k].model.B, m.models[k].model.B);
+    EXPECT_EQ(r.models[k].model.C, m.models[k].model.C);
+    EXPECT_EQ(r.models[k].model.D, m.models[k].model.D);
+    EXPECT_EQ(r.models[k].operating_point.y_mean, m.models[k].operating_point.y_mean);
+    EXPECT_EQ(r.models[k].x0.size(), m.models[k].x0.size());
+    EXPECT_EQ(r.models[k].block_rows, m.models[k].block_rows);
+  }
+  ASSERT_EQ(r.trials.size(), m.trials.size());
+  EXPECT_EQ(r.trials[0].chains[2], m.trials[0].chains[2]);
+}
+
+TEST(LocomotionModelFile, ErrorsNameTheFileAndWhatIsWrong) {
+  EXPECT_NE(error_of(temp_file("missing.h5")).find("missing.h5"), std::string::npos);
+  const fs::path text = temp_file("text.h5");
+  std::ofstream(text) << "not hdf5";
+  EXPECT_NE(error_of(text).find("locomotion model"), std::string::npos) << error_of(text);
+  fs::remove(text);
+  // A plain model file is another format.
+  const fs::path other = temp_file("other.h5");
+  io::ModelFile plain;
+  plain.model = small_model().models[1].model;
+  io::write_model(other, plain);
+  const std::string message = error_of(other);
+  fs::remove(other);
+  EXPECT_NE(message.find("format"), std::string::npos) << message;
+  EXPECT_NE(message.find("locoid-model"), std::string::npos) << message;
+}
+
+TEST(LocomotionModelFile, InconsistentModelIsNotWritten) {
+  LocomotionModel m = small_model();
+  m.models[2].model.B.conservativeResize(Eigen::NoChange, 2);  // S1 with 2 inputs, not 3
+  const fs::path file = temp_file("bad.h5");
+  try {
+    io::write_locomotion_model(file, m);
+    FAIL() << "expected a FileError";
+  } catch (const io::FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/s1"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(file));
+}
+
+}  // namespace
+}  // namespace locoid

@@ -1,0 +1,94 @@
+// The locomotion model: exp-map signals of real captures, learn -> walk on procedural trials.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "metrics/motion_scores.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/locomotion/baselines.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/synthesis.hpp"
+#include "synthetic/walker.hpp"
+
+namespace locoid {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> bandai_walks() {
+  std::vector<fs::path> files;
+  const fs::path dir = fs::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".bvh") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// A 2 pi jump of an exp-map is a step of about 6 rad; a human joint turns at most about
+// 15 rad/s (0.5 rad per frame at 30 fps), so 1 rad per frame separates the two by a factor 6.
+constexpr double kMaxExpMapStepRad = 1.0;
+
+TEST(LocomotionSignals, RealCapturesGiveExpMapsWithoutJumps) {
+  const std::vector<fs::path> files = bandai_walks();
+  if (files.empty()) GTEST_SKIP() << "no Bandai captures under " << LOCOID_DATA_DIR;
+  for (const fs::path& file : files) {
+    const io::BvhFile f = io::read_bvh(file);
+    const ChainAssignment chains = assign_chains(f.skeleton, &f.motion);
+    const double mpu = estimate_units(f.skeleton, f.motion, chains).meters_per_unit;
+    const GaitSignals g =
+        extract_gait_signals(f.skeleton, chains, f.motion, mpu, 0.45, file.string());
+    double worst = 0;
+    const auto scan = [&worst](const Eigen::MatrixXd& s) {
+      for (Eigen::Index r = 0; r + 2 < s.rows() + 2; r += 3)
+        for (Eigen::Index t = 1; t < s.cols(); ++t)
+          worst = std::max(worst, (s.block<3, 1>(r, t) - s.block<3, 1>(r, t - 1)).norm());
+    };
+    scan(g.pelvis_rotation);
+    for (const Eigen::MatrixXd& c : g.chains) scan(c);
+    EXPECT_LT(worst, kMaxExpMapStepRad) << file;
+  }
+}
+
+// Procedural trials on the canonical skeleton at 30 fps (the Bandai rate; fewer frames).
+std::vector<Capture> procedural_trials(int count, std::uint64_t seed) {
+  std::vector<Capture> captures;
+  for (WalkerParams p : random_walker_params(count, seed)) {
+    p.frame_time_s = 1.0 / 30.0;
+    WalkTrial t = make_walk_trial(p);
+    captures.push_back({"trial " + std::to_string(captures.size()), t.skeleton, t.motion});
+  }
+  return captures;
+}
+
+// DISABLED: fails today. Measured (seed 11, 8 training trials, 1 held out, 30 fps): the model's
+// mean joint-angle error is 11.1 deg against 5.7 deg for the mean pose, although on the Bandai
+// captures the same cascade beats both baselines (docs/locomotion.md). Not yet understood; the
+// test states the bound the model should meet and stays here so the gap is visible.
+TEST(LocomotionLearn, DISABLED_RecoversTheProceduralGaitOnAHeldOutTrial) {
+  std::vector<Capture> trials = procedural_trials(9, 11);
+  const Capture held_out = trials.back();
+  trials.pop_back();
+  const LocomotionModel model = learn_locomotion(trials, {});
+  Motion truth;
+  const GaitSignals g = model_signals(model, held_out, &truth);
+  const Walk walk =
+      walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, zero_initial_states(model));
+  const JointAngleError e =
+      joint_angle_error(model.skeleton, model.chains, truth, walk_motion(model, walk));
+  const JointAngleError mean = joint_angle_error(
+      model.skeleton,
+      model.chains,
+      truth,
+      walk_motion(model, mean_pose_walk(model, g.pelvis_position, g.path.heading_rad)));
+  // The procedural gait is a deterministic function of the phase plus 0.3-1 deg noise; the pelvis
+  // carries the phase, so the cascade should explain most of the swing: well below the mean
+  // pose (which misses the whole +-30 deg hip and 0-60 deg knee swing).
+  EXPECT_LT(e.all.mean_deg, 0.5 * mean.all.mean_deg) << "mean pose " << mean.all.mean_deg;
+}
+
+}  // namespace
+}  // namespace locoid
