@@ -28,6 +28,7 @@ tr.detail td { background: #fffaf0; }
 pre { background: #f6f6f6; padding: 0.5em; overflow-x: auto; max-height: 20em; font-size: 12px; }
 p.note { color: #666; font-style: italic; }
 img { max-width: 100%; border: 1px solid #eee; }
+div.wide { overflow-x: auto; }
 details { margin: 0.2em 0 0.6em 0; }
 """
 

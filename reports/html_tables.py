@@ -147,8 +147,10 @@ def _implementation_rows(case, impl):
     details = []
     if impl.get("message"):
         details.append(f'<p class="message">{escape(impl["message"])}</p>')
-    if not impl["passed"] and impl.get("failures"):
-        items = "".join(f"<li>{escape(line)}</li>" for line in impl["failures"])
+    # The message usually is the missed thresholds joined; list them only when it is not.
+    unlisted = [line for line in impl.get("failures", []) if line not in impl.get("message", "")]
+    if not impl["passed"] and unlisted:
+        items = "".join(f"<li>{escape(line)}</li>" for line in unlisted)
         details.append(f"<ul class=\"failures\">{items}</ul>")
     if impl.get("stderr"):
         details.append(f"<p>stderr:</p><pre>{escape(impl['stderr'])}</pre>")
@@ -197,6 +199,6 @@ def case_section(index, case):
         f'<section class="case" id="{case_anchor(index)}">'
         f"<h3>{escape(case['name'])} {verdict(case['passed'])}</h3>"
         f"<p>{escape(case['group'])}: {escape(case['description'])}</p>"
-        f"<table><thead><tr><th>implementation</th><th>result</th><th>seconds</th>"
-        f"{judged_head}{reported_head}</tr></thead><tbody>{rows}</tbody></table>{runs}</section>"
+        f'<div class="wide"><table><thead><tr><th>implementation</th><th>result</th><th>seconds</th>'
+        f"{judged_head}{reported_head}</tr></thead><tbody>{rows}</tbody></table></div>{runs}</section>"
     )

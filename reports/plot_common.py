@@ -11,11 +11,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # no display: files only (and no Tk import, which is slow)
 import matplotlib.pyplot as plt  # noqa: E402  (after use())
-from matplotlib.ticker import LogLocator, NullLocator  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullLocator  # noqa: E402
 
 # One figure per plot family, never one per run: a family with more panels shows the first
 # MAX_PANELS and says so, which keeps a full-suite render to a few seconds.
-MAX_PANELS = 24
+MAX_PANELS = 32
 DPI = 80
 
 plt.rcParams.update(
@@ -121,13 +121,25 @@ def panel_grid(count, columns, panel_width, panel_height, margins=Margins()):
 
 
 def log_scale(ax, x=False, y=True):
-    """Log axes with a few major ticks and no minor ones: matplotlib's default minor ticks on log
-    axes cost most of the drawing time of a grid of small panels."""
-    for use, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
-        if use:
-            set_scale("log")
-            axis.set_major_locator(LogLocator(numticks=6))
-            axis.set_minor_locator(NullLocator())
+    """Log axes with a few labelled major ticks and no minor ones (matplotlib's default minor ticks
+    on log axes cost most of the drawing time of a grid of small panels). Call after plotting:
+    data within two decades get ticks at 1, 2 and 5 times powers of ten, so that a short range
+    still has labels."""
+    for use, axis, set_scale, (low, high) in (
+        (x, ax.xaxis, ax.set_xscale, ax.dataLim.intervalx),
+        (y, ax.yaxis, ax.set_yscale, ax.dataLim.intervaly),
+    ):
+        if not use:
+            continue
+        set_scale("log")
+        narrow = low > 0 and high / low < 100
+        axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0) if narrow else (1.0,), numticks=6))
+        # Label every major tick (by default a short range labels only some).
+        inf = float("inf")
+        axis.set_major_formatter(
+            LogFormatterSciNotation(labelOnlyBase=False, minor_thresholds=(inf, inf))
+        )
+        axis.set_minor_locator(NullLocator())
 
 
 def save_figure(fig, out_dir, name):
