@@ -10,10 +10,11 @@ add_executable(locoid_benchmarks
   identify_benchmark.cpp
   slicot_benchmark.cpp
   slicot_ib01.cpp
+  locomotion_benchmark.cpp
 )
 target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
 # LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT is
 # benchmark-only: it is linked here and nowhere else.
 target_link_libraries(locoid_benchmarks PRIVATE
-  locoid::ident locoid::synthetic benchmark::benchmark ${SLICOT_LIBRARY} PkgConfig::LAPACKE
+  locoid::ident locoid::synthetic locoid::locomotion benchmark::benchmark ${SLICOT_LIBRARY} PkgConfig::LAPACKE
   LAPACK::LAPACK Threads::Threads locoid_warnings)
