@@ -62,7 +62,9 @@ def value_text(value):
 
 
 def key_value_table(rows):
-    body = "".join(f"<tr><th>{escape(k)}</th><td>{escape(value_text(v))}</td></tr>" for k, v in rows)
+    body = "".join(
+        f"<tr><th>{escape(k)}</th><td>{escape(value_text(v))}</td></tr>" for k, v in rows
+    )
     return f'<table class="kv">{body}</table>'
 
 
@@ -72,8 +74,10 @@ def run_info(results):
                 ("schema", f"{results['schema']} v{results['schema_version']}")]
     for key, value in run.items():
         if key == "implementations":
-            value = "; ".join(i["name"] + (f" = {i['command']}" if i.get("command") else " (built in)")
-                              for i in value)
+            value = "; ".join(
+                i["name"] + (f" = {i['command']}" if i.get("command") else " (built in)")
+                for i in value
+            )
         run_rows.append((key, value))
     failed_class = "fail" if summary["failed"] else "pass"
     return (
@@ -82,7 +86,8 @@ def run_info(results):
         f'<span class="big pass">{summary["passed"]} passed</span> '
         f'<span class="big {failed_class}">{summary["failed"]} failed</span></div>'
         '<div class="columns"><div><h3>Machine</h3>'
-        f"{key_value_table(machine.items())}</div><div><h3>Run</h3>{key_value_table(run_rows)}</div></div>"
+        f"{key_value_table(machine.items())}</div>"
+        f"<div><h3>Run</h3>{key_value_table(run_rows)}</div></div>"
     )
 
 
@@ -90,11 +95,15 @@ def baseline(results):
     """The --baseline comparison: the file, how many scores, each regression and note."""
     comparison = results["baseline"]
     if comparison is None:
-        return '<p class="note">No baseline comparison in this run (locoid suite --baseline FILE).</p>'
+        return ('<p class="note">No baseline comparison in this run '
+                "(locoid suite --baseline FILE).</p>")
     regressions = comparison["regressions"]
     plural = "" if len(regressions) == 1 else "s"
-    verdict_text = (f'<span class="fail">{len(regressions)} regression{plural}</span>' if regressions
-                    else '<span class="pass">no regression</span>')
+    verdict_text = (
+        f'<span class="fail">{len(regressions)} regression{plural}</span>'
+        if regressions
+        else '<span class="pass">no regression</span>'
+    )
     parts = [f"<h3>Baseline</h3><p>{comparison['compared']} scores compared with "
              f"<code>{escape(comparison['file'])}</code>: {verdict_text}</p>"]
     if regressions:
@@ -108,7 +117,8 @@ def baseline(results):
                      "<th>baseline</th><th>now</th><th>rule broken</th></tr></thead>"
                      f"<tbody>{rows}</tbody></table>")
     if comparison["notes"]:
-        parts.append("<ul>" + "".join(f"<li>{escape(n)}</li>" for n in comparison["notes"]) + "</ul>")
+        notes = "".join(f"<li>{escape(n)}</li>" for n in comparison["notes"])
+        parts.append(f"<ul>{notes}</ul>")
     return "".join(parts)
 
 
@@ -181,8 +191,9 @@ def _runs_table(impl):
     head = "".join(f"<th>{c}</th>" for c in RUN_COLUMNS)
     return (
         f"<details><summary>{escape(impl['implementation'])}: {len(impl['runs'])} runs</summary>"
-        f"<table><thead><tr>{head}<th>seconds</th><th>markov_rel_error</th><th>fit_percent_mean</th>"
-        f"<th>message</th></tr></thead><tbody>{''.join(rows)}</tbody></table></details>"
+        f"<table><thead><tr>{head}<th>seconds</th><th>markov_rel_error</th>"
+        f"<th>fit_percent_mean</th><th>message</th></tr></thead><tbody>{''.join(rows)}</tbody>"
+        "</table></details>"
     )
 
 
@@ -191,7 +202,8 @@ def case_section(index, case):
         f"<th>{escape(t['score'])}<br><small>{bounds(t)}</small></th>" for t in case["thresholds"]
     )
     reported_head = "".join(
-        f'<th class="reported">{escape(n)}<br><small>reported</small></th>' for n in case["reported"]
+        f'<th class="reported">{escape(n)}<br><small>reported</small></th>'
+        for n in case["reported"]
     )
     rows = "".join(_implementation_rows(case, impl) for impl in case["implementations"])
     runs = "".join(_runs_table(impl) for impl in case["implementations"] if impl["runs"])
@@ -199,6 +211,7 @@ def case_section(index, case):
         f'<section class="case" id="{case_anchor(index)}">'
         f"<h3>{escape(case['name'])} {verdict(case['passed'])}</h3>"
         f"<p>{escape(case['group'])}: {escape(case['description'])}</p>"
-        f'<div class="wide"><table><thead><tr><th>implementation</th><th>result</th><th>seconds</th>'
-        f"{judged_head}{reported_head}</tr></thead><tbody>{rows}</tbody></table></div>{runs}</section>"
+        '<div class="wide"><table><thead><tr><th>implementation</th><th>result</th>'
+        f"<th>seconds</th>{judged_head}{reported_head}</tr></thead><tbody>{rows}</tbody></table>"
+        f"</div>{runs}</section>"
     )

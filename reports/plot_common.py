@@ -71,11 +71,15 @@ def implementations(results):
             yield case, impl
 
 
-def runs(results):
-    """(case, implementation result, run) triples, in file order."""
-    for case, impl in implementations(results):
-        for run in impl["runs"]:
-            yield case, impl, run
+def first_runs(case, wanted):
+    """(implementation name, run) of each implementation's first run for which wanted(run) holds:
+    the representative runs a per-case panel shows."""
+    picked = []
+    for impl in case["implementations"]:
+        run = next((run for run in impl["runs"] if wanted(run)), None)
+        if run is not None:
+            picked.append((impl["implementation"], run))
+    return picked
 
 
 def bounded(items, what):

@@ -70,4 +70,5 @@ def render(results, out_dir, colors):
         ax.set_xlabel("N (samples per experiment)")
         ax.set_ylabel("Markov relative error")
         ax.legend(loc="lower left")
-    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-consistency.png"), note)
+    image = save_figure(fig, out_dir, "plot-consistency.png")
+    return PlotSection(ANCHOR, TITLE, SHOWS, image, note)

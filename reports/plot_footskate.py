@@ -29,7 +29,8 @@ QUANTITIES = (("model", "captured", "footskate ratio"),
 def render(results, out_dir, colors):
     entries = locomotion(results, "footskate")
     if not entries:
-        return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.locomotion.footskate")
+        return absent(ANCHOR, TITLE, SHOWS,
+                      "no implementation result has plots.locomotion.footskate")
     entries, note = bounded(entries, "locomotion results")
     groups = [(case, impl, foot, loco["footskate"][foot])
               for case, impl, loco in entries for foot in FEET if foot in loco["footskate"]]
@@ -38,8 +39,9 @@ def render(results, out_dir, colors):
     for ax, (model_key, captured_key, ylabel) in zip(axes, QUANTITIES):
         labelled = set()
         for i, (case, impl, foot, record) in enumerate(groups):
-            for dx, key, colour, label in ((-0.18, model_key, colors(impl["implementation"]), "model"),
-                                           (0.18, captured_key, "0.6", "captured")):
+            bars = ((-0.18, model_key, colors(impl["implementation"]), "model"),
+                    (0.18, captured_key, "0.6", "captured"))
+            for dx, key, colour, label in bars:
                 value = record[key]
                 if value is None:
                     ax.text(i + dx, 0, "n/a", ha="center", va="bottom", fontsize=6)

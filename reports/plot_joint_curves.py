@@ -16,7 +16,8 @@ def render(results, out_dir, colors):
     entries = locomotion(results, "joint_curves")
     entries = [e for e in entries if e[2]["joint_curves"]]
     if not entries:
-        return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.locomotion.joint_curves")
+        return absent(ANCHOR, TITLE, SHOWS,
+                      "no implementation result has plots.locomotion.joint_curves")
     notes = []
     if len(entries) > MAX_ROWS:
         notes.append(f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown.")

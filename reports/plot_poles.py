@@ -3,7 +3,15 @@ first run that carries both poles_true and poles_estimated."""
 
 import numpy as np
 
-from plot_common import PlotSection, absent, bounded, panel_grid, save_figure, short_case_name
+from plot_common import (
+    PlotSection,
+    absent,
+    bounded,
+    first_runs,
+    panel_grid,
+    save_figure,
+    short_case_name,
+)
 
 ANCHOR, TITLE = "poles", "Poles: true against estimated"
 SHOWS = (
@@ -14,18 +22,13 @@ SHOWS = (
 )
 
 
-def _representative_runs(case):
-    picked = []
-    for impl in case["implementations"]:
-        for run in impl["runs"]:
-            if run.get("poles_true") and run.get("poles_estimated"):
-                picked.append((impl["implementation"], run))
-                break
-    return picked
+def _has_poles(run):
+    return bool(run.get("poles_true")) and bool(run.get("poles_estimated"))
 
 
 def render(results, out_dir, colors):
-    panels = [(case, picked) for case in results["cases"] if (picked := _representative_runs(case))]
+    panels = [(case, picked) for case in results["cases"]
+              if (picked := first_runs(case, _has_poles))]
     if not panels:
         return absent(ANCHOR, TITLE, SHOWS, "no run carries both poles_true and poles_estimated")
     panels, note = bounded(panels, "cases")

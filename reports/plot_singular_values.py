@@ -7,6 +7,7 @@ from plot_common import (
     PlotSection,
     absent,
     bounded,
+    first_runs,
     log_scale,
     panel_grid,
     save_figure,
@@ -22,15 +23,8 @@ SHOWS = (
 )
 
 
-def _representative_runs(case):
-    """(implementation name, run) of each implementation's first run with singular values."""
-    picked = []
-    for impl in case["implementations"]:
-        for run in impl["runs"]:
-            if any(v is not None and v > 0 for v in run.get("singular_values", [])):
-                picked.append((impl["implementation"], run))
-                break
-    return picked
+def _has_singular_values(run):
+    return any(v is not None and v > 0 for v in run.get("singular_values", []))
 
 
 def _published(case):
@@ -43,7 +37,8 @@ def _published(case):
 
 
 def render(results, out_dir, colors):
-    panels = [(case, picked) for case in results["cases"] if (picked := _representative_runs(case))]
+    panels = [(case, picked) for case in results["cases"]
+              if (picked := first_runs(case, _has_singular_values))]
     if not panels:
         return absent(ANCHOR, TITLE, SHOWS, "no run reports singular values")
     panels, note = bounded(panels, "cases")
@@ -61,9 +56,11 @@ def render(results, out_dir, colors):
         log_scale(ax)
         orders = ", ".join(f"{name} n={run.get('order', '?')}" for name, run in picked)
         label = picked[0][1]["label"]
-        ax.set_title(f"{short_case_name(case['name'])}{' [' + label + ']' if label else ''}\n{orders}")
+        label = f" [{label}]" if label else ""
+        ax.set_title(f"{short_case_name(case['name'])}{label}\n{orders}")
         ax.set_xlabel("i")
         ax.set_ylabel("sigma_i")
         if len(picked) > 1 or published:
             ax.legend(loc="upper right")
-    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-singular-values.png"), note)
+    image = save_figure(fig, out_dir, "plot-singular-values.png")
+    return PlotSection(ANCHOR, TITLE, SHOWS, image, note)

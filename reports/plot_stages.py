@@ -34,7 +34,8 @@ def _bars(results):
         names = list(STAGES) + sorted({k for t in timed for k in t} - set(STAGES) - {"total"})
         stages = {name: sum(t.get(name, 0.0) for t in timed) for name in names}
         rest = max(0.0, impl.get("seconds", 0.0) - sum(stages.values()))
-        bars.append((f"{short_case_name(case['name'], 34)} | {impl['implementation']}", stages, rest))
+        label = f"{short_case_name(case['name'], 34)} | {impl['implementation']}"
+        bars.append((label, stages, rest))
     return bars
 
 
@@ -47,7 +48,9 @@ def render(results, out_dir, colors):
         note = f"The first {MAX_BARS} of {len(bars)} case/implementation pairs are shown."
         bars = bars[:MAX_BARS]
     names = list(dict.fromkeys(name for _, stages, _ in bars for name in stages)) + ["rest"]
-    seconds = np.array([[stages.get(n, 0.0) for n in names[:-1]] + [rest] for _, stages, rest in bars])
+    seconds = np.array(
+        [[stages.get(n, 0.0) for n in names[:-1]] + [rest] for _, stages, rest in bars]
+    )
     totals = seconds.sum(axis=1, keepdims=True)
     shares = np.divide(seconds, totals, out=np.zeros_like(seconds), where=totals > 0)
     # Room on the left for "case | implementation" and on the right for the legend.
@@ -58,7 +61,8 @@ def render(results, out_dir, colors):
     for ax, values in ((abs_ax, seconds), (share_ax, 100 * shares)):
         left = np.zeros(len(bars))
         for k, name in enumerate(names):
-            ax.barh(y, values[:, k], left=left, color=palette[k % len(palette)], height=0.8, label=name)
+            ax.barh(y, values[:, k], left=left, color=palette[k % len(palette)], height=0.8,
+                    label=name)
             left += values[:, k]
         ax.set_ylim(len(bars) - 0.5, -0.5)
         ax.grid(axis="y", visible=False)

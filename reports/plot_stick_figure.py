@@ -47,7 +47,8 @@ def _draw(ax, xs, ys, parents):
     for frame, colour in enumerate(shades):
         for joint, parent in enumerate(parents):
             if parent >= 0:
-                ax.plot([xs[frame, parent], xs[frame, joint]], [ys[frame, parent], ys[frame, joint]],
+                ax.plot([xs[frame, parent], xs[frame, joint]],
+                        [ys[frame, parent], ys[frame, joint]],
                         "-", color=colour, lw=1.4, solid_capstyle="round")
         ax.plot(xs[frame], ys[frame], ".", color=colour, ms=2.5)
 
@@ -78,14 +79,16 @@ STRIP_WIDTH_IN, MIN_HEIGHT_IN, MAX_HEIGHT_IN = 8.5, 0.9, 4.5
 def render(results, out_dir, colors):
     entries = locomotion(results, "stick_figure")
     if not entries:
-        return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.locomotion.stick_figure")
+        return absent(ANCHOR, TITLE, SHOWS,
+                      "no implementation result has plots.locomotion.stick_figure")
     note = ""
     if len(entries) > MAX_ROWS:
         note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
         entries = entries[:MAX_ROWS]
     strips = [(case, impl, loco["stick_figure"], _strip_coordinates(loco["stick_figure"]))
               for case, impl, loco in entries]
-    heights = [h for *_, (along, sideways, up, _) in strips for h in _panel_heights(along, sideways, up)]
+    heights = [h for *_, (along, sideways, up, _) in strips
+               for h in _panel_heights(along, sideways, up)]
     between, top, bottom, left, right = 0.6, 0.3, 0.45, 0.7, 0.2  # inches: titles, labels
     width = STRIP_WIDTH_IN + left + right
     height = sum(heights) + between * (len(heights) - 1) + top + bottom
@@ -109,4 +112,5 @@ def render(results, out_dir, colors):
         top.set_ylabel("sideways (m)")
         profile.set_ylabel("height (m)")
         profile.set_xlabel("along the walk (m)")
-    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-stick-figure.png"), note)
+    image = save_figure(fig, out_dir, "plot-stick-figure.png")
+    return PlotSection(ANCHOR, TITLE, SHOWS, image, note)

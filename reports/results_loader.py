@@ -198,8 +198,9 @@ def _check_stick_figure(c, value, path):
     for j, parent in enumerate(parents):
         c.integer(parent, f"{path}.parents[{j}]", minimum=-1)
         if parent >= len(names) or parent == j:
-            c.fail(f"{path}.parents[{j}]", f"-1 or a joint index in [0, {len(names)}) other than {j}",
-                   parent, "parents[j] is the index of joint j's parent, -1 for the root")
+            c.fail(f"{path}.parents[{j}]",
+                   f"-1 or a joint index in [0, {len(names)}) other than {j}", parent,
+                   "parents[j] is the index of joint j's parent, -1 for the root")
     frames = c.array(c.require(value, "frames", path), f"{path}.frames")
     if not frames:
         c.fail(f"{path}.frames", "at least one frame", frames, "about 8-12 frames of the walk")
@@ -291,7 +292,8 @@ def _check_run_info(c, run):
     c.object(run, "run")
     for i, impl in enumerate(c.array(run.get("implementations", []), "run.implementations")):
         c.object(impl, f"run.implementations[{i}]")
-        c.string(c.require(impl, "name", f"run.implementations[{i}]"), f"run.implementations[{i}].name")
+        path = f"run.implementations[{i}]"
+        c.string(c.require(impl, "name", path), f"{path}.name")
         if impl.get("command") is not None:
             c.string(impl["command"], f"run.implementations[{i}].command")
 
@@ -305,7 +307,7 @@ def validate(results, file):
         c.fail("schema", f'"{SCHEMA_NAME}"', schema,
                "render the results.json that `locoid suite -o OUT` writes")
     version = c.require(results, "schema_version", "")
-    if not isinstance(version, int) or isinstance(version, bool) or version not in SUPPORTED_VERSIONS:
+    if type(version) is not int or version not in SUPPORTED_VERSIONS:  # not 2.0, not true
         c.fail("schema_version", " or ".join(str(v) for v in SUPPORTED_VERSIONS), version,
                "this renderer and the suite come from different versions of locoid; "
                "render with reports/render_report.py of the same checkout")
@@ -330,7 +332,7 @@ def _reject_constant(name):
 
 
 def load_results(path):
-    """Reads and validates results.json at `path`; raises ResultsError with one line on bad input."""
+    """Reads and validates results.json at `path`; raises ResultsError (one line) on bad input."""
     try:
         with open(path, "rb") as f:
             raw = f.read()
@@ -346,12 +348,17 @@ def load_results(path):
     try:
         results = json.loads(raw.decode("utf-8"), parse_constant=_reject_constant)
     except UnicodeDecodeError as e:
-        raise ResultsError(path, "", "UTF-8 JSON text", f"a byte that is not UTF-8 at offset {e.start}",
-                           "results.json is written by `locoid suite`; the file may be corrupt") from None
+        raise ResultsError(path, "", "UTF-8 JSON text",
+                           f"a byte that is not UTF-8 at offset {e.start}",
+                           "results.json is written by `locoid suite`; the file may be corrupt"
+                           ) from None
     except json.JSONDecodeError as e:
-        raise ResultsError(path, f"line {e.lineno} column {e.colno}", "JSON", f"invalid JSON ({e.msg.lower()})",
-                           "the file is truncated or not a results.json; rerun `locoid suite`") from None
+        raise ResultsError(path, f"line {e.lineno} column {e.colno}", "JSON",
+                           f"invalid JSON ({e.msg.lower()})",
+                           "the file is truncated or not a results.json; rerun `locoid suite`"
+                           ) from None
     except _NonJsonConstant as e:
         raise ResultsError(path, "", "JSON numbers", str(e),
-                           "NaN and Infinity are not JSON; the suite writes null for them") from None
+                           "NaN and Infinity are not JSON; the suite writes null for them"
+                           ) from None
     return validate(results, path)

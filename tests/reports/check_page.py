@@ -64,7 +64,8 @@ PROBE = """<script>
     }
     var verdict = document.createElement("pre");
     verdict.style.display = "none";
-    verdict.textContent = "%s " + JSON.stringify({images: images.length, broken: broken, errors: errors});
+    verdict.textContent =
+        "%s " + JSON.stringify({images: images.length, broken: broken, errors: errors});
     document.body.appendChild(verdict);
   });
 })();
@@ -94,7 +95,8 @@ def static_problems(page_path, text):
     for tag, attribute, url in parser.urls:
         if re.match(r"^([a-z][a-z0-9+.-]*:|//|/)", url, re.IGNORECASE):
             if not url.lower().startswith("data:"):
-                problems.append(f"<{tag} {attribute}=\"{url}\"> is not a relative file (no network)")
+                problems.append(
+                    f"<{tag} {attribute}=\"{url}\"> is not a relative file (no network)")
     if "<img" in text.lower() and not parser.images:
         problems.append("an <img> without src")
     directory = os.path.dirname(os.path.abspath(page_path))

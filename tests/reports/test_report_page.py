@@ -61,16 +61,19 @@ class Checker(unittest.TestCase):
 
     def test_catches_a_script_error(self):
         problems = self.check_copy("script_error.html")
-        self.assertTrue(any(p.startswith("script error: Uncaught ReferenceError") for p in problems),
-                        problems)
+        self.assertTrue(
+            any(p.startswith("script error: Uncaught ReferenceError") for p in problems), problems
+        )
         self.assertTrue(any(p.startswith("console: ") and "Uncaught" in p for p in problems),
                         problems)
 
     def test_catches_an_external_resource(self):
         problems = check_page.static_problems(
-            "page.html", '<link rel="stylesheet" href="https://cdn.example/x.css"><img src="/abs.png">'
+            "page.html",
+            '<link rel="stylesheet" href="https://cdn.example/x.css"><img src="/abs.png">'
         )
-        self.assertEqual(len(problems), 3, problems)  # the CSS link, the absolute path, no such file
+        # The CSS link, the absolute image path, and that image file missing.
+        self.assertEqual(len(problems), 3, problems)
 
 
 class RenderedPages(unittest.TestCase):

@@ -160,8 +160,10 @@ class LoaderErrors(unittest.TestCase):
         results = fixture()
         sketch = results["cases"][3]["implementations"][0]["plots"]["locomotion"]["stick_figure"]
         sketch["parents"][3] = 8
-        self.assertIn("stick_figure.parents[3]: expected -1 or a joint index in [0, 8) other than 3",
-                      self.error_of(results))
+        self.assertIn(
+            "stick_figure.parents[3]: expected -1 or a joint index in [0, 8) other than 3",
+            self.error_of(results),
+        )
 
     def test_footskate_without_feet(self):
         results = fixture()
