@@ -40,7 +40,7 @@ class PlotSection:
     title: str
     shows: str  # one sentence: what the figure shows and how to read it
     image: str = None  # file name inside OUT, None when the section is not in this run
-    note: str = ""  # e.g. "first 24 of 30 cases shown", or why the section is not in this run
+    note: str = ""  # e.g. that only the first MAX_PANELS cases are shown, or why it is absent
 
 
 def absent(anchor, title, shows, why):
@@ -89,7 +89,7 @@ def bounded(items, what):
     return items[:MAX_PANELS], f"The first {MAX_PANELS} of {len(items)} {what} are shown."
 
 
-@dataclass
+@dataclass(frozen=True)
 class Margins:
     """Space around and between the panels of a grid, in inches (room for labels and titles)."""
 
@@ -146,8 +146,13 @@ def log_scale(ax, x=False, y=True):
         axis.set_minor_locator(NullLocator())
 
 
+IMAGE_PREFIX = "plot-"
+
+
 def save_figure(fig, out_dir, name):
-    """Writes `fig` as OUT/name (PNG) through a temporary file and a rename; returns name."""
+    """Writes `fig` as OUT/name (PNG; name starts with IMAGE_PREFIX) through a temporary file and
+    a rename; returns name."""
+    assert name.startswith(IMAGE_PREFIX) and name.endswith(".png"), name
     fd, temp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out_dir)
     try:
         with os.fdopen(fd, "wb") as f:

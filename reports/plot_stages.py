@@ -42,7 +42,8 @@ def _bars(results):
 def render(results, out_dir, colors):
     bars = _bars(results)
     if not bars:
-        return absent(ANCHOR, TITLE, SHOWS, "no run reports stage_seconds")
+        return absent(ANCHOR, TITLE, SHOWS,
+                      "no implementation result reports seconds or stage_seconds")
     note = ""
     if len(bars) > MAX_BARS:
         note = f"The first {MAX_BARS} of {len(bars)} case/implementation pairs are shown."

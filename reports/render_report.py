@@ -45,7 +45,17 @@ def render(out_dir, results_path):
     sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
     index = os.path.join(out_dir, "index.html")
     html_page.write_atomic(index, html_page.page(results, sections, colors.names))
+    _remove_stale_images(out_dir, {s.image for s in sections if s.image})
     return index
+
+
+def _remove_stale_images(out_dir, current):
+    """Deletes the plot images of an earlier render that this page no longer shows (a section
+    that is not in this run), so OUT holds exactly the page and its images."""
+    for name in os.listdir(out_dir):
+        ours = name.startswith(plot_common.IMAGE_PREFIX) and name.endswith(".png")
+        if ours and name not in current:
+            os.unlink(os.path.join(out_dir, name))
 
 
 def main(argv):

@@ -96,8 +96,11 @@ class RenderedPages(unittest.TestCase):
             self.assertIn(name, text)
 
     def test_results_without_optional_sections(self):
-        """Schema version 1 without any optional field: every plot section says so, none fails."""
+        """Schema version 1 without any optional field: every plot section says so, none fails,
+        and the images of an earlier render in the same directory are gone."""
         out_dir = fresh_directory("report-minimal")
+        shutil.copy(os.path.join(HERE, "fixtures", "results.json"), out_dir)
+        render_report.render(out_dir, os.path.join(out_dir, "results.json"))
         with open(os.path.join(out_dir, "results.json"), "w", encoding="utf-8") as f:
             f.write('{"schema": "locoid-suite-results", "schema_version": 1, "summary": '
                     '{"cases": 1, "passed": 0, "failed": 1}, "cases": [{"name": "empty/case", '
@@ -107,6 +110,7 @@ class RenderedPages(unittest.TestCase):
         text, images = page_images(index)
         self.assertEqual(images, [])
         self.assertEqual(text.count("Not in this run:"), PLOT_FAMILIES)
+        self.assertEqual(sorted(os.listdir(out_dir)), ["index.html", "results.json"])
 
     @unittest.skipUnless(os.environ.get("LOCOID_EXE"), "LOCOID_EXE (the locoid executable) not set")
     def test_quick_suite_report(self):
