@@ -1,7 +1,5 @@
 # The Google Benchmark suite: one executable, locoid_benchmarks (see README.md for how to run it
 # and for the flop formulas; results: reports/bench/<host>-<date>.json).
-find_library(SLICOT_LIBRARY slicot REQUIRED)  # Debian libslicot-dev (Fortran, no header)
-
 add_executable(locoid_benchmarks
   main.cpp
   bench_util.cpp
@@ -9,12 +7,11 @@ add_executable(locoid_benchmarks
   stages_benchmark.cpp
   identify_benchmark.cpp
   slicot_benchmark.cpp
-  slicot_ib01.cpp
   locomotion_benchmark.cpp
 )
 target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
-# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT is
-# benchmark-only: it is linked here and nowhere else.
+# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT comes
+# through locoid::slicot (peers/slicot).
 target_link_libraries(locoid_benchmarks PRIVATE
-  locoid::ident locoid::synthetic locoid::locomotion benchmark::benchmark ${SLICOT_LIBRARY} PkgConfig::LAPACKE
+  locoid::ident locoid::synthetic locoid::locomotion locoid::slicot benchmark::benchmark PkgConfig::LAPACKE
   LAPACK::LAPACK Threads::Threads locoid_warnings)

@@ -9,11 +9,15 @@
 
 #include "benchmarks/bench_util.hpp"
 #include "benchmarks/benchmarks.hpp"
-#include "benchmarks/slicot_ib01.hpp"
 #include "benchmarks/workload.hpp"
+#include "peers/slicot/slicot_ib01.hpp"
 
 namespace locoid::bench {
 namespace {
+
+using slicot::SlicotAlgorithm;
+using slicot::SlicotResult;
+using slicot::slicot_moesp;
 
 void add_slicot_counters(benchmark::State& state, double rfactor, double system, double x0) {
   const double n = static_cast<double>(state.iterations());

@@ -1,4 +1,4 @@
-#include "benchmarks/slicot_ib01.hpp"
+#include "peers/slicot/slicot_ib01.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -110,9 +110,9 @@ void ib01cd_(const char* jobx0,
              std::size_t,
              std::size_t);
 
-/// Replaces LAPACK's XERBLA for the whole benchmark process: the reference one may STOP the
-/// program, this one prints the routine and argument and returns, so that the caller sees
-/// INFO < 0 (SLICOT and LAPACK routines return right after calling XERBLA).
+/// Replaces LAPACK's XERBLA for every process that links this library: the reference one may STOP
+/// the program, this one prints the routine and argument and returns, so that the caller sees INFO
+/// < 0 (SLICOT and LAPACK routines return right after calling XERBLA).
 void xerbla_(const char* name, const int* info, std::size_t length) {
   std::fprintf(stderr,
                "xerbla: %.*s: parameter %d has an illegal value\n",
@@ -122,7 +122,7 @@ void xerbla_(const char* name, const int* info, std::size_t length) {
 }
 }
 
-namespace locoid::bench {
+namespace locoid::slicot {
 namespace {
 
 int to_int(Eigen::Index v) { return static_cast<int>(v); }
@@ -145,13 +145,24 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
                           Eigen::Index s_in,
                           SlicotAlgorithm algorithm) {
   if (experiments.empty()) throw std::invalid_argument("slicot_moesp: no experiments");
-  if (!(n_in > 0 && n_in < s_in))
-    throw std::invalid_argument("slicot_moesp: expected 0 < n < s, got n = " +
-                                std::to_string(n_in) + ", s = " + std::to_string(s_in));
+  if (!(s_in >= 2 && n_in >= 0 && n_in < s_in))
+    throw std::invalid_argument(
+        "slicot_moesp: expected s >= 2 and 0 <= n < s, got n = " + std::to_string(n_in) +
+        ", s = " + std::to_string(s_in) + " (hint: IB01BD needs more block rows than states)");
+  for (std::size_t j = 0; j < experiments.size(); ++j)
+    if (experiments[j].u.rows() != experiments.front().u.rows() ||
+        experiments[j].y.rows() != experiments.front().y.rows() ||
+        experiments[j].u.cols() != experiments[j].y.cols())
+      throw std::invalid_argument("slicot_moesp: experiment " + std::to_string(j) + " has u " +
+                                  std::to_string(experiments[j].u.rows()) + " x " +
+                                  std::to_string(experiments[j].u.cols()) + " and y " +
+                                  std::to_string(experiments[j].y.rows()) + " x " +
+                                  std::to_string(experiments[j].y.cols()) +
+                                  ", expected the channels of experiment 0 and equal lengths");
   SlicotResult out;
   detail::Stopwatch clock;
   const int m = to_int(experiments.front().u.rows()), l = to_int(experiments.front().y.rows());
-  const int s = to_int(s_in), n = to_int(n_in);
+  const int s = to_int(s_in);
   const int nr = 2 * (m + l) * s;
   const int ldr = std::max(nr, 3 * m * s);
   Eigen::Index longest = 0, total = 0;
@@ -167,7 +178,8 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
   std::vector<int> iwork(static_cast<std::size_t>((m + l) * s + 3));
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(ldr, nr);
   Eigen::VectorXd sv(l * s);
-  const double rcond = 0, tol = 0;
+  // TOL = -1: with the order left to IB01AD it takes the largest log10 gap (notes/SLICOT.md 7).
+  const double rcond = 0, tol = 0, tol_order = n_in == 0 ? -1.0 : 0.0;
   const char alg = algorithm == SlicotAlgorithm::kQr ? 'Q' : 'C';
   int n_estimated = 0, iwarn = 0, info = 0;
   const std::size_t count = experiments.size();
@@ -195,7 +207,7 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
             &ldr,
             sv.data(),
             &rcond,
-            &tol,
+            &tol_order,
             iwork.data(),
             dwork.data(),
             &ldwork_a,
@@ -216,6 +228,15 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
     }
   }
   out.rfactor_seconds = clock.lap();
+  out.singular_values = sv;
+  const int n = n_in == 0 ? n_estimated : to_int(n_in);
+  out.order = n;
+  if (n <= 0 || n >= s) {
+    out.info = kUnusableOrder;
+    out.message = "IB01AD estimated order n = " + std::to_string(n) +
+                  ", but IB01BD needs 0 < n < s = " + std::to_string(s) + " (hint: give the order)";
+    return out;
+  }
 
   // IB01BD, METH = M, JOB = A, JOBCK = N (the documented LDWORK is right without covariances).
   const int lsl = l * s - l, nsmpl = to_int(total);
@@ -336,4 +357,4 @@ const char* to_string(SlicotAlgorithm algorithm) {
   return algorithm == SlicotAlgorithm::kQr ? "Q" : "C";
 }
 
-}  // namespace locoid::bench
+}  // namespace locoid::slicot
