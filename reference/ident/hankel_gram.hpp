@@ -15,8 +15,13 @@ namespace locoid {
 ///   G[(c1,o1),(c2,o2)] = sum_j sum_{k < K_j} z_c1(k + o1) z_c2(k + o2)
 /// is a lagged correlation. For each lag d = o2 - o1 >= 0 the o1 = 0 term is one GEMM
 /// Z(:, 0:K) Z(:, d:d+K)^T; each later o1 follows from the previous by removing the sample that
-/// leaves the window and adding the one that enters it. Experiments are summed with their own
+/// leaves the window and adding the one that enters it. The o1 = 0 products run as one GEMM per
+/// chunk of windows against a lag-stacked copy of the chunk. Experiments are summed with their own
 /// windows, so no window straddles two. Precondition: as stacked_hankel_transposed.
-Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s);
+/// `threads` > 1 splits the experiments between threads (detail::parallel_for), each summing its
+/// own S, added in worker order.
+Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments,
+                            Eigen::Index s,
+                            int threads = 1);
 
 }  // namespace locoid

@@ -95,7 +95,7 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
   } else {
     InputMatrices bd;
     if (joint) {
-      bd = input_matrices_joint(A, C, experiments, options.feedthrough);
+      bd = input_matrices_joint(A, C, experiments, options.feedthrough, options.threads);
     } else {
       const Eigen::Index yf = 2 * s * m + s * p;
       bd = input_matrices_eq11(A,
@@ -197,7 +197,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
 
   // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (DESIGN.md 2.1).
-  const RFactor rf = r_factor(experiments, s, options.rfactor);
+  const RFactor rf = r_factor(experiments, s, options.rfactor, options.threads);
   result.rfactor_used = rf.used;
   result.seconds.hankel = rf.hankel_seconds;
   result.seconds.rfactor = rf.factor_seconds;
@@ -236,6 +236,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
       estimate_inputs(result.model.A, result.model.C, experiments, L, svd, s, options);
   result.seconds.bd = inputs.bd_seconds;
   result.seconds.x0 = inputs.x0_seconds;
+  clock.lap();  // stages 4-5 timed themselves; the stability stage starts here
 
   // Stage 6: stability (docs/stability.md). Whenever A changes, B, D and x0 are estimated again.
   const StabilityMethod method = options.stability == StabilityMethod::kAuto

@@ -46,6 +46,10 @@ struct IdentifyOptions {
   /// rho(A) <= 1 - stability_margin unchanged; whenever A changes, B, D and x0 are re-estimated.
   StabilityMethod stability = StabilityMethod::kAuto;
   double stability_margin = 1e-3;  ///< enforced models get rho(A) <= 1 - margin (pad: rho < 1)
+  /// Worker threads for the R factor (the experiments' correlations for gram, the windows for
+  /// stream) and the experiments' B/D Gram matrices. BLAS threads are separate
+  /// (OPENBLAS_NUM_THREADS). Results agree to rounding for any thread count.
+  int threads = 1;
 };
 
 /// Outcome of an identification. Numerical trouble is reported, never thrown.

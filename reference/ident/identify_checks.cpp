@@ -46,6 +46,9 @@ void check_options(std::span<const Experiment> experiments, const IdentifyOption
   if (!(options.stability_margin >= 0 && options.stability_margin < 1))
     fail("expected a stability margin in [0, 1), got " + std::to_string(options.stability_margin) +
          " (hint: rho(A) <= 1 - margin)");
+  if (options.threads < 1 || options.threads > 256)
+    fail("expected threads in [1, 256], got " + std::to_string(options.threads) +
+         " (hint: at most one per core pays off)");
 }
 
 void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order) {

@@ -10,6 +10,7 @@
 #include "reference/ident/least_squares.hpp"
 #include "reference/ident/output_gram.hpp"
 #include "reference/ident/output_regressor.hpp"
+#include "reference/ident/parallel.hpp"
 
 namespace locoid {
 namespace {
@@ -66,21 +67,23 @@ double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
 //   x0_j = G_oo^{-1} (g_o - G_ob theta).
 // Empty when the conditioning makes the squared problem unsafe.
 std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
-                                                       std::span<const Experiment> experiments) {
+                                                       std::span<const Experiment> experiments,
+                                                       int threads) {
   const Eigen::Index n = jp.n, nb = jp.nb, y = jp.q - 1;
   Eigen::MatrixXd N = Eigen::MatrixXd::Zero(nb, nb);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nb);
-  std::vector<Eigen::MatrixXd> grams;
+  std::vector<Eigen::MatrixXd> grams(experiments.size());
+  detail::parallel_for(experiments.size(), threads, [&](std::size_t j, std::size_t) {
+    grams[j] = detail::output_regression_gram(jp.known_ac, experiments[j], jp.unknowns);
+  });
   InputMatrices out;
-  for (const Experiment& e : experiments) {
-    Eigen::MatrixXd G = detail::output_regression_gram(jp.known_ac, e, jp.unknowns);
+  for (const Eigen::MatrixXd& G : grams) {
     const double condition_oo = spd_condition(G.topLeftCorner(n, n));
     if (!(condition_oo <= kNormalEquationsMaxCondition)) return std::nullopt;
     out.condition_x0 = std::max(out.condition_x0, std::sqrt(condition_oo));
     const Eigen::LLT<Eigen::MatrixXd> Goo(G.topLeftCorner(n, n));
     N.noalias() += G.block(n, n, nb, nb) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, n, n, nb));
     rhs.noalias() += G.block(n, y, nb, 1) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, y, n, 1));
-    grams.push_back(std::move(G));
   }
   // Jacobi scaling, so that the condition number measures the problem and not the units.
   const Eigen::VectorXd scale = N.diagonal().cwiseMax(0).cwiseSqrt().cwiseInverse();
@@ -131,9 +134,11 @@ InputMatrices joint_by_qr(const JointProblem& jp, std::span<const Experiment> ex
 InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    const Eigen::Ref<const Eigen::MatrixXd>& C,
                                    std::span<const Experiment> experiments,
-                                   bool feedthrough) {
+                                   bool feedthrough,
+                                   int threads) {
   const JointProblem jp = joint_problem(A, C, experiments.front().u.rows(), feedthrough);
-  if (std::optional<InputMatrices> fast = joint_by_normal_equations(jp, experiments)) return *fast;
+  if (std::optional<InputMatrices> fast = joint_by_normal_equations(jp, experiments, threads))
+    return *fast;
   return joint_by_qr(jp, experiments);
 }
 

@@ -22,11 +22,12 @@ struct InputMatrices {
 /// with B, D shared and one x0_j each. Each experiment is QR-compressed with its x0 columns first;
 /// the rows below them involve only (B, D) and are stacked over experiments and solved, then each
 /// x0_j is back-substituted. This is exactly the full least-squares solution. D = 0 if
-/// !feedthrough.
+/// !feedthrough. `threads` > 1 builds the experiments' Gram matrices in parallel.
 InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    const Eigen::Ref<const Eigen::MatrixXd>& C,
                                    std::span<const Experiment> experiments,
-                                   bool feedthrough);
+                                   bool feedthrough,
+                                   int threads = 1);
 
 /// The paper's eq. (11) (Verhaegen's MOESP B/D step): with U2 the orthogonal complement of
 /// Gamma_s's column space (s p x (s p - n)) and L11, L31 blocks of the R factor,

@@ -1,5 +1,6 @@
 #include "reference/ident/lapack.hpp"
 
+#include <cblas.h>
 #include <lapacke.h>
 
 #include <algorithm>
@@ -86,6 +87,50 @@ LeftSvd left_svd(Eigen::MatrixXd A) {
     throw std::runtime_error("SVD did not converge (LAPACK dgesdd info " + std::to_string(info) +
                              ")");
   return out;
+}
+
+void add_product(Op op_a,
+                 const Eigen::Ref<const Eigen::MatrixXd>& A,
+                 Op op_b,
+                 const Eigen::Ref<const Eigen::MatrixXd>& B,
+                 Eigen::Ref<Eigen::MatrixXd> C) {
+  const bool ta = op_a == Op::kTransposed, tb = op_b == Op::kTransposed;
+  const Eigen::Index rows = ta ? A.cols() : A.rows(), depth = ta ? A.rows() : A.cols();
+  const Eigen::Index cols = tb ? B.rows() : B.cols();
+  if ((tb ? B.cols() : B.rows()) != depth || C.rows() != rows || C.cols() != cols)
+    throw std::logic_error("add_product: shapes do not match (bug in locoid)");
+  if (C.size() == 0 || depth == 0) return;
+  cblas_dgemm(CblasColMajor,
+              ta ? CblasTrans : CblasNoTrans,
+              tb ? CblasTrans : CblasNoTrans,
+              static_cast<int>(rows),
+              static_cast<int>(cols),
+              static_cast<int>(depth),
+              1.0,
+              A.data(),
+              static_cast<int>(A.outerStride()),
+              B.data(),
+              static_cast<int>(B.outerStride()),
+              1.0,
+              C.data(),
+              static_cast<int>(C.outerStride()));
+}
+
+void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V, Eigen::Ref<Eigen::MatrixXd> G) {
+  if (G.rows() != V.cols() || G.cols() != V.cols())
+    throw std::logic_error("add_gram_upper: shapes do not match (bug in locoid)");
+  if (G.size() == 0 || V.rows() == 0) return;
+  cblas_dsyrk(CblasColMajor,
+              CblasUpper,
+              CblasTrans,
+              static_cast<int>(V.cols()),
+              static_cast<int>(V.rows()),
+              1.0,
+              V.data(),
+              static_cast<int>(V.outerStride()),
+              1.0,
+              G.data(),
+              static_cast<int>(G.outerStride()));
 }
 
 }  // namespace locoid::detail

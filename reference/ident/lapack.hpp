@@ -1,7 +1,8 @@
 /// @file
-/// The one place that calls LAPACK (through LAPACKE). Every call checks `info`: a negative info is
-/// a bug in locoid and throws std::logic_error; a positive one is a numerical outcome and is
-/// returned to the caller to report. Eigen's LAPACKE bridge is not used: it drops info.
+/// The one place that calls LAPACK (through LAPACKE) and BLAS (through CBLAS, OpenBLAS here). Every
+/// call checks `info`: a negative info is a bug in locoid and throws std::logic_error; a positive
+/// one is a numerical outcome and is returned to the caller to report. Eigen's LAPACKE bridge is
+/// not used: it drops info.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,5 +31,20 @@ struct LeftSvd {
 
 /// Throws std::runtime_error if the SVD did not converge (dgesdd info > 0).
 LeftSvd left_svd(Eigen::MatrixXd A);
+
+/// Whether a product operand is used as stored or transposed.
+enum class Op { kPlain, kTransposed };
+
+/// C += op(A) op(B) by dgemm. The products of long, thin blocks (lagged correlations, the
+/// stacked output-regression Gram) go to the BLAS: its kernels use the machine's widest vectors,
+/// while Eigen is compiled for the baseline x86-64 instruction set.
+void add_product(Op op_a,
+                 const Eigen::Ref<const Eigen::MatrixXd>& A,
+                 Op op_b,
+                 const Eigen::Ref<const Eigen::MatrixXd>& B,
+                 Eigen::Ref<Eigen::MatrixXd> C);
+
+/// The upper triangle of G += V^T V by dsyrk (the lower triangle is not touched).
+void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V, Eigen::Ref<Eigen::MatrixXd> G);
 
 }  // namespace locoid::detail

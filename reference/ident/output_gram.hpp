@@ -5,7 +5,10 @@
 /// so every block of R_t^T R_t is a product of n-sized quantities:
 ///   W^T (C^T C) W,  sum_t u_b W^T C^T,  W^T C^T y,  kron(sum u u^T, I_p),  sum y u^T,  sum y^T y.
 /// That is O(n^2 (n + nm)) flops per sample instead of the O(p q^2) of folding the rows
-/// (q = n + nm + pm + 1), about 30x fewer for the (n, m, p) = (10, 3, 24) chains.
+/// (q = n + nm + pm + 1), about 30x fewer for the (n, m, p) = (10, 3, 24) chains. With C = Q F
+/// (F upper trapezoidal, min(p, n) rows), W^T C^T C W = (F W)^T (F W); the rows F W_t of a chunk
+/// of samples come from one GEMM of the chunk's first W and a short in-chunk convolution, and
+/// their Gram from one dsyrk, so the work runs in the BLAS's level-3 kernels.
 #pragma once
 
 #include <Eigen/Core>

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "reference/ident/hankel.hpp"
 #include "reference/ident/hankel_gram.hpp"
 #include "reference/ident/lapack.hpp"
+#include "reference/ident/parallel.hpp"
 #include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
@@ -43,34 +43,21 @@ std::vector<Chunk> chunks(std::span<const Experiment> experiments, Eigen::Index 
   return out;
 }
 
-// R^T R = sum of B^T B over the chunks worker, worker + workers, ...
-Eigen::MatrixXd fold_chunks(const std::vector<Chunk>& all,
-                            Eigen::Index s,
-                            Eigen::Index r,
-                            std::size_t worker,
-                            std::size_t workers) {
-  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(r, r), B;
-  for (std::size_t i = worker; i < all.size(); i += workers) {
-    B.resize(all[i].count, r);
-    hankel_rows_transposed(*all[i].experiment, s, all[i].first, B);
-    detail::fold_rows(R, B);
-  }
-  return R;
-}
-
 Eigen::MatrixXd stream_upper(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
   const Eigen::Index r = 2 * s * (experiments.front().u.rows() + experiments.front().y.rows());
   const std::vector<Chunk> all = chunks(experiments, s);
-  const std::size_t workers =
-      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, all.size());
-  std::vector<Eigen::MatrixXd> partial(workers);
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < workers; ++w)
-    pool.emplace_back([&, w] { partial[w] = fold_chunks(all, s, r, w, workers); });
-  partial[0] = fold_chunks(all, s, r, 0, workers);
-  for (std::thread& t : pool) t.join();
+  // Each worker folds its chunks (R_w^T R_w = sum of B^T B over them) into its own factor.
+  std::vector<Eigen::MatrixXd> partial(detail::worker_count(all.size(), threads),
+                                       Eigen::MatrixXd::Zero(r, r));
+  std::vector<Eigen::MatrixXd> rows(partial.size());
+  detail::parallel_for(all.size(), threads, [&](std::size_t i, std::size_t worker) {
+    Eigen::MatrixXd& B = rows[worker];
+    B.resize(all[i].count, r);
+    hankel_rows_transposed(*all[i].experiment, s, all[i].first, B);
+    detail::fold_rows(partial[worker], B);
+  });
   // Merge: QR of [R_0; R_w] with R_w upper triangular (dtpqrt with l = r).
-  for (std::size_t w = 1; w < workers; ++w) detail::fold_rows(partial[0], partial[w], r);
+  for (std::size_t w = 1; w < partial.size(); ++w) detail::fold_rows(partial[0], partial[w], r);
   return partial[0];
 }
 
@@ -83,7 +70,7 @@ RFactor r_factor(std::span<const Experiment> experiments,
   RFactor out;
   detail::Stopwatch clock;
   if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
-    Eigen::MatrixXd G = hankel_gram(experiments, s);
+    Eigen::MatrixXd G = hankel_gram(experiments, s, threads);
     out.hankel_seconds = clock.lap();
     double rcond = 0;
     const bool positive = detail::cholesky_lower(G, rcond);

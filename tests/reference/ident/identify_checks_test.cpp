@@ -102,6 +102,15 @@ TEST(IdentifyChecks, StabilityMarginOutOfRange) {
                "- margin)");
 }
 
+TEST(IdentifyChecks, ThreadsOutOfRange) {
+  IdentifyOptions options = with(2, 4);
+  options.threads = 0;
+  expect_error(
+      records(2, 1, 1, 100),
+      options,
+      "identify: expected threads in [1, 256], got 0 (hint: at most one per core pays off)");
+}
+
 TEST(IdentifyChecks, OrderMustBeBelowBlockRows) {
   expect_error(records(2, 1, 1, 100),
                with(4, 4),

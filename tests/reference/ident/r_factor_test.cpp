@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "reference/ident/hankel.hpp"
+#include "reference/ident/hankel_gram.hpp"
 #include "tests/reference/ident/test_systems.hpp"
 
 namespace locoid {
@@ -51,6 +52,20 @@ RC_GTEST_PROP(RFactorProperty, ReproducesTheGramMatrixWithNonNegativeDiagonal, (
   RC_ASSERT((rf.L.diagonal().array() >= 0).all());
 }
 
+RC_GTEST_PROP(HankelGramProperty, EqualsTheProductOfTheStackedHankelMatrix, ()) {
+  const int m = *rc::gen::inRange(0, 3), p = *rc::gen::inRange(1, 4), s = *rc::gen::inRange(2, 6);
+  const int experiments = *rc::gen::inRange(1, 5), threads = *rc::gen::inRange(1, 4);
+  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+  // Unequal lengths (make_case draws N_j in [N, N + 200]), from twice the shortest allowed.
+  const int N = *rc::gen::inRange(4 * s, 12 * s);
+  const testing::Case c = testing::make_case(seed, 2, m, p, experiments, N, 20.0);
+  const Eigen::MatrixXd Ht = stacked_hankel_transposed(c.data.experiments, s);
+  const Eigen::MatrixXd expected = Ht.transpose() * Ht;
+  const Eigen::MatrixXd got = hankel_gram(c.data.experiments, s, threads);
+  // The same sums of products in another order: rounding of ~K eps relative to ||H||^2.
+  RC_ASSERT((got - expected).norm() <= 1e-12 * expected.norm());
+}
+
 // Well-conditioned data (20 dB output noise keeps H full rank): every strategy gives the same L.
 // The Gram path squares cond(H) (~1e2 here), so agreement is ~eps cond(H)^2 ~ 1e-12; 1e-10 is the
 // issue's bound and leaves a margin.
@@ -75,7 +90,9 @@ INSTANTIATE_TEST_SUITE_P(Strategies,
                          ::testing::Values(StrategyCase{RFactorStrategy::kStream, 1},
                                            StrategyCase{RFactorStrategy::kStream, 2},
                                            StrategyCase{RFactorStrategy::kGram, 1},
-                                           StrategyCase{RFactorStrategy::kAuto, 1}));
+                                           StrategyCase{RFactorStrategy::kGram, 2},
+                                           StrategyCase{RFactorStrategy::kAuto, 1},
+                                           StrategyCase{RFactorStrategy::kAuto, 2}));
 
 TEST(RFactor, GramFallsBackToStreamOnExactDataAndSaysSo) {
   // Noise-free outputs of an order-3 system: the Y rows of H are linearly dependent, so H H^T is

@@ -1,0 +1,91 @@
+// The structured Gram of the output regression against the Gram of its folded rows.
+#include "reference/ident/output_gram.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "reference/ident/input_matrices.hpp"
+#include "reference/ident/least_squares.hpp"
+#include "reference/ident/output_regressor.hpp"
+
+namespace locoid {
+namespace {
+
+// A random model with rho(A) = 0.9 (so A^t stays O(1) over the record) and random data.
+struct RegressionCase {
+  StateSpaceModel model;
+  Experiment experiment;
+};
+
+RegressionCase random_case(
+    Eigen::Index n, Eigen::Index m, Eigen::Index p, Eigen::Index N, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  const auto random = [&](Eigen::Index rows, Eigen::Index cols) {
+    Eigen::MatrixXd M(rows, cols);
+    for (Eigen::Index j = 0; j < cols; ++j)
+      for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = normal(rng);
+    return M;
+  };
+  Eigen::MatrixXd A = random(n, n);
+  A *= 0.9 / A.eigenvalues().cwiseAbs().maxCoeff();
+  return {{A, random(n, m), random(p, n), random(p, m)}, {random(m, N), random(p, N)}};
+}
+
+Eigen::MatrixXd folded_gram(const RegressionCase& c, detail::RegressorUnknowns unknowns) {
+  const Eigen::Index q =
+      detail::regressor_columns(c.model.states(), c.model.inputs(), c.model.outputs(), unknowns);
+  detail::QrAccumulator acc(q);
+  detail::fold_output_regression(c.model, c.experiment, unknowns, acc);
+  return acc.r().transpose() * acc.r();
+}
+
+// Both sides sum O(N) products of O(1) terms in different orders: rounding of ~N eps relative to
+// the Gram's largest entry; 1e-11 leaves two orders of margin at N <= 200.
+constexpr double kRelativeTolerance = 1e-11;
+
+RC_GTEST_PROP(OutputGram, EqualsTheGramOfTheFoldedRows, ()) {
+  const Eigen::Index n = *rc::gen::inRange(1, 7), m = *rc::gen::inRange(1, 4),
+                     p = *rc::gen::inRange(1, 9);
+  // Lengths around and across the chunk size (16) and a single sample.
+  const Eigen::Index N = *rc::gen::inRange(1, 200);
+  const bool with_d = *rc::gen::arbitrary<bool>();
+  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+  const auto unknowns =
+      with_d ? detail::RegressorUnknowns::kX0BD : detail::RegressorUnknowns::kX0BNoFeedthrough;
+  const RegressionCase c = random_case(n, m, p, N, seed);
+  const Eigen::MatrixXd expected = folded_gram(c, unknowns);
+  const Eigen::MatrixXd got = detail::output_regression_gram(c.model, c.experiment, unknowns);
+  RC_ASSERT(got.rows() == expected.rows());
+  RC_ASSERT((got - expected).norm() <= kRelativeTolerance * expected.norm());
+}
+
+TEST(OutputGram, JointLeastSquaresIsTheSameOnTwoThreads) {
+  std::vector<Experiment> experiments;
+  const RegressionCase c = random_case(4, 2, 3, 300, 7);
+  for (std::uint32_t j = 0; j < 5; ++j) {
+    Experiment e = random_case(4, 2, 3, 100 + 37 * j, 100 + j).experiment;
+    e.y = simulate(c.model, e.u, Eigen::VectorXd::Constant(4, 1.0 + j)) + 1e-2 * e.y;
+    experiments.push_back(e);
+  }
+  const InputMatrices one = input_matrices_joint(c.model.A, c.model.C, experiments, true, 1);
+  const InputMatrices two = input_matrices_joint(c.model.A, c.model.C, experiments, true, 2);
+  // The same Gram matrices summed in the same order: identical to the last bit.
+  EXPECT_EQ(one.B, two.B);
+  EXPECT_EQ(one.D, two.D);
+  ASSERT_EQ(one.x0.size(), two.x0.size());
+  for (std::size_t j = 0; j < one.x0.size(); ++j) EXPECT_EQ(one.x0[j], two.x0[j]);
+}
+
+TEST(OutputGram, RejectsARegressionWithoutUnknownB) {
+  const RegressionCase c = random_case(2, 1, 2, 20, 1);
+  EXPECT_THROW(
+      detail::output_regression_gram(c.model, c.experiment, detail::RegressorUnknowns::kX0),
+      std::logic_error);
+}
+
+}  // namespace
+}  // namespace locoid
