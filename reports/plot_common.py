@@ -168,7 +168,12 @@ def save_figure(fig, out_dir, name):
 
 
 def short_case_name(name, limit=38):
-    return name if len(name) <= limit else name[: limit - 1] + "\u2026"
+    """At most `limit` characters, cut in the middle: case names differ at both ends
+    (stability/r0.98-0.999-snr10-N100-0 and ...-snr15-N100-1)."""
+    if len(name) <= limit:
+        return name
+    head = (limit - 1) // 2
+    return name[:head] + "\u2026" + name[len(name) - (limit - 1 - head):]
 
 
 def locomotion(results, key):

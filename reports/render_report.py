@@ -6,7 +6,8 @@
 The page is static: inline CSS, no script, no network; the images are PNG files in OUT. Bad input
 (a missing file, not JSON, another schema, a field of the wrong type) ends with one line
 `render_report: error: FILE: FIELD: expected ..., found ... (hint: ...)` on stderr and exit code 1;
-no index.html is written then. See reports/README.md for what each section shows.
+no index.html is written then. Nothing is printed on success. See reports/README.md for what each
+section shows.
 """
 
 import argparse
@@ -71,7 +72,7 @@ def main(argv):
               "(hint: run `locoid suite -o OUT` first, then render OUT)", file=sys.stderr)
         return 1
     try:
-        index = render(args.out, args.results or os.path.join(args.out, "results.json"))
+        render(args.out, args.results or os.path.join(args.out, "results.json"))
     except ResultsError as e:
         print(f"render_report: error: {e}", file=sys.stderr)
         return 1
@@ -79,7 +80,7 @@ def main(argv):
         print(f"render_report: error: {e.filename or args.out}: cannot write the report: "
               f"{e.strerror or e} (hint: OUT must be writable)", file=sys.stderr)
         return 1
-    print(f"report: {index}")
+    # Silent on success: `locoid suite`, which runs this, prints how to open the page.
     return 0
 
 

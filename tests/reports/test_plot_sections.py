@@ -40,6 +40,11 @@ class PlotSections(unittest.TestCase):
     def case(self, prefix):
         return next(c for c in self.results["cases"] if c["name"].startswith(prefix))
 
+    def test_short_names_keep_both_ends(self):
+        self.assertEqual(plot_common.short_case_name("stability/r0.98-0.999-snr10-N100-0", 30),
+                         "stability/r0.9\u202699-snr10-N100-0")
+        self.assertEqual(plot_common.short_case_name("exactness/n1", 30), "exactness/n1")
+
     def test_colors_are_stable_per_implementation(self):
         self.assertEqual(self.colors.names, ["reference", "slicot", "broken"])
         self.assertNotEqual(self.colors("reference"), self.colors("slicot"))
