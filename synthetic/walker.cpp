@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -110,6 +111,7 @@ class PoseBuilder {
   }
 
   GaitShape& shape() { return shape_; }
+  const Skeleton& skeleton() const { return skeleton_; }
 
  private:
   const Skeleton& skeleton_;
@@ -117,36 +119,54 @@ class PoseBuilder {
   Feet feet_{};
 };
 
-// Ground distance the pelvis advances in one gait cycle on a straight line: during each foot's
-// anchored half cycle the pelvis moves by minus the change of that toe relative to the pelvis.
-double stride_length(const PoseBuilder& builder) {
-  double stride = 0;
-  for (int k = 0; k < 2; ++k) {
-    const double begin = (kAnchorSwitchPhase - kPi) + (k == 0 ? 0.0 : kPi);
-    const auto a = builder.build(begin, 0, 0, nullptr).toe[static_cast<std::size_t>(k)];
-    const auto b = builder.build(begin + kPi, 0, 0, nullptr).toe[static_cast<std::size_t>(k)];
-    stride += path_from_world(a - b).x();  // heading 0 walks along path +x
-  }
-  return stride;
-}
-
-// The leg_scale whose stride is two steps, by bisection (the stride grows with the hip and
-// knee amplitudes).
-double calibrate_leg_scale(PoseBuilder builder, double step_length_m) {
-  builder.shape().noise.clear();
-  double lo = 0.3, hi = 1.8;
-  auto stride_at = [&](double scale) {
-    builder.shape().leg_scale = scale;
-    return stride_length(builder);
+// Two-link leg IK for the stance foot that is not the anchor (double support): bends the knee
+// (about its own X axis) until the hip-ankle distance fits, swings the hip by the smallest
+// rotation that puts the ankle on target, and gives the ankle the rotation that keeps the foot's
+// world orientation, so the foot's toe joint lands on `toe_target` with the foot as the gait
+// made it. `frame` holds the pelvis already placed.
+void place_foot(const Skeleton& skeleton,
+                int hip,
+                Eigen::VectorXd& frame,
+                const Eigen::Vector3d& toe_target) {
+  const int knee = skeleton.children(hip).front();
+  const int ankle = skeleton.children(knee).front();
+  const int toe = skeleton.children(ankle).front();
+  const Pose pose = forward_kinematics(skeleton, frame);
+  const auto at = [](int j) { return static_cast<std::size_t>(j); };
+  const Eigen::Quaterniond parent_q = pose.world_q[at(skeleton.joint(hip).parent)];
+  const Eigen::Quaterniond ankle_q = pose.world_q[at(ankle)];
+  const Eigen::Vector3d hip_p = pose.world_p[at(hip)];
+  const Eigen::Vector3d ankle_target = toe_target - ankle_q * skeleton.joint(toe).offset;
+  const Eigen::Vector3d thigh = skeleton.joint(knee).offset, shank = skeleton.joint(ankle).offset;
+  const Eigen::Quaterniond knee_local(
+      local_rotation(skeleton.joint(knee), frame.data() + skeleton.first_channel(knee)));
+  // Knee: extra flexion (bisection; the hip-ankle distance shrinks as the knee bends). A target
+  // out of reach leaves the knee straight and the toe short of it.
+  const double d = (ankle_target - hip_p).norm();
+  auto reach = [&](double delta) {
+    return (thigh + knee_local * Eigen::AngleAxisd(delta, Eigen::Vector3d::UnitX()) * shank).norm();
   };
-  if (stride_at(lo) > 2 * step_length_m || stride_at(hi) < 2 * step_length_m)
-    throw std::invalid_argument("walker: step_length_m: expected a step the legs can make, got " +
-                                number(step_length_m) + " m (hint: 0.4 .. 0.9 m)");
-  for (int i = 0; i < 50; ++i) {
+  // Never past straight: the extra flexion is at least minus the knee's own flexion angle.
+  double lo = -2 * std::atan2(knee_local.x(), knee_local.w()), hi = 1.5;
+  for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (stride_at(mid) < 2 * step_length_m ? lo : hi) = mid;
+    (reach(mid) > d ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  const Eigen::Quaterniond knee_new =
+      knee_local * Eigen::AngleAxisd(0.5 * (lo + hi), Eigen::Vector3d::UnitX());
+  const Eigen::Quaterniond hip_q = pose.world_q[at(hip)];
+  const Eigen::Vector3d ankle_now = hip_q * (thigh + knee_new * shank);
+  const Eigen::Quaterniond hip_new =
+      Eigen::Quaterniond::FromTwoVectors(ankle_now, ankle_target - hip_p) * hip_q;
+  const Eigen::Quaterniond ankle_new = (hip_new * knee_new).conjugate() * ankle_q;
+  const std::array<std::pair<int, Eigen::Quaterniond>, 3> joints = {
+      {{hip, parent_q.conjugate() * hip_new}, {knee, knee_new}, {ankle, ankle_new}}};
+  for (const auto& [joint, q] : joints) {
+    const int first = skeleton.first_channel(joint);
+    const Eigen::Vector3d reference = frame.segment<3>(first) * kPi / 180;
+    frame.segment<3>(first) =
+        to_euler_closest(q.toRotationMatrix(), EulerOrder::kZXY, reference).angles_rad * 180 / kPi;
+  }
 }
 
 // Arc length of the path point nearest to `ground`, searched around the previous one (the walker
@@ -161,6 +181,117 @@ double track(const SampledPath& path, const Eigen::Vector2d& ground, double prev
     }
   }
   return best_s;
+}
+
+struct Walk {
+  std::vector<Eigen::VectorXd> frames;
+  std::vector<double> phases;
+  bool finished = false;  // reached the path's end within max_frames
+};
+
+// The walk itself: each frame the gait pose at the phase, the pelvis placed so the anchored toe
+// keeps its ground position and the lowest sole point touches Y = 0, the other stance foot held
+// by leg IK, then the heading steered (pure pursuit).
+Walk walk_along(const Skeleton& skeleton,
+                const PoseBuilder& builder,
+                const SampledPath& path,
+                const PathPose& start,
+                double omega,
+                double dt,
+                int max_frames) {
+  Walk walk;
+  auto& frames = walk.frames;
+  auto& phases = walk.phases;
+  double heading = start.heading_rad;
+  double s_tracked = 0;
+  int anchor_foot = -1;
+  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector2d, 2> previous_toe;         // toe ground positions in the previous frame
+  std::array<std::optional<Eigen::Vector2d>, 2> held;  // ground position a stance foot holds
+  const std::array<int, 2> hips = {*skeleton.find("right_hip"), *skeleton.find("left_hip")};
+  for (int f = 0; f < max_frames; ++f) {
+    const double phase = omega * f * dt;
+    const auto pose =
+        builder.build(phase, f * dt, heading, frames.empty() ? nullptr : &frames.back());
+    const int foot = anchored_foot(phase);
+    const auto k = static_cast<std::size_t>(foot);
+    if (anchor_foot < 0)  // the first frame: the pelvis starts on the path's start
+      anchor = start.position + path_from_world(pose.toe[k]);
+    else if (foot != anchor_foot)  // the new anchor keeps where it was in the previous frame
+      anchor = previous_toe[k];
+    anchor_foot = foot;
+    const Eigen::Vector2d pelvis = anchor - path_from_world(pose.toe[k]);
+    Eigen::VectorXd frame = pose.frame;
+    frame.head<3>() = world_from_path(pelvis, -pose.lowest_sole_y);
+    std::array<Eigen::Vector2d, 2> toe;
+    for (std::size_t i = 0; i < 2; ++i) toe[i] = pelvis + path_from_world(pose.toe[i]);
+    if (f == 0) previous_toe = toe;
+    // The other foot, while in stance (double support), holds the ground position it had when
+    // it touched down (or when it handed over the anchor) by leg IK; its height is the gait's.
+    const std::size_t other = 1 - k;
+    const double other_phase = phase + (other == 0 ? 0.0 : kPi);
+    if (in_stance(other_phase)) {
+      if (!held[other]) held[other] = previous_toe[other];
+      const double height = -pose.lowest_sole_y + pose.toe[other].y();
+      place_foot(skeleton, hips[other], frame, world_from_path(*held[other], height));
+      toe[other] = *held[other];
+    } else {
+      held[other].reset();
+    }
+    held[k].reset();
+    previous_toe = toe;
+    frames.push_back(frame);
+    phases.push_back(phase);
+
+    s_tracked = track(path, pelvis, s_tracked);
+    if (s_tracked >= path.length_m() - 1e-3 ||
+        (path.at(path.length_m()).position - pelvis).norm() < 0.05) {
+      walk.finished = true;
+      break;
+    }
+    // Pure pursuit towards the point kLookahead_m ahead, as a first-order lag on the heading.
+    // Beyond the end the target continues along the end tangent, so the last steps walk straight.
+    const double ahead = s_tracked + kLookahead_m;
+    const PathPose end = path.at(path.length_m());
+    const Eigen::Vector2d target =
+        ahead <= path.length_m()
+            ? path.at(ahead).position
+            : end.position + (ahead - path.length_m()) * Eigen::Vector2d(std::cos(end.heading_rad),
+                                                                         std::sin(end.heading_rad));
+    const Eigen::Vector2d to_target = target - pelvis;
+    double desired = std::atan2(to_target.y(), to_target.x());
+    desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
+    heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
+  }
+
+  return walk;
+}
+
+// The leg_scale whose stride (pelvis advance per gait cycle, walked on a straight line with the
+// trial's cadence and frame time, no noise) is two steps, by bisection: the stride grows with
+// the hip amplitude.
+double calibrate_leg_scale(PoseBuilder builder, double step_length_m, double omega, double dt) {
+  builder.shape().noise.clear();
+  const SampledPath line(Path{{}, {LineSegment{100.0}}});
+  const double cycle_frames = 2 * kPi / (omega * dt);
+  const int first = static_cast<int>(std::lround(cycle_frames));
+  const int last = static_cast<int>(std::lround(3 * cycle_frames));
+  auto stride_at = [&](double scale) {
+    builder.shape().leg_scale = scale;
+    const Walk walk = walk_along(builder.skeleton(), builder, line, {}, omega, dt, last + 1);
+    const double advance = walk.frames[static_cast<std::size_t>(last)][0] -
+                           walk.frames[static_cast<std::size_t>(first)][0];
+    return advance * cycle_frames / (last - first);
+  };
+  double lo = 0.5, hi = 1.6;
+  if (stride_at(lo) > 2 * step_length_m || stride_at(hi) < 2 * step_length_m)
+    throw std::invalid_argument("walker: step_length_m: expected a step the legs can make, got " +
+                                number(step_length_m) + " m (hint: 0.4 .. 0.9 m)");
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (stride_at(mid) < 2 * step_length_m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 }  // namespace
@@ -181,63 +312,20 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
   shape.arm_scale = params.speed_m_s / 1.3;
   shape.noise = draw_gait_noise(skeleton.size(), params.noise_deg, params.seed);
   PoseBuilder builder(skeleton, shape);
-  builder.shape().leg_scale = calibrate_leg_scale(builder, params.step_length_m);
-
   // One gait cycle is two steps: the phase advances 2 pi every 2 step_length / speed seconds.
   const double omega = 2 * kPi * params.speed_m_s / (2 * params.step_length_m);
   const double dt = params.frame_time_s;
+  builder.shape().leg_scale = calibrate_leg_scale(builder, params.step_length_m, omega, dt);
   const double walk_time_s = path.length_m() / params.speed_m_s;
   const int max_frames = static_cast<int>(std::ceil(2 * walk_time_s / dt)) + 2;
 
-  std::vector<Eigen::VectorXd> frames;
-  std::vector<double> phases;
-  double heading = params.path.start.heading_rad;
-  double s_tracked = 0;
-  int anchor_foot = -1;
-  Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
-  std::array<Eigen::Vector2d, 2> previous_toe;
-  for (int f = 0;; ++f) {
-    if (f >= max_frames)
-      throw std::invalid_argument(
-          "walker: path: expected a path the walker can follow, got one "
-          "it did not finish in " +
-          number(2 * walk_time_s) + " s (hint: arcs of radius >= 0.5 m and Beziers without cusps)");
-    const double phase = omega * f * dt;
-    const auto pose =
-        builder.build(phase, f * dt, heading, frames.empty() ? nullptr : &frames.back());
-    const int foot = anchored_foot(phase);
-    const auto k = static_cast<std::size_t>(foot);
-    if (anchor_foot < 0)  // the first frame: the pelvis starts on the path's start
-      anchor = params.path.start.position + path_from_world(pose.toe[k]);
-    else if (foot != anchor_foot)  // the new anchor keeps where it was in the previous frame
-      anchor = previous_toe[k];
-    anchor_foot = foot;
-    const Eigen::Vector2d pelvis = anchor - path_from_world(pose.toe[k]);
-    Eigen::VectorXd frame = pose.frame;
-    frame.head<3>() = world_from_path(pelvis, -pose.lowest_sole_y);
-    for (std::size_t i = 0; i < 2; ++i) previous_toe[i] = pelvis + path_from_world(pose.toe[i]);
-    frames.push_back(frame);
-    phases.push_back(phase);
-
-    s_tracked = track(path, pelvis, s_tracked);
-    if (s_tracked >= path.length_m() - 1e-3 ||
-        (path.at(path.length_m()).position - pelvis).norm() < 0.05)
-      break;
-    // Pure pursuit towards the point kLookahead_m ahead, as a first-order lag on the heading.
-    // Beyond the end the target continues along the end tangent, so the last steps walk straight.
-    const double ahead = s_tracked + kLookahead_m;
-    const PathPose end = path.at(path.length_m());
-    const Eigen::Vector2d target =
-        ahead <= path.length_m()
-            ? path.at(ahead).position
-            : end.position + (ahead - path.length_m()) * Eigen::Vector2d(std::cos(end.heading_rad),
-                                                                         std::sin(end.heading_rad));
-    const Eigen::Vector2d to_target = target - pelvis;
-    double desired = std::atan2(to_target.y(), to_target.x());
-    desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
-    heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
-  }
-
+  const Walk walk = walk_along(skeleton, builder, path, params.path.start, omega, dt, max_frames);
+  if (!walk.finished)
+    throw std::invalid_argument(
+        "walker: path: expected a path the walker can follow, got one it did not finish in " +
+        number(2 * walk_time_s) + " s (hint: arcs of radius >= 0.5 m and Beziers without cusps)");
+  const auto& frames = walk.frames;
+  const auto& phases = walk.phases;
   trial.motion.frame_time_s = dt;
   trial.motion.values.resize(static_cast<Eigen::Index>(frames.size()), skeleton.channel_count());
   trial.phase.resize(static_cast<Eigen::Index>(frames.size()));

@@ -4,19 +4,21 @@
 ///  - a gait phase that advances at 2 pi speed / (2 step length) radians per second (one gait
 ///    cycle is two steps);
 ///  - every joint's rotation from four Fourier harmonics of the phase (walker_gait.hpp): hip
-///    flexion about -15..+30 deg (scaled with the step length), knee 5..64 deg, ankle -10..+17
-///    deg, arm swing +-15 deg opposite to the legs, pelvis tilt 0.5..3.5 deg, obliquity +-3
-///    deg and rotation +-5 deg, head stabilisation;
-///  - a root that keeps the stance foot planted: while a foot is the anchor (from 4 % after its
+///    flexion about -15..+30 deg (scaled with the step length; -18..+37 at 0.7 m), knee 5..64
+///    deg, ankle -10..+19 deg, arm swing +-15 deg opposite to the legs, pelvis tilt 0.5..3.5 deg,
+///    obliquity +-3 deg and rotation +-5 deg, head stabilisation;
+///  - a root that keeps the stance feet planted: while a foot is the anchor (from 4 % after its
 ///    heel strike to 4 % after the other's) its toe joint (the joint the footskate metric
-///    scores) keeps its ground position exactly, the pelvis height
-///    puts the lowest sole point of either foot on the ground (Y = 0), which gives the vertical
-///    bob; the hip adduction in stance moves the pelvis over the stance foot, which gives the
-///    lateral zig-zag at step frequency;
+///    scores) keeps its ground position exactly; the pelvis height puts the lowest sole point
+///    of either foot on the ground (Y = 0), which gives the vertical bob; the hip adduction in
+///    stance moves the pelvis over the stance foot, which gives the lateral zig-zag at step
+///    frequency; in double support the other stance foot holds its ground position by two-link
+///    leg IK (hip and knee; the ankle keeps the foot's orientation), so the ground truth has no
+///    stance-foot sliding at all;
 ///  - a heading steered by pure pursuit towards the path point 0.8 m ahead of the pelvis's
 ///    nearest path point, so the root follows lines, arcs and Beziers;
-///  - hip and knee amplitudes scaled so that the kinematic step length is step_length_m, which
-///    makes the walking speed speed_m_s;
+///  - the hip amplitude scaled (by bisection on a simulated straight walk) so that the pelvis
+///    advances two step lengths per cycle, which makes the walking speed speed_m_s;
 ///  - smooth per-trial noise (offsets and slow waves of noise_deg) from the seed.
 /// Walking starts at the path's start at a right heel strike and stops when the pelvis reaches
 /// the path's end.
@@ -56,10 +58,10 @@ struct WalkTrial {
 WalkTrial make_walk_trial(const WalkerParams& params);
 
 /// `trials` parameter sets drawn from `seed` (std::mt19937_64): speed uniform in [1.0, 1.6] m/s,
-/// step length in [0.6, 0.8] m, noise in [0.3, 1] deg, a start anywhere in [-5, 5]^2 m with any
-/// heading, and a path of a 2-4 m line followed by 1 to 3 segments: lines of 2-5 m, arcs of
-/// radius 1.5-4 m turning 30-120 deg either way, or S-shaped Beziers 3-5 m long.
-/// Throws std::invalid_argument unless trials >= 0.
+/// step length 0.4 s/(m/s) * speed + 0.18 m +- 0.04 m (0.54 .. 0.86 m), noise in [0.3, 1] deg, a
+/// start anywhere in [-5, 5]^2 m with any heading, and a path of a 2-4 m line followed by 1 to 3
+/// segments: lines of 2-5 m, arcs of radius 1.5-4 m turning 30-120 deg either way, or S-shaped
+/// Beziers 3-5 m long. Throws std::invalid_argument unless trials >= 0.
 std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed);
 
 }  // namespace locoid

@@ -47,8 +47,8 @@ const LegCurves& leg_curves() {
   // docs/locomotion_data.md); the fit error is below 5 deg everywhere.
   static const LegCurves curves{
       {7.50, {18.99, -2.36, -0.75, -0.04}, {-3.40, -5.74, 0.50, 0.11}},    // hip flexion -15..29
-      {24.50, {-1.29, -15.22, -1.55, -1.31}, {-22.35, 5.21, 3.27, 0.90}},  // knee flexion 5..64
-      {5.03, {1.27, -1.14, -4.05, 1.95}, {-0.12, -7.89, 1.82, 0.49}},      // ankle -10..17
+      {24.94, {-0.71, -15.30, -2.08, -1.84}, {-22.99, 4.43, 2.87, 0.98}},  // knee flexion 5..64
+      {5.34, {1.59, -1.32, -4.34, 1.85}, {-0.60, -8.31, 1.77, 0.61}},      // ankle -10..19
       {4.63, {-7.00, 2.53, 0.37, -0.81}, {-4.41, 5.25, -3.11, 0.89}},      // toe extension -0..23
       {1.05, {0.33, 0.55, -0.13, -0.06}, {5.02, 0.28, 0.08, -0.09}},       // hip adduction -5..6
   };
@@ -108,7 +108,13 @@ std::vector<Eigen::Quaterniond> gait_rotations(const Skeleton& canonical,
         0,
         -side * c.hip_adduction(theta));
     set(left ? "left_knee" : "right_knee", c.knee_flexion(theta), 0, 0);
-    set(left ? "left_ankle" : "right_ankle", -c.ankle_dorsiflexion(theta), 0, 0);
+    // The ankle takes up the scaling of the hip, so the foot's pitch (the sum of the sagittal
+    // angles) is the template's at every step length: the foot stays flat in stance and keeps
+    // the template's toe clearance in swing.
+    set(left ? "left_ankle" : "right_ankle",
+        -c.ankle_dorsiflexion(theta) - (1 - shape.leg_scale) * c.hip_flexion(theta),
+        0,
+        0);
     set(left ? "left_toe" : "right_toe", -c.toe_extension(theta), 0, 0);
     // Arms swing opposite to the leg of their side: the right arm is forward at left heel strike.
     const double forward = side * shape.arm_scale * kArmSwingDeg * std::cos(phi - kArmLagRad);

@@ -18,7 +18,9 @@ std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed) {
   for (int i = 0; i < trials; ++i) {
     WalkerParams p;
     p.speed_m_s = uniform(rng, 1.0, 1.6);
-    p.step_length_m = uniform(rng, 0.6, 0.8);
+    // People lengthen their steps as they walk faster (cadence grows far less than speed): about
+    // 0.4 m per m/s plus 0.18 m, 0.7 m at 1.3 m/s, here with +-0.04 m of individual variation.
+    p.step_length_m = 0.4 * p.speed_m_s + 0.18 + uniform(rng, -0.04, 0.04);
     p.noise_deg = uniform(rng, 0.3, 1.0);
     p.seed = rng();
     p.path.start.position = {uniform(rng, -5, 5), uniform(rng, -5, 5)};
