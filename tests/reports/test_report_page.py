@@ -79,6 +79,10 @@ class Checker(unittest.TestCase):
 class RenderedPages(unittest.TestCase):
     def render_and_check(self, out_dir, min_images):
         index = render_report.render(out_dir, os.path.join(out_dir, "results.json"))
+        return self.check(index, min_images)
+
+    def check(self, index, min_images):
+        out_dir = os.path.dirname(index)
         text, images = page_images(index)
         self.assertGreaterEqual(len(images), min_images)
         problems, loaded = check_page.check(index, os.path.join(out_dir, "screenshot.png"))
@@ -123,8 +127,14 @@ class RenderedPages(unittest.TestCase):
         # Exit code 1 is a case that missed a threshold: the report must show it, not fail.
         self.assertIn(suite.returncode, (0, 1), suite.stderr)
         self.assertTrue(os.path.isfile(os.path.join(out_dir, "results.json")), suite.stderr)
-        # Singular values and stage times are in every suite run.
-        self.render_and_check(out_dir, 2)
+        # Singular values and stage times are in every suite run. `locoid suite` renders the page
+        # itself with this renderer at the end of a run (checked here as it is); a suite that
+        # does not leaves it to the test.
+        index = os.path.join(out_dir, "index.html")
+        if os.path.isfile(index):
+            self.check(index, 2)
+        else:
+            self.render_and_check(out_dir, 2)
 
 
 if __name__ == "__main__":
