@@ -16,14 +16,16 @@ from plot_common import (
 
 ANCHOR, TITLE = "footskate", "Footskate per foot: model against capture"
 SHOWS = (
-    "Per locomotion case and implementation, for each foot: the footskate ratio the case "
-    "reports (left) and the foot's sliding speed while it should be planted, in cm/s (right), "
-    "for the walk synthesized by the identified model (colour) beside the captured walk (grey). "
-    "Lower is better; the capture shows the level that the measurement itself reaches."
+    "Per locomotion case and implementation, for each foot (metrics/footskate.hpp): the skating "
+    "ratio, the share of frame steps in which the foot is in contact with the floor and still "
+    "slides faster than the skate threshold (left), and its mean horizontal speed over its "
+    "contact steps in cm/s (right), for the walk synthesized by the identified model (colour) "
+    "beside the captured walk (grey). Lower is better; the capture shows the level the "
+    "measurement reaches on real motion."
 )
 FEET = ("left", "right")
-QUANTITIES = (("model", "captured", "footskate ratio"),
-              ("model_speed_cm_s", "captured_speed_cm_s", "sliding speed (cm/s)"))
+QUANTITIES = (("model", "captured", "skating ratio"),
+              ("model_speed_cm_s", "captured_speed_cm_s", "contact speed (cm/s)"))
 
 
 def render(results, out_dir, colors):
