@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <complex>
 #include <cstdlib>
 #include <ctime>
 #include <thread>
@@ -27,15 +28,39 @@ nlohmann::json stage_json(const StageTimes& t) {
           {"total", t.total}};
 }
 
+nlohmann::json poles_json(const Eigen::VectorXcd& poles) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const std::complex<double>& z : poles) out.push_back({z.real(), z.imag()});
+  return out;
+}
+
+nlohmann::json stability_json(const StabilityReport& r) {
+  return {{"method", to_string(r.method)},
+          {"rho_before", number_or_null(r.rho_before)},
+          {"rho_after", number_or_null(r.rho_after)},
+          {"fit_before", number_or_null(r.fit_before)},
+          {"fit_after", number_or_null(r.fit_after)},
+          {"iterations", r.iterations},
+          {"status", r.success ? (r.changed ? "enforced" : "unchanged") : "failed"},
+          {"message", r.message}};
+}
+
 nlohmann::json run_json(const RunRecord& run) {
-  return {{"label", run.label},
-          {"order", run.order},
-          {"block_rows", run.block_rows},
-          {"status", run.status},
-          {"message", run.message},
-          {"singular_values", vector_json(run.singular_values)},
-          {"stage_seconds", stage_json(run.seconds)},
-          {"scores", run.scores}};
+  nlohmann::json out = {{"label", run.label},
+                        {"order", run.order},
+                        {"block_rows", run.block_rows},
+                        {"status", run.status},
+                        {"message", run.message},
+                        {"singular_values", vector_json(run.singular_values)},
+                        {"stage_seconds", stage_json(run.seconds)},
+                        {"scores", run.scores}};
+  if (run.samples) out["samples"] = *run.samples;
+  if (run.snr_db) out["snr_db"] = number_or_null(*run.snr_db);  // null: noise-free
+  if (run.poles_true.size() > 0) out["poles_true"] = poles_json(run.poles_true);
+  if (run.poles_estimated.size() > 0 || run.poles_true.size() > 0)
+    out["poles_estimated"] = poles_json(run.poles_estimated);
+  if (run.stability) out["stability"] = stability_json(*run.stability);
+  return out;
 }
 
 nlohmann::json implementation_json(const ImplementationResult& r) {
@@ -43,13 +68,16 @@ nlohmann::json implementation_json(const ImplementationResult& r) {
   for (const auto& [name, value] : r.outcome.scores) scores[name] = number_or_null(value);
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& run : r.outcome.runs) runs.push_back(run_json(run));
-  return {{"implementation", r.implementation},
-          {"passed", r.passed},
-          {"message", r.message},
-          {"failures", r.failures},
-          {"seconds", r.seconds},
-          {"scores", scores},
-          {"runs", runs}};
+  nlohmann::json out = {{"implementation", r.implementation},
+                        {"passed", r.passed},
+                        {"message", r.message},
+                        {"failures", r.failures},
+                        {"seconds", r.seconds},
+                        {"scores", scores},
+                        {"runs", runs},
+                        {"stderr", r.stderr_text}};
+  if (!r.outcome.plots.is_null()) out["plots"] = r.outcome.plots;
+  return out;
 }
 
 nlohmann::json case_json(const CaseResult& result) {
@@ -68,6 +96,8 @@ nlohmann::json case_json(const CaseResult& result) {
           {"parameters", c.parameters},
           {"thresholds", thresholds},
           {"reported", c.reported},
+          {"reference_only", c.reference_only},
+          {"applies_to", result.applies_to},
           {"passed", result.passed},
           {"implementations", implementations}};
 }
@@ -97,16 +127,27 @@ nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteR
     cases.push_back(case_json(r));
     passed += r.passed ? 1 : 0;
   }
-  return {
-      {"schema", "locoid-suite-results"},
-      {"schema_version", kResultsSchemaVersion},
-      {"generated_by", "locoid suite"},
-      {"machine", machine_json()},
-      {"run",
-       {{"quick", info.quick}, {"cases_pattern", info.cases_pattern}, {"seconds", info.seconds}}},
-      {"summary",
-       {{"cases", results.size()}, {"passed", passed}, {"failed", results.size() - passed}}},
-      {"cases", cases}};
+  nlohmann::json implementations = nlohmann::json::array();
+  for (const Implementation& i : info.implementations)
+    implementations.push_back(
+        {{"name", i.name},
+         {"command", i.command.empty() ? nlohmann::json(nullptr) : nlohmann::json(i.command)}});
+  return {{"schema", "locoid-suite-results"},
+          {"schema_version", kResultsSchemaVersion},
+          {"generated_by", "locoid suite"},
+          {"machine", machine_json()},
+          {"run",
+           {{"quick", info.quick},
+            {"cases_pattern", info.cases_pattern},
+            {"seconds", info.seconds},
+            {"implementations", implementations},
+            {"data_dir",
+             info.data_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.data_dir)},
+            {"impl_timeout_seconds", info.impl_timeout_seconds}}},
+          {"baseline", info.baseline},
+          {"summary",
+           {{"cases", results.size()}, {"passed", passed}, {"failed", results.size() - passed}}},
+          {"cases", cases}};
 }
 
 }  // namespace locoid::cli

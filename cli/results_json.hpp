@@ -1,20 +1,6 @@
 /// @file
-/// results.json of `locoid suite` (schema "locoid-suite-results", version 1):
-///
-///   { schema, schema_version, generated_by, machine {hostname, nproc, openblas_num_threads,
-///     date_utc, compiler}, run {quick, cases_pattern, seconds},
-///     summary {cases, passed, failed},
-///     cases: [ { name, group, description, parameters, thresholds [{score, min, max}], reported
-///     [score names],
-///                passed,
-///                implementations: [ { implementation, passed, message, failures, seconds,
-///                                     scores {name: number|null},
-///                                     runs: [ {label, order, block_rows, status, message,
-///                                              singular_values, stage_seconds {...}, scores} ] } ]
-///                                              } ] }
-///
-/// Each case lists its implementations, so other identifiers, baselines and plots can be added
-/// beside "reference" without changing the schema version.
+/// results.json of `locoid suite` (schema "locoid-suite-results"; the fields are documented in
+/// docs/results_schema.md, which also lists what changed in each schema version).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -25,12 +11,16 @@
 
 namespace locoid::cli {
 
-inline constexpr int kResultsSchemaVersion = 1;
+inline constexpr int kResultsSchemaVersion = 2;
 
 struct SuiteRunInfo {
   bool quick = false;
   std::string cases_pattern;
   double seconds = 0;
+  std::vector<Implementation> implementations;  ///< name and command of each
+  std::string data_dir;                         ///< empty: no real-data cases
+  double impl_timeout_seconds = 0;
+  nlohmann::json baseline;  ///< the baseline comparison (baseline.hpp), or null
 };
 
 /// hostname, nproc, OPENBLAS_NUM_THREADS (null when unset), the current UTC date, the compiler.

@@ -16,15 +16,19 @@
 
 namespace locoid::cli {
 
-/// An identifier the suite can run. `reference` calls locoid::identify; later implementations
-/// (an external command, SLICOT) provide the same call and are scored the same way.
+/// An identifier the suite can run: `reference` (locoid::identify), `slicot` (built in) and
+/// external commands (external_implementation.hpp). Every one is scored the same way.
+/// Implementations other than the reference honour only IdentifyOptions::order and block_rows
+/// (0: their own choice); cases that need more are marked reference_only.
+/// `identify` throws when it cannot give a model (the runner records that case as failed).
 struct Implementation {
   std::string name;
   std::function<IdentifyResult(std::span<const Experiment>, const IdentifyOptions&)> identify;
+  std::string command;  ///< the command template of an external implementation, else empty
+  /// Returns and clears what the implementation wrote on stderr since the last call (external
+  /// commands); empty function for the built-ins.
+  std::function<std::string()> take_stderr;
 };
-
-/// The built-in reference implementation.
-Implementation reference_implementation();
 
 /// One identification inside a case and what it scored.
 struct RunRecord {
@@ -33,13 +37,19 @@ struct RunRecord {
   std::string status, message;
   Eigen::VectorXd singular_values;
   StageTimes seconds;
-  nlohmann::json scores;  ///< scores_json of the run
+  nlohmann::json scores;                         ///< scores_json of the run
+  std::optional<Eigen::Index> samples;           ///< N per experiment, where the case sweeps N
+  std::optional<double> snr_db;                  ///< where known (inf: noise-free)
+  Eigen::VectorXcd poles_true, poles_estimated;  ///< eigenvalues of A; empty when unknown
+  std::optional<StabilityReport> stability;      ///< when a stability step ran
+  StateSpaceModel model;  ///< the identified model (not written; compared across implementations)
 };
 
 /// What a case produced for one implementation. `scores` holds the values thresholds judge.
 struct CaseOutcome {
   std::map<std::string, double> scores;
   std::vector<RunRecord> runs;
+  nlohmann::json plots;  ///< free-form data for the report (docs/results_schema.md), or null
 };
 
 /// score must lie in [min, max]; an absent bound is not checked. A missing or NaN score fails.
@@ -54,6 +64,14 @@ struct SuiteCase {
   std::string group;  ///< exactness, consistency, multi-dataset, order-selection, ...
   std::string description;
   bool quick = false;  ///< part of `locoid suite --quick`
+  /// Uses options only the reference has (eq. 11, x0 by eq. 16, stability methods, the order
+  /// rule, R factor strategies, D = 0, mean removal): other implementations skip the case.
+  bool reference_only = false;
+  /// Runs whose label is listed get the score "<label>.markov_rel_diff_to_reference" ("" gives
+  /// the unprefixed "markov_rel_diff_to_reference"): the relative Markov difference between this
+  /// implementation's model and the reference's (0 for the reference itself). Set on noise-free
+  /// runs, where every correct implementation finds the same system.
+  std::vector<std::string> compared_runs;
   nlohmann::json parameters;
   std::vector<Threshold> thresholds;
   std::vector<std::string> reported;  ///< scores shown beside the judged ones, never judged

@@ -2,216 +2,16 @@
 
 #include <cmath>
 #include <cstdint>
-#include <functional>
-#include <limits>
-#include <random>
 #include <string>
 #include <utility>
 
-#include "cli/option_values.hpp"
-#include "cli/score_json.hpp"
-#include "metrics/model_scores.hpp"
-#include "synthetic/random_system.hpp"
+#include "cli/suite_case_builders.hpp"
+#include "cli/suite_cases_groups.hpp"
 
 namespace locoid::cli {
 namespace {
 
-using synthetic::ExperimentSpec;
 using synthetic::SystemSpec;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// A ground-truth system and the experiments drawn from it.
-struct Problem {
-  StateSpaceModel truth;
-  synthetic::SyntheticData data;
-};
-
-/// The system comes from `system_seed`, the experiments (inputs, x0, noise) from `data_seed`, so
-/// that a sweep can redraw the data of one fixed system.
-Problem make_problem(std::uint64_t system_seed,
-                     std::uint64_t data_seed,
-                     const SystemSpec& system,
-                     const ExperimentSpec& spec) {
-  std::mt19937_64 system_rng(system_seed);
-  std::mt19937_64 data_rng(data_seed);
-  Problem problem;
-  problem.truth = synthetic::random_system(system_rng, system);
-  problem.data = synthetic::simulate_experiments(problem.truth, data_rng, spec);
-  return problem;
-}
-
-/// All experiments laid end to end as one record (what a single-dataset method would be fed).
-Experiment concatenate(std::span<const Experiment> experiments) {
-  Eigen::Index total = 0;
-  for (const Experiment& e : experiments) total += e.samples();
-  Experiment all;
-  all.u.resize(experiments.front().u.rows(), total);
-  all.y.resize(experiments.front().y.rows(), total);
-  Eigen::Index at = 0;
-  for (const Experiment& e : experiments) {
-    all.u.middleCols(at, e.samples()) = e.u;
-    all.y.middleCols(at, e.samples()) = e.y;
-    at += e.samples();
-  }
-  return all;
-}
-
-/// One identification of a case: a label (prefix of its scores), options and the data it gets.
-struct Variant {
-  std::string label;  ///< empty: the scores carry no prefix
-  IdentifyOptions options;
-  bool concatenate = false;  ///< identify from one concatenated record instead of K experiments
-};
-
-IdentifyOptions with_order(Eigen::Index order) {
-  IdentifyOptions options;
-  options.order = order;
-  return options;
-}
-
-/// Runs one variant, scores it against the truth on the data it was given, and adds its scores
-/// (prefixed "label.") to `scores`.
-RunRecord run_variant(const Implementation& implementation,
-                      const Problem& problem,
-                      const Variant& variant,
-                      std::map<std::string, double>& scores) {
-  std::vector<Experiment> concatenated;
-  std::span<const Experiment> experiments = problem.data.experiments;
-  if (variant.concatenate) {
-    concatenated.push_back(concatenate(problem.data.experiments));
-    experiments = concatenated;
-  }
-  const IdentifyResult result = implementation.identify(experiments, variant.options);
-
-  // Without one x0 per experiment (an implementation may give none) there is no fit to score.
-  const bool has_fit = result.x0.size() == experiments.size();
-  const std::vector<Eigen::VectorXd> x0 =
-      has_fit ? result.x0
-              : std::vector<Eigen::VectorXd>(experiments.size(),
-                                             Eigen::VectorXd::Zero(result.model.states()));
-  const metrics::ModelScores s =
-      metrics::score_model(problem.truth, result.model, experiments, x0, result.operating_point);
-
-  const std::string prefix = variant.label.empty() ? "" : variant.label + ".";
-  auto put = [&](const std::string& key, double value) { scores[prefix + key] = value; };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  put("markov_rel_error", s.markov_rel_error.value_or(nan));
-  put("hinf_rel_error", s.hinf_rel_error.value_or(nan));
-  put("eig_match_error", s.eig_match_error.value_or(nan));
-  put("max_principal_angle_deg", s.max_principal_angle_deg.value_or(nan));
-  put("spectral_radius", s.spectral_radius);
-  if (has_fit) {
-    put("fit_percent_mean", s.fit.fit_percent_mean);
-    put("fit_percent_min", s.fit.fit_percent_min);
-    put("vaf_percent_mean", s.fit.vaf_percent_mean);
-  }
-  put("order", static_cast<double>(result.order));
-  put("order_error", std::abs(static_cast<double>(result.order - problem.truth.states())));
-  put("d_max_abs", result.model.D.size() == 0 ? 0.0 : result.model.D.cwiseAbs().maxCoeff());
-
-  RunRecord record;
-  record.label = variant.label;
-  record.order = result.order;
-  record.block_rows = result.block_rows;
-  record.status = to_string(result.status);
-  record.message = result.message;
-  record.singular_values = result.singular_values;
-  record.seconds = result.seconds;
-  record.scores = scores_json(s, has_fit);
-  return record;
-}
-
-nlohmann::json snr_json(double snr_db) { return number_or_null(snr_db); }  // inf: no noise
-
-nlohmann::json system_json(std::uint64_t seed,
-                           const SystemSpec& system,
-                           const ExperimentSpec& spec) {
-  return {{"seed", seed},
-          {"n", system.n},
-          {"m", system.m},
-          {"p", system.p},
-          {"pole_radius", {system.min_pole_radius, system.max_pole_radius}},
-          {"feedthrough", system.feedthrough},
-          {"experiments", spec.experiments},
-          {"samples", {spec.samples_min, spec.samples_max}},
-          {"input", option_name(spec.input)},
-          {"snr_db", snr_json(spec.snr_db)}};
-}
-
-nlohmann::json options_json(const IdentifyOptions& o) {
-  return {{"order", o.order == 0 ? nlohmann::json("auto") : nlohmann::json(o.order)},
-          {"block_rows", o.block_rows == 0 ? nlohmann::json("auto") : nlohmann::json(o.block_rows)},
-          {"order_rule", option_name(o.order_rule)},
-          {"feedthrough", o.feedthrough},
-          {"bd", option_name(o.bd)},
-          {"x0", option_name(o.x0)},
-          {"remove_mean", o.remove_operating_point},
-          {"rfactor", option_name(o.rfactor)},
-          {"stability", option_name(o.stability)}};
-}
-
-/// Adds scores computed from the variants' scores (e.g. a ratio of two errors).
-using DeriveScores = std::function<void(std::map<std::string, double>&)>;
-
-/// A case that identifies each variant from the same problem, then applies `derive` (if any).
-SuiteCase variants_case(std::string name,
-                        std::string group,
-                        std::string description,
-                        bool quick,
-                        std::uint64_t seed,
-                        const SystemSpec& system,
-                        const ExperimentSpec& spec,
-                        std::vector<Variant> variants,
-                        std::vector<Threshold> thresholds,
-                        std::vector<std::string> reported = {},
-                        DeriveScores derive = {}) {
-  SuiteCase c;
-  c.name = std::move(name);
-  c.group = std::move(group);
-  c.description = std::move(description);
-  c.quick = quick;
-  c.parameters = system_json(seed, system, spec);
-  for (const Variant& v : variants) {
-    nlohmann::json options = options_json(v.options);
-    options["concatenate"] = v.concatenate;
-    c.parameters["variants"][v.label.empty() ? "default" : v.label] = options;
-  }
-  c.thresholds = std::move(thresholds);
-  c.reported = std::move(reported);
-  c.run = [seed, system, spec, variants, derive](const Implementation& implementation) {
-    const Problem problem = make_problem(seed, seed, system, spec);
-    CaseOutcome outcome;
-    for (const Variant& v : variants)
-      outcome.runs.push_back(run_variant(implementation, problem, v, outcome.scores));
-    if (derive) derive(outcome.scores);
-    return outcome;
-  };
-  return c;
-}
-
-SystemSpec system_spec(Eigen::Index n, Eigen::Index m, Eigen::Index p) {
-  SystemSpec s;
-  s.n = n;
-  s.m = m;
-  s.p = p;
-  return s;
-}
-
-ExperimentSpec experiment_spec(Eigen::Index k,
-                               Eigen::Index samples_min,
-                               Eigen::Index samples_max,
-                               double snr_db = kInf) {
-  ExperimentSpec e;
-  e.experiments = k;
-  e.samples_min = samples_min;
-  e.samples_max = samples_max;
-  e.snr_db = snr_db;
-  return e;
-}
-
-Threshold at_most(std::string score, double max) { return {std::move(score), std::nullopt, max}; }
-Threshold at_least(std::string score, double min) { return {std::move(score), min, std::nullopt}; }
 
 /// Noise-free data: every invariant must be recovered to rounding error.
 std::vector<Threshold> exact_thresholds(const std::string& prefix) {
@@ -292,7 +92,7 @@ SuiteCase consistency_case() {
         std::map<std::string, double> run_scores;
         const Variant v{
             "N=" + std::to_string(N) + " rep=" + std::to_string(r), with_order(system.n), false};
-        outcome.runs.push_back(run_variant(implementation, problem, v, run_scores));
+        outcome.runs.push_back(run_variant(implementation, problem, v, snr_db, run_scores));
         sum_log += std::log10(run_scores[v.label + ".markov_rel_error"]);
       }
       log_n(static_cast<Eigen::Index>(i)) = std::log10(static_cast<double>(N));
@@ -300,10 +100,7 @@ SuiteCase consistency_case() {
       outcome.scores["markov_rel_error_N" + std::to_string(N)] =
           std::pow(10.0, log_error(static_cast<Eigen::Index>(i)));
     }
-    // Least-squares line log_error = a + slope log_n.
-    const Eigen::VectorXd dn = log_n.array() - log_n.mean();
-    const Eigen::VectorXd de = log_error.array() - log_error.mean();
-    outcome.scores["markov_slope"] = dn.dot(de) / dn.squaredNorm();
+    outcome.scores["markov_slope"] = fitted_slope(log_n, log_error);
     return outcome;
   };
   return c;
@@ -417,7 +214,7 @@ void add_method_cases(std::vector<SuiteCase>& cases) {
       x0_variants,
       {at_least("ls.fit_percent_min", 99.999), at_least("eq16.fit_percent_min", 99.999)}));
   // Short records with large initial states, so that x0 matters for the fit.
-  ExperimentSpec short_records = experiment_spec(5, 150, 150, 20);
+  synthetic::ExperimentSpec short_records = experiment_spec(5, 150, 150, 20);
   short_records.x0_scale = 10;
   cases.push_back(variants_case(
       "x0-method/snr20",
@@ -490,19 +287,16 @@ void add_stability_cases(std::vector<SuiteCase>& cases) {
 
 }  // namespace
 
-Implementation reference_implementation() {
-  return {"reference", [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
-            return identify(experiments, options);
-          }};
-}
-
-std::vector<SuiteCase> builtin_cases() {
+std::vector<SuiteCase> builtin_cases(const CaseConfig& config) {
   std::vector<SuiteCase> cases;
   add_exactness_cases(cases);
   cases.push_back(consistency_case());
+  add_snr_sweep_cases(cases);
   add_method_cases(cases);
   add_order_selection_cases(cases);
   add_stability_cases(cases);
+  add_output_only_cases(cases);
+  if (config.data_dir) add_daisy_cases(cases, *config.data_dir);
   return cases;
 }
 

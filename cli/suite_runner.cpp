@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "metrics/model_scores.hpp"
+
 namespace locoid::cli {
 namespace {
 
@@ -22,7 +24,51 @@ std::string format_number(double value) {
   return out.str();
 }
 
+const RunRecord* find_run(const CaseOutcome& outcome, const std::string& label) {
+  for (const RunRecord& run : outcome.runs)
+    if (run.label == label) return &run;
+  return nullptr;
+}
+
+/// "<label>.markov_rel_diff_to_reference" for each compared run of every implementation that has
+/// it, measured against the reference's model of the same run.
+void add_reference_agreement(const SuiteCase& c, std::vector<ImplementationResult>& results) {
+  const ImplementationResult* reference = nullptr;
+  for (const ImplementationResult& r : results)
+    if (r.implementation == "reference") reference = &r;
+  if (reference == nullptr) return;
+  for (const std::string& label : c.compared_runs) {
+    const RunRecord* ours = find_run(reference->outcome, label);
+    if (ours == nullptr) continue;
+    const std::string key = (label.empty() ? "" : label + ".") + "markov_rel_diff_to_reference";
+    for (ImplementationResult& r : results) {
+      const RunRecord* theirs = find_run(r.outcome, label);
+      if (theirs == nullptr) continue;
+      try {
+        r.outcome.scores[key] =
+            &r == reference ? 0.0 : metrics::markov_rel_error(ours->model, theirs->model);
+      } catch (const std::exception& e) {  // a model of other m or p: the score stays absent
+        r.failures.push_back(key + ": " + e.what());
+      }
+    }
+  }
+}
+
 }  // namespace
+
+bool applies(const SuiteCase& c, const Implementation& implementation) {
+  return !c.reference_only || implementation.name == "reference";
+}
+
+std::string trim_log(const std::string& text, std::size_t limit) {
+  const std::size_t first = text.find_first_not_of(" \n\r\t");
+  if (first == std::string::npos) return "";
+  const std::string trimmed = text.substr(first, text.find_last_not_of(" \n\r\t") - first + 1);
+  if (trimmed.size() <= limit) return trimmed;
+  const std::size_t half = limit / 2;
+  return trimmed.substr(0, half) + "\n[... " + std::to_string(trimmed.size() - 2 * half) +
+         " bytes cut ...]\n" + trimmed.substr(trimmed.size() - half);
+}
 
 std::vector<const SuiteCase*> select_cases(const std::vector<SuiteCase>& cases,
                                            bool quick,
@@ -69,25 +115,38 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
     const SuiteCase& c = *cases[i];
     CaseResult result;
     result.suite_case = &c;
-    result.passed = true;
     for (const Implementation& implementation : implementations) {
+      if (!applies(c, implementation)) continue;
+      result.applies_to.push_back(implementation.name);
+      if (progress)
+        progress(i + 1, cases.size(), c, implementation.name, seconds_since(suite_start));
       ImplementationResult r;
       r.implementation = implementation.name;
       const auto start = std::chrono::steady_clock::now();
       try {
         r.outcome = c.run(implementation);
-        r.failures = check_thresholds(c.thresholds, r.outcome.scores);
       } catch (const std::exception& e) {
         r.failures = {std::string("the run failed: ") + e.what()};
       }
       r.seconds = seconds_since(start);
+      if (implementation.take_stderr) r.stderr_text = trim_log(implementation.take_stderr());
+      result.implementations.push_back(std::move(r));
+    }
+    add_reference_agreement(c, result.implementations);
+    result.passed = true;
+    for (ImplementationResult& r : result.implementations) {
+      // A run that threw produced nothing: its one failure says why, without a "was not
+      // computed" line per threshold.
+      const bool produced = !r.outcome.runs.empty() || !r.outcome.scores.empty();
+      if (produced) {
+        const std::vector<std::string> missed = check_thresholds(c.thresholds, r.outcome.scores);
+        r.failures.insert(r.failures.end(), missed.begin(), missed.end());
+      }
       r.passed = r.failures.empty();
       for (const std::string& f : r.failures) r.message += (r.message.empty() ? "" : "; ") + f;
       result.passed = result.passed && r.passed;
-      result.implementations.push_back(std::move(r));
     }
     results.push_back(std::move(result));
-    if (progress) progress(i + 1, cases.size(), c, seconds_since(suite_start));
   }
   return results;
 }

@@ -1,5 +1,6 @@
 /// @file
-/// Runs the selected cases of the battery for each implementation and judges the thresholds.
+/// Runs the selected cases of the battery for each implementation that applies and judges the
+/// thresholds.
 #pragma once
 
 #include <cstddef>
@@ -20,12 +21,14 @@ struct ImplementationResult {
   bool passed = false;
   std::vector<std::string> failures;  ///< one line per missed threshold
   std::string message;                ///< the failures joined, or the exception that ended the run
+  std::string stderr_text;            ///< an external command's output during the case, trimmed
 };
 
 struct CaseResult {
   const SuiteCase* suite_case = nullptr;  ///< owned by the caller's case list
+  std::vector<std::string> applies_to;    ///< the implementations that ran it
   std::vector<ImplementationResult> implementations;
-  bool passed = false;  ///< every implementation passed
+  bool passed = false;  ///< every implementation that ran it passed
 };
 
 /// The cases marked quick (when `quick`) whose names match the glob `pattern` (fnmatch; empty
@@ -38,10 +41,21 @@ std::vector<const SuiteCase*> select_cases(const std::vector<SuiteCase>& cases,
 std::vector<std::string> check_thresholds(std::span<const Threshold> thresholds,
                                           const std::map<std::string, double>& scores);
 
-/// Called after each case: (1-based index, count, case, seconds since the suite started).
-using SuiteProgress = std::function<void(std::size_t, std::size_t, const SuiteCase&, double)>;
+/// Whether `implementation` runs `c` (reference-only cases run on "reference" alone).
+bool applies(const SuiteCase& c, const Implementation& implementation);
 
-/// Runs every case for every implementation. An exception inside a case fails that case only.
+/// Called before each implementation runs a case: (1-based case index, case count, case,
+/// implementation name, seconds since the suite started).
+using SuiteProgress =
+    std::function<void(std::size_t, std::size_t, const SuiteCase&, const std::string&, double)>;
+
+/// Keeps the first and last `limit` / 2 bytes of `text` (whitespace-trimmed), with a marker
+/// saying how much was cut in between.
+std::string trim_log(const std::string& text, std::size_t limit = 4096);
+
+/// Runs every case for every implementation that applies. An exception inside a case fails
+/// that case for that implementation only. After all implementations ran a case, the
+/// compared_runs scores (markov_rel_diff_to_reference) are added, then the thresholds judged.
 std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
                                   const SuiteProgress& progress);

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "cli/builtin_implementations.hpp"
 #include "cli/results_json.hpp"
 #include "cli/suite_cases.hpp"
 
@@ -61,28 +62,78 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
     implementation.identify({}, {});
     return CaseOutcome{};
   };
-  const Implementation broken{"broken", [](std::span<const Experiment>, const IdentifyOptions&) {
-                                throw std::invalid_argument("no data");
-                                return IdentifyResult{};
-                              }};
+  Implementation broken;
+  broken.name = "broken";
+  broken.identify = [](std::span<const Experiment>, const IdentifyOptions&) -> IdentifyResult {
+    throw std::invalid_argument("no data");
+  };
   const SuiteCase* selected[] = {&c};
   const Implementation implementations[] = {broken};
   std::size_t calls = 0;
-  const std::vector<CaseResult> results =
-      run_suite(selected, implementations, [&](std::size_t, std::size_t, const SuiteCase&, double) {
-        ++calls;
-      });
+  const std::vector<CaseResult> results = run_suite(
+      selected,
+      implementations,
+      [&](std::size_t, std::size_t, const SuiteCase&, const std::string&, double) { ++calls; });
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(calls, 1u);
   EXPECT_FALSE(results[0].passed);
   ASSERT_EQ(results[0].implementations.size(), 1u);
   EXPECT_NE(results[0].implementations[0].message.find("no data"), std::string::npos);
 
-  const nlohmann::json j = results_json(results, {false, "", 0.0});
+  const nlohmann::json j = results_json(results, {false, "", 0.0, {}, "", 60, nullptr});
   EXPECT_EQ(j["schema_version"], kResultsSchemaVersion);
   EXPECT_EQ(j["summary"]["failed"], 1);
   EXPECT_EQ(j["cases"][0]["implementations"][0]["implementation"], "broken");
   EXPECT_TRUE(j["machine"].contains("hostname"));
+}
+
+// A reference-only case runs on the reference alone, and results.json says so; a noise-free
+// case compares every other implementation's model with the reference's.
+TEST(RunSuite, SkipsReferenceOnlyCasesAndScoresAgreementWithTheReference) {
+  const std::vector<SuiteCase> cases = builtin_cases();
+  const std::vector<const SuiteCase*> exact = select_cases(cases, false, "exactness/n4-m2-p3");
+  const std::vector<const SuiteCase*> eq11 = select_cases(cases, false, "bd-method/exact");
+  ASSERT_EQ(exact.size(), 1u);
+  ASSERT_EQ(eq11.size(), 1u);
+  EXPECT_FALSE(exact[0]->reference_only);
+  EXPECT_TRUE(eq11[0]->reference_only);
+
+  // A second "implementation" that perturbs the reference's D by 1e-3: it must be caught.
+  Implementation off = reference_implementation();
+  off.name = "off";
+  off.identify = [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
+    IdentifyResult r = identify(experiments, options);
+    r.model.D.array() += 1e-3;
+    return r;
+  };
+  const Implementation implementations[] = {reference_implementation(), off};
+  const SuiteCase* selected[] = {exact[0], eq11[0]};
+  const std::vector<CaseResult> results = run_suite(selected, implementations, {});
+  ASSERT_EQ(results.size(), 2u);
+  ASSERT_EQ(results[0].implementations.size(), 2u);
+  EXPECT_EQ(results[0].implementations[0].outcome.scores.at("markov_rel_diff_to_reference"), 0);
+  EXPECT_GT(results[0].implementations[1].outcome.scores.at("markov_rel_diff_to_reference"), 1e-6);
+  EXPECT_TRUE(results[0].implementations[0].passed);
+  EXPECT_FALSE(results[0].implementations[1].passed);
+  EXPECT_EQ(results[1].applies_to, std::vector<std::string>{"reference"});
+  ASSERT_EQ(results[1].implementations.size(), 1u);
+
+  const nlohmann::json j = results_json(results, {false, "", 0.0, {}, "", 60, nullptr});
+  EXPECT_EQ(j["cases"][1]["applies_to"], nlohmann::json::array({"reference"}));
+  const nlohmann::json& run = j["cases"][0]["implementations"][0]["runs"][0];
+  EXPECT_EQ(run["poles_true"].size(), 4u);
+  EXPECT_EQ(run["poles_estimated"].size(), 4u);
+  EXPECT_EQ(run["poles_true"][0].size(), 2u);  // [re, im]
+}
+
+TEST(TrimLog, KeepsBothEndsAndSaysHowMuchWasCut) {
+  EXPECT_EQ(trim_log("  short \n"), "short");
+  const std::string long_text =
+      std::string(100, 'a') + std::string(1000, 'b') + std::string(100, 'c');
+  const std::string trimmed = trim_log(long_text, 200);
+  EXPECT_EQ(trimmed.substr(0, 100), std::string(100, 'a'));
+  EXPECT_EQ(trimmed.substr(trimmed.size() - 100), std::string(100, 'c'));
+  EXPECT_NE(trimmed.find("1000 bytes cut"), std::string::npos) << trimmed;
 }
 
 }  // namespace

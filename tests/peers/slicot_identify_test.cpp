@@ -135,13 +135,15 @@ TEST(SlicotIdentify, DaisyCdPlayerSingularValuesMatchThePublishedOnes) {
   ASSERT_EQ(theirs.singular_values.size(), published.size());
   EXPECT_LT((theirs.singular_values - published).cwiseQuotient(published).cwiseAbs().maxCoeff(),
             1e-6);
-  const double fit_slicot_x0 =
+  // Measured, not judged here (the suite's daisy/cd-player-arm case judges the fit): the
+  // simulation fit of SLICOT's METH = M model is far below the reference's 75 %, and is the
+  // same with IB01CD's x0 and with least-squares x0, so it comes from IB01BD's B and D.
+  const double fit_ib01cd_x0 =
       metrics::simulation_fit(theirs.model, record, theirs.x0).fit_percent_mean;
   const std::vector<Eigen::VectorXd> ls_x0{initial_state_least_squares(theirs.model, record[0]).x0};
   const double fit_ls_x0 = metrics::simulation_fit(theirs.model, record, ls_x0).fit_percent_mean;
-  RecordProperty("fit_slicot_x0", std::to_string(fit_slicot_x0));
-  RecordProperty("fit_ls_x0", std::to_string(fit_ls_x0));
-  std::cout << "fit with IB01CD x0 " << fit_slicot_x0 << ", with LS x0 " << fit_ls_x0 << "\n";
+  RecordProperty("fit_ib01cd_x0", std::to_string(fit_ib01cd_x0));
+  RecordProperty("fit_least_squares_x0", std::to_string(fit_ls_x0));
 }
 
 }  // namespace

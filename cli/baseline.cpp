@@ -1,0 +1,187 @@
+#include "cli/baseline.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace locoid::cli {
+namespace {
+
+bool contains(const std::string& text, const char* part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::string number_text(const nlohmann::json& value) {
+  if (!value.is_number()) return value.dump();
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value.get<double>());
+  return text;
+}
+
+/// The broken rule, or "" when `current` is within tolerance of `baseline`.
+std::string check_score(const std::string& score,
+                        const nlohmann::json& baseline,
+                        const nlohmann::json& current) {
+  const MetricKind kind = metric_kind(score);
+  if (kind == MetricKind::kTime || !baseline.is_number()) return "";  // nothing to keep
+  if (!current.is_number()) return "was a number, now missing or not finite";
+  const double b = baseline.get<double>(), c = current.get<double>();
+  char rule[128];
+  switch (kind) {
+    case MetricKind::kError:
+      if (c <= kErrorFactor * b + kErrorFloor) return "";
+      std::snprintf(rule, sizeof rule, "error above %g x baseline + %g", kErrorFactor, kErrorFloor);
+      return rule;
+    case MetricKind::kFit:
+      if (c >= b - kFitPoints) return "";
+      std::snprintf(rule, sizeof rule, "fit more than %g point below the baseline", kFitPoints);
+      return rule;
+    case MetricKind::kOther:
+      if (std::abs(c - b) <= kOtherRelative * std::abs(b) + kOtherAbsolute) return "";
+      std::snprintf(rule,
+                    sizeof rule,
+                    "changed by more than %g %% (+%g)",
+                    100 * kOtherRelative,
+                    kOtherAbsolute);
+      return rule;
+    case MetricKind::kTime:
+      break;
+  }
+  return "";
+}
+
+/// case name -> implementation name -> implementation result.
+using Index = std::map<std::string, std::map<std::string, const nlohmann::json*>>;
+
+Index index_results(const nlohmann::json& results) {
+  Index index;
+  for (const nlohmann::json& c : results.at("cases")) {
+    auto& implementations = index[c.at("name").get<std::string>()];
+    for (const nlohmann::json& i : c.at("implementations"))
+      implementations[i.at("implementation").get<std::string>()] = &i;
+  }
+  return index;
+}
+
+}  // namespace
+
+MetricKind metric_kind(const std::string& score) {
+  const std::size_t dot = score.rfind('.');
+  const std::string name = dot == std::string::npos ? score : score.substr(dot + 1);
+  if (contains(name, "seconds")) return MetricKind::kTime;
+  if (contains(name, "fit_percent") || contains(name, "vaf_percent") ||
+      name.rfind("fit_gain", 0) == 0)
+    return MetricKind::kFit;
+  if (contains(name, "error") || contains(name, "angle_deg") || contains(name, "rel_diff") ||
+      contains(name, "ratio") || name == "d_max_abs")
+    return MetricKind::kError;
+  return MetricKind::kOther;
+}
+
+nlohmann::json read_baseline(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw std::runtime_error(file.string() +
+                             ": cannot open the baseline (hint: a results.json written by "
+                             "`locoid suite`, e.g. reports/baseline/quick.json)");
+  nlohmann::json baseline;
+  try {
+    baseline = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": not valid JSON: " + e.what());
+  }
+  if (!baseline.is_object() || baseline.value("schema", "") != "locoid-suite-results")
+    throw std::runtime_error(file.string() +
+                             ": expected \"schema\": \"locoid-suite-results\" (a results.json of "
+                             "`locoid suite`), found " +
+                             (baseline.is_object() && baseline.contains("schema")
+                                  ? baseline["schema"].dump()
+                                  : std::string("no schema")));
+  try {
+    for (const nlohmann::json& c : baseline.at("cases")) {
+      c.at("name").get<std::string>();
+      for (const nlohmann::json& i : c.at("implementations")) {
+        i.at("implementation").get<std::string>();
+        i.at("passed").get<bool>();
+        if (!i.at("scores").is_object()) throw std::runtime_error("scores is not an object");
+      }
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() +
+                             ": malformed cases[]: expected name and implementations[] with "
+                             "implementation, passed and scores: " +
+                             e.what());
+  }
+  return baseline;
+}
+
+BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
+                                         const nlohmann::json& current,
+                                         const std::string& file) {
+  BaselineComparison out;
+  out.file = file;
+  const Index before = index_results(baseline), now = index_results(current);
+  for (const auto& [case_name, implementations] : now) {
+    const auto old_case = before.find(case_name);
+    if (old_case == before.end()) {
+      out.notes.push_back(case_name + ": not in the baseline (new case)");
+      continue;
+    }
+    for (const auto& [implementation, result] : implementations) {
+      const auto old = old_case->second.find(implementation);
+      if (old == old_case->second.end()) {
+        out.notes.push_back(case_name + " / " + implementation + ": not in the baseline");
+        continue;
+      }
+      const nlohmann::json& b = *old->second;
+      if (b.at("passed").get<bool>() && !result->at("passed").get<bool>())
+        out.regressions.push_back({case_name,
+                                   implementation,
+                                   "passed",
+                                   true,
+                                   false,
+                                   "passed in the baseline, fails now"});
+      const nlohmann::json& scores = result->at("scores");
+      for (const auto& [score, value] : b.at("scores").items()) {
+        const nlohmann::json current_value = scores.contains(score) ? scores[score] : nullptr;
+        ++out.compared;
+        const std::string rule = check_score(score, value, current_value);
+        if (!rule.empty())
+          out.regressions.push_back({case_name, implementation, score, value, current_value, rule});
+      }
+    }
+  }
+  for (const auto& [case_name, implementations] : before)
+    if (!now.count(case_name)) out.notes.push_back(case_name + ": in the baseline, not run");
+  return out;
+}
+
+std::string BaselineComparison::regression_line(const Regression& r) const {
+  return r.case_name + " / " + r.implementation + ": " + r.score + " " + number_text(r.baseline) +
+         " -> " + number_text(r.current) + " (" + r.rule + ")";
+}
+
+nlohmann::json BaselineComparison::to_json() const {
+  nlohmann::json regressions_json = nlohmann::json::array();
+  for (const Regression& r : regressions)
+    regressions_json.push_back({{"case", r.case_name},
+                                {"implementation", r.implementation},
+                                {"score", r.score},
+                                {"baseline", r.baseline},
+                                {"current", r.current},
+                                {"rule", r.rule}});
+  return {{"file", file},
+          {"compared", compared},
+          {"regressions", regressions_json},
+          {"notes", notes},
+          {"tolerances",
+           {{"error_factor", kErrorFactor},
+            {"error_floor", kErrorFloor},
+            {"fit_points", kFitPoints},
+            {"other_relative", kOtherRelative},
+            {"other_absolute", kOtherAbsolute}}}};
+}
+
+}  // namespace locoid::cli

@@ -1,0 +1,38 @@
+/// @file
+/// An implementation given as a command template (DESIGN.md section 4, docs/suite.md):
+/// `--impl NAME='python3 mine.py {dataset} {model} {order} {block_rows}'`. For each
+/// identification the suite writes the experiments to a temporary locoid dataset file (no
+/// /truth), runs the command under a time limit, and reads and validates the model file it wrote.
+#pragma once
+
+#include <string>
+
+#include "cli/suite_case.hpp"
+
+namespace locoid::cli {
+
+/// The command of one identification: {dataset} and {model} become the shell-quoted paths,
+/// {order} the order asked for (0: the implementation chooses), {block_rows} the block rows s
+/// (always > 0: the reference's default when the case leaves it open). Other text, braces
+/// included, is kept as written.
+std::string expand_command(const std::string& command_template,
+                           const std::string& dataset,
+                           const std::string& model,
+                           long order,
+                           long block_rows);
+
+/// Parses NAME=TEMPLATE. NAME: letters, digits, '_', '-' or '.', not "reference" or "slicot";
+/// the template must contain {dataset} and {model}. Throws std::invalid_argument saying what is
+/// wrong and showing the expected form.
+struct ImplementationSpec {
+  std::string name, command;
+};
+ImplementationSpec parse_implementation_spec(const std::string& text);
+
+/// The external implementation. `identify` throws std::runtime_error, naming the implementation
+/// and the command, when the command fails (non-zero exit, signal, timeout) or its model file is
+/// missing, unreadable or does not fit the data (shapes, order, x0 count). take_stderr returns
+/// the commands' stdout and stderr since the last call.
+Implementation external_implementation(const ImplementationSpec& spec, double timeout_seconds);
+
+}  // namespace locoid::cli

@@ -1,0 +1,243 @@
+#include "cli/suite_case_builders.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+#include <utility>
+
+#include "cli/option_values.hpp"
+#include "cli/score_json.hpp"
+#include "metrics/model_scores.hpp"
+
+namespace locoid::cli {
+namespace {
+
+/// All experiments laid end to end as one record (what a single-dataset method would be fed).
+Experiment concatenate(std::span<const Experiment> experiments) {
+  Eigen::Index total = 0;
+  for (const Experiment& e : experiments) total += e.samples();
+  Experiment all;
+  all.u.resize(experiments.front().u.rows(), total);
+  all.y.resize(experiments.front().y.rows(), total);
+  Eigen::Index at = 0;
+  for (const Experiment& e : experiments) {
+    all.u.middleCols(at, e.samples()) = e.u;
+    all.y.middleCols(at, e.samples()) = e.y;
+    at += e.samples();
+  }
+  return all;
+}
+
+Eigen::VectorXcd poles(const Eigen::MatrixXd& A) {
+  if (A.size() == 0) return {};
+  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+}
+
+/// The samples per experiment when all experiments have the same length.
+std::optional<Eigen::Index> common_length(std::span<const Experiment> experiments) {
+  for (const Experiment& e : experiments)
+    if (e.samples() != experiments.front().samples()) return std::nullopt;
+  return experiments.front().samples();
+}
+
+}  // namespace
+
+Problem make_problem(std::uint64_t system_seed,
+                     std::uint64_t data_seed,
+                     const synthetic::SystemSpec& system,
+                     const synthetic::ExperimentSpec& spec) {
+  std::mt19937_64 system_rng(system_seed);
+  std::mt19937_64 data_rng(data_seed);
+  Problem problem;
+  problem.truth = synthetic::random_system(system_rng, system);
+  problem.data = synthetic::simulate_experiments(problem.truth, data_rng, spec);
+  return problem;
+}
+
+IdentifyOptions with_order(Eigen::Index order) {
+  IdentifyOptions options;
+  options.order = order;
+  return options;
+}
+
+bool uses_reference_only_options(const IdentifyOptions& o) {
+  const IdentifyOptions d;
+  return o.order_rule != d.order_rule || o.feedthrough != d.feedthrough || o.bd != d.bd ||
+         o.x0 != d.x0 || o.remove_operating_point != d.remove_operating_point ||
+         o.rfactor != d.rfactor || o.stability != d.stability ||
+         o.stability_margin != d.stability_margin;
+}
+
+RunRecord run_variant(const Implementation& implementation,
+                      const std::optional<StateSpaceModel>& truth,
+                      std::span<const Experiment> experiments,
+                      const Variant& variant,
+                      std::map<std::string, double>& scores) {
+  const IdentifyResult result = implementation.identify(experiments, variant.options);
+
+  // Without one x0 per experiment (an implementation may give none) there is no fit to score.
+  const bool has_fit = result.x0.size() == experiments.size();
+  const std::vector<Eigen::VectorXd> x0 =
+      has_fit ? result.x0
+              : std::vector<Eigen::VectorXd>(experiments.size(),
+                                             Eigen::VectorXd::Zero(result.model.states()));
+  const metrics::ModelScores s =
+      metrics::score_model(truth, result.model, experiments, x0, result.operating_point);
+
+  const std::string prefix = variant.label.empty() ? "" : variant.label + ".";
+  auto put = [&](const std::string& key, double value) { scores[prefix + key] = value; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (truth) {
+    put("markov_rel_error", s.markov_rel_error.value_or(nan));
+    put("hinf_rel_error", s.hinf_rel_error.value_or(nan));
+    put("eig_match_error", s.eig_match_error.value_or(nan));
+    put("max_principal_angle_deg", s.max_principal_angle_deg.value_or(nan));
+    put("order_error", std::abs(static_cast<double>(result.order - truth->states())));
+  }
+  put("spectral_radius", s.spectral_radius);
+  if (has_fit) {
+    put("fit_percent_mean", s.fit.fit_percent_mean);
+    put("fit_percent_min", s.fit.fit_percent_min);
+    put("vaf_percent_mean", s.fit.vaf_percent_mean);
+  }
+  put("order", static_cast<double>(result.order));
+  put("d_max_abs", result.model.D.size() == 0 ? 0.0 : result.model.D.cwiseAbs().maxCoeff());
+
+  RunRecord record;
+  record.label = variant.label;
+  record.order = result.order;
+  record.block_rows = result.block_rows;
+  record.status = to_string(result.status);
+  record.message = result.message;
+  record.singular_values = result.singular_values;
+  record.seconds = result.seconds;
+  record.scores = scores_json(s, has_fit);
+  record.samples = common_length(experiments);
+  if (truth) record.poles_true = poles(truth->A);
+  record.poles_estimated = poles(result.model.A);
+  // The reference fills a report for every method; other implementations leave the default
+  // (method none, no solver) and have no stability step to show.
+  if (variant.options.stability != StabilityMethod::kAuto ||
+      result.stability.method != StabilityMethod::kNone)
+    record.stability = result.stability;
+  record.model = result.model;
+  return record;
+}
+
+RunRecord run_variant(const Implementation& implementation,
+                      const Problem& problem,
+                      const Variant& variant,
+                      double snr_db,
+                      std::map<std::string, double>& scores) {
+  std::vector<Experiment> concatenated;
+  std::span<const Experiment> experiments = problem.data.experiments;
+  if (variant.concatenate) {
+    concatenated.push_back(concatenate(problem.data.experiments));
+    experiments = concatenated;
+  }
+  RunRecord record = run_variant(implementation, problem.truth, experiments, variant, scores);
+  record.snr_db = snr_db;
+  return record;
+}
+
+nlohmann::json system_json(std::uint64_t seed,
+                           const synthetic::SystemSpec& system,
+                           const synthetic::ExperimentSpec& spec) {
+  return {{"seed", seed},
+          {"n", system.n},
+          {"m", system.m},
+          {"p", system.p},
+          {"pole_radius", {system.min_pole_radius, system.max_pole_radius}},
+          {"feedthrough", system.feedthrough},
+          {"experiments", spec.experiments},
+          {"samples", {spec.samples_min, spec.samples_max}},
+          {"input", option_name(spec.input)},
+          {"snr_db", number_or_null(spec.snr_db)}};  // null: no noise
+}
+
+nlohmann::json options_json(const IdentifyOptions& o) {
+  return {{"order", o.order == 0 ? nlohmann::json("auto") : nlohmann::json(o.order)},
+          {"block_rows", o.block_rows == 0 ? nlohmann::json("auto") : nlohmann::json(o.block_rows)},
+          {"order_rule", option_name(o.order_rule)},
+          {"feedthrough", o.feedthrough},
+          {"bd", option_name(o.bd)},
+          {"x0", option_name(o.x0)},
+          {"remove_mean", o.remove_operating_point},
+          {"rfactor", option_name(o.rfactor)},
+          {"stability", option_name(o.stability)}};
+}
+
+SuiteCase variants_case(std::string name,
+                        std::string group,
+                        std::string description,
+                        bool quick,
+                        std::uint64_t seed,
+                        const synthetic::SystemSpec& system,
+                        const synthetic::ExperimentSpec& spec,
+                        std::vector<Variant> variants,
+                        std::vector<Threshold> thresholds,
+                        std::vector<std::string> reported,
+                        DeriveScores derive) {
+  SuiteCase c;
+  c.name = std::move(name);
+  c.group = std::move(group);
+  c.description = std::move(description);
+  c.quick = quick;
+  c.parameters = system_json(seed, system, spec);
+  for (const Variant& v : variants) {
+    nlohmann::json options = options_json(v.options);
+    options["concatenate"] = v.concatenate;
+    c.parameters["variants"][v.label.empty() ? "default" : v.label] = options;
+    c.reference_only = c.reference_only || uses_reference_only_options(v.options);
+  }
+  c.thresholds = std::move(thresholds);
+  if (!c.reference_only && std::isinf(spec.snr_db))
+    for (const Variant& v : variants)
+      if (!v.concatenate) {
+        c.compared_runs.push_back(v.label);
+        c.thresholds.push_back(
+            at_most((v.label.empty() ? "" : v.label + ".") + "markov_rel_diff_to_reference",
+                    kAgreementTolerance));
+      }
+  c.reported = std::move(reported);
+  c.run = [seed, system, spec, variants, derive](const Implementation& implementation) {
+    const Problem problem = make_problem(seed, seed, system, spec);
+    CaseOutcome outcome;
+    for (const Variant& v : variants)
+      outcome.runs.push_back(run_variant(implementation, problem, v, spec.snr_db, outcome.scores));
+    if (derive) derive(outcome.scores);
+    return outcome;
+  };
+  return c;
+}
+
+synthetic::SystemSpec system_spec(Eigen::Index n, Eigen::Index m, Eigen::Index p) {
+  synthetic::SystemSpec s;
+  s.n = n;
+  s.m = m;
+  s.p = p;
+  return s;
+}
+
+synthetic::ExperimentSpec experiment_spec(Eigen::Index k,
+                                          Eigen::Index samples_min,
+                                          Eigen::Index samples_max,
+                                          double snr_db) {
+  synthetic::ExperimentSpec e;
+  e.experiments = k;
+  e.samples_min = samples_min;
+  e.samples_max = samples_max;
+  e.snr_db = snr_db;
+  return e;
+}
+
+Threshold at_most(std::string score, double max) { return {std::move(score), std::nullopt, max}; }
+Threshold at_least(std::string score, double min) { return {std::move(score), min, std::nullopt}; }
+
+double fitted_slope(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+  const Eigen::VectorXd dx = x.array() - x.mean();
+  const Eigen::VectorXd dy = y.array() - y.mean();
+  return dx.dot(dy) / dx.squaredNorm();
+}
+
+}  // namespace locoid::cli

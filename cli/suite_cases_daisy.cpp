@@ -1,0 +1,149 @@
+// Real records from DaISy (../shared/data/daisy, PROVENANCE.md) with SLICOT's published results
+// (reference_results/slicot_ib01_octave-forge: IB01AD singular values, IB01BD's A, B, C, D,
+// IB01CD's x0). Models are compared through what is similarity invariant: the singular values of
+// the MOESP block and the simulation fit from each implementation's own x0.
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "cli/suite_case_builders.hpp"
+#include "cli/suite_cases_groups.hpp"
+#include "metrics/model_scores.hpp"
+#include "reference/io/daisy.hpp"
+
+namespace locoid::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One DaISy table and the deck SLICOT's published run used on it.
+struct DaisyRecord {
+  std::string name;              ///< the case name after "daisy/"
+  std::string table, published;  ///< file under daisy/, prefix under reference_results
+  Eigen::Index first_input, inputs, first_output, outputs;  ///< 0-based table columns
+  Eigen::Index block_rows, order;  ///< SLICOT's deck (IB01AD_*.dat, *_sident.dia)
+  double max_sval_rel_diff;        ///< see the comments in add_daisy_cases
+  bool quick;
+};
+
+/// SLICOT's published model of a record and its x0.
+struct Published {
+  StateSpaceModel model;
+  Eigen::VectorXd x0;
+};
+
+Published read_published_model(const fs::path& dir, const std::string& prefix) {
+  const fs::path sident = dir / (prefix + "_sident.dia");
+  Published p;
+  p.model = {io::read_diary_matrix(sident, "A"),
+             io::read_diary_matrix(sident, "B"),
+             io::read_diary_matrix(sident, "C"),
+             io::read_diary_matrix(sident, "D")};
+  p.x0 = io::read_diary_matrix(dir / (prefix + "_findBD.dia"), "x0");
+  // The diary reader takes the first block of a name; check that it makes a model at all.
+  validate_model(p.model, sident.string());
+  if (p.x0.size() != p.model.states())
+    throw std::invalid_argument(prefix + "_findBD.dia: x0 has " + std::to_string(p.x0.size()) +
+                                " entries, the published A is " + std::to_string(p.model.states()) +
+                                " x " + std::to_string(p.model.states()));
+  return p;
+}
+
+Experiment read_record(const fs::path& file, const DaisyRecord& r) {
+  const Eigen::MatrixXd table = io::read_numeric_table(file);
+  if (table.cols() < std::max(r.first_input + r.inputs, r.first_output + r.outputs))
+    throw std::runtime_error(
+        file.string() + ": expected at least " +
+        std::to_string(std::max(r.first_input + r.inputs, r.first_output + r.outputs)) +
+        " columns, found " + std::to_string(table.cols()) +
+        " (hint: the DaISy file is not the one PROVENANCE.md describes)");
+  return {table.middleCols(r.first_input, r.inputs).transpose(),
+          table.middleCols(r.first_output, r.outputs).transpose()};
+}
+
+SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
+  const fs::path table = daisy_dir / r.table;
+  const fs::path published_dir = daisy_dir / "reference_results/slicot_ib01_octave-forge";
+  // Read once here: a published file that cannot be read drops only the comparison that needs
+  // it, and says why in the case's parameters.
+  const Eigen::VectorXd published_sv =
+      io::read_diary_matrix(published_dir / (r.published + "_order.dia"), "sval");
+  std::optional<Published> published;
+  std::string published_error;
+  try {
+    published = read_published_model(published_dir, r.published);
+  } catch (const std::exception& e) {
+    published_error = e.what();
+  }
+  SuiteCase c;
+  c.name = "daisy/" + r.name;
+  c.group = "daisy";
+  c.description = "DaISy " + r.table + " (real data), s = " + std::to_string(r.block_rows) +
+                  ", n = " + std::to_string(r.order) +
+                  " as in SLICOT's published deck: singular values and simulation fit against "
+                  "SLICOT's published results";
+  c.quick = r.quick;
+  Variant v{"", with_order(r.order), false};
+  v.options.block_rows = r.block_rows;
+  c.parameters = {{"file", table.string()},
+                  {"published", (published_dir / r.published).string() + "_*.dia"},
+                  {"inputs", r.inputs},
+                  {"outputs", r.outputs}};
+  if (!published_error.empty()) c.parameters["published_error"] = published_error;
+  c.parameters["variants"]["default"] = options_json(v.options);
+  c.thresholds = {at_most("sval_rel_diff_to_published", r.max_sval_rel_diff)};
+  c.reported = {"spectral_radius"};
+  if (published) {
+    // A model of the same order from the same data fits about as well as SLICOT's: one point of
+    // fit is the margin.
+    c.thresholds.push_back(at_least("fit_gain_over_published", -1.0));
+    c.reported.insert(c.reported.begin(), {"fit_percent_mean", "published.fit_percent_mean"});
+  } else {
+    // Without the published model: at least better than the outputs' means.
+    c.description += " (published model unreadable: see parameters.published_error)";
+    c.thresholds.push_back(at_least("fit_percent_mean", 0));
+  }
+  c.run = [r, table, v, published, published_sv](const Implementation& implementation) {
+    const std::vector<Experiment> data{read_record(table, r)};
+    CaseOutcome outcome;
+    outcome.runs.push_back(run_variant(implementation, std::nullopt, data, v, outcome.scores));
+    const RunRecord& run = outcome.runs.back();
+    if (run.singular_values.size() == published_sv.size())
+      outcome.scores["sval_rel_diff_to_published"] =
+          (run.singular_values - published_sv).cwiseQuotient(published_sv).cwiseAbs().maxCoeff();
+    outcome.plots["singular_values_published"] =
+        std::vector<double>(published_sv.data(), published_sv.data() + published_sv.size());
+    if (published) {
+      const std::vector<Eigen::VectorXd> x0{published->x0};
+      const double theirs = metrics::simulation_fit(published->model, data, x0).fit_percent_mean;
+      outcome.scores["published.fit_percent_mean"] = theirs;
+      if (outcome.scores.count("fit_percent_mean"))
+        outcome.scores["fit_gain_over_published"] = outcome.scores["fit_percent_mean"] - theirs;
+    }
+    return outcome;
+  };
+  return c;
+}
+
+}  // namespace
+
+void add_daisy_cases(std::vector<SuiteCase>& cases, const fs::path& data_dir) {
+  const fs::path daisy = data_dir / "daisy";
+  // CD player: the published singular values come from IB01AD's Cholesky path (ALG = C), which
+  // squares cond(H) ~ 1e3: its small values carry errors ~ eps cond^2 sigma_1 / sigma_i, observed
+  // up to 8e-8 against QR (tests/reference/ident/daisy_cd_player_test.cpp); 1e-6 keeps a margin
+  // and still rejects a wrong scaling or block order (O(1) changes).
+  // Power plant: published from ALG = Q (QR, as ours), so only rounding separates them; the
+  // .dia prints 16 digits.
+  const DaisyRecord records[] = {
+      {"cd-player-arm", "CD_player_arm.dat", "CD_player_arm_dat", 0, 2, 2, 2, 15, 8, 1e-6, true},
+      {"powerplant", "powerplant.dat", "powerplant_dat", 1, 5, 6, 3, 10, 8, 1e-9, false}};
+  for (const DaisyRecord& r : records)
+    if (fs::exists(daisy / r.table)) cases.push_back(daisy_case(r, daisy));
+}
+
+}  // namespace locoid::cli

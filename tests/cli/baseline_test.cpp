@@ -1,0 +1,77 @@
+#include "cli/baseline.hpp"
+
+#include <gtest/gtest.h>
+
+namespace locoid::cli {
+namespace {
+
+nlohmann::json results_with(const nlohmann::json& scores, bool passed = true) {
+  return {{"schema", "locoid-suite-results"},
+          {"cases",
+           {{{"name", "exactness/a"},
+             {"implementations",
+              {{{"implementation", "reference"}, {"passed", passed}, {"scores", scores}}}}}}}};
+}
+
+std::vector<std::string> regressed_scores(const nlohmann::json& before, const nlohmann::json& now) {
+  std::vector<std::string> names;
+  for (const Regression& r : compare_with_baseline(before, now, "b.json").regressions)
+    names.push_back(r.score);
+  return names;
+}
+
+TEST(MetricKind, FollowsTheScoreName) {
+  EXPECT_EQ(metric_kind("multi.markov_rel_error"), MetricKind::kError);
+  EXPECT_EQ(metric_kind("max_principal_angle_deg"), MetricKind::kError);
+  EXPECT_EQ(metric_kind("markov_rel_diff_to_reference"), MetricKind::kError);
+  EXPECT_EQ(metric_kind("markov_ratio_noise_floor_to_largest_gap"), MetricKind::kError);
+  EXPECT_EQ(metric_kind("ls.fit_percent_min"), MetricKind::kFit);
+  EXPECT_EQ(metric_kind("fit_gain_over_published"), MetricKind::kFit);
+  EXPECT_EQ(metric_kind("stage_seconds"), MetricKind::kTime);
+  EXPECT_EQ(metric_kind("markov_slope"), MetricKind::kOther);
+  EXPECT_EQ(metric_kind("noise-floor.order"), MetricKind::kOther);
+}
+
+TEST(CompareWithBaseline, ErrorsHaveARelativeFactorAndAnAbsoluteFloor) {
+  const nlohmann::json before =
+      results_with({{"markov_rel_error", 1e-15}, {"hinf_rel_error", 0.1}});
+  // 3e-15 against 1e-15 is rounding, not a regression (the floor); 0.14 against 0.1 is within 1.5x.
+  EXPECT_TRUE(regressed_scores(
+                  before, results_with({{"markov_rel_error", 3e-15}, {"hinf_rel_error", 0.14}}))
+                  .empty());
+  EXPECT_EQ(regressed_scores(before,
+                             results_with({{"markov_rel_error", 1e-6}, {"hinf_rel_error", 0.16}})),
+            (std::vector<std::string>{"hinf_rel_error", "markov_rel_error"}));
+}
+
+TEST(CompareWithBaseline, FitsLosePointsOtherScoresMustStayAndTimesAreIgnored) {
+  const nlohmann::json before =
+      results_with({{"fit_percent_mean", 90.0}, {"markov_slope", -0.5}, {"total_seconds", 1.0}});
+  EXPECT_TRUE(regressed_scores(before,
+                               results_with({{"fit_percent_mean", 89.5},
+                                             {"markov_slope", -0.52},
+                                             {"total_seconds", 100.0}}))
+                  .empty());
+  EXPECT_EQ(regressed_scores(
+                before,
+                results_with(
+                    {{"fit_percent_mean", 88.0}, {"markov_slope", -0.3}, {"total_seconds", 1.0}})),
+            (std::vector<std::string>{"fit_percent_mean", "markov_slope"}));
+}
+
+TEST(CompareWithBaseline, MissingScoresAndNewFailuresRegressNewCasesAreNotes) {
+  const nlohmann::json before = results_with({{"markov_rel_error", 1e-15}});
+  nlohmann::json now = results_with({{"markov_rel_error", nullptr}}, false);
+  now["cases"].push_back({{"name", "new/case"}, {"implementations", nlohmann::json::array()}});
+  const BaselineComparison c = compare_with_baseline(before, now, "b.json");
+  ASSERT_EQ(c.regressions.size(), 2u);
+  EXPECT_EQ(c.regressions[0].score, "passed");
+  EXPECT_EQ(c.regressions[1].score, "markov_rel_error");
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_NE(c.notes[0].find("new/case"), std::string::npos);
+  // A case that failed in the baseline and still fails is no regression.
+  EXPECT_TRUE(regressed_scores(results_with({}, false), results_with({}, false)).empty());
+}
+
+}  // namespace
+}  // namespace locoid::cli
