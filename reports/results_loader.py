@@ -317,8 +317,18 @@ def validate(results, file):
     summary = c.object(c.require(results, "summary", ""), "summary")
     for key in ("cases", "passed", "failed"):
         c.integer(c.require(summary, key, "summary"), f"summary.{key}", minimum=0)
-    for i, case in enumerate(c.array(c.require(results, "cases", ""), "cases")):
+    cases = c.array(c.require(results, "cases", ""), "cases")
+    for i, case in enumerate(cases):
         _check_case(c, case, f"cases[{i}]")
+    # The page shows the summary beside the tables: they must tell the same story.
+    if summary["cases"] != len(cases):
+        c.fail("summary.cases", f"{len(cases)} (the length of cases)", summary["cases"],
+               "the file was edited or cut short; rerun `locoid suite`")
+    passed = sum(1 for case in cases if case["passed"])
+    if (summary["passed"], summary["failed"]) != (passed, len(cases) - passed):
+        c.fail("summary.passed", f"{passed} passed and {len(cases) - passed} failed "
+               "(as the cases say)", f'{summary["passed"]} and {summary["failed"]}',
+               "the file was edited; rerun `locoid suite`")
     return results
 
 

@@ -110,6 +110,16 @@ class LoaderErrors(unittest.TestCase):
         del results["summary"]["failed"]
         self.assertIn("summary.failed: expected this field, found nothing", self.error_of(results))
 
+    def test_summary_must_match_the_cases(self):
+        results = fixture()
+        results["cases"].pop()
+        self.assertIn("summary.cases: expected 3 (the length of cases), found 4",
+                      self.error_of(results))
+        results = fixture()
+        results["cases"][0]["passed"] = True
+        self.assertIn("summary.passed: expected 4 passed and 0 failed (as the cases say), "
+                      'found "3 and 1"', self.error_of(results))
+
     def test_deep_path_of_a_wrong_number(self):
         results = fixture()
         results["cases"][1]["implementations"][0]["runs"][2]["singular_values"][3] = "big"
