@@ -82,7 +82,6 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
                                 const Eigen::MatrixXd& C,
                                 std::span<const Experiment> experiments,
                                 const Eigen::MatrixXd& L,
-                                const detail::LeftSvd& svd,
                                 Eigen::Index s,
                                 const IdentifyOptions& options) {
   detail::Stopwatch clock;
@@ -97,10 +96,13 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
     if (joint) {
       bd = input_matrices_joint(A, C, experiments, options.feedthrough, options.threads);
     } else {
+      // Eq. (11) needs U_n-perp, the complement of Gamma_s's column space: the full left
+      // singular basis of L32 (the default path computes only the leading n vectors).
       const Eigen::Index yf = 2 * s * m + s * p;
+      const detail::LeftSvd full = detail::left_svd(L.block(yf, s * m, s * p, s * (m + p)));
       bd = input_matrices_eq11(A,
                                C,
-                               svd.U.rightCols(s * p - n),
+                               full.U.rightCols(s * p - n),
                                L.topLeftCorner(s * m, s * m),
                                L.block(yf, 0, s * p, s * m),
                                s,
@@ -213,17 +215,18 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
 
   // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f.
   const Eigen::Index yf = 2 * s * m + s * p;
-  const detail::LeftSvd svd = detail::left_svd(L.block(yf, s * m, s * p, s * (m + p)));
-  result.singular_values = svd.sigma;
+  const detail::LeadingSvd svd(L.block(yf, s * m, s * p, s * (m + p)));
+  result.singular_values = svd.sigma();
   result.order = options.order > 0
                      ? options.order
-                     : choose_order(svd.sigma, s * p, s * (m + p), s - 1, options.order_rule);
+                     : choose_order(svd.sigma(), s * p, s * (m + p), s - 1, options.order_rule);
   const Eigen::Index n = result.order;
   result.seconds.svd = clock.lap();
 
   // Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
   // Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
-  const Eigen::MatrixXd Gamma = svd.U.leftCols(n) * svd.sigma.head(n).cwiseSqrt().asDiagonal();
+  const Eigen::MatrixXd Gamma =
+      svd.leading_left_vectors(n) * svd.sigma().head(n).cwiseSqrt().asDiagonal();
   const detail::LeastSquares shift =
       detail::solve_least_squares(Gamma.topRows((s - 1) * p), Gamma.bottomRows((s - 1) * p));
   result.model.A = shift.solution;
@@ -233,7 +236,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
 
   // Stages 4-5: B, D and every x0 for the least-squares A.
   InputsAndStates inputs =
-      estimate_inputs(result.model.A, result.model.C, experiments, L, svd, s, options);
+      estimate_inputs(result.model.A, result.model.C, experiments, L, s, options);
   result.seconds.bd = inputs.bd_seconds;
   result.seconds.x0 = inputs.x0_seconds;
   clock.lap();  // stages 4-5 timed themselves; the stability stage starts here
@@ -247,8 +250,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   result.stability.fit_before =
       fit_error(with_inputs(result.model, inputs), inputs.x0, experiments);
   if (result.stability.changed) {
-    InputsAndStates again =
-        estimate_inputs(stable.A, result.model.C, experiments, L, svd, s, options);
+    InputsAndStates again = estimate_inputs(stable.A, result.model.C, experiments, L, s, options);
     StateSpaceModel enforced = result.model;
     enforced.A = stable.A;
     result.stability.fit_after = fit_error(with_inputs(enforced, again), again.x0, experiments);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace locoid::detail {
 namespace {
@@ -87,6 +88,96 @@ LeftSvd left_svd(Eigen::MatrixXd A) {
     throw std::runtime_error("SVD did not converge (LAPACK dgesdd info " + std::to_string(info) +
                              ")");
   return out;
+}
+
+LeadingSvd::LeadingSvd(Eigen::MatrixXd A) : reduced_(std::move(A)) {
+  const auto rows = static_cast<lapack_int>(reduced_.rows());
+  const auto cols = static_cast<lapack_int>(reduced_.cols());
+  const lapack_int k = std::min(rows, cols);
+  uplo_ = rows >= cols ? 'U' : 'L';
+  diagonal_.resize(k);
+  off_diagonal_.resize(std::max<lapack_int>(k - 1, 1));
+  tau_q_.resize(k);
+  Eigen::VectorXd tau_p(k);
+  check_argument(LAPACKE_dgebrd(LAPACK_COL_MAJOR,
+                                rows,
+                                cols,
+                                reduced_.data(),
+                                rows,
+                                diagonal_.data(),
+                                off_diagonal_.data(),
+                                tau_q_.data(),
+                                tau_p.data()),
+                 "dgebrd");
+  sigma_ = diagonal_;
+  Eigen::VectorXd e = off_diagonal_;
+  const lapack_int info = LAPACKE_dbdsqr(LAPACK_COL_MAJOR,
+                                         uplo_,
+                                         k,
+                                         0,
+                                         0,
+                                         0,
+                                         sigma_.data(),
+                                         e.data(),
+                                         nullptr,
+                                         1,
+                                         nullptr,
+                                         1,
+                                         nullptr,
+                                         1);
+  check_argument(info, "dbdsqr");
+  if (info > 0)
+    throw std::runtime_error("SVD did not converge (LAPACK dbdsqr info " + std::to_string(info) +
+                             ")");
+}
+
+Eigen::MatrixXd LeadingSvd::leading_left_vectors(Eigen::Index k) const {
+  const auto rows = static_cast<lapack_int>(reduced_.rows());
+  const auto cols = static_cast<lapack_int>(reduced_.cols());
+  const auto nb = static_cast<lapack_int>(diagonal_.size());
+  const auto wanted = static_cast<lapack_int>(k);
+  if (wanted < 1 || wanted > nb)
+    throw std::logic_error("leading_left_vectors: k out of range (bug in locoid)");
+  Eigen::VectorXd d = diagonal_, e = off_diagonal_, s(nb);
+  Eigen::MatrixXd z(2 * nb, wanted);  // rows 0..nb-1: left vectors of B, then right ones
+  std::vector<lapack_int> superb(12 * static_cast<std::size_t>(nb));
+  lapack_int found = 0;
+  lapack_int info = LAPACKE_dbdsvdx(LAPACK_COL_MAJOR,
+                                    uplo_,
+                                    'V',
+                                    'I',
+                                    nb,
+                                    d.data(),
+                                    e.data(),
+                                    0,
+                                    0,
+                                    1,
+                                    wanted,
+                                    &found,
+                                    s.data(),
+                                    z.data(),
+                                    2 * nb,
+                                    superb.data());
+  check_argument(info, "dbdsvdx");
+  if (info > 0 || found != wanted)
+    throw std::runtime_error("singular vectors did not converge (LAPACK dbdsvdx info " +
+                             std::to_string(info) + ")");
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(rows, wanted);
+  U.topRows(nb) = z.topRows(nb);
+  info = LAPACKE_dormbr(LAPACK_COL_MAJOR,
+                        'Q',
+                        'L',
+                        'N',
+                        rows,
+                        wanted,
+                        cols,
+                        reduced_.data(),
+                        rows,
+                        tau_q_.data(),
+                        U.data(),
+                        rows);
+  check_argument(info, "dormbr");
+  return U;
 }
 
 void add_product(Op op_a,

@@ -32,6 +32,27 @@ struct LeftSvd {
 /// Throws std::runtime_error if the SVD did not converge (dgesdd info > 0).
 LeftSvd left_svd(Eigen::MatrixXd A);
 
+/// The SVD of A in two steps, so that only the left singular vectors that are used get computed
+/// (PO-MOESP needs every singular value but only the leading n vectors): A = Q B P^T (dgebrd),
+/// every singular value of the bidiagonal B (dbdsqr without vectors: dqds, high relative
+/// accuracy), then on demand the leading k left vectors of B (dbdsvdx) mapped back by Q (dormbr).
+/// About 3x faster than left_svd for the paper's L32 blocks.
+class LeadingSvd {
+ public:
+  /// Throws std::runtime_error if dbdsqr does not converge.
+  explicit LeadingSvd(Eigen::MatrixXd A);
+  /// Decreasing, min(rows, cols).
+  const Eigen::VectorXd& sigma() const { return sigma_; }
+  /// The left singular vectors of sigma(0 .. k-1), rows x k. Throws std::runtime_error if
+  /// dbdsvdx fails.
+  Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const;
+
+ private:
+  Eigen::MatrixXd reduced_;  // dgebrd's output: B and the Householder vectors of Q and P
+  Eigen::VectorXd diagonal_, off_diagonal_, tau_q_, sigma_;
+  char uplo_ = 'U';  // B is upper bidiagonal for rows >= cols, lower otherwise
+};
+
 /// Whether a product operand is used as stored or transposed.
 enum class Op { kPlain, kTransposed };
 
