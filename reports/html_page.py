@@ -38,6 +38,14 @@ def _plot_section(section):
     parts.append(f"<p>{escape(section.shows)}</p>")
     if section.image:
         parts.append(f'<img src="{escape(section.image)}" alt="{escape(section.title)}">')
+    if section.table:
+        header, rows = section.table
+        head = "".join(f"<th>{escape(h)}</th>" for h in header)
+        body = "".join(
+            "<tr>" + "".join(f"<td>{escape(html_tables.value_text(v))}</td>" for v in row) + "</tr>"
+            for row in rows
+        )
+        parts.append(f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>")
     if section.note:
         parts.append(f'<p class="note">{escape(section.note)}</p>')
     parts.append("</section>")

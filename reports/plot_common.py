@@ -41,6 +41,7 @@ class PlotSection:
     shows: str  # one sentence: what the figure shows and how to read it
     image: str = None  # file name inside OUT, None when the section is not in this run
     note: str = ""  # e.g. that only the first MAX_PANELS cases are shown, or why it is absent
+    table: tuple = None  # optional (header, rows) of plain values shown under the figure
 
 
 def absent(anchor, title, shows, why):

@@ -15,7 +15,7 @@ SHOWS = (
     "when A was made stable (fit_after - fit_before, in percent of ||y||; 0 when A was already "
     "stable), one dot per case and implementation, the bar is the median. Right: the spectral "
     "radius of the least-squares A (open circle) and of the returned A (filled), joined per run; "
-    "a stable model ends below the dashed line rho = 1."
+    "a stable model ends below the dashed line rho = 1. The table sums each method up."
 )
 
 
@@ -76,4 +76,27 @@ def render(results, out_dir, colors):
     rho_ax.axhline(1, color="0.4", ls="--", lw=1)
     rho_ax.set_ylabel("spectral radius rho(A)")
     rho_ax.set_title("rho before (open) and after (filled; red X: the step failed)")
-    return PlotSection(ANCHOR, TITLE, SHOWS, save_figure(fig, out_dir, "plot-stability.png"))
+    image = save_figure(fig, out_dir, "plot-stability.png")
+    return PlotSection(ANCHOR, TITLE, SHOWS, image, table=_summary(methods))
+
+
+def _summary(methods):
+    """Per method: runs, median and largest loss of fit, how many ended stable, iterations."""
+    header = ("method", "runs", "median loss of fit (%)", "largest loss of fit (%)",
+              "stable after (rho < 1)", "failed", "median iterations")
+    rows = []
+    for method, records in methods.items():
+        stability = [s for _, s in records]
+        losses = [100 * (s["fit_after"] - s["fit_before"]) for s in stability
+                  if s["fit_before"] is not None and s["fit_after"] is not None]
+        stable = sum(1 for s in stability if s["rho_after"] is not None and s["rho_after"] < 1)
+        rows.append((
+            method,
+            len(stability),
+            float(np.median(losses)) if losses else None,
+            max(losses) if losses else None,
+            f"{stable} of {len(stability)}",
+            sum(1 for s in stability if s["status"] == "failed"),
+            float(np.median([s["iterations"] for s in stability])),
+        ))
+    return header, rows

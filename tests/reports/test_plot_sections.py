@@ -59,7 +59,15 @@ class PlotSections(unittest.TestCase):
         self.assertTrue(section.note.startswith("Not in this run: "), section.note)
 
     def test_stability_needs_two_methods_in_a_case(self):
-        self.assertIsNotNone(self.render(plot_stability).image)
+        section = self.render(plot_stability)
+        self.assertIsNotNone(section.image)
+        header, rows = section.table
+        by_method = {row[0]: dict(zip(header, row)) for row in rows}
+        self.assertEqual(list(by_method), ["none", "lmi", "cg", "pad"])
+        # The fixture's lmi run: relative output error 0.212 -> 0.229, rho 1.0043 -> 0.9989.
+        self.assertAlmostEqual(by_method["lmi"]["median loss of fit (%)"], 1.7, places=9)
+        self.assertEqual(by_method["lmi"]["stable after (rho < 1)"], "1 of 1")
+        self.assertEqual(by_method["none"]["stable after (rho < 1)"], "0 of 1")
         impl = self.case("stability/")["implementations"][0]
         impl["runs"] = impl["runs"][1:2]  # only lmi, as every identify reports
         self.assertIsNone(self.render(plot_stability).image)
