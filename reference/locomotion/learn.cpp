@@ -1,11 +1,13 @@
 #include "reference/locomotion/learn.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/lowpass.hpp"
+#include "reference/locomotion/synthesis.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 
 namespace locoid {
@@ -203,9 +205,33 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   model.template_frame /= frames;
   model.pelvis_height_m = height_sum / frames;
   model.mean_speed_m_s = speed_sum / static_cast<double>(captures.size());
-  for (std::size_t k = 0; k < kSubModelCount; ++k)
-    model.models[k] =
-        identify_sub_model(static_cast<SubModelId>(k), experiments[k], options, model.frame_time_s);
+  const auto identify_id = [&](SubModelId id) {
+    const auto k = static_cast<std::size_t>(id);
+    model.models[k] = identify_sub_model(id, experiments[k], options, model.frame_time_s);
+  };
+  // Replaces the input of `targets` in every trial by `source`'s simulated output (rows
+  // first_row .. first_row + 2).
+  const auto feed =
+      [&](SubModelId source, Eigen::Index first_row, std::initializer_list<SubModelId> targets) {
+        const auto k = static_cast<std::size_t>(source);
+        for (std::size_t j = 0; j < captures.size(); ++j) {
+          const Eigen::MatrixXd y =
+              simulate_sub_model(model.models[k], experiments[k][j].u, model.models[k].x0[j]);
+          for (SubModelId t : targets)
+            experiments[static_cast<std::size_t>(t)][j].u = y.middleRows(first_row, 3);
+        }
+      };
+  identify_id(SubModelId::kPreprocessing);
+  identify_id(SubModelId::kPs);
+  if (options.cascade_training)
+    feed(SubModelId::kPs, 0, {SubModelId::kS1, SubModelId::kS2, SubModelId::kS3});
+  identify_id(SubModelId::kS1);
+  identify_id(SubModelId::kS2);
+  identify_id(SubModelId::kS3);
+  if (options.cascade_training)
+    feed(SubModelId::kS3, 3 * model.lower_neck, {SubModelId::kS4, SubModelId::kS5});
+  identify_id(SubModelId::kS4);
+  identify_id(SubModelId::kS5);
   validate_locomotion_model(model);
   return model;
 }

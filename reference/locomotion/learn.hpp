@@ -36,6 +36,13 @@ struct LearnOptions {
   /// pose, from another trial's x0 they are off by 30-100 degrees). A short memory makes the gait
   /// follow the pelvis, as the cascade intends (docs/locomotion.md has the measurements).
   double state_memory_s = 0.15;
+  /// Train S1..S3 on PS's simulated pelvis rotation and S4, S5 on S3's simulated lower neck
+  /// (each from its trial's identified x0) instead of the captured ones: the inputs the cascade
+  /// gives them in synthesis. Why: the captured pelvis rotations of a gait fill only a thin
+  /// periodic subset of R^3, the chain models' gain off it is unconstrained, and PS's small
+  /// errors land there (procedural trials: 1.1 degrees of pelvis error became 30 degrees in the
+  /// legs). false gives the paper's training on the captured signals.
+  bool cascade_training = true;
 };
 
 /// Throws std::invalid_argument ("<who>: ...", expected/got/hint) unless `got` has the joints

@@ -11,16 +11,6 @@
 namespace locoid {
 namespace {
 
-// y = G(u - u_mean) + y_mean from x0.
-Eigen::MatrixXd run(const SubModel& s,
-                    const Eigen::Ref<const Eigen::MatrixXd>& u,
-                    const Eigen::VectorXd& x0) {
-  const Eigen::MatrixXd centred = u.colwise() - s.operating_point.u_mean;
-  Eigen::MatrixXd y = simulate(s.model, centred, x0);
-  y.colwise() += s.operating_point.y_mean;
-  return y;
-}
-
 void check_states(const LocomotionModel& model, const InitialStates& x0) {
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     if (x0.x0[k].size() != model.models[k].model.states())
@@ -31,6 +21,15 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
 }
 
 }  // namespace
+
+Eigen::MatrixXd simulate_sub_model(const SubModel& s,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& u,
+                                   const Eigen::VectorXd& x0) {
+  const Eigen::MatrixXd centred = u.colwise() - s.operating_point.u_mean;
+  Eigen::MatrixXd y = simulate(s.model, centred, x0);
+  y.colwise() += s.operating_point.y_mean;
+  return y;
+}
 
 InitialStates zero_initial_states(const LocomotionModel& model) {
   InitialStates x0;
@@ -89,15 +88,19 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   Walk w;
   w.pelvis_position = pelvis_position;
   w.heading_rad = heading_rad;
-  w.pelvis_rotation = run(model.sub(SubModelId::kPs),
-                          pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s),
-                          x(SubModelId::kPs));
-  w.chains[0] = run(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
-  w.chains[1] = run(model.sub(SubModelId::kS2), w.pelvis_rotation, x(SubModelId::kS2));
-  w.chains[2] = run(model.sub(SubModelId::kS3), w.pelvis_rotation, x(SubModelId::kS3));
+  w.pelvis_rotation =
+      simulate_sub_model(model.sub(SubModelId::kPs),
+                         pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s),
+                         x(SubModelId::kPs));
+  w.chains[0] =
+      simulate_sub_model(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
+  w.chains[1] =
+      simulate_sub_model(model.sub(SubModelId::kS2), w.pelvis_rotation, x(SubModelId::kS2));
+  w.chains[2] =
+      simulate_sub_model(model.sub(SubModelId::kS3), w.pelvis_rotation, x(SubModelId::kS3));
   const Eigen::MatrixXd neck = w.chains[2].middleRows(3 * model.lower_neck, 3);
-  w.chains[3] = run(model.sub(SubModelId::kS4), neck, x(SubModelId::kS4));
-  w.chains[4] = run(model.sub(SubModelId::kS5), neck, x(SubModelId::kS5));
+  w.chains[3] = simulate_sub_model(model.sub(SubModelId::kS4), neck, x(SubModelId::kS4));
+  w.chains[4] = simulate_sub_model(model.sub(SubModelId::kS5), neck, x(SubModelId::kS5));
   return w;
 }
 

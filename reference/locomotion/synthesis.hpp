@@ -12,6 +12,12 @@
 
 namespace locoid {
 
+/// One sub-model's response y = G(u - u_mean) + y_mean from x0 (u: m x N; the output-only
+/// model takes a 0 x N u).
+Eigen::MatrixXd simulate_sub_model(const SubModel& sub_model,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& u,
+                                   const Eigen::VectorXd& x0);
+
 /// One initial state per sub-model (indexed by SubModelId).
 struct InitialStates {
   std::array<Eigen::VectorXd, kSubModelCount> x0;

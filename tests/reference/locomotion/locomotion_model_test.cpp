@@ -64,11 +64,14 @@ std::vector<Capture> procedural_trials(int count, std::uint64_t seed) {
   return captures;
 }
 
-// DISABLED: fails today. Measured (seed 11, 8 training trials, 1 held out, 30 fps): the model's
-// mean joint-angle error is 11.1 deg against 5.7 deg for the mean pose, although on the Bandai
-// captures the same cascade beats both baselines (docs/locomotion.md). Not yet understood; the
-// test states the bound the model should meet and stays here so the gap is visible.
-TEST(LocomotionLearn, DISABLED_RecoversTheProceduralGaitOnAHeldOutTrial) {
+// The procedural gait is a deterministic function of the phase plus 0.3-1 deg of noise, and the
+// pelvis carries the phase, so the cascade should explain most of the swing. Measured (seed 11,
+// 8 training trials, one held out, 30 fps): 2.3 deg mean error against 6.3 deg for the mean pose.
+// Bounds: half the mean pose's error (the model explains most of the pose variation) and 4 deg
+// (the noise floor of about 1 deg, plus margin for other compilers' and BLAS's rounding).
+constexpr double kProceduralBoundDeg = 4.0;
+
+TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
   std::vector<Capture> trials = procedural_trials(9, 11);
   const Capture held_out = trials.back();
   trials.pop_back();
@@ -84,10 +87,8 @@ TEST(LocomotionLearn, DISABLED_RecoversTheProceduralGaitOnAHeldOutTrial) {
       model.chains,
       truth,
       walk_motion(model, mean_pose_walk(model, g.pelvis_position, g.path.heading_rad)));
-  // The procedural gait is a deterministic function of the phase plus 0.3-1 deg noise; the pelvis
-  // carries the phase, so the cascade should explain most of the swing: well below the mean
-  // pose (which misses the whole +-30 deg hip and 0-60 deg knee swing).
   EXPECT_LT(e.all.mean_deg, 0.5 * mean.all.mean_deg) << "mean pose " << mean.all.mean_deg;
+  EXPECT_LT(e.all.mean_deg, kProceduralBoundDeg);
 }
 
 }  // namespace
