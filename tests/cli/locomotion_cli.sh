@@ -1,0 +1,65 @@
+# locoid learn / walk / eval end to end on procedural trials (locoid synth walk), and their
+# errors on bad input: one line `locoid: error: ...`, the documented exit code, no output left.
+source "$(dirname "$0")/lib.sh" "$1"
+
+"$LOCOID" synth walk --trials 7 --fps 30 --seed 4 -o trials 2>/dev/null
+"$LOCOID" learn trials/walk_00[0-5].bvh -o walk.h5 2>learn.txt || fail "learn: $(cat learn.txt)"
+[[ -f walk.h5 ]] || fail "learn wrote no walk.h5"
+$PY - <<'PY' || fail "walk.h5 does not have the documented layout"
+import h5py
+f = h5py.File("walk.h5", "r")
+assert f.attrs["format"] == "locoid-locomotion-model" and f.attrs["version"] == 1
+for g in ["preprocessing", "ps", "s1", "s2", "s3", "s4", "s5"]:
+    assert f[g]["A"].shape[0] == f[g]["A"].shape[1]
+    assert f[g]["operating_point"]["y_mean"].shape == (f[g]["C"].shape[0],)
+assert f["ps"]["B"].shape[1] == 4 and f["preprocessing"]["B"].shape[1] == 0
+assert len(f["training"]) == 6 and len(f["skeleton"]["joints"]) == 23
+PY
+
+cat >path.json <<'JSON'
+{"segments": [{"line": {"length": 5.0}}, {"arc": {"radius": 2.0, "angle_deg": 90}}]}
+JSON
+"$LOCOID" walk walk.h5 --path path.json -o out.bvh 2>walk.txt || fail "walk --path: $(cat walk.txt)"
+"$LOCOID" bvh info out.bvh >info.txt || fail "out.bvh does not parse back"
+grep -q '^frames: ' info.txt || fail "bvh info of out.bvh: $(cat info.txt)"
+"$LOCOID" walk walk.h5 --pelvis-from trials/walk_006.bvh -o pelvis.bvh 2>/dev/null ||
+  fail "walk --pelvis-from failed"
+"$LOCOID" walk walk.h5 --path path.json --start-pose trials/walk_006.bvh --fps 60 -o start.bvh \
+  2>/dev/null || fail "walk --start-pose --fps failed"
+
+"$LOCOID" eval walk.h5 trials/walk_006.bvh >eval.json || fail "eval failed"
+$PY - <<'PY' || fail "eval JSON: $(head -c 400 eval.json)"
+import json
+r = json.load(open("eval.json"))
+assert isinstance(r, dict) and r["capture"].endswith("walk_006.bvh")
+for k in ["model", "baseline_mean_pose", "baseline_nearest_trial"]:
+    a = r[k]["joint_angle_deg"]
+    assert set(["mean", "rms", "p95", "max", "per_joint", "per_chain"]) <= set(a)
+    assert r[k]["position_error_mm"] >= 0 and "left" in r[k]["footskate"]
+# The procedural gait is recovered: well below the mean pose (measured 2-3 deg against 6).
+assert r["model"]["joint_angle_deg"]["mean"] < 0.5 * r["baseline_mean_pose"]["joint_angle_deg"]["mean"]
+assert "footskate" in r["captured"]
+PY
+"$LOCOID" eval walk.h5 trials/walk_005.bvh trials/walk_006.bvh >eval2.json || fail "eval of two"
+$PY -c 'import json; r = json.load(open("eval2.json")); assert isinstance(r, list) and len(r) == 2' ||
+  fail "eval of two captures is not a list of two"
+
+# Bad inputs.
+sed 's/left_knee/left_knee_renamed/' trials/walk_000.bvh >renamed.bvh
+expect_error 1 bad.h5 -- learn trials/walk_000.bvh renamed.bvh -o bad.h5
+expect_error 1 bad.h5 -- learn trials/walk_000.bvh missing.bvh -o bad.h5
+expect_error 1 bad.h5 -- learn trials/walk_000.bvh --orders 10,10 -o bad.h5
+expect_error 1 bad.h5 -- learn trials/walk_000.bvh --orders 10,x,15,15,10,10,10 -o bad.h5
+expect_error 1 bad.h5 -- learn trials/walk_000.bvh --fps -3 -o bad.h5
+expect_error 2 bad.h5 -- learn -o bad.h5
+expect_error 1 bad.bvh -- walk walk.h5 -o bad.bvh
+expect_error 1 bad.bvh -- walk walk.h5 --path path.json --pelvis-from trials/walk_006.bvh -o bad.bvh
+echo '{"segments": [{"arc": {"radius": -2.0, "angle_deg": 90}}]}' >badpath.json
+expect_error 1 bad.bvh -- walk walk.h5 --path badpath.json -o bad.bvh
+expect_error 1 bad.bvh -- walk walk.h5 --path path.json --speed -1 -o bad.bvh
+expect_error 1 bad.bvh -- walk path.json --path path.json -o bad.bvh
+expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from renamed.bvh -o bad.bvh
+expect_error 1 "" -- eval walk.h5 renamed.bvh
+expect_error 1 "" -- eval missing.h5 trials/walk_006.bvh
+expect_error 1 "" -- eval walk.h5 trials/walk_006.bvh --skate-speed 0
+finish
