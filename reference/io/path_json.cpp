@@ -22,7 +22,8 @@ class Reader {
                          const std::string& expected,
                          const std::string& got,
                          const std::string& hint) const {
-    throw FileError(file_, field, "expected " + expected + ", got " + got, hint);
+    throw FileError(
+        file_, field.empty() ? "top level" : field, "expected " + expected + ", got " + got, hint);
   }
 
   static std::string describe(const nlohmann::json& value) {
