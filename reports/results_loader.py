@@ -131,6 +131,10 @@ def _check_stability(c, value, path):
     return out
 
 
+# The run scores the page reads (the runs table, the Markov error against N).
+RUN_SCORES_READ = ("markov_rel_error", "fit_percent_mean")
+
+
 def _check_run(c, run, path):
     c.object(run, path)
     c.string(c.require(run, "label", path), f"{path}.label")
@@ -146,8 +150,11 @@ def _check_run(c, run, path):
         stages = c.object(run["stage_seconds"], f"{path}.stage_seconds")
         for stage, seconds in stages.items():
             c.number(seconds, f"{path}.stage_seconds.{stage}")
-    if "scores" in run and run["scores"] is not None:
+    if run.get("scores") is not None:
         c.object(run["scores"], f"{path}.scores")
+        for key in RUN_SCORES_READ:
+            if key in run["scores"]:
+                c.number_or_null(run["scores"][key], f"{path}.scores.{key}")
     if "samples" in run:
         c.integer(run["samples"], f"{path}.samples", minimum=1)
     if "snr_db" in run:

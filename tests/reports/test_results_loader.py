@@ -129,6 +129,12 @@ class LoaderErrors(unittest.TestCase):
             self.error_of(results),
         )
 
+    def test_run_score_the_page_reads(self):
+        results = fixture()
+        results["cases"][1]["implementations"][1]["runs"][0]["scores"]["markov_rel_error"] = "0.1"
+        self.assertIn('implementations[1].runs[0].scores.markov_rel_error: expected a number or '
+                      'null, found "0.1"', self.error_of(results))
+
     def test_boolean_is_not_an_order(self):
         results = fixture()
         results["cases"][0]["implementations"][0]["runs"][0]["order"] = True
