@@ -2,6 +2,8 @@ add_executable(metrics_tests
   model_scores_test.cpp
   simulation_fit_test.cpp
   assignment_test.cpp
+  motion_scores_test.cpp
+  footskate_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE locoid::metrics locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
 gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
