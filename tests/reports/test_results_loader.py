@@ -2,6 +2,7 @@
 expected, what was found, and a hint; and render_report.py's exit code and stderr on bad input."""
 
 import copy
+import glob
 import json
 import os
 import subprocess
@@ -49,6 +50,17 @@ class LoaderErrors(unittest.TestCase):
         results = load_results(FIXTURE)
         self.assertEqual(results["schema_version"], 2)
         self.assertEqual(len(results["cases"]), results["summary"]["cases"])
+
+    def test_committed_baselines_are_valid(self):
+        """The suite's committed results.json files (reports/baseline/) are what the renderer
+        must read: a schema change on one side only fails here."""
+        baselines = sorted(glob.glob(os.path.join(REPORTS, "baseline", "*.json")))
+        if not baselines:
+            self.skipTest("no reports/baseline/*.json in this checkout")
+        for path in baselines:
+            with self.subTest(baseline=os.path.basename(path)):
+                results = load_results(path)
+                self.assertEqual(results["summary"]["cases"], len(results["cases"]))
 
     def test_missing_file(self):
         with self.assertRaises(ResultsError) as caught:
