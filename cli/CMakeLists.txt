@@ -11,6 +11,7 @@ add_library(locoid_cli STATIC
   suite_cases_noise.cpp
   suite_cases_output_only.cpp
   suite_cases_daisy.cpp
+  suite_cases_locomotion.cpp
   suite_runner.cpp
   builtin_implementations.cpp
   subprocess.cpp

@@ -7,6 +7,7 @@
 
 #include "cli/suite_case_builders.hpp"
 #include "cli/suite_cases_groups.hpp"
+#include "cli/suite_cases_locomotion.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -297,6 +298,7 @@ std::vector<SuiteCase> builtin_cases(const CaseConfig& config) {
   add_stability_cases(cases);
   add_output_only_cases(cases);
   if (config.data_dir) add_daisy_cases(cases, *config.data_dir);
+  for (SuiteCase& c : locomotion_cases(config.data_dir)) cases.push_back(std::move(c));
   return cases;
 }
 

@@ -1,0 +1,197 @@
+#include "cli/suite_cases_locomotion.hpp"
+
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "cli/eval_command.hpp"
+#include "cli/suite_case_builders.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/locomotion/synthesis.hpp"
+#include "synthetic/walker.hpp"
+
+namespace locoid::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr int kStickFrames = 10;
+
+// Exp-map components shown as curves: (chain, joint position in the chain, component).
+struct Curve {
+  Chain chain;
+  int joint;
+  int component;
+};
+constexpr Curve kCurves[] = {{Chain::kRightLeg, 0, 0},
+                             {Chain::kRightLeg, 1, 0},
+                             {Chain::kLeftLeg, 1, 0},
+                             {Chain::kRightArm, 1, 0},
+                             {Chain::kSpine, 0, 0}};
+
+// plots.locomotion for one evaluated capture (docs/results_schema.md).
+json locomotion_plot(const LocomotionModel& model, const Capture& capture, const json& eval) {
+  Motion truth;
+  const GaitSignals g = model_signals(model, capture, &truth);
+  const Walk walk =
+      walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, zero_initial_states(model));
+  json curves = json::array();
+  for (const Curve& c : kCurves) {
+    const auto k = static_cast<std::size_t>(c.chain);
+    const std::vector<int>& joints = model.chains.chain(c.chain);
+    if (c.joint >= static_cast<int>(joints.size())) continue;
+    const Eigen::Index row = 3 * c.joint + c.component;
+    std::vector<double> captured, synthesized;
+    for (Eigen::Index t = 0; t < g.chains[k].cols(); ++t) {
+      captured.push_back(g.chains[k](row, t) * kDegPerRad);
+      synthesized.push_back(walk.chains[k](row, t) * kDegPerRad);
+    }
+    curves.push_back(
+        {{"joint", model.skeleton.joint(joints[static_cast<std::size_t>(c.joint)]).name},
+         {"component", std::string(1, "xyz"[c.component])},
+         {"captured_deg", captured},
+         {"model_deg", synthesized}});
+  }
+  const Motion motion = walk_motion(model, walk);
+  json names = json::array(), parents = json::array(), frames = json::array();
+  for (const Joint& j : model.skeleton.joints()) {
+    names.push_back(j.name);
+    parents.push_back(j.parent);
+  }
+  for (int i = 0; i < kStickFrames; ++i) {
+    const int f = motion.frames() <= 1 ? 0 : i * (motion.frames() - 1) / (kStickFrames - 1);
+    const Pose pose = forward_kinematics(model.skeleton, motion, f);
+    json points = json::array();
+    for (const Eigen::Vector3d& p : pose.world_p) {
+      const Eigen::Vector3d m = p * model.meters_per_unit;
+      points.push_back({m.x(), m.y(), m.z()});
+    }
+    frames.push_back(points);
+  }
+  const auto foot = [&eval](const char* side) {
+    const json& m = eval["model"]["footskate"][side];
+    const json& c = eval["captured"]["footskate"][side];
+    return json{{"model", m["ratio"]},
+                {"captured", c["ratio"]},
+                {"model_speed_cm_s", m["contact_speed_cm_s"]},
+                {"captured_speed_cm_s", c["contact_speed_cm_s"]}};
+  };
+  return {{"frame_time_s", model.frame_time_s},
+          {"capture", capture.name},
+          {"joint_curves", curves},
+          {"footskate", {{"left", foot("left")}, {"right", foot("right")}}},
+          {"stick_figure", {{"joint_names", names}, {"parents", parents}, {"frames", frames}}}};
+}
+
+// Learns from `training`, evaluates every held-out capture; the scores are means over them.
+CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
+                               const std::vector<Capture>& held_out) {
+  const LocomotionModel model = learn_locomotion(training, {});
+  CaseOutcome outcome;
+  const auto add = [&outcome, &held_out](const std::string& name, double value) {
+    outcome.scores[name] += value / static_cast<double>(held_out.size());
+  };
+  json evaluations = json::array();
+  for (const Capture& c : held_out) {
+    const json e = evaluate_capture(model, c, {});
+    add("model_joint_angle_mean_deg", e["model"]["joint_angle_deg"]["mean"]);
+    add("model_joint_angle_p95_deg", e["model"]["joint_angle_deg"]["p95"]);
+    add("mean_pose_joint_angle_mean_deg", e["baseline_mean_pose"]["joint_angle_deg"]["mean"]);
+    add("nearest_trial_joint_angle_mean_deg",
+        e["baseline_nearest_trial"]["joint_angle_deg"]["mean"]);
+    add("model_position_error_mm", e["model"]["position_error_mm"]);
+    add("model_footskate_ratio", e["model"]["footskate"]["ratio"]);
+    add("captured_footskate_ratio", e["captured"]["footskate"]["ratio"]);
+    evaluations.push_back(e);
+  }
+  outcome.scores["model_over_mean_pose"] = outcome.scores["model_joint_angle_mean_deg"] /
+                                           outcome.scores["mean_pose_joint_angle_mean_deg"];
+  outcome.plots["locomotion"] = locomotion_plot(model, held_out.front(), evaluations.front());
+  return outcome;
+}
+
+SuiteCase procedural_case() {
+  SuiteCase c;
+  c.name = "locomotion/procedural";
+  c.group = "locomotion";
+  c.description =
+      "learn the locomotion model from 8 procedural walks (30 fps), drive it with a 9th walk's "
+      "pelvis: joint-angle error well below the mean pose's, footskate near the ground truth's";
+  c.quick = true;
+  c.reference_only = true;
+  c.parameters = {{"trials", 9}, {"held_out", 1}, {"seed", 11}, {"fps", 30}};
+  // Measured: 2.3 deg against 6.3 for the mean pose (tests/reference/locomotion bound: 4 deg,
+  // half the mean pose). The procedural ground truth has (nearly) no footskate; the synthesized
+  // feet follow the captured pelvis, so a skating ratio above 0.2 would mean the legs no longer
+  // match the pelvis's advance.
+  c.thresholds = {at_most("model_joint_angle_mean_deg", 4.0),
+                  at_most("model_over_mean_pose", 0.5),
+                  at_most("model_footskate_ratio", 0.2)};
+  c.reported = {"mean_pose_joint_angle_mean_deg",
+                "nearest_trial_joint_angle_mean_deg",
+                "model_joint_angle_p95_deg",
+                "model_position_error_mm",
+                "captured_footskate_ratio"};
+  c.run = [](const Implementation&) {
+    std::vector<Capture> trials;
+    for (WalkerParams p : random_walker_params(9, 11)) {
+      p.frame_time_s = 1.0 / 30.0;
+      WalkTrial t = make_walk_trial(p);
+      trials.push_back({"procedural " + std::to_string(trials.size()), t.skeleton, t.motion});
+    }
+    const std::vector<Capture> held_out = {trials.back()};
+    trials.pop_back();
+    return learn_and_evaluate(trials, held_out);
+  };
+  return c;
+}
+
+SuiteCase bandai_case(const fs::path& dir) {
+  SuiteCase c;
+  c.name = "locomotion/bandai";
+  c.group = "locomotion";
+  c.description =
+      "learn from 7 Bandai walks (both turns, normal 001-005), evaluate on normal 006-008: the "
+      "model's joint-angle error below the mean pose's";
+  c.reference_only = true;
+  c.parameters = {{"data", dir.string()}};
+  c.thresholds = {at_most("model_over_mean_pose", 1.0)};
+  c.reported = {"model_joint_angle_mean_deg",
+                "mean_pose_joint_angle_mean_deg",
+                "nearest_trial_joint_angle_mean_deg",
+                "model_position_error_mm",
+                "model_footskate_ratio",
+                "captured_footskate_ratio"};
+  c.run = [dir](const Implementation&) {
+    const auto read = [&dir](const std::string& name) {
+      io::BvhFile f = io::read_bvh(dir / name);
+      return Capture{name, std::move(f.skeleton), std::move(f.motion)};
+    };
+    std::vector<Capture> training = {read("dataset-2_walk-turn-left_normal_001.bvh"),
+                                     read("dataset-2_walk-turn-right_normal_001.bvh")};
+    for (int i = 1; i <= 5; ++i)
+      training.push_back(read("dataset-2_walk_normal_00" + std::to_string(i) + ".bvh"));
+    std::vector<Capture> held_out;
+    for (int i = 6; i <= 8; ++i)
+      held_out.push_back(read("dataset-2_walk_normal_00" + std::to_string(i) + ".bvh"));
+    return learn_and_evaluate(training, held_out);
+  };
+  return c;
+}
+
+}  // namespace
+
+std::vector<SuiteCase> locomotion_cases(const std::optional<fs::path>& data_dir) {
+  std::vector<SuiteCase> cases = {procedural_case()};
+  const fs::path dir = data_dir ? *data_dir / "mocap" / "bandai_namco_dataset2" : fs::path();
+  if (data_dir && fs::exists(dir / "dataset-2_walk_normal_008.bvh"))
+    cases.push_back(bandai_case(dir));
+  else
+    std::cerr << "locoid: note: locomotion/bandai left out: no Bandai walks under "
+              << (data_dir ? dir.string() : std::string("(no --data folder)")) << "\n";
+  return cases;
+}
+
+}  // namespace locoid::cli
