@@ -117,6 +117,16 @@ nlohmann::json read_baseline(const std::filesystem::path& file) {
   return baseline;
 }
 
+nlohmann::json baseline_json(nlohmann::json results) {
+  for (nlohmann::json& c : results["cases"])
+    for (nlohmann::json& i : c["implementations"]) {
+      i.erase("runs");
+      i.erase("plots");
+    }
+  results["baseline"] = nullptr;  // the comparison of this run is not part of the next one
+  return results;
+}
+
 BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
                                          const nlohmann::json& current,
                                          const std::string& file) {

@@ -48,6 +48,10 @@ struct BaselineComparison {
 /// std::runtime_error naming the file and the field that is missing or malformed.
 nlohmann::json read_baseline(const std::filesystem::path& file);
 
+/// `results` (a results_json) without what a comparison never reads (the per-run records and the
+/// plots): what `--save-baseline` writes and reports/baseline/ holds (~10x smaller).
+nlohmann::json baseline_json(nlohmann::json results);
+
 /// Compares the cases of `current` (a results_json) that the baseline also has.
 BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
                                          const nlohmann::json& current,

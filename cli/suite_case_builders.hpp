@@ -86,9 +86,10 @@ SuiteCase variants_case(std::string name,
                         DeriveScores derive = {});
 
 /// Two correct implementations on noise-free data agree to rounding error amplified by the
-/// conditioning of the least-squares steps: measured 1e-13 .. 1e-11 between SLICOT and the
-/// reference on the exactness grid; 1e-8 is the bar, well above that and far below any
-/// real disagreement (a wrong B or D is O(1)).
+/// conditioning of the least-squares steps: measured 1.2e-15 .. 4.4e-15 between SLICOT and the
+/// reference on every noise-free case of the battery; 1e-8 is the bar, far above that
+/// and far below any real disagreement (a wrong B or D is O(1), a perturbed D by 1e-3 gives
+/// ~1e-3: tests/cli/suite_runner_test.cpp).
 inline constexpr double kAgreementTolerance = 1e-8;
 
 synthetic::SystemSpec system_spec(Eigen::Index n, Eigen::Index m, Eigen::Index p);

@@ -34,7 +34,7 @@ struct SuiteOptions {
   std::vector<std::string> impls;
   std::string data;
   bool no_data = false;
-  std::string baseline;
+  std::string baseline, save_baseline;
   double impl_timeout = 60;
   bool quick = false;
   bool list = false;
@@ -119,6 +119,8 @@ void run_suite_command(const SuiteOptions& o) {
   }
   const fs::path results_file = dir / "results.json";
   write_text_atomic(results_file, json.dump(2) + "\n");
+  if (!o.save_baseline.empty())
+    write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
   std::cout << summary_table(results, seconds) << "results: " << results_file.string() << '\n';
   if (comparison) {
     for (const Regression& r : comparison->regressions)
@@ -165,6 +167,9 @@ void add_suite_command(CLI::App& app) {
                   "when present");
   cmd->add_flag("--no-data", o->no_data, "skip the real-data cases");
   cmd->add_option("--baseline", o->baseline, "results.json to compare every score with");
+  cmd->add_option("--save-baseline",
+                  o->save_baseline,
+                  "also write this run as a baseline (results.json without the per-run records)");
   cmd->add_flag("--quick", o->quick, "only the quick subset");
   cmd->add_option("--cases", o->cases, "run only the cases whose name matches this glob");
   cmd->add_flag("--list", o->list, "list the selected cases and exit");

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# `locoid suite --baseline`: a run compared with its own saved baseline passes; a baseline whose
+# score the run no longer reaches makes it exit 1 with the regression named; a bad baseline file
+# is one clear error before anything runs.
+source "$(dirname "$0")/lib.sh" "$1"
+
+"$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run1 --save-baseline b.json >/dev/null ||
+  fail "the first run failed"
+rc=0
+"$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run2 --baseline b.json >out.txt 2>err.txt || rc=$?
+[[ $rc -eq 0 ]] || fail "against its own baseline: exit $rc: $(cat err.txt)"
+grep -q ' 0 regressions' out.txt || fail "no '0 regressions' line: $(cat out.txt)"
+
+# The saved baseline holds no per-run records; tamper with one score of each kind.
+"$PY" - b.json <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))
+impl = b["cases"][0]["implementations"][0]
+assert "runs" not in impl and impl["implementation"] == "reference"
+impl["scores"]["order"] = 2                  # other: must stay put
+impl["scores"]["fit_percent_min"] = 101.5    # fit: more than 1 point above the run's 100
+impl["scores"]["markov_rel_error"] = 1e-20   # error: the floor makes 1e-15 no regression
+json.dump(b, open(sys.argv[1], "w"))
+PY
+rc=0
+"$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run3 --baseline b.json >out.txt 2>err.txt || rc=$?
+[[ $rc -eq 1 ]] || fail "a regressed run exited $rc, expected 1"
+grep -q '^locoid: error: 2 regressions against b.json' err.txt || fail "stderr: $(cat err.txt)"
+grep -q 'regression: exactness/n1-m1-p1 / reference: order 2 -> 1' out.txt ||
+  fail "order regression not named: $(cat out.txt)"
+grep -q 'regression: exactness/n1-m1-p1 / reference: fit_percent_min 101.5 -> 100' out.txt ||
+  fail "fit regression not named: $(cat out.txt)"
+"$PY" -c "import json,sys; b=json.load(open('run3/results.json'))['baseline']; assert len(b['regressions']) == 2, b" ||
+  fail "results.json baseline section"
+
+echo '{"schema": "something-else"}' >other.json
+expect_error 1 "" -- suite --no-data --cases 'exactness/n1-*' --baseline other.json -o run4
+expect_error 1 "" -- suite --no-data --cases 'exactness/n1-*' --baseline missing.json -o run4
+[[ ! -e run4 ]] || fail "a bad baseline still ran the suite"
+finish
