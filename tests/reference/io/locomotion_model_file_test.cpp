@@ -9,8 +9,7 @@
 #include <string>
 
 #include "reference/io/hdf5_files.hpp"
-#include "reference/locomotion/learn.hpp"
-#include "synthetic/walker.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
 namespace {
@@ -24,15 +23,9 @@ fs::path temp_file(const std::string& name) {
 // A small model learned from four short procedural trials (orders lowered: short records).
 const LocomotionModel& small_model() {
   static const LocomotionModel model = [] {
-    std::vector<Capture> captures;
-    for (WalkerParams p : random_walker_params(4, 3)) {
-      p.frame_time_s = 1.0 / 30.0;
-      WalkTrial t = make_walk_trial(p);
-      captures.push_back({"trial", t.skeleton, t.motion});
-    }
     LearnOptions o;
     o.orders = {4, 4, 4, 4, 4, 4, 4};
-    return learn_locomotion(captures, o);
+    return learn_locomotion(test::procedural_captures(4, 3), o);
   }();
   return model;
 }

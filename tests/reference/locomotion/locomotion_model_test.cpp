@@ -11,7 +11,7 @@
 #include "reference/locomotion/baselines.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesis.hpp"
-#include "synthetic/walker.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
 namespace {
@@ -53,26 +53,10 @@ TEST(LocomotionSignals, RealCapturesGiveExpMapsWithoutJumps) {
   }
 }
 
-// Procedural trials on the canonical skeleton at 30 fps (the Bandai rate; fewer frames).
-std::vector<Capture> procedural_trials(int count, std::uint64_t seed) {
-  std::vector<Capture> captures;
-  for (WalkerParams p : random_walker_params(count, seed)) {
-    p.frame_time_s = 1.0 / 30.0;
-    WalkTrial t = make_walk_trial(p);
-    captures.push_back({"trial " + std::to_string(captures.size()), t.skeleton, t.motion});
-  }
-  return captures;
-}
-
-// The procedural gait is a deterministic function of the phase plus 0.3-1 deg of noise, and the
-// pelvis carries the phase, so the cascade should explain most of the swing. Measured (seed 11,
-// 8 training trials, one held out, 30 fps): 2.3 deg mean error against 6.3 deg for the mean pose.
-// Bounds: half the mean pose's error (the model explains most of the pose variation) and 4 deg
-// (the noise floor of about 1 deg, plus margin for other compilers' and BLAS's rounding).
 constexpr double kProceduralBoundDeg = 4.0;
 
 TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
-  std::vector<Capture> trials = procedural_trials(9, 11);
+  std::vector<Capture> trials = test::procedural_captures(9, 11);
   const Capture held_out = trials.back();
   trials.pop_back();
   const LocomotionModel model = learn_locomotion(trials, {});
