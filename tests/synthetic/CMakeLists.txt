@@ -2,6 +2,7 @@ add_executable(synthetic_tests
   random_system_test.cpp
   inputs_test.cpp
   experiments_test.cpp
+  walker_test.cpp
 )
 target_link_libraries(synthetic_tests PRIVATE locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
 gtest_discover_tests(synthetic_tests TEST_PREFIX "synthetic." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
