@@ -10,3 +10,6 @@ foreach(script acceptance malformed_inputs h5py_roundtrip external_impl locomoti
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endforeach()
+# `locoid synth walk`: BVH parses back, sidecar matches, bad inputs (tests/cli/synth_walk.sh).
+add_test(NAME cli.synth_walk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_walk.sh $<TARGET_FILE:locoid>)
+set_tests_properties(cli.synth_walk PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
