@@ -87,6 +87,10 @@ void run_suite_command(const SuiteOptions& o) {
   if (!(o.impl_timeout > 0))
     throw std::invalid_argument("--impl-timeout: expected seconds > 0, got " +
                                 std::to_string(o.impl_timeout));
+  // Options and files first, so that a bad one fails at once with one line, before the cases
+  // are built (which may print notes) and before the long run.
+  const std::vector<Implementation> impls = implementations(o);
+  const nlohmann::json baseline = o.baseline.empty() ? nlohmann::json() : read_baseline(o.baseline);
   const std::optional<fs::path> data = data_dir(o);
   const std::vector<SuiteCase> cases = builtin_cases({data});
   const std::vector<const SuiteCase*> selected = select_cases(cases, o.quick, o.cases);
@@ -94,9 +98,6 @@ void run_suite_command(const SuiteOptions& o) {
     list_cases(selected);
     return;
   }
-  const std::vector<Implementation> impls = implementations(o);
-  // Read the baseline before the long run, so that a bad file fails at once.
-  const nlohmann::json baseline = o.baseline.empty() ? nlohmann::json() : read_baseline(o.baseline);
   const fs::path dir = o.output;
   std::error_code error;
   fs::create_directories(dir, error);
