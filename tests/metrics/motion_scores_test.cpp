@@ -112,6 +112,34 @@ TEST(JointAngleError, KnownPerturbationGivesItsAngle) {
   EXPECT_NEAR(e.all.max_deg, 10, kAngleTol_deg);
 }
 
+RC_GTEST_PROP(JointAngleErrorProperty, AnyJointTurnedByAnAngleScoresThatAngle, ()) {
+  // One chain joint's local rotation turned, in every frame, by theta about a random axis of
+  // its own frame: that joint scores theta in every frame, every other joint 0.
+  const WalkTrial& t = trial();
+  const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
+  const int joint = *rc::gen::inRange(1, t.skeleton.size());
+  const double theta_deg = *rc::gen::inRange(1, 1700) * 0.1;
+  const Eigen::Vector3d axis = Eigen::Vector3d(*rc::gen::inRange(-100, 100) + 0.5,
+                                               *rc::gen::inRange(-100, 100),
+                                               *rc::gen::inRange(-100, 100))
+                                   .normalized();
+  Motion turned = t.motion;
+  const int c = t.skeleton.first_channel(joint);
+  for (int f = 0; f < turned.frames(); ++f) {
+    const Eigen::Vector3d zxy = turned.values.row(f).segment<3>(c).transpose() * kPi / 180;
+    const Eigen::Matrix3d R = to_matrix(EulerAngles{EulerOrder::kZXY, zxy}) *
+                              Eigen::AngleAxisd(theta_deg * kPi / 180, axis).toRotationMatrix();
+    turned.values.row(f).segment<3>(c) =
+        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / kPi).transpose();
+  }
+  const JointAngleError e = joint_angle_error(t.skeleton, chains, t.motion, turned);
+  for (const auto& [name, stats] : e.per_joint) {
+    const double expected = name == t.skeleton.joint(joint).name ? theta_deg : 0;
+    RC_ASSERT(std::abs(stats.mean_deg - expected) < kAngleTol_deg);
+    RC_ASSERT(std::abs(stats.max_deg - expected) < kAngleTol_deg);
+  }
+}
+
 TEST(MeanJointPositionError, KnownPerturbationInTheRestPose) {
   // Rest pose; the right knee bent by theta: the ankle moves on a circle of radius 0.40 m about
   // the knee, the toe on one of radius |(0, -0.47, 0.13)|: chords 2 r sin(theta / 2). Averaged
