@@ -7,3 +7,6 @@ add_executable(metrics_tests
 )
 target_link_libraries(metrics_tests PRIVATE locoid::metrics locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
 gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
+# The footskate test reads two real captures (skipped when LOCOID_DATA_DIR has none).
+target_link_libraries(metrics_tests PRIVATE locoid::io)
+target_compile_definitions(metrics_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
+#include "reference/io/bvh.hpp"
 #include "synthetic/walker.hpp"
 
 namespace locoid {
@@ -121,6 +123,31 @@ TEST(Footskate, RandomWalkerTrialsAreNearlyFree) {
     const Footskate fs = footskate(t.skeleton, assign_chains(t.skeleton, &t.motion), t.motion, 1.0);
     EXPECT_LT(fs.skate_ratio, 0.01);
     EXPECT_LT(fs.contact_speed_cm_s, 5);
+  }
+}
+
+TEST(Footskate, RealCapturesScoreTheirSwingingToes) {
+  // Pins the metric on real data (docs/locomotion_data.md). In the Bandai walks the swinging toe
+  // joint stays within 5 cm of the floor in early and late swing while it moves fast (20 of the
+  // left toe's 29 contact steps above 0.5 m/s move at more than 2.5 m/s, a swing speed), so the
+  // ratio is far from 0 for real walking. Measured: Bandai walk 001 at 30 fps 0.294 (contact
+  // speed 58 cm/s), CMU 131_01 at 120 fps 0.063 (17.6 cm/s); the bounds allow a 20 % change.
+  const std::filesystem::path data = LOCOID_DATA_DIR;
+  const auto bandai = data / "mocap/bandai_namco_dataset2/dataset-2_walk_normal_001.bvh";
+  const auto cmu = data / "mocap/cmu_subject131_bvh11/131_01.bvh";
+  if (!std::filesystem::exists(bandai) || !std::filesystem::exists(cmu))
+    GTEST_SKIP() << "no captures under " << data << " (set LOCOID_DATA_DIR)";
+  struct Case {
+    std::filesystem::path file;
+    double ratio, speed_cm_s;
+  };
+  for (const Case& c : {Case{bandai, 0.294, 58.5}, Case{cmu, 0.063, 17.6}}) {
+    const io::BvhFile b = io::read_bvh(c.file);
+    const ChainAssignment chains = assign_chains(b.skeleton, &b.motion);
+    const double mpu = estimate_units(b.skeleton, b.motion, chains).meters_per_unit;
+    const Footskate fs = footskate(b.skeleton, chains, b.motion, mpu);
+    EXPECT_NEAR(fs.skate_ratio, c.ratio, 0.2 * c.ratio) << c.file;
+    EXPECT_NEAR(fs.contact_speed_cm_s, c.speed_cm_s, 0.2 * c.speed_cm_s) << c.file;
   }
 }
 
