@@ -93,8 +93,11 @@ json evaluate_capture(const LocomotionModel& model,
   Motion truth;
   const GaitSignals g = model_signals(model, capture, &truth);
   const double speed = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
-  const Walk synthesized =
-      walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, zero_initial_states(model));
+  const Walk synthesized = walk_from_pelvis(model,
+                                            g.pelvis_position,
+                                            g.path.heading_rad,
+                                            zero_initial_states(model),
+                                            stride_frames(model));
   std::string trial;
   const Walk nearest = nearest_trial_walk(
       model, g.pelvis_position, g.path.heading_rad, g.path.zigzag_local, speed, &trial);

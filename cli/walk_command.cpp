@@ -49,6 +49,9 @@ void run_walk(const WalkArgs& a) {
   InitialStates x0 = zero_initial_states(model);
   if (!a.start_pose.empty())
     x0 = start_pose_initial_states(model, model_signals(model, read_capture(a.start_pose)));
+  // Zero states are warmed up on one stride of the reflected start; eq. (16) states are for frame
+  // 0.
+  const Eigen::Index warmup = a.start_pose.empty() ? stride_frames(model) : 0;
   Walk walk;
   if (!a.path.empty()) {
     const Path path = io::read_path_json(a.path);
@@ -57,13 +60,14 @@ void run_walk(const WalkArgs& a) {
         sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
     const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
     if (a.start_pose.empty()) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
-    walk = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0);
+    walk = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0, warmup);
   } else {
     const GaitSignals g = model_signals(model, read_capture(a.pelvis_from));
-    walk = walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, x0);
+    walk = walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, x0, warmup);
   }
-  const std::string initial = a.start_pose.empty() ? "zero (zig-zag: nearest training trial)"
-                                                   : "eq. (16) on " + a.start_pose;
+  const std::string initial =
+      a.start_pose.empty() ? "zero, warmed up on one stride (zig-zag: nearest training trial)"
+                           : "eq. (16) on " + a.start_pose;
   Motion motion = walk_motion(model, walk);
   if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
   io::write_bvh_file(a.out, model.skeleton, motion);

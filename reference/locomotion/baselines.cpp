@@ -33,9 +33,7 @@ Walk nearest_trial_walk(const LocomotionModel& model,
   const Eigen::Index N = pelvis_position.cols(), M = trial.frames();
   // Phase: the offset k maximizing the correlation of the lateral and vertical zig-zags over
   // the overlap (at least half a stride long, so a tiny overlap cannot win by chance).
-  const Eigen::Index stride = std::max<Eigen::Index>(
-      1,
-      static_cast<Eigen::Index>(std::lround(2.0 / (model.step_frequency_hz * model.frame_time_s))));
+  const Eigen::Index stride = stride_frames(model);
   Eigen::Index best_k = 0;
   double best = -std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < M; ++k) {

@@ -1,5 +1,6 @@
 #include "reference/locomotion/locomotion_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -95,6 +96,11 @@ const char* chain_key(Chain chain) {
   static constexpr std::array<const char*, 5> kNames = {
       "right_leg", "left_leg", "spine", "right_arm", "left_arm"};
   return kNames[static_cast<std::size_t>(chain)];
+}
+
+Eigen::Index stride_frames(const LocomotionModel& model) {
+  return std::max<Eigen::Index>(1,
+                                std::lround(2.0 / (model.step_frequency_hz * model.frame_time_s)));
 }
 
 void validate_locomotion_model(const LocomotionModel& m) {

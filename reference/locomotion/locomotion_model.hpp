@@ -75,6 +75,9 @@ struct LocomotionModel {
 /// about two strides stay in it.
 inline constexpr double kCutoffPerStepFrequency = 0.25;
 
+/// Frames of one stride (two steps) at the model's step frequency, at least 1.
+Eigen::Index stride_frames(const LocomotionModel& model);
+
 /// Checks the whole model for consistency (shapes of every sub-model against the skeleton and
 /// chains, operating points, x0 per trial, finite values, positive frame time and units).
 /// Throws std::invalid_argument naming the field, what was expected and what was found.

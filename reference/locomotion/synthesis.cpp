@@ -1,9 +1,11 @@
 #include "reference/locomotion/synthesis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "reference/ident/initial_state.hpp"
 #include "reference/locomotion/learn.hpp"
@@ -18,6 +20,33 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
                                   to_string(static_cast<SubModelId>(k)) + ": expected " +
                                   std::to_string(model.models[k].model.states()) +
                                   " entries, got " + std::to_string(x0.x0[k].size()));
+}
+
+// The trajectory with the time-reflected copy of frames k .. 1 in front (odd reflection about
+// frame 0: continuous position and velocity there).
+std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3Xd& X,
+                                                           const Eigen::VectorXd& theta,
+                                                           Eigen::Index k) {
+  Eigen::Matrix3Xd Xe(3, X.cols() + k);
+  Eigen::VectorXd te(theta.size() + k);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    Xe.col(j) = 2 * X.col(0) - X.col(k - j);
+    te(j) = 2 * theta(0) - theta(k - j);
+  }
+  Xe.rightCols(X.cols()) = X;
+  te.tail(theta.size()) = theta;
+  return {Xe, te};
+}
+
+// The walk without its first k frames.
+Walk drop_start(const Walk& w, Eigen::Index k) {
+  const Eigen::Index N = w.pelvis_position.cols() - k;
+  Walk out;
+  out.pelvis_position = w.pelvis_position.rightCols(N);
+  out.heading_rad = w.heading_rad.tail(N);
+  out.pelvis_rotation = w.pelvis_rotation.rightCols(N);
+  for (std::size_t c = 0; c < 5; ++c) out.chains[c] = w.chains[c].rightCols(N);
+  return out;
 }
 
 }  // namespace
@@ -78,12 +107,19 @@ InitialStates start_pose_initial_states(const LocomotionModel& model, const Gait
 Walk walk_from_pelvis(const LocomotionModel& model,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,
-                      const InitialStates& x0) {
+                      const InitialStates& x0,
+                      Eigen::Index warmup_frames) {
   check_states(model, x0);
   if (heading_rad.size() != pelvis_position.cols())
     throw std::invalid_argument("walk: expected one heading per pelvis position (" +
                                 std::to_string(pelvis_position.cols()) + "), got " +
                                 std::to_string(heading_rad.size()));
+  const Eigen::Index k =
+      std::max<Eigen::Index>(0, std::min(warmup_frames, pelvis_position.cols() - 1));
+  if (k > 0) {
+    const auto [X, theta] = reflect_start(pelvis_position, heading_rad, k);
+    return drop_start(walk_from_pelvis(model, X, theta, x0, 0), k);
+  }
   const auto x = [&x0](SubModelId id) { return x0.x0[static_cast<std::size_t>(id)]; };
   Walk w;
   w.pelvis_position = pelvis_position;
@@ -107,12 +143,18 @@ Walk walk_from_pelvis(const LocomotionModel& model,
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
-                            const InitialStates& x0) {
+                            const InitialStates& x0,
+                            Eigen::Index warmup_frames) {
   check_states(model, x0);
   if (heading_rad.size() != smooth_path.cols())
     throw std::invalid_argument("walk: expected one heading per path point (" +
                                 std::to_string(smooth_path.cols()) + "), got " +
                                 std::to_string(heading_rad.size()));
+  const Eigen::Index k = std::max<Eigen::Index>(0, std::min(warmup_frames, smooth_path.cols() - 1));
+  if (k > 0) {
+    const auto [X, theta] = reflect_start(smooth_path, heading_rad, k);
+    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0), k);
+  }
   const SubModel& pre = model.sub(SubModelId::kPreprocessing);
   // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
   Eigen::MatrixXd zigzag = simulate_free(

@@ -24,10 +24,12 @@ struct InitialStates {
 };
 
 /// The default when no start pose is given: every state zero, i.e. each sub-model starts at its
-/// operating point (the training mean pose). With the bounded state memory of learn_locomotion
-/// (0.15 s) the start is forgotten within a step; a training trial's identified x0 is not a
-/// better start: it was fitted with that trial's inputs, and with another input it starts a
-/// transient (measured on the Bandai walks: 14 degrees mean error instead of 5).
+/// operating point (the training mean pose); used with a warm-up of one stride
+/// (stride_frames) in walk_from_pelvis / walk_along_smooth_path. With the bounded state memory of
+/// learn_locomotion (0.15 s) the start is forgotten within a step; a training trial's identified x0
+/// is not a better start: it was fitted with that trial's inputs, and with another input it starts
+/// a transient (Bandai, learned on 7 normal walks, 008 held out: 14.4 degrees mean error
+/// instead of 7.4).
 InitialStates zero_initial_states(const LocomotionModel& model);
 
 /// The identified initial states (all
@@ -52,18 +54,25 @@ struct Walk {
 
 /// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
 /// drive PS and S1..S5; no preprocessing.
+/// With warmup_frames > 0 the cascade first runs through a time-reflected copy of the start
+/// (X(-k) = 2 X(0) - X(k), theta(-k) = 2 theta(0) - theta(k), k = warmup_frames .. 1, at most
+/// N - 1), starting from x0 there, and those frames are dropped: the walk then starts in the
+/// state its own input leads to instead of a transient (zero states: up to 180 degrees of knee
+/// error in the first 20 frames of a Bandai walk).
 Walk walk_from_pelvis(const LocomotionModel& model,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,
-                      const InitialStates& x0);
+                      const InitialStates& x0,
+                      Eigen::Index warmup_frames = 0);
 
 /// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
 /// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then
-/// walk_from_pelvis.
+/// walk_from_pelvis. warmup_frames as there (the reflected smooth path, zig-zags included).
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
-                            const InitialStates& x0);
+                            const InitialStates& x0,
+                            Eigen::Index warmup_frames = 0);
 
 /// The walk as a motion on the model's skeleton (compose_motion with the template frame).
 Motion walk_motion(const LocomotionModel& model, const Walk& walk);

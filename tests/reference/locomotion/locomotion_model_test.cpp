@@ -53,6 +53,11 @@ TEST(LocomotionSignals, RealCapturesGiveExpMapsWithoutJumps) {
   }
 }
 
+// The procedural gait is a deterministic function of the phase plus 0.3-1 deg of noise, and the
+// pelvis carries the phase, so the cascade should explain most of the swing. Measured (seed 11,
+// 8 training trials, one held out, 30 fps): 2.8 deg mean error against 6.3 deg for the mean pose.
+// Bounds: half the mean pose's error (the model explains most of the pose variation) and 4 deg
+// (the noise floor of about 1 deg, plus margin for other compilers' and BLAS's rounding).
 constexpr double kProceduralBoundDeg = 4.0;
 
 TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
@@ -62,8 +67,11 @@ TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
   const LocomotionModel model = learn_locomotion(trials, {});
   Motion truth;
   const GaitSignals g = model_signals(model, held_out, &truth);
-  const Walk walk =
-      walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, zero_initial_states(model));
+  const Walk walk = walk_from_pelvis(model,
+                                     g.pelvis_position,
+                                     g.path.heading_rad,
+                                     zero_initial_states(model),
+                                     stride_frames(model));
   const JointAngleError e =
       joint_angle_error(model.skeleton, model.chains, truth, walk_motion(model, walk));
   const JointAngleError mean = joint_angle_error(
