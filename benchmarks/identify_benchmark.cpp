@@ -60,12 +60,14 @@ void BM_identify(benchmark::State& state,
                  Eigen::Index N,
                  Eigen::Index s,
                  double snr_db,
-                 RFactorStrategy strategy) {
+                 RFactorStrategy strategy,
+                 int threads) {
   const std::vector<Experiment> data = system_data(10, 3, 24, 10, N, snr_db, 1).experiments;
   IdentifyOptions options;
   options.order = 10;
   options.block_rows = s;
   options.rfactor = strategy;
+  options.threads = threads;
   StageTimes sum;
   IdentifyResult result;
   const double rss = reset_peak_rss();
@@ -76,7 +78,7 @@ void BM_identify(benchmark::State& state,
   }
   add_peak_memory(state, rss);
   add_stage_counters(state, sum);
-  state.counters["rfactor_threads"] = 1;  // identify() runs r_factor with its default 1 thread
+  state.counters["threads"] = threads;  // IdentifyOptions::threads (BLAS threads: blas_threads)
   state.counters["used_gram"] = result.rfactor_used == RFactorStrategy::kGram ? 1 : 0;
   state.counters["status_ok"] = result.status == IdentifyStatus::kSuccess ? 1 : 0;
   if (result.rfactor_used != strategy)
@@ -87,7 +89,7 @@ void BM_identify(benchmark::State& state,
 
 /// All seven models of the paper's workload, one identify() each (s = 2n, default options but
 /// the R-factor strategy).
-void BM_workload(benchmark::State& state, RFactorStrategy strategy) {
+void BM_workload(benchmark::State& state, RFactorStrategy strategy, int threads) {
   const std::vector<WorkloadModel>& models = paper_workload();
   StageTimes sum;
   int failures = 0;
@@ -98,6 +100,7 @@ void BM_workload(benchmark::State& state, RFactorStrategy strategy) {
       options.order = model.n;
       options.block_rows = 2 * model.n;
       options.rfactor = strategy;
+      options.threads = threads;
       const IdentifyResult result = identify(model.experiments, options);
       benchmark::DoNotOptimize(result.model.A.data());
       accumulate(sum, result.seconds);
@@ -108,7 +111,7 @@ void BM_workload(benchmark::State& state, RFactorStrategy strategy) {
   add_stage_counters(state, sum);
   state.counters["models"] = static_cast<double>(models.size());
   state.counters["non_success"] = failures;
-  state.counters["rfactor_threads"] = 1;
+  state.counters["threads"] = threads;
   finish(state, 0);
 }
 
@@ -126,13 +129,15 @@ void register_identify_benchmarks(bool /*full*/) {
     for (const RFactorStrategy strategy : {RFactorStrategy::kDenseQr,
                                            RFactorStrategy::kStream,
                                            RFactorStrategy::kGram,
-                                           RFactorStrategy::kAuto}) {
-      const std::string name =
-          "BM_identify/slicot_case/" + snr_name(snr) + "/rfactor:" + to_string(strategy);
-      benchmark::RegisterBenchmark(name.c_str(), BM_identify, 1000, 20, snr, strategy)
-          ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
-    }
+                                           RFactorStrategy::kAuto})
+      for (const int threads : {1, 2}) {
+        const std::string name = "BM_identify/slicot_case/" + snr_name(snr) +
+                                 "/rfactor:" + to_string(strategy) +
+                                 "/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), BM_identify, 1000, 20, snr, strategy, threads)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      }
   // Sweep in N (per experiment) at s = 20, 20 dB, default strategy.
   for (const Eigen::Index N : {250, 4000})
     benchmark::RegisterBenchmark(
@@ -141,16 +146,20 @@ void register_identify_benchmarks(bool /*full*/) {
         N,
         20,
         20.0,
-        RFactorStrategy::kDenseQr)
+        RFactorStrategy::kDenseQr,
+        1)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   for (const RFactorStrategy strategy : {RFactorStrategy::kDenseQr, RFactorStrategy::kAuto})
-    benchmark::RegisterBenchmark(
-        (std::string("BM_workload/seven_models/30dB/rfactor:") + to_string(strategy)).c_str(),
-        BM_workload,
-        strategy)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+    for (const int threads : {1, 2})
+      benchmark::RegisterBenchmark((std::string("BM_workload/seven_models/30dB/rfactor:") +
+                                    to_string(strategy) + "/threads:" + std::to_string(threads))
+                                       .c_str(),
+                                   BM_workload,
+                                   strategy,
+                                   threads)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
 }
 
 }  // namespace locoid::bench

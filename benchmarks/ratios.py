@@ -49,12 +49,14 @@ def main():
 
     case = "BM_identify/slicot_case"
     for strategy in ("qr", "stream", "gram", "auto"):
-        speedup(f"identify exact rfactor:{strategy} vs SLICOT ALG=Q exact",
-                f"{case}/exact/rfactor:{strategy}", "BM_slicot/slicot_case/exact/alg:Q", 20)
-        speedup(f"identify 30dB rfactor:{strategy} vs SLICOT ALG=Q 30dB",
-                f"{case}/30dB/rfactor:{strategy}", "BM_slicot/slicot_case/30dB/alg:Q", 20)
-        speedup(f"identify 30dB rfactor:{strategy} vs SLICOT ALG=C 30dB",
-                f"{case}/30dB/rfactor:{strategy}", "BM_slicot/slicot_case/30dB/alg:C", 3)
+        for threads in (1, 2):
+            ours = f"rfactor:{strategy}/threads:{threads}"
+            speedup(f"identify exact {ours} vs SLICOT ALG=Q exact",
+                    f"{case}/exact/{ours}", "BM_slicot/slicot_case/exact/alg:Q", 20)
+            speedup(f"identify 30dB {ours} vs SLICOT ALG=Q 30dB",
+                    f"{case}/30dB/{ours}", "BM_slicot/slicot_case/30dB/alg:Q", 20)
+            speedup(f"identify 30dB {ours} vs SLICOT ALG=C 30dB",
+                    f"{case}/30dB/{ours}", "BM_slicot/slicot_case/30dB/alg:C", 3)
     exact_c = runs.get("BM_slicot/slicot_case/exact/alg:C")
     if exact_c is not None and exact_c.get("error_occurred"):
         print(f"SLICOT ALG=C exact: {exact_c.get('error_message')}")
@@ -82,14 +84,16 @@ def main():
             print(f"stream N={N} threads:{threads}: not measured (LOCOID_BENCH_FULL=1)")
 
     for strategy in ("qr", "auto"):
-        b = runs.get(f"BM_workload/seven_models/30dB/rfactor:{strategy}")
+      for threads in (1, 2):
+        ours = f"rfactor:{strategy}/threads:{threads}"
+        b = runs.get(f"BM_workload/seven_models/30dB/{ours}")
         if ok(b):
             t = seconds(b)
             verdict = "met" if t < 0.3 else "MISSED"
-            print(f"workload rfactor:{strategy}: {t:.3f} s (target < 0.3 s: {verdict})")
+            print(f"workload {ours}: {t:.3f} s (target < 0.3 s: {verdict})")
         for alg in ("Q", "C"):
-            speedup(f"workload rfactor:{strategy} vs SLICOT ALG={alg}",
-                    f"BM_workload/seven_models/30dB/rfactor:{strategy}",
+            speedup(f"workload {ours} vs SLICOT ALG={alg}",
+                    f"BM_workload/seven_models/30dB/{ours}",
                     f"BM_slicot_workload/seven_models/30dB/alg:{alg}",
                     13.7 / 0.3 if alg == "Q" else 2.0 / 0.3)
 

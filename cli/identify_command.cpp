@@ -14,9 +14,10 @@ namespace {
 struct IdentifyCommandOptions {
   std::string dataset, output;
   std::string order = "auto", block_rows = "auto";
-  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "qr";
+  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "auto";
   std::string stability = "auto";
   double stability_margin = 1e-3;
+  int threads = 1;
   bool no_feedthrough = false, remove_mean = false;
 };
 
@@ -37,6 +38,10 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
     throw std::invalid_argument("--stability-margin: expected a number in [0, 1), got " +
                                 std::to_string(o.stability_margin));
   options.stability_margin = o.stability_margin;
+  if (o.threads < 1 || o.threads > 256)
+    throw std::invalid_argument("--threads: expected an integer in [1, 256], got " +
+                                std::to_string(o.threads) + " (hint: one per core)");
+  options.threads = o.threads;
   options.feedthrough = !o.no_feedthrough;
   options.remove_operating_point = o.remove_mean;
   return options;
@@ -98,9 +103,11 @@ io::ModelFile make_model_file(const IdentifyResult& result,
       {"seconds_total", t.total},
       {"rfactor", std::string(option_name(result.rfactor_used))},
       {"rfactor_requested", std::string(option_name(options.rfactor))},
+      {"rfactor_note", result.rfactor_note},
       {"stability", std::string(option_name(result.stability.method))},
       {"stability_requested", std::string(option_name(options.stability))},
       {"stability_margin", options.stability_margin},
+      {"threads", static_cast<std::int64_t>(options.threads)},
       {"stability_changed", static_cast<std::int64_t>(result.stability.changed ? 1 : 0)},
       {"stability_success", static_cast<std::int64_t>(result.stability.success ? 1 : 0)},
       {"stability_solver", result.stability.solver},
@@ -152,6 +159,11 @@ void add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option(
          "--stability-margin", o->stability_margin, "enforced models get rho(A) <= 1 - margin")
+      ->capture_default_str();
+  cmd->add_option("--threads",
+                  o->threads,
+                  "worker threads for the R factor and the B/D Gram matrices (BLAS threads: "
+                  "OPENBLAS_NUM_THREADS)")
       ->capture_default_str();
   cmd->callback([o] { run_identify(*o); });
 }

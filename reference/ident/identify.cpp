@@ -201,6 +201,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (DESIGN.md 2.1).
   const RFactor rf = r_factor(experiments, s, options.rfactor, options.threads);
   result.rfactor_used = rf.used;
+  result.rfactor_note = rf.note;
   result.seconds.hankel = rf.hankel_seconds;
   result.seconds.rfactor = rf.factor_seconds;
   clock.lap();

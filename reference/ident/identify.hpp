@@ -82,6 +82,7 @@ struct IdentifyResult {
   ConditionEstimates condition;
   StageTimes seconds;
   RFactorStrategy rfactor_used = RFactorStrategy::kDenseQr;
+  std::string rfactor_note;   ///< why auto/gram fell back to stream; empty otherwise
   StabilityReport stability;  ///< method, solver, status, iterations, rho and fit before/after
   IdentifyStatus status = IdentifyStatus::kSuccess;
   std::string message;  ///< why, whenever status != kSuccess
