@@ -6,6 +6,7 @@ find_library(CSDP_LIBRARY sdp REQUIRED)  # Debian libsdp-dev; needs BLAS/LAPACK
 add_library(locoid_ident
   hankel.cpp
   hankel_gram.cpp
+  huge_pages.cpp
   identify.cpp
   identify_checks.cpp
   initial_state.cpp

@@ -1,5 +1,7 @@
 #include "reference/ident/hankel.hpp"
 
+#include "reference/ident/huge_pages.hpp"
+
 namespace locoid {
 
 Eigen::Index hankel_columns(Eigen::Index samples, Eigen::Index s) {
@@ -26,7 +28,7 @@ Eigen::MatrixXd stacked_hankel_transposed(std::span<const Experiment> experiment
   const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
   Eigen::Index K = 0;
   for (const Experiment& e : experiments) K += hankel_columns(e.samples(), s);
-  Eigen::MatrixXd Ht(K, 2 * s * (m + p));
+  Eigen::MatrixXd Ht = detail::huge_page_matrix(K, 2 * s * (m + p));
   Eigen::Index row = 0;
   for (const Experiment& e : experiments) {
     const Eigen::Index Kj = hankel_columns(e.samples(), s);

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "reference/ident/hankel.hpp"
+#include "reference/ident/huge_pages.hpp"
 #include "reference/ident/lapack.hpp"
 #include "reference/ident/parallel.hpp"
 
@@ -83,7 +84,8 @@ Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Inde
       t.col(j) << e.u.col(K + k), e.y.col(K + k);
     }
   }
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(r, r), block(q, q);
+  Eigen::MatrixXd G = detail::huge_page_matrix(r, r), block(q, q);
+  G.setZero();
   for (Eigen::Index d = 0; d < offsets; ++d) {
     block = lags.front().middleCols(d * q, q);  // o1 = 0
     for (Eigen::Index o1 = 0; o1 + d < offsets; ++o1) {
