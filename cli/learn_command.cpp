@@ -1,5 +1,7 @@
 #include "cli/learn_command.hpp"
 
+#include <array>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
