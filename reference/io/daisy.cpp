@@ -84,13 +84,16 @@ Eigen::MatrixXd read_diary_matrix(const std::filesystem::path& file, const std::
     found = (tokens >> first >> second) && first == name && second == "=";
   }
   if (!found) throw FileError(file, name, "no '" + name + " =' block found");
-  // Blocks of rows, optionally preceded by "Columns i through j" / "Columns i and j" headers;
-  // the matrix ends at the first line that is neither numbers nor a header.
+  // Blocks of rows, optionally preceded by "Columns i through j" / "Columns i and j" / "Column i"
+  // headers (Octave names a last block of one column in the singular); the matrix ends at the
+  // first line that is neither numbers nor a header.
   std::vector<std::vector<std::vector<double>>> blocks(1);
   std::vector<double> values;
   while (std::getline(in, line)) {
     ++number;
-    if (line.find("Columns") != std::string::npos) {
+    std::istringstream words(line);
+    std::string word;
+    if ((words >> word) && (word == "Column" || word == "Columns")) {
       if (!blocks.back().empty()) blocks.emplace_back();
       continue;
     }
