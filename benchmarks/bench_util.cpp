@@ -96,9 +96,14 @@ double svd_flops(double rows, double cols) {
   const double a = std::max(rows, cols), b = std::min(rows, cols);
   return 14 * a * b * b + 8 * b * b * b;
 }
-double bd_flops(double samples, double n, double m) {
-  const double w = n * (1 + m);
-  return samples * (4 * n * n * w + 2 * n * w * w + 2 * m * n * w);
+double leading_svd_flops(double rows, double cols, double k) {
+  const double a = std::max(rows, cols), b = std::min(rows, cols);
+  return 4 * a * b * b - 4.0 / 3.0 * b * b * b + 4 * a * b * k;
+}
+double bd_flops(double samples, double n, double m, double p) {
+  const double w = n * (1 + m), c = std::min(p, n), T = 16;
+  return samples * (2 * c * n * w + 2 * T * m * c * n + c * w * w + 2 * m * c * w +
+                    2 * n * n * (w + T * m) / T);
 }
 double gemm_flops(double n) { return 2 * n * n * n; }
 

@@ -43,8 +43,13 @@ double gram_flops(double K, double q, double r);
 /// Thin SVD with left and right vectors of a rows x cols matrix (Golub-Van Loan, R-SVD):
 /// 14 a b^2 + 8 b^3 with a = max(rows, cols), b = min(rows, cols).
 double svd_flops(double rows, double cols);
-/// Joint B/D/x0 structured normal equations per sample: 4 n^2 w + 2 n w^2 + 2 m n w, w = n(1+m).
-double bd_flops(double samples, double n, double m);
+/// identify()'s SVD: the bidiagonalization 4 a b^2 - 4/3 b^3 (dgebrd) plus applying Q to the k
+/// leading vectors 4 a b k (dormbr); the bidiagonal stages are O(b^2) and O(b k) and left out.
+double leading_svd_flops(double rows, double cols, double k);
+/// Joint B/D/x0 structured normal equations (output_gram.cpp, chunks of T = 16 samples), per
+/// sample with w = n(1+m), c = min(p, n): 2 c n w (F A^k W GEMM) + 2 T m c n (in-chunk
+/// convolution) + c w^2 (dsyrk) + 2 m c w (input-weighted sums) + 2 n^2 (w + T m) / T (W update).
+double bd_flops(double samples, double n, double m, double p);
 /// DGEMM of n x n by n x n: 2 n^3.
 double gemm_flops(double n);
 

@@ -15,9 +15,9 @@
 namespace locoid::bench {
 namespace {
 
+using slicot::slicot_moesp;
 using slicot::SlicotAlgorithm;
 using slicot::SlicotResult;
-using slicot::slicot_moesp;
 
 void add_slicot_counters(benchmark::State& state, double rfactor, double system, double x0) {
   const double n = static_cast<double>(state.iterations());

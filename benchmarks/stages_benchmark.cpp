@@ -42,15 +42,24 @@ const StageInputs& stage_inputs() {
   return inputs;
 }
 
-void BM_svd(benchmark::State& state) {
+/// identify()'s SVD (every singular value, the n leading left vectors) or, for comparison, the
+/// one-shot dgesdd of all of U and V.
+void BM_svd(benchmark::State& state, bool leading_only) {
   const StageInputs& in = stage_inputs();
   for (auto _ : state) {
-    const detail::LeftSvd svd = detail::left_svd(in.L32);
-    benchmark::DoNotOptimize(svd.U.data());
+    if (leading_only) {
+      const detail::LeadingSvd svd(in.L32);
+      const Eigen::MatrixXd U = svd.leading_left_vectors(kN);
+      benchmark::DoNotOptimize(U.data());
+    } else {
+      const detail::LeftSvd svd = detail::left_svd(in.L32);
+      benchmark::DoNotOptimize(svd.U.data());
+    }
   }
   state.counters["rows"] = static_cast<double>(in.L32.rows());
   state.counters["cols"] = static_cast<double>(in.L32.cols());
-  finish(state, svd_flops(static_cast<double>(in.L32.rows()), static_cast<double>(in.L32.cols())));
+  const auto rows = static_cast<double>(in.L32.rows()), cols = static_cast<double>(in.L32.cols());
+  finish(state, leading_only ? leading_svd_flops(rows, cols, kN) : svd_flops(rows, cols));
 }
 
 void BM_bd_x0(benchmark::State& state) {
@@ -61,7 +70,7 @@ void BM_bd_x0(benchmark::State& state) {
   }
   double samples = 0;
   for (const Experiment& e : in.experiments) samples += static_cast<double>(e.samples());
-  finish(state, bd_flops(samples, kN, kM));
+  finish(state, bd_flops(samples, kN, kM, kP));
 }
 
 /// method: the StabilityMethod; `unstable` scales A to rho = 1.05 so that the method must act.
@@ -85,9 +94,13 @@ void BM_stability(benchmark::State& state, StabilityMethod method, bool unstable
 }  // namespace
 
 void register_stage_benchmarks(bool /*full*/) {
-  benchmark::RegisterBenchmark("BM_svd/n:10/m:3/p:24/s:20", BM_svd)
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+  for (const bool leading : {true, false})
+    benchmark::RegisterBenchmark(
+        leading ? "BM_svd/n:10/m:3/p:24/s:20/leading" : "BM_svd/n:10/m:3/p:24/s:20/dgesdd_full",
+        BM_svd,
+        leading)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   benchmark::RegisterBenchmark("BM_bd_x0/n:10/m:3/p:24/K:10/N:1000", BM_bd_x0)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
