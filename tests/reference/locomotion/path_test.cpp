@@ -147,10 +147,14 @@ RC_GTEST_PROP(SampledPathProperty, PositionAndHeadingAreContinuous, ()) {
   const double h = 1e-4;
   for (double s = 0; s + h <= path.length_m(); s += path.length_m() / 300) {
     const PathPose a = path.at(s), b = path.at(s + h);
-    // Arc length: a chord of length h is at most h long, and not much shorter.
+    // Arc length: a chord of length h is at most h long, and not much shorter. The slack is
+    // absolute: a Bezier's arc length comes from a Gauss-Legendre table inverted by Newton, and
+    // segment ends are composed from those lengths, so positions carry errors of ~1e-9 m (seen:
+    // 1.4e-9 m across a segment joint); 1e-8 m (10 nm) bounds that with margin.
     const double chord = (b.position - a.position).norm();
-    RC_ASSERT(chord <= h * (1 + 1e-9));
-    RC_ASSERT(chord >= h * (1 - 1e-5));
+    constexpr double kSlack_m = 1e-8;
+    RC_ASSERT(chord <= h + kSlack_m);
+    RC_ASSERT(chord >= h * (1 - 1e-5) - kSlack_m);
     // The heading turns by at most h times the curvature (<= 2 per metre here and on Beziers
     // with these controls well below 1e3), never by 2 pi.
     RC_ASSERT(std::abs(b.heading_rad - a.heading_rad) < 0.1);
