@@ -74,20 +74,17 @@ SystemData system_data(Eigen::Index n,
                        Eigen::Index N,
                        double snr_db,
                        std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
   synthetic::SystemSpec system;
   system.n = n;
   system.m = m;
   system.p = p;
-  SystemData out;
-  out.truth = synthetic::random_system(rng, system);
   synthetic::ExperimentSpec spec;
   spec.experiments = K;
   spec.samples_min = N;
   spec.samples_max = N;
   spec.snr_db = snr_db;
-  out.experiments = synthetic::simulate_experiments(out.truth, rng, spec).experiments;
-  return out;
+  synthetic::SyntheticData data = synthetic::random_problem(seed, system, spec);
+  return {std::move(data.truth), std::move(data.experiments)};
 }
 
 double qr_flops(double K, double r) { return 2 * K * r * r - 2 * r * r * r / 3; }

@@ -90,14 +90,10 @@ void run_eval(const EvalArgs& a) {
 json evaluate_capture(const LocomotionModel& model,
                       const Capture& capture,
                       const FootskateParams& params) {
-  Motion truth;
-  const GaitSignals g = model_signals(model, capture, &truth);
+  const Replay replay = replay_capture(model, capture);
+  const GaitSignals& g = replay.signals;
+  const Motion& truth = replay.truth;
   const double speed = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
-  const Walk synthesized = walk_from_pelvis(model,
-                                            g.pelvis_position,
-                                            g.path.heading_rad,
-                                            zero_initial_states(model),
-                                            stride_frames(model));
   std::string trial;
   const Walk nearest = nearest_trial_walk(
       model, g.pelvis_position, g.path.heading_rad, g.path.zigzag_local, speed, &trial);
@@ -106,7 +102,7 @@ json evaluate_capture(const LocomotionModel& model,
   r["capture"] = capture.name;
   r["frames"] = truth.frames();
   r["speed_m_s"] = speed;
-  r["model"] = scores_json(model, truth, walk_motion(model, synthesized), params);
+  r["model"] = scores_json(model, truth, walk_motion(model, replay.walk), params);
   r["baseline_mean_pose"] = scores_json(model, truth, walk_motion(model, mean), params);
   r["baseline_nearest_trial"] = scores_json(model, truth, walk_motion(model, nearest), params);
   r["baseline_nearest_trial"]["trial"] = trial;

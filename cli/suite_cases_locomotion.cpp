@@ -33,13 +33,9 @@ constexpr Curve kCurves[] = {{Chain::kRightLeg, 0, 0},
 
 // plots.locomotion for one evaluated capture (docs/results_schema.md).
 json locomotion_plot(const LocomotionModel& model, const Capture& capture, const json& eval) {
-  Motion truth;
-  const GaitSignals g = model_signals(model, capture, &truth);
-  const Walk walk = walk_from_pelvis(model,
-                                     g.pelvis_position,
-                                     g.path.heading_rad,
-                                     zero_initial_states(model),
-                                     stride_frames(model));
+  const Replay replay = replay_capture(model, capture);
+  const GaitSignals& g = replay.signals;
+  const Walk& walk = replay.walk;
   json curves = json::array();
   for (const Curve& c : kCurves) {
     const auto k = static_cast<std::size_t>(c.chain);

@@ -42,6 +42,14 @@ Eigen::MatrixXd add_noise(std::mt19937_64& rng, const Eigen::MatrixXd& y_clean, 
 
 }  // namespace
 
+SyntheticData random_problem(std::uint64_t seed,
+                             const SystemSpec& system,
+                             const ExperimentSpec& experiments) {
+  std::mt19937_64 rng(seed);
+  const StateSpaceModel truth = random_system(rng, system);
+  return simulate_experiments(truth, rng, experiments);
+}
+
 SyntheticData simulate_experiments(const StateSpaceModel& truth,
                                    std::mt19937_64& rng,
                                    const ExperimentSpec& spec) {

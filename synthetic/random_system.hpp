@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -98,6 +99,12 @@ struct SyntheticData {
 SyntheticData simulate_experiments(const StateSpaceModel& truth,
                                    std::mt19937_64& rng,
                                    const ExperimentSpec& spec);
+
+/// A whole seeded problem: random_system(rng, system) then simulate_experiments(truth, rng,
+/// experiments), both from one std::mt19937_64 seeded with `seed` (the order fixes the draws).
+SyntheticData random_problem(std::uint64_t seed,
+                             const SystemSpec& system,
+                             const ExperimentSpec& experiments);
 
 /// Output-only data: a sum of sinusoids with the given frequencies (rad/sample) and per-sample
 /// decay factors (1 = constant amplitude), p channels with random phases and mixing.

@@ -140,6 +140,17 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   return w;
 }
 
+Replay replay_capture(const LocomotionModel& model, const Capture& capture) {
+  Replay r;
+  r.signals = model_signals(model, capture, &r.truth);
+  r.walk = walk_from_pelvis(model,
+                            r.signals.pelvis_position,
+                            r.signals.path.heading_rad,
+                            zero_initial_states(model),
+                            stride_frames(model));
+  return r;
+}
+
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid {
@@ -64,6 +65,16 @@ Walk walk_from_pelvis(const LocomotionModel& model,
                       const Eigen::VectorXd& heading_rad,
                       const InitialStates& x0,
                       Eigen::Index warmup_frames = 0);
+
+/// A capture replayed through the model: its own pelvis trajectory (model_signals) drives
+/// walk_from_pelvis from zero initial states warmed up on one stride. What `locoid eval`, the
+/// suite's locomotion cases and the tests compare with the capture (`truth`, resampled).
+struct Replay {
+  GaitSignals signals;
+  Motion truth;
+  Walk walk;
+};
+Replay replay_capture(const LocomotionModel& model, const Capture& capture);
 
 /// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
 /// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then

@@ -21,19 +21,16 @@ struct Exact {
 };
 
 Exact exact_problem(std::uint64_t seed, Eigen::Index n, Eigen::Index m, Eigen::Index p) {
-  std::mt19937_64 rng(seed);
   synthetic::SystemSpec system;
   system.n = n;
   system.m = m;
   system.p = p;
-  Exact e;
-  e.truth = synthetic::random_system(rng, system);
   synthetic::ExperimentSpec spec;
   spec.experiments = 3;
   spec.samples_min = 300;
   spec.samples_max = 600;
-  e.experiments = synthetic::simulate_experiments(e.truth, rng, spec).experiments;
-  return e;
+  synthetic::SyntheticData data = synthetic::random_problem(seed, system, spec);
+  return {std::move(data.truth), std::move(data.experiments)};
 }
 
 // The bar: SLICOT and the reference agree to 1e-8 on noise-free data, compared through

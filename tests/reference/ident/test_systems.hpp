@@ -23,20 +23,19 @@ inline Case make_case(std::uint64_t seed,
                       Eigen::Index experiments = 4,
                       Eigen::Index samples = 400,
                       double snr_db = std::numeric_limits<double>::infinity()) {
-  std::mt19937_64 rng(seed);
   synthetic::SystemSpec system;
   system.n = n;
   system.m = m;
   system.p = p;
   system.max_pole_radius = 0.9;
-  Case c;
-  c.truth = synthetic::random_system(rng, system);
   synthetic::ExperimentSpec spec;
   spec.experiments = experiments;
   spec.samples_min = samples;
   spec.samples_max = samples + 200;
   spec.snr_db = snr_db;
-  c.data = synthetic::simulate_experiments(c.truth, rng, spec);
+  Case c;
+  c.data = synthetic::random_problem(seed, system, spec);
+  c.truth = c.data.truth;
   return c;
 }
 

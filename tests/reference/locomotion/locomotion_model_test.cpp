@@ -65,13 +65,10 @@ TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
   const Capture held_out = trials.back();
   trials.pop_back();
   const LocomotionModel model = learn_locomotion(trials, {});
-  Motion truth;
-  const GaitSignals g = model_signals(model, held_out, &truth);
-  const Walk walk = walk_from_pelvis(model,
-                                     g.pelvis_position,
-                                     g.path.heading_rad,
-                                     zero_initial_states(model),
-                                     stride_frames(model));
+  const Replay replay = replay_capture(model, held_out);
+  const GaitSignals& g = replay.signals;
+  const Motion& truth = replay.truth;
+  const Walk& walk = replay.walk;
   const JointAngleError e =
       joint_angle_error(model.skeleton, model.chains, truth, walk_motion(model, walk));
   const JointAngleError mean = joint_angle_error(
