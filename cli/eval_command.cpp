@@ -3,15 +3,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli/option_values.hpp"
-#include "metrics/motion_scores.hpp"
+#include "metrics/capture_evaluation.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
-#include "reference/locomotion/baselines.hpp"
-#include "reference/locomotion/synthesis.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -43,23 +42,29 @@ json footskate_json(const Footskate& f) {
           {"right", foot(f.right)}};
 }
 
-json scores_json(const LocomotionModel& model,
-                 const Motion& truth,
-                 const Motion& estimate,
-                 const FootskateParams& params) {
-  const JointAngleError e = joint_angle_error(model.skeleton, model.chains, truth, estimate);
-  json angles = stats_json(e.all);
+json motion_json(const metrics::MotionEvaluation& e) {
+  json angles = stats_json(e.joint_angle.all);
   angles["per_joint"] = json::object();
-  for (const auto& [name, s] : e.per_joint) angles["per_joint"][name] = stats_json(s);
+  for (const auto& [name, s] : e.joint_angle.per_joint) angles["per_joint"][name] = stats_json(s);
   angles["per_chain"] = json::object();
-  for (const auto& [name, s] : e.per_chain) angles["per_chain"][name] = stats_json(s);
+  for (const auto& [name, s] : e.joint_angle.per_chain) angles["per_chain"][name] = stats_json(s);
   return {{"joint_angle_deg", angles},
-          {"position_error_mm",
-           mean_joint_position_error_mm(
-               model.skeleton, model.chains, truth, estimate, model.meters_per_unit)},
-          {"footskate",
-           footskate_json(
-               footskate(model.skeleton, model.chains, estimate, model.meters_per_unit, params))}};
+          {"position_error_mm", e.position_error_mm},
+          {"footskate", footskate_json(e.footskate)}};
+}
+
+// The object `locoid eval` prints for one capture.
+json evaluation_json(const metrics::CaptureEvaluation& e) {
+  json r;
+  r["capture"] = e.capture;
+  r["frames"] = e.frames;
+  r["speed_m_s"] = e.speed_m_s;
+  r["model"] = motion_json(e.model);
+  r["baseline_mean_pose"] = motion_json(e.baseline_mean_pose);
+  r["baseline_nearest_trial"] = motion_json(e.baseline_nearest_trial);
+  r["baseline_nearest_trial"]["trial"] = e.nearest_trial;
+  r["captured"] = {{"footskate", footskate_json(e.captured_footskate)}};
+  return r;
 }
 
 void run_eval(const EvalArgs& a) {
@@ -79,38 +84,13 @@ void run_eval(const EvalArgs& a) {
   json out = json::array();
   for (const std::string& file : a.captures) {
     io::BvhFile f = io::read_bvh(file);
-    out.push_back(
-        evaluate_capture(model, {file, std::move(f.skeleton), std::move(f.motion)}, a.params));
+    out.push_back(evaluation_json(metrics::evaluate_capture(
+        model, {file, std::move(f.skeleton), std::move(f.motion)}, a.params)));
   }
   std::cout << (out.size() == 1 ? out[0] : out).dump(2) << "\n";
 }
 
 }  // namespace
-
-json evaluate_capture(const LocomotionModel& model,
-                      const Capture& capture,
-                      const FootskateParams& params) {
-  const Replay replay = replay_capture(model, capture);
-  const GaitSignals& g = replay.signals;
-  const Motion& truth = replay.truth;
-  const double speed = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
-  std::string trial;
-  const Walk nearest = nearest_trial_walk(
-      model, g.pelvis_position, g.path.heading_rad, g.path.zigzag_local, speed, &trial);
-  const Walk mean = mean_pose_walk(model, g.pelvis_position, g.path.heading_rad);
-  json r;
-  r["capture"] = capture.name;
-  r["frames"] = truth.frames();
-  r["speed_m_s"] = speed;
-  r["model"] = scores_json(model, truth, walk_motion(model, replay.walk), params);
-  r["baseline_mean_pose"] = scores_json(model, truth, walk_motion(model, mean), params);
-  r["baseline_nearest_trial"] = scores_json(model, truth, walk_motion(model, nearest), params);
-  r["baseline_nearest_trial"]["trial"] = trial;
-  r["captured"] = {{"footskate",
-                    footskate_json(footskate(
-                        model.skeleton, model.chains, truth, model.meters_per_unit, params))}};
-  return r;
-}
 
 void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();

@@ -1,7 +1,9 @@
 /// @file
 /// The `locoid` command (DESIGN.md section 5). Each subcommand lives in its own file and registers
-/// itself on the app; this file only turns every failure into one line on stderr:
-/// usage errors found by CLI11 exit with 2, every other error (bad values, bad files, failed
+/// itself on the app; this file only turns every failure into one line on stderr and an exit code
+/// (README, "Exit codes"): usage errors found by CLI11 exit with 2; a bug in locoid (a
+/// std::logic_error other than std::invalid_argument, suite::is_internal_error) with 3, as
+/// "internal error: ... (please report)"; every other error (bad values, bad files, failed
 /// checks) with 1.
 
 #include <CLI/CLI.hpp>
@@ -17,6 +19,7 @@
 #include "cli/suite_command.hpp"
 #include "cli/synth_command.hpp"
 #include "cli/walk_command.hpp"
+#include "suite/runner.hpp"
 
 namespace {
 
@@ -49,6 +52,10 @@ int main(int argc, char** argv) {
     std::cerr << "locoid: error: " << one_line(e.what()) << " (run 'locoid --help')\n";
     return 2;
   } catch (const std::exception& e) {
+    if (locoid::suite::is_internal_error(e)) {
+      std::cerr << "locoid: internal error: " << one_line(e.what()) << " (please report)\n";
+      return 3;
+    }
     std::cerr << "locoid: error: " << one_line(e.what()) << '\n';
     return 1;
   } catch (...) {

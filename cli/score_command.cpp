@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/score_json.hpp"
 #include "metrics/model_scores.hpp"
 #include "reference/io/hdf5_files.hpp"
+#include "suite/results/score_json.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -56,7 +56,7 @@ void run_score(const ScoreOptions& o) {
   const metrics::ModelScores scores = metrics::score_model(
       dataset.truth, model.model, dataset.experiments, x0, model.operating_point);
 
-  nlohmann::json out = scores_json(scores, has_fit);
+  nlohmann::json out = suite::scores_json(scores, has_fit);
   out["dataset"] = o.dataset;
   out["model"] = o.model;
   out["implementation"] = model.implementation;

@@ -1,6 +1,7 @@
 /// @file
-/// The vocabulary of `locoid suite`: an implementation under test, a case (ground truth, the runs
-/// to make, the thresholds that judge them) and what one case produced.
+/// The vocabulary of the validation suite (locoid::suite, `locoid suite`): an implementation under
+/// test, a case (ground truth, the runs to make, the thresholds that judge them) and what one case
+/// produced.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,15 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "metrics/model_scores.hpp"
 #include "reference/ident/identify.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// An identifier the suite can run: `reference` (locoid::identify), `slicot` (built in) and
-/// external commands (external_implementation.hpp). Every one is scored the same way.
+/// external commands (implementations/external.hpp). Every one is scored the same way.
 /// Implementations other than the reference honour only IdentifyOptions::order and block_rows
 /// (0: their own choice); cases that need more are marked reference_only.
-/// `identify` throws when it cannot give a model (the runner records that case as failed).
+/// `identify` throws when it cannot give a model (the runner records that case as failed; a
+/// std::logic_error other than std::invalid_argument as an internal error, runner.hpp).
 struct Implementation {
   std::string name;
   std::function<IdentifyResult(std::span<const Experiment>, const IdentifyOptions&)> identify;
@@ -34,10 +37,13 @@ struct Implementation {
 struct RunRecord {
   std::string label;  ///< e.g. "multi", "concatenated", "N=500 rep=1"
   Eigen::Index order = 0, block_rows = 0;
-  std::string status, message;
+  IdentifyStatus status = IdentifyStatus::kSuccess;  ///< written as to_string(status)
+  std::string message;
   Eigen::VectorXd singular_values;
   StageTimes seconds;
-  nlohmann::json scores;                         ///< scores_json of the run
+  metrics::ModelScores scores;  ///< the run's model against the truth and data
+  bool has_fit =
+      false;  ///< scores.fit was computed (the implementation gave one x0 per experiment)
   std::optional<Eigen::Index> samples;           ///< N per experiment, where the case sweeps N
   std::optional<double> snr_db;                  ///< where known (inf: noise-free)
   Eigen::VectorXcd poles_true, poles_estimated;  ///< eigenvalues of A; empty when unknown
@@ -78,4 +84,4 @@ struct SuiteCase {
   std::function<CaseOutcome(const Implementation&)> run;
 };
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

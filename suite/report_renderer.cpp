@@ -1,10 +1,10 @@
-#include "cli/report_renderer.hpp"
+#include "suite/report_renderer.hpp"
 
 #include <iostream>
 
-#include "cli/subprocess.hpp"
+#include "suite/implementations/subprocess.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,4 +38,4 @@ bool render_report(const fs::path& output_dir) {
   return true;
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// The renderer's command for `output_dir` (python3 and the script from the source tree the
 /// binary was built from).
@@ -17,4 +17,4 @@ std::string report_command(const std::filesystem::path& output_dir);
 /// one line on stderr saying why it was skipped and the command to rerun. Returns success.
 bool render_report(const std::filesystem::path& output_dir);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,4 +1,4 @@
-#include "cli/suite_command.hpp"
+#include "suite/run.hpp"
 
 #include <unistd.h>
 
@@ -6,39 +6,28 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cli/atomic_file.hpp"
-#include "cli/baseline.hpp"
-#include "cli/builtin_implementations.hpp"
-#include "cli/external_implementation.hpp"
-#include "cli/report_renderer.hpp"
-#include "cli/results_json.hpp"
-#include "cli/suite_cases.hpp"
-#include "cli/suite_runner.hpp"
-#include "cli/summary_table.hpp"
+#include "suite/cases/battery.hpp"
+#include "suite/implementations/builtin.hpp"
+#include "suite/implementations/external.hpp"
+#include "suite/report_renderer.hpp"
+#include "suite/results/baseline.hpp"
+#include "suite/results/results_json.hpp"
+#include "suite/results/summary_table.hpp"
+#include "suite/runner.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
 
 /// ../shared/data beside the source tree (PROVENANCE.md), used when present.
 const fs::path kDefaultDataDir = fs::path(LOCOID_SOURCE_DIR) / "../shared/data";
-
-struct SuiteOptions {
-  std::string output = "reports/out";
-  std::string cases;
-  std::vector<std::string> impls;
-  std::string data;
-  bool no_data = false;
-  std::string baseline, save_baseline;
-  double impl_timeout = 60;
-  bool quick = false;
-  bool list = false;
-};
 
 void list_cases(const std::vector<const SuiteCase*>& cases) {
   for (const SuiteCase* c : cases)
@@ -83,7 +72,9 @@ SuiteProgress terminal_progress() {
   };
 }
 
-void run_suite_command(const SuiteOptions& o) {
+}  // namespace
+
+SuiteRunResult run(const SuiteOptions& o) {
   if (!(o.impl_timeout > 0))
     throw std::invalid_argument("--impl-timeout: expected seconds > 0, got " +
                                 std::to_string(o.impl_timeout));
@@ -92,11 +83,12 @@ void run_suite_command(const SuiteOptions& o) {
   const std::vector<Implementation> impls = implementations(o);
   const nlohmann::json baseline = o.baseline.empty() ? nlohmann::json() : read_baseline(o.baseline);
   const std::optional<fs::path> data = data_dir(o);
-  const std::vector<SuiteCase> cases = builtin_cases({data});
-  const std::vector<const SuiteCase*> selected = select_cases(cases, o.quick, o.cases);
+  const Battery battery = builtin_battery(data);
+  for (const std::string& note : battery.notes) std::cerr << "locoid: note: " << note << '\n';
+  const std::vector<const SuiteCase*> selected = select_cases(battery.cases, o.quick, o.cases);
   if (o.list) {
     list_cases(selected);
-    return;
+    return {};
   }
   const fs::path dir = o.output;
   std::error_code error;
@@ -119,9 +111,9 @@ void run_suite_command(const SuiteOptions& o) {
     json["baseline"] = comparison->to_json();
   }
   const fs::path results_file = dir / "results.json";
-  write_text_atomic(results_file, json.dump(2) + "\n");
+  cli::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())
-    write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
+    cli::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
   std::cout << summary_table(results, seconds) << "results: " << results_file.string() << '\n';
   if (comparison) {
     for (const Regression& r : comparison->regressions)
@@ -132,49 +124,30 @@ void run_suite_command(const SuiteOptions& o) {
   }
   render_report(dir);
 
+  std::size_t internal = 0;
+  for (const CaseResult& r : results)
+    for (const ImplementationResult& i : r.implementations)
+      internal += i.end == RunEnd::kInternalError ? 1 : 0;
+  if (internal > 0)
+    return {SuiteVerdict::kInternalError,
+            std::to_string(internal) + " runs ended in an internal error (details in " +
+                results_file.string() + ")"};
   // With a baseline, the exit status is about regressions: a case that already failed in the
   // baseline is a known failure, one that newly fails is a regression (docs/suite.md).
   if (comparison) {
     if (!comparison->regressions.empty())
-      throw std::runtime_error(std::to_string(comparison->regressions.size()) +
-                               " regressions against " + o.baseline + " (details in " +
-                               results_file.string() + ": baseline.regressions)");
-    return;
+      return {SuiteVerdict::kFailed,
+              std::to_string(comparison->regressions.size()) + " regressions against " +
+                  o.baseline + " (details in " + results_file.string() + ": baseline.regressions)"};
+    return {};
   }
   std::size_t failed = 0;
   for (const CaseResult& r : results) failed += r.passed ? 0 : 1;
   if (failed > 0)
-    throw std::runtime_error(std::to_string(failed) + " of " + std::to_string(results.size()) +
-                             " cases missed a threshold (details in " + results_file.string() +
-                             ")");
+    return {SuiteVerdict::kFailed,
+            std::to_string(failed) + " of " + std::to_string(results.size()) +
+                " cases missed a threshold (details in " + results_file.string() + ")"};
+  return {};
 }
 
-}  // namespace
-
-void add_suite_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("suite", "Run the validation battery (the main job)");
-  auto o = std::make_shared<SuiteOptions>();
-  cmd->add_option("-o,--output", o->output, "directory for results.json and index.html")
-      ->capture_default_str();
-  cmd->add_option("--impl",
-                  o->impls,
-                  "another implementation, NAME='CMD {dataset} {model} {order} {block_rows}' "
-                  "(repeatable; docs/suite.md)");
-  cmd->add_option("--impl-timeout", o->impl_timeout, "seconds per identification of an --impl")
-      ->capture_default_str();
-  cmd->add_option("--data",
-                  o->data,
-                  "real data folder (daisy/, mocap/); default ../shared/data beside the sources "
-                  "when present");
-  cmd->add_flag("--no-data", o->no_data, "skip the real-data cases");
-  cmd->add_option("--baseline", o->baseline, "results.json to compare every score with");
-  cmd->add_option("--save-baseline",
-                  o->save_baseline,
-                  "also write this run as a baseline (results.json without the per-run records)");
-  cmd->add_flag("--quick", o->quick, "only the quick subset");
-  cmd->add_option("--cases", o->cases, "run only the cases whose name matches this glob");
-  cmd->add_flag("--list", o->list, "list the selected cases and exit");
-  cmd->callback([o] { run_suite_command(*o); });
-}
-
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,18 +1,46 @@
 /// @file
-/// `locoid suite [--impl NAME=CMD]... [--data DIR | --no-data] [--baseline FILE] [--cases GLOB]
-/// [--quick] [--impl-timeout S] [--list] -o OUT`: the main job (docs/suite.md). Runs the
-/// built-in battery (suite_cases.hpp) on `reference`, `slicot` and every --impl, writes
-/// OUT/results.json (docs/results_schema.md), prints a summary table, compares with the
-/// baseline, renders OUT/index.html (reports/render_report.py) and prints how to open it.
-/// Exit code 1 when a case misses a threshold or a score regresses against the baseline.
-/// Progress goes to stderr when it is a terminal.
+/// One run of the validation suite, what `locoid suite` does (docs/suite.md): builds the
+/// battery (cases/battery.hpp), runs the selected cases on `reference`, `slicot` and every
+/// external implementation, writes OUT/results.json (docs/results_schema.md), prints a summary
+/// table on stdout, compares with the baseline, renders OUT/index.html (reports/render_report.py)
+/// and prints how to open it. Notes and progress (when stderr is a terminal) go to stderr.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
-namespace locoid::cli {
+namespace locoid::suite {
 
-/// Registers `suite` on `app`.
-void add_suite_command(CLI::App& app);
+/// The suite's settings, one field per flag of `locoid suite`.
+struct SuiteOptions {
+  std::string output = "reports/out";  ///< the directory for results.json and index.html
+  std::string cases;                   ///< glob on the case names; empty: every case
+  std::vector<std::string> impls;      ///< external implementations, NAME=COMMAND each
+  std::string data;  ///< the real data folder; empty: ../shared/data beside the sources if there
+  bool no_data = false;       ///< no real-data cases, whatever `data` says
+  std::string baseline;       ///< a results.json to compare every score with; empty: none
+  std::string save_baseline;  ///< also write this run as a baseline there; empty: not
+  double impl_timeout = 60;   ///< seconds per identification of an external implementation
+  bool quick = false;         ///< only the cases marked quick
+  bool list = false;          ///< print the selected cases and stop
+};
 
-}  // namespace locoid::cli
+/// How a run ended; `locoid suite` exits with 0, 1 and 3 for them.
+enum class SuiteVerdict {
+  kPassed,         ///< with a baseline: no regression; without: every case passed (or --list)
+  kFailed,         ///< a regression against the baseline, or without one a missed threshold
+  kInternalError,  ///< a run hit a bug in locoid (runner.hpp, RunEnd::kInternalError)
+};
+
+struct SuiteRunResult {
+  SuiteVerdict verdict = SuiteVerdict::kPassed;
+  std::string message;  ///< one line saying why, unless kPassed
+};
+
+/// Runs the suite. Options and files are checked first, so that a bad one fails at once, before
+/// the long run: throws std::invalid_argument (bad option values, an --impl given twice, no case
+/// matching `cases`) or std::runtime_error (a missing --data folder, an unreadable baseline, an
+/// output directory that cannot be created). A case that fails is a verdict, not an exception.
+SuiteRunResult run(const SuiteOptions& options);
+
+}  // namespace locoid::suite

@@ -1,4 +1,4 @@
-#include "cli/suite_runner.hpp"
+#include "suite/runner.hpp"
 
 #include <fnmatch.h>
 
@@ -10,7 +10,7 @@
 
 #include "metrics/model_scores.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -55,6 +55,11 @@ void add_reference_agreement(const SuiteCase& c, std::vector<ImplementationResul
 }
 
 }  // namespace
+
+bool is_internal_error(const std::exception& e) {
+  return dynamic_cast<const std::logic_error*>(&e) != nullptr &&
+         dynamic_cast<const std::invalid_argument*>(&e) == nullptr;
+}
 
 bool applies(const SuiteCase& c, const Implementation& implementation) {
   return !c.reference_only || implementation.name == "reference";
@@ -126,7 +131,10 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
       try {
         r.outcome = c.run(implementation);
       } catch (const std::exception& e) {
-        r.failures = {std::string("the run failed: ") + e.what()};
+        const bool internal = is_internal_error(e);
+        r.end = internal ? RunEnd::kInternalError : RunEnd::kFailed;
+        r.failures = {internal ? std::string("internal error: ") + e.what() + " (please report)"
+                               : std::string("the run failed: ") + e.what()};
       }
       r.seconds = seconds_since(start);
       if (implementation.take_stderr) r.stderr_text = trim_log(implementation.take_stderr());
@@ -137,8 +145,7 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
     for (ImplementationResult& r : result.implementations) {
       // A run that threw produced nothing: its one failure says why, without a "was not
       // computed" line per threshold.
-      const bool produced = !r.outcome.runs.empty() || !r.outcome.scores.empty();
-      if (produced) {
+      if (r.end == RunEnd::kCompleted) {
         const std::vector<std::string> missed = check_thresholds(c.thresholds, r.outcome.scores);
         r.failures.insert(r.failures.end(), missed.begin(), missed.end());
       }
@@ -151,4 +158,4 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
   return results;
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

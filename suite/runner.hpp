@@ -4,18 +4,29 @@
 #pragma once
 
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "cli/suite_case.hpp"
+#include "suite/case.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
+
+/// How the run of a case ended, before its thresholds were judged.
+enum class RunEnd {
+  kCompleted,  ///< the case returned its outcome
+  kFailed,     ///< it threw: bad data, a failed external command, no model (a user/data error)
+  /// It threw a std::logic_error that is not a std::invalid_argument: a bug in locoid, reported
+  /// as "internal error: ... (please report)"; `locoid suite` then exits with code 3.
+  kInternalError,
+};
 
 /// What one implementation made of one case.
 struct ImplementationResult {
   std::string implementation;
+  RunEnd end = RunEnd::kCompleted;
   CaseOutcome outcome;
   double seconds = 0;
   bool passed = false;
@@ -41,6 +52,11 @@ std::vector<const SuiteCase*> select_cases(const std::vector<SuiteCase>& cases,
 std::vector<std::string> check_thresholds(std::span<const Threshold> thresholds,
                                           const std::map<std::string, double>& scores);
 
+/// The project's error contract (README, "Exit codes"): std::invalid_argument is bad input; any
+/// other std::logic_error is a bug in locoid (an internal error); every other exception is a
+/// failure of the data, the files or an external command.
+bool is_internal_error(const std::exception& e);
+
 /// Whether `implementation` runs `c` (reference-only cases run on "reference" alone).
 bool applies(const SuiteCase& c, const Implementation& implementation);
 
@@ -54,10 +70,11 @@ using SuiteProgress =
 std::string trim_log(const std::string& text, std::size_t limit = 4096);
 
 /// Runs every case for every implementation that applies. An exception inside a case fails
-/// that case for that implementation only. After all implementations ran a case, the
-/// compared_runs scores (markov_rel_diff_to_reference) are added, then the thresholds judged.
+/// that case for that implementation only (RunEnd says which kind of failure it was). After all
+/// implementations ran a case, the compared_runs scores (markov_rel_diff_to_reference) are added,
+/// then the thresholds judged.
 std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
                                   const SuiteProgress& progress);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

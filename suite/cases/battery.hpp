@@ -1,26 +1,34 @@
 /// @file
 /// The built-in battery of `locoid suite` (embedded defaults, fixed seeds): exactness on
 /// noise-free data, consistency under noise (sweeps over N and SNR), multi-dataset against
-/// concatenation, order selection, feedthrough off, the B/D and x0 method variants, the
+/// concatenation, feedthrough off, the B/D and x0 method variants, order selection, the
 /// stability methods, output-only oscillators and, when the data folder is there, DaISy's real
-/// records against SLICOT's published results.
+/// records against SLICOT's published results and the Bandai walks. One file per group
+/// (groups.hpp).
 #pragma once
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
-#include "cli/suite_case.hpp"
+#include "suite/case.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
-/// What the battery depends on besides its embedded defaults.
-struct CaseConfig {
+/// What a group says about its cases besides adding them, one line each (e.g. a real-data case
+/// left out because its files are absent). suite::run prints them as "locoid: note: ...".
+using Notes = std::vector<std::string>;
+
+/// The battery as the groups build it.
+struct Battery {
   /// The shared data folder (daisy/, mocap/); no real-data cases without it.
   std::optional<std::filesystem::path> data_dir;
+  std::vector<SuiteCase> cases;  ///< in the order the groups added them
+  Notes notes;                   ///< every group's notes, in the same order
 };
 
 /// Every built-in case, in a fixed order; the ones marked quick form `locoid suite --quick`.
-std::vector<SuiteCase> builtin_cases(const CaseConfig& config = {});
+Battery builtin_battery(const std::optional<std::filesystem::path>& data_dir = std::nullopt);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

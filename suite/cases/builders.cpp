@@ -1,4 +1,4 @@
-#include "cli/suite_case_builders.hpp"
+#include "suite/cases/builders.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <utility>
 
 #include "cli/option_values.hpp"
-#include "cli/score_json.hpp"
 #include "metrics/model_scores.hpp"
+#include "suite/results/score_json.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 /// All experiments laid end to end as one record (what a single-dataset method would be fed).
@@ -107,11 +107,12 @@ RunRecord run_variant(const Implementation& implementation,
   record.label = variant.label;
   record.order = result.order;
   record.block_rows = result.block_rows;
-  record.status = to_string(result.status);
+  record.status = result.status;
   record.message = result.message;
   record.singular_values = result.singular_values;
   record.seconds = result.seconds;
-  record.scores = scores_json(s, has_fit);
+  record.scores = s;
+  record.has_fit = has_fit;
   record.samples = common_length(experiments);
   if (truth) record.poles_true = poles(truth->A);
   record.poles_estimated = poles(result.model.A);
@@ -151,60 +152,55 @@ nlohmann::json system_json(std::uint64_t seed,
           {"feedthrough", system.feedthrough},
           {"experiments", spec.experiments},
           {"samples", {spec.samples_min, spec.samples_max}},
-          {"input", option_name(spec.input)},
+          {"input", cli::option_name(spec.input)},
           {"snr_db", number_or_null(spec.snr_db)}};  // null: no noise
 }
 
 nlohmann::json options_json(const IdentifyOptions& o) {
   return {{"order", o.order == 0 ? nlohmann::json("auto") : nlohmann::json(o.order)},
           {"block_rows", o.block_rows == 0 ? nlohmann::json("auto") : nlohmann::json(o.block_rows)},
-          {"order_rule", option_name(o.order_rule)},
+          {"order_rule", cli::option_name(o.order_rule)},
           {"feedthrough", o.feedthrough},
-          {"bd", option_name(o.bd)},
-          {"x0", option_name(o.x0)},
+          {"bd", cli::option_name(o.bd)},
+          {"x0", cli::option_name(o.x0)},
           {"remove_mean", o.remove_operating_point},
-          {"rfactor", option_name(o.rfactor)},
-          {"stability", option_name(o.stability)}};
+          {"rfactor", cli::option_name(o.rfactor)},
+          {"stability", cli::option_name(o.stability)}};
 }
 
-SuiteCase variants_case(std::string name,
-                        std::string group,
-                        std::string description,
-                        bool quick,
-                        std::uint64_t seed,
-                        const synthetic::SystemSpec& system,
-                        const synthetic::ExperimentSpec& spec,
-                        std::vector<Variant> variants,
-                        std::vector<Threshold> thresholds,
-                        std::vector<std::string> reported,
-                        DeriveScores derive) {
+SuiteCase variants_case(CaseSpec spec) {
   SuiteCase c;
-  c.name = std::move(name);
-  c.group = std::move(group);
-  c.description = std::move(description);
-  c.quick = quick;
-  c.parameters = system_json(seed, system, spec);
-  for (const Variant& v : variants) {
+  c.name = std::move(spec.name);
+  c.group = std::move(spec.group);
+  c.description = std::move(spec.description);
+  c.quick = spec.quick;
+  c.parameters = system_json(spec.seed, spec.system, spec.experiments);
+  for (const Variant& v : spec.variants) {
     nlohmann::json options = options_json(v.options);
     options["concatenate"] = v.concatenate;
     c.parameters["variants"][v.label.empty() ? "default" : v.label] = options;
     c.reference_only = c.reference_only || uses_reference_only_options(v.options);
   }
-  c.thresholds = std::move(thresholds);
-  if (!c.reference_only && std::isinf(spec.snr_db))
-    for (const Variant& v : variants)
+  c.thresholds = std::move(spec.thresholds);
+  if (!c.reference_only && std::isinf(spec.experiments.snr_db))
+    for (const Variant& v : spec.variants)
       if (!v.concatenate) {
         c.compared_runs.push_back(v.label);
         c.thresholds.push_back(
             at_most((v.label.empty() ? "" : v.label + ".") + "markov_rel_diff_to_reference",
                     kAgreementTolerance));
       }
-  c.reported = std::move(reported);
-  c.run = [seed, system, spec, variants, derive](const Implementation& implementation) {
-    const Problem problem = make_problem(seed, seed, system, spec);
+  c.reported = std::move(spec.reported);
+  c.run = [seed = spec.seed,
+           system = spec.system,
+           experiments = spec.experiments,
+           variants = std::move(spec.variants),
+           derive = std::move(spec.derive)](const Implementation& implementation) {
+    const Problem problem = make_problem(seed, seed, system, experiments);
     CaseOutcome outcome;
     for (const Variant& v : variants)
-      outcome.runs.push_back(run_variant(implementation, problem, v, spec.snr_db, outcome.scores));
+      outcome.runs.push_back(
+          run_variant(implementation, problem, v, experiments.snr_db, outcome.scores));
     if (derive) derive(outcome.scores);
     return outcome;
   };
@@ -240,4 +236,4 @@ double fitted_slope(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   return dx.dot(dy) / dx.squaredNorm();
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

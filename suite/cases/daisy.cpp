@@ -3,6 +3,8 @@
 // IB01CD's x0). Models are compared through what is similarity invariant: the singular values of
 // the MOESP block and the simulation fit from each implementation's own x0.
 
+#include "reference/io/daisy.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <optional>
@@ -10,12 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/suite_case_builders.hpp"
-#include "cli/suite_cases_groups.hpp"
 #include "metrics/model_scores.hpp"
-#include "reference/io/daisy.hpp"
+#include "suite/cases/builders.hpp"
+#include "suite/cases/groups.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
@@ -87,7 +88,7 @@ SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
                   " as in SLICOT's published deck: singular values and simulation fit against "
                   "SLICOT's published results";
   c.quick = r.quick;
-  Variant v{"", with_order(r.order), false};
+  Variant v{.options = with_order(r.order)};
   v.options.block_rows = r.block_rows;
   c.parameters = {{"file", table.string()},
                   {"published", (published_dir / r.published).string() + "_*.dia"},
@@ -131,8 +132,9 @@ SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
 
 }  // namespace
 
-void add_daisy_cases(std::vector<SuiteCase>& cases, const fs::path& data_dir) {
-  const fs::path daisy = data_dir / "daisy";
+Notes add_daisy_cases(Battery& battery) {
+  if (!battery.data_dir) return {};
+  const fs::path daisy = *battery.data_dir / "daisy";
   // CD player: the published singular values come from IB01AD's Cholesky path (ALG = C), which
   // squares cond(H) ~ 1e3: its small values carry errors ~ eps cond^2 sigma_1 / sigma_i, observed
   // up to 8e-8 against QR (tests/reference/ident/daisy_cd_player_test.cpp); 1e-6 keeps a margin
@@ -143,7 +145,8 @@ void add_daisy_cases(std::vector<SuiteCase>& cases, const fs::path& data_dir) {
       {"cd-player-arm", "CD_player_arm.dat", "CD_player_arm_dat", 0, 2, 2, 2, 15, 8, 1e-6, true},
       {"powerplant", "powerplant.dat", "powerplant_dat", 1, 5, 6, 3, 10, 8, 1e-9, false}};
   for (const DaisyRecord& r : records)
-    if (fs::exists(daisy / r.table)) cases.push_back(daisy_case(r, daisy));
+    if (fs::exists(daisy / r.table)) battery.cases.push_back(daisy_case(r, daisy));
+  return {};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

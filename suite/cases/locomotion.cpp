@@ -1,16 +1,18 @@
-#include "cli/suite_cases_locomotion.hpp"
+// The suite's locomotion cases (groups.hpp): learn, drive with a held-out pelvis, judge against
+// the baselines of `locoid eval` (metrics/capture_evaluation.hpp).
 
-#include <iostream>
 #include <numbers>
 #include <string>
 
-#include "cli/eval_command.hpp"
-#include "cli/suite_case_builders.hpp"
+#include "metrics/capture_evaluation.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/synthesis.hpp"
+#include "suite/cases/builders.hpp"
+#include "suite/cases/groups.hpp"
+#include "suite/results/score_json.hpp"
 #include "synthetic/walker.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,7 +34,9 @@ constexpr Curve kCurves[] = {{Chain::kRightLeg, 0, 0},
                              {Chain::kSpine, 0, 0}};
 
 // plots.locomotion for one evaluated capture (docs/results_schema.md).
-json locomotion_plot(const LocomotionModel& model, const Capture& capture, const json& eval) {
+json locomotion_plot(const LocomotionModel& model,
+                     const Capture& capture,
+                     const metrics::CaptureEvaluation& eval) {
   const Replay replay = replay_capture(model, capture);
   const GaitSignals& g = replay.signals;
   const Walk& walk = replay.walk;
@@ -69,18 +73,20 @@ json locomotion_plot(const LocomotionModel& model, const Capture& capture, const
     }
     frames.push_back(points);
   }
-  const auto foot = [&eval](const char* side) {
-    const json& m = eval["model"]["footskate"][side];
-    const json& c = eval["captured"]["footskate"][side];
-    return json{{"model", m["ratio"]},
-                {"captured", c["ratio"]},
-                {"model_speed_cm_s", m["contact_speed_cm_s"]},
-                {"captured_speed_cm_s", c["contact_speed_cm_s"]}};
+  const auto foot = [](const auto& m, const auto& c) {
+    return json{{"model", m.skate_ratio},
+                {"captured", c.skate_ratio},
+                {"model_speed_cm_s", number_or_null(m.contact_speed_cm_s)},
+                {"captured_speed_cm_s", number_or_null(c.contact_speed_cm_s)}};
   };
+  const auto& model_feet = eval.model.footskate;
+  const auto& captured_feet = eval.captured_footskate;
   return {{"frame_time_s", model.frame_time_s},
           {"capture", capture.name},
           {"joint_curves", curves},
-          {"footskate", {{"left", foot("left")}, {"right", foot("right")}}},
+          {"footskate",
+           {{"left", foot(model_feet.left, captured_feet.left)},
+            {"right", foot(model_feet.right, captured_feet.right)}}},
           {"stick_figure", {{"joint_names", names}, {"parents", parents}, {"frames", frames}}}};
 }
 
@@ -92,17 +98,16 @@ CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
   const auto add = [&outcome, &held_out](const std::string& name, double value) {
     outcome.scores[name] += value / static_cast<double>(held_out.size());
   };
-  json evaluations = json::array();
+  std::vector<metrics::CaptureEvaluation> evaluations;
   for (const Capture& c : held_out) {
-    const json e = evaluate_capture(model, c, {});
-    add("model_joint_angle_mean_deg", e["model"]["joint_angle_deg"]["mean"]);
-    add("model_joint_angle_p95_deg", e["model"]["joint_angle_deg"]["p95"]);
-    add("mean_pose_joint_angle_mean_deg", e["baseline_mean_pose"]["joint_angle_deg"]["mean"]);
-    add("nearest_trial_joint_angle_mean_deg",
-        e["baseline_nearest_trial"]["joint_angle_deg"]["mean"]);
-    add("model_position_error_mm", e["model"]["position_error_mm"]);
-    add("model_footskate_ratio", e["model"]["footskate"]["ratio"]);
-    add("captured_footskate_ratio", e["captured"]["footskate"]["ratio"]);
+    const metrics::CaptureEvaluation e = metrics::evaluate_capture(model, c, {});
+    add("model_joint_angle_mean_deg", e.model.joint_angle.all.mean_deg);
+    add("model_joint_angle_p95_deg", e.model.joint_angle.all.p95_deg);
+    add("mean_pose_joint_angle_mean_deg", e.baseline_mean_pose.joint_angle.all.mean_deg);
+    add("nearest_trial_joint_angle_mean_deg", e.baseline_nearest_trial.joint_angle.all.mean_deg);
+    add("model_position_error_mm", e.model.position_error_mm);
+    add("model_footskate_ratio", e.model.footskate.skate_ratio);
+    add("captured_footskate_ratio", e.captured_footskate.skate_ratio);
     evaluations.push_back(e);
   }
   outcome.scores["model_over_mean_pose"] = outcome.scores["model_joint_angle_mean_deg"] /
@@ -182,15 +187,16 @@ SuiteCase bandai_case(const fs::path& dir) {
 
 }  // namespace
 
-std::vector<SuiteCase> locomotion_cases(const std::optional<fs::path>& data_dir) {
-  std::vector<SuiteCase> cases = {procedural_case()};
-  const fs::path dir = data_dir ? *data_dir / "mocap" / "bandai_namco_dataset2" : fs::path();
-  if (data_dir && fs::exists(dir / "dataset-2_walk_normal_008.bvh"))
-    cases.push_back(bandai_case(dir));
-  else
-    std::cerr << "locoid: note: locomotion/bandai left out: no Bandai walks under "
-              << (data_dir ? dir.string() : std::string("(no --data folder)")) << "\n";
-  return cases;
+Notes add_locomotion_cases(Battery& battery) {
+  battery.cases.push_back(procedural_case());
+  const std::optional<fs::path>& data = battery.data_dir;
+  const fs::path dir = data ? *data / "mocap" / "bandai_namco_dataset2" : fs::path();
+  if (data && fs::exists(dir / "dataset-2_walk_normal_008.bvh")) {
+    battery.cases.push_back(bandai_case(dir));
+    return {};
+  }
+  return {"locomotion/bandai left out: no Bandai walks under " +
+          (data ? dir.string() : std::string("(no --data folder)"))};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,5 +1,5 @@
 // Noise sweeps over the SNR at fixed N (the sweep over N is the consistency case in
-// suite_cases.cpp): with white output noise of standard deviation sigma, PO-MOESP's error is
+// consistency.cpp): with white output noise of standard deviation sigma, PO-MOESP's error is
 // O(sigma / sqrt(N)), so log10(error) falls by 1/20 per dB of SNR.
 
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cli/suite_case_builders.hpp"
-#include "cli/suite_cases_groups.hpp"
+#include "suite/cases/builders.hpp"
+#include "suite/cases/groups.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 SuiteCase snr_sweep_case(std::string name,
@@ -46,10 +46,9 @@ SuiteCase snr_sweep_case(std::string name,
             seed * 1000003u + static_cast<std::uint64_t>(snrs[i]) * 16u + static_cast<unsigned>(r);
         const Problem problem = make_problem(
             seed, data_seed, system, experiment_spec(experiments, samples, samples, snrs[i]));
-        const Variant v{
-            "snr=" + std::to_string(static_cast<int>(snrs[i])) + " rep=" + std::to_string(r),
-            with_order(system.n),
-            false};
+        const Variant v{.label = "snr=" + std::to_string(static_cast<int>(snrs[i])) +
+                                 " rep=" + std::to_string(r),
+                        .options = with_order(system.n)};
         std::map<std::string, double> run_scores;
         outcome.runs.push_back(run_variant(implementation, problem, v, snrs[i], run_scores));
         sum_log += std::log10(run_scores[v.label + ".markov_rel_error"]);
@@ -69,11 +68,12 @@ SuiteCase snr_sweep_case(std::string name,
 
 }  // namespace
 
-void add_snr_sweep_cases(std::vector<SuiteCase>& cases) {
-  cases.push_back(
+Notes add_noise_cases(Battery& battery) {
+  battery.cases.push_back(
       snr_sweep_case("noise/snr-sweep-n4-m2-p3", true, 71, system_spec(4, 2, 3), 3, 1000));
-  cases.push_back(
+  battery.cases.push_back(
       snr_sweep_case("noise/snr-sweep-n8-m2-p6", false, 72, system_spec(8, 2, 6), 5, 2000));
+  return {};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/score_json.hpp"
-#include "cli/suite_case_builders.hpp"
-#include "cli/suite_cases_groups.hpp"
+#include "suite/cases/builders.hpp"
+#include "suite/cases/groups.hpp"
+#include "suite/results/score_json.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 struct Oscillator {
@@ -46,7 +46,7 @@ SuiteCase oscillator_case(const Oscillator& o, std::uint64_t seed) {
                   {"experiments", o.experiments},
                   {"samples", o.samples},
                   {"snr_db", number_or_null(o.snr_db)}};
-  const Variant variant{"", exact ? IdentifyOptions{} : with_order(n), false};
+  const Variant variant{.options = exact ? IdentifyOptions{} : with_order(n)};
   c.parameters["variants"]["default"] = options_json(variant.options);
   if (exact)
     // Rounding error only; eigenvalues of a well-separated spectrum move by ~eps cond(V).
@@ -74,14 +74,15 @@ SuiteCase oscillator_case(const Oscillator& o, std::uint64_t seed) {
 
 }  // namespace
 
-void add_output_only_cases(std::vector<SuiteCase>& cases) {
+Notes add_output_only_cases(Battery& battery) {
   const std::vector<double> w = {0.15, 0.6, 1.4}, r = {0.999, 1.0, 0.997};
   const Oscillator oscillators[] = {
       {"three-modes-exact", w, r, 2, 2, 1000, kNoNoise, true},
       {"three-modes-snr20", w, r, 3, 3, 1000, 20, false},
       {"zig-zag-snr20", {0.4, 1.2}, {1.0, 0.998}, 2, 4, 600, 20, false}};
   std::uint64_t seed = 81;
-  for (const Oscillator& o : oscillators) cases.push_back(oscillator_case(o, seed++));
+  for (const Oscillator& o : oscillators) battery.cases.push_back(oscillator_case(o, seed++));
+  return {};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

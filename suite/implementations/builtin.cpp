@@ -1,8 +1,8 @@
-#include "cli/builtin_implementations.hpp"
+#include "suite/implementations/builtin.hpp"
 
 #include "peers/slicot/slicot_identify.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 Implementation reference_implementation() {
   Implementation i;
@@ -22,4 +22,4 @@ Implementation slicot_implementation() {
   return i;
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -3,9 +3,9 @@
 /// (SLICOT's IB01AD/IB01BD/IB01CD, peers/slicot).
 #pragma once
 
-#include "cli/suite_case.hpp"
+#include "suite/case.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 Implementation reference_implementation();
 
@@ -14,4 +14,4 @@ Implementation reference_implementation();
 /// records that case as failed for `slicot`).
 Implementation slicot_implementation();
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,4 +1,4 @@
-#include "cli/external_implementation.hpp"
+#include "suite/implementations/external.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/subprocess.hpp"
 #include "reference/io/hdf5_files.hpp"
+#include "suite/implementations/subprocess.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
@@ -195,4 +195,4 @@ Implementation external_implementation(const ImplementationSpec& spec, double ti
   return i;
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "cli/suite_case.hpp"
+#include "suite/case.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// The command of one identification: {dataset} and {model} become the shell-quoted paths,
 /// {order} the order asked for (0: the implementation chooses), {block_rows} the block rows s
@@ -35,4 +35,4 @@ ImplementationSpec parse_implementation_spec(const std::string& text);
 /// the commands' stdout and stderr since the last call.
 Implementation external_implementation(const ImplementationSpec& spec, double timeout_seconds);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,4 +1,4 @@
-#include "cli/subprocess.hpp"
+#include "suite/implementations/subprocess.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -115,4 +115,4 @@ std::string shell_quote(const std::string& text) {
   return quoted + "'";
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

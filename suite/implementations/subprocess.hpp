@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// How a command ended.
 struct CommandOutcome {
@@ -35,4 +35,4 @@ std::string describe(const CommandOutcome& outcome, double timeout_seconds);
 /// with spaces, quotes, $ or ; safe to paste into a command.
 std::string shell_quote(const std::string& text);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

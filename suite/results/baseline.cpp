@@ -1,4 +1,4 @@
-#include "cli/baseline.hpp"
+#include "suite/results/baseline.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 bool contains(const std::string& text, const char* part) {
@@ -194,4 +194,4 @@ nlohmann::json BaselineComparison::to_json() const {
             {"other_absolute", kOtherAbsolute}}}};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// How a score is compared, chosen from its name (the part after the last '.').
 enum class MetricKind {
@@ -57,4 +57,4 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
                                          const nlohmann::json& current,
                                          const std::string& file);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,4 +1,4 @@
-#include "cli/results_json.hpp"
+#include "suite/results/results_json.hpp"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <ctime>
 #include <thread>
 
-#include "cli/score_json.hpp"
+#include "suite/results/score_json.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 nlohmann::json optional_bound(const std::optional<double>& bound) {
@@ -49,11 +49,11 @@ nlohmann::json run_json(const RunRecord& run) {
   nlohmann::json out = {{"label", run.label},
                         {"order", run.order},
                         {"block_rows", run.block_rows},
-                        {"status", run.status},
+                        {"status", to_string(run.status)},
                         {"message", run.message},
                         {"singular_values", vector_json(run.singular_values)},
                         {"stage_seconds", stage_json(run.seconds)},
-                        {"scores", run.scores}};
+                        {"scores", scores_json(run.scores, run.has_fit)}};
   if (run.samples) out["samples"] = *run.samples;
   if (run.snr_db) out["snr_db"] = number_or_null(*run.snr_db);  // null: noise-free
   if (run.poles_true.size() > 0) out["poles_true"] = poles_json(run.poles_true);
@@ -150,4 +150,4 @@ nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteR
           {"cases", cases}};
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

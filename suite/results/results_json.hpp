@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/suite_runner.hpp"
+#include "suite/runner.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 inline constexpr int kResultsSchemaVersion = 2;
 
@@ -28,4 +28,4 @@ nlohmann::json machine_json();
 
 nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteRunInfo& info);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,8 +1,8 @@
-#include "cli/score_json.hpp"
+#include "suite/results/score_json.hpp"
 
 #include <cmath>
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 nlohmann::json number_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
@@ -34,4 +34,4 @@ nlohmann::json scores_json(const metrics::ModelScores& scores, bool has_fit) {
   return j;
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -9,7 +9,7 @@
 
 #include "metrics/model_scores.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// The number, or null when it is NaN or Inf.
 nlohmann::json number_or_null(double value);
@@ -23,4 +23,4 @@ nlohmann::json vector_json(const Eigen::Ref<const Eigen::VectorXd>& values);
 /// per-channel fit_percent, vaf_percent (null when `fit` is empty: no x0 to simulate from).
 nlohmann::json scores_json(const metrics::ModelScores& scores, bool has_fit);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

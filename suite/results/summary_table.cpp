@@ -1,11 +1,11 @@
-#include "cli/summary_table.hpp"
+#include "suite/results/summary_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 /// Short but readable: 3.1e-14, 0.062, 99.98, 13.
@@ -72,4 +72,4 @@ std::string summary_table(const std::vector<CaseResult>& results, double seconds
   return out.str();
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "cli/suite_runner.hpp"
+#include "suite/runner.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 
 /// One row per case and implementation: name, implementation, pass/FAIL, seconds, and each
 /// judged score with its bound; failures are explained on the row below. Ends with a total line.
 std::string summary_table(const std::vector<CaseResult>& results, double seconds);
 
-}  // namespace locoid::cli
+}  // namespace locoid::suite

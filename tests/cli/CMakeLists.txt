@@ -1,8 +1,8 @@
-# tests/cli: unit tests of the command's pieces (gtest) and end-to-end runs of the `locoid`
-# executable (shell scripts; h5py via Debian's /usr/bin/python3).
-add_executable(cli_tests option_values_test.cpp suite_runner_test.cpp baseline_test.cpp
-  external_implementation_test.cpp)
-target_link_libraries(cli_tests PRIVATE locoid_cli GTest::gtest_main locoid_warnings)
+# tests/cli: unit tests of the command's option parsing (gtest) and end-to-end runs of the
+# `locoid` executable (shell scripts; h5py via Debian's /usr/bin/python3). The suite engine's
+# unit tests are in tests/suite.
+add_executable(cli_tests option_values_test.cpp)
+target_link_libraries(cli_tests PRIVATE locoid_cli_common GTest::gtest_main locoid_warnings)
 gtest_discover_tests(cli_tests)
 
 foreach(script acceptance malformed_inputs h5py_roundtrip external_impl locomotion_cli suite_baseline)

@@ -1,8 +1,8 @@
-#include "cli/baseline.hpp"
+#include "suite/results/baseline.hpp"
 
 #include <gtest/gtest.h>
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 nlohmann::json results_with(const nlohmann::json& scores, bool passed = true) {
@@ -74,4 +74,4 @@ TEST(CompareWithBaseline, MissingScoresAndNewFailuresRegressNewCasesAreNotes) {
 }
 
 }  // namespace
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,12 +1,12 @@
-#include "cli/external_implementation.hpp"
+#include "suite/implementations/external.hpp"
 
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "cli/subprocess.hpp"
+#include "suite/implementations/subprocess.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 TEST(ShellQuote, SurvivesQuotesSpacesAndDollars) {
@@ -53,4 +53,4 @@ TEST(RunShellCommand, ReportsExitStatusSignalsAndTimeouts) {
 }
 
 }  // namespace
-}  // namespace locoid::cli
+}  // namespace locoid::suite

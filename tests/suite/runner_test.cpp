@@ -1,4 +1,4 @@
-#include "cli/suite_runner.hpp"
+#include "suite/runner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,11 +7,11 @@
 #include <set>
 #include <stdexcept>
 
-#include "cli/builtin_implementations.hpp"
-#include "cli/results_json.hpp"
-#include "cli/suite_cases.hpp"
+#include "suite/cases/battery.hpp"
+#include "suite/implementations/builtin.hpp"
+#include "suite/results/results_json.hpp"
 
-namespace locoid::cli {
+namespace locoid::suite {
 namespace {
 
 TEST(CheckThresholds, JudgesBoundsMissingAndNanScores) {
@@ -29,8 +29,8 @@ TEST(CheckThresholds, JudgesBoundsMissingAndNanScores) {
   EXPECT_NE(failures[2].find("NaN"), std::string::npos) << failures[2];
 }
 
-TEST(BuiltinCases, HaveUniqueNamesThresholdsAndAQuickSubset) {
-  const std::vector<SuiteCase> cases = builtin_cases();
+TEST(BuiltinBattery, HasUniqueNamesThresholdsAndAQuickSubset) {
+  const std::vector<SuiteCase> cases = builtin_battery().cases;
   std::set<std::string> names;
   std::size_t quick = 0;
   for (const SuiteCase& c : cases) {
@@ -44,8 +44,22 @@ TEST(BuiltinCases, HaveUniqueNamesThresholdsAndAQuickSubset) {
   EXPECT_LT(quick, cases.size());
 }
 
+// Without a data folder the real-data groups add nothing; the locomotion group says so in a note
+// (printed by suite::run), and no group prints anything itself.
+TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
+  testing::internal::CaptureStderr();
+  const Battery battery = builtin_battery(std::nullopt);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  for (const SuiteCase& c : battery.cases) {
+    EXPECT_NE(c.group, "daisy") << c.name;
+    EXPECT_NE(c.name, "locomotion/bandai");
+  }
+  ASSERT_EQ(battery.notes.size(), 1u);
+  EXPECT_EQ(battery.notes[0].rfind("locomotion/bandai left out", 0), 0u) << battery.notes[0];
+}
+
 TEST(SelectCases, FiltersByQuickAndGlob) {
-  const std::vector<SuiteCase> cases = builtin_cases();
+  const std::vector<SuiteCase> cases = builtin_battery().cases;
   for (const SuiteCase* c : select_cases(cases, false, "exactness/*"))
     EXPECT_EQ(c->group, "exactness");
   for (const SuiteCase* c : select_cases(cases, true, "")) EXPECT_TRUE(c->quick);
@@ -78,7 +92,9 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
   EXPECT_EQ(calls, 1u);
   EXPECT_FALSE(results[0].passed);
   ASSERT_EQ(results[0].implementations.size(), 1u);
-  EXPECT_NE(results[0].implementations[0].message.find("no data"), std::string::npos);
+  EXPECT_EQ(results[0].implementations[0].end, RunEnd::kFailed);
+  EXPECT_NE(results[0].implementations[0].message.find("the run failed: no data"),
+            std::string::npos);
 
   const nlohmann::json j = results_json(results, {false, "", 0.0, {}, "", 60, nullptr});
   EXPECT_EQ(j["schema_version"], kResultsSchemaVersion);
@@ -87,10 +103,41 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
   EXPECT_TRUE(j["machine"].contains("hostname"));
 }
 
+TEST(IsInternalError, IsALogicErrorThatIsNotBadInput) {
+  EXPECT_TRUE(is_internal_error(std::logic_error("bug")));
+  EXPECT_TRUE(is_internal_error(std::out_of_range("index")));
+  EXPECT_FALSE(is_internal_error(std::invalid_argument("bad input")));
+  EXPECT_FALSE(is_internal_error(std::runtime_error("bad file")));
+}
+
+// Our own bug (std::logic_error) inside an implementation's run is not the data's fault: the
+// run ends as an internal error and says so.
+TEST(RunSuite, RecordsALogicErrorAsAnInternalError) {
+  SuiteCase c;
+  c.name = "fake/bug";
+  c.group = "fake";
+  c.thresholds = {{"x", std::nullopt, 1.0}};
+  c.run = [](const Implementation&) -> CaseOutcome {
+    throw std::logic_error("r_factor: unresolved strategy (bug in locoid)");
+  };
+  Implementation any;
+  any.name = "any";
+  const SuiteCase* selected[] = {&c};
+  const Implementation implementations[] = {any};
+  const std::vector<CaseResult> results = run_suite(selected, implementations, {});
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_EQ(results[0].implementations.size(), 1u);
+  const ImplementationResult& r = results[0].implementations[0];
+  EXPECT_EQ(r.end, RunEnd::kInternalError);
+  EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.message,
+            "internal error: r_factor: unresolved strategy (bug in locoid) (please report)");
+}
+
 // A reference-only case runs on the reference alone, and results.json says so; a noise-free
 // case compares every other implementation's model with the reference's.
 TEST(RunSuite, SkipsReferenceOnlyCasesAndScoresAgreementWithTheReference) {
-  const std::vector<SuiteCase> cases = builtin_cases();
+  const std::vector<SuiteCase> cases = builtin_battery().cases;
   const std::vector<const SuiteCase*> exact = select_cases(cases, false, "exactness/n4-m2-p3");
   const std::vector<const SuiteCase*> eq11 = select_cases(cases, false, "bd-method/exact");
   ASSERT_EQ(exact.size(), 1u);
@@ -124,6 +171,7 @@ TEST(RunSuite, SkipsReferenceOnlyCasesAndScoresAgreementWithTheReference) {
   EXPECT_EQ(run["poles_true"].size(), 4u);
   EXPECT_EQ(run["poles_estimated"].size(), 4u);
   EXPECT_EQ(run["poles_true"][0].size(), 2u);  // [re, im]
+  EXPECT_EQ(run["status"], "success");         // RunRecord::status, an IdentifyStatus, by to_string
 }
 
 TEST(TrimLog, KeepsBothEndsAndSaysHowMuchWasCut) {
@@ -137,4 +185,4 @@ TEST(TrimLog, KeepsBothEndsAndSaysHowMuchWasCut) {
 }
 
 }  // namespace
-}  // namespace locoid::cli
+}  // namespace locoid::suite

@@ -1,0 +1,42 @@
+# locoid_suite: the validation suite (docs/suite.md) that `locoid suite` runs. case.hpp is the
+# vocabulary, runner.* judges the cases, run.* is one whole run (options in, verdict out);
+# cases/ holds the battery (one file per group), implementations/ what can be run, results/
+# what is written (results.json, baselines, the summary table).
+add_library(locoid_suite STATIC
+  runner.cpp
+  run.cpp
+  report_renderer.cpp
+  implementations/builtin.cpp
+  implementations/external.cpp
+  implementations/subprocess.cpp
+  cases/battery.cpp
+  cases/builders.cpp
+  cases/exactness.cpp
+  cases/consistency.cpp
+  cases/noise.cpp
+  cases/multi_dataset.cpp
+  cases/feedthrough.cpp
+  cases/bd_method.cpp
+  cases/x0_method.cpp
+  cases/order_selection.cpp
+  cases/stability.cpp
+  cases/output_only.cpp
+  cases/daisy.cpp
+  cases/locomotion.cpp
+  results/baseline.cpp
+  results/results_json.cpp
+  results/score_json.cpp
+  results/summary_table.cpp
+)
+add_library(locoid::suite ALIAS locoid_suite)
+target_include_directories(locoid_suite PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(locoid_suite PUBLIC cxx_std_20)
+# The report renderer (reports/render_report.py) and the default data folder (../shared/data)
+# are found beside the source tree the binary was built from.
+target_compile_definitions(locoid_suite PRIVATE LOCOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# locoid_cli_common: the option spellings (options_json) and the atomic text write, which live in
+# cli/ until they move to the reference.
+target_link_libraries(locoid_suite
+  PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io locoid::skeleton locoid::slicot
+         locoid::rotation locoid::locomotion nlohmann_json::nlohmann_json locoid_cli_common
+  PRIVATE locoid_warnings)
