@@ -11,18 +11,19 @@
 
 namespace locoid::suite {
 
-/// The suite's settings, one field per flag of `locoid suite`.
+/// The suite's settings, one field per flag of `locoid suite` (every field has a default, so that
+/// `{.cases = "exactness/*", .list = true}` names only what differs).
 struct SuiteOptions {
-  std::string output = "reports/out";  ///< the directory for results.json and index.html
-  std::string cases;                   ///< glob on the case names; empty: every case
-  std::vector<std::string> impls;      ///< external implementations, NAME=COMMAND each
-  std::string data;  ///< the real data folder; empty: ../shared/data beside the sources if there
-  bool no_data = false;       ///< no real-data cases, whatever `data` says
-  std::string baseline;       ///< a results.json to compare every score with; empty: none
-  std::string save_baseline;  ///< also write this run as a baseline there; empty: not
-  double impl_timeout = 60;   ///< seconds per identification of an external implementation
-  bool quick = false;         ///< only the cases marked quick
-  bool list = false;          ///< print the selected cases and stop
+  std::string output = "reports/out";   ///< the directory for results.json and index.html
+  std::string cases = {};               ///< glob on the case names; empty: every case
+  std::vector<std::string> impls = {};  ///< external implementations, NAME=COMMAND each
+  std::string data = {};  ///< real data folder; empty: ../shared/data beside the sources, if there
+  bool no_data = false;   ///< no real-data cases, whatever `data` says
+  std::string baseline = {};       ///< a results.json to compare every score with; empty: none
+  std::string save_baseline = {};  ///< also write this run as a baseline there; empty: not
+  double impl_timeout = 60;        ///< seconds per identification of an external implementation
+  bool quick = false;              ///< only the cases marked quick
+  bool list = false;               ///< print the selected cases and stop
 };
 
 /// How a run ended; `locoid suite` exits with 0, 1 and 3 for them.
