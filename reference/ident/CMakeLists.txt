@@ -14,6 +14,7 @@ add_library(locoid_ident
   lapack.cpp
   least_squares.cpp
   order_selection.cpp
+  order_validation.cpp
   output_gram.cpp
   output_regressor.cpp
   r_factor.cpp

@@ -11,6 +11,7 @@
 #include "reference/ident/lapack.hpp"
 #include "reference/ident/least_squares.hpp"
 #include "reference/ident/order_selection.hpp"
+#include "reference/ident/order_validation.hpp"
 #include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
@@ -180,6 +181,17 @@ Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::
 IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options) {
   detail::Stopwatch total, clock;
   detail::check_experiments(experiments);
+  if (options.order == 0 && options.order_rule == OrderRule::kValidation) {
+    // The order from held-out fits; then one identification of that order on all the data.
+    const OrderValidation validation = validate_orders(experiments, options);
+    IdentifyOptions chosen = options;
+    chosen.order = validation.order;
+    chosen.block_rows = validation.block_rows;
+    IdentifyResult result = identify(experiments, chosen);
+    result.validation_fit = validation.fit;
+    result.seconds.total = total.lap();
+    return result;
+  }
   const Eigen::Index s =
       options.block_rows > 0 ? options.block_rows : block_rows_default(experiments, options.order);
   if (options.block_rows < 0)
@@ -315,6 +327,8 @@ const char* to_string(OrderRule rule) {
       return "noise_floor";
     case OrderRule::kLargestGap:
       return "largest_gap";
+    case OrderRule::kValidation:
+      return "validation";
   }
   return "unknown";
 }

@@ -18,6 +18,7 @@ namespace locoid {
 enum class OrderRule {
   kNoiseFloor,  ///< default: numerical rank on exact data, else Gavish-Donoho threshold
   kLargestGap,  ///< SLICOT's rule (IB01AD with TOL < 0): the largest gap in log10(sigma)
+  kValidation,  ///< simulation fit on held-out data (order_validation.hpp)
 };
 
 /// How B and D are estimated once A and C are known.
@@ -86,6 +87,9 @@ struct IdentifyResult {
   StabilityReport stability;  ///< method, solver, status, iterations, rho and fit before/after
   IdentifyStatus status = IdentifyStatus::kSuccess;
   std::string message;  ///< why, whenever status != kSuccess
+  /// With OrderRule::kValidation and order 0: the held-out fit in percent of each order n (entry
+  /// n - 1; order_validation.hpp); empty otherwise.
+  Eigen::VectorXd validation_fit;
 };
 
 /// Identifies one model from all experiments (u: m x N_j, y: p x N_j).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace locoid {
@@ -77,6 +78,8 @@ Eigen::Index choose_order(const Eigen::Ref<const Eigen::VectorXd>& sigma,
       n = exact_rank(sigma);
       if (n == 0) n = bulk_edge(sigma, gavish_donoho_threshold(sigma, rows, cols));
       break;
+    case OrderRule::kValidation:
+      throw std::logic_error("choose_order: the validation rule needs the data (identify runs it)");
   }
   return std::clamp<Eigen::Index>(n, 1, max_order);
 }

@@ -23,6 +23,7 @@ namespace locoid {
 ///     stretches the bulk above tau, which the jump test tolerates and the bare threshold does not.
 ///     The median must lie in the bulk, so the rule needs n < min(rows, cols) / 2.
 /// kLargestGap: SLICOT IB01AD with TOL < 0: n = argmax_i log10(sigma_i / sigma_{i+1}).
+/// kValidation is not a rule on sigma (order_validation.hpp): std::logic_error.
 Eigen::Index choose_order(const Eigen::Ref<const Eigen::VectorXd>& sigma,
                           Eigen::Index rows,
                           Eigen::Index cols,
