@@ -15,6 +15,7 @@ namespace {
 struct Fold {
   std::vector<Experiment> train;
   Experiment held_out;
+  std::string name;  ///< which split, for messages
 };
 
 // Leave one experiment out; a single record is split at two thirds (the last third held out).
@@ -24,11 +25,12 @@ std::vector<Fold> make_folds(std::span<const Experiment> experiments) {
     const Experiment& e = experiments.front();
     const Eigen::Index train = 2 * e.samples() / 3;
     folds.push_back({{{e.u.leftCols(train), e.y.leftCols(train)}},
-                     {e.u.rightCols(e.samples() - train), e.y.rightCols(e.samples() - train)}});
+                     {e.u.rightCols(e.samples() - train), e.y.rightCols(e.samples() - train)},
+                     "the first two thirds of the record"});
     return folds;
   }
   for (std::size_t k = 0; k < experiments.size(); ++k) {
-    Fold fold{{}, experiments[k]};
+    Fold fold{{}, experiments[k], "all experiments but " + std::to_string(k)};
     for (std::size_t j = 0; j < experiments.size(); ++j)
       if (j != k) fold.train.push_back(experiments[j]);
     folds.push_back(std::move(fold));
@@ -67,6 +69,16 @@ double held_out_fit(const IdentifyResult& identified, const Experiment& held_out
   return std::isfinite(fit) ? fit : -std::numeric_limits<double>::infinity();
 }
 
+// identify on a fold's training part; a data error names the split it happened on.
+IdentifyResult identify_fold(const Fold& fold, const IdentifyOptions& options) {
+  try {
+    return identify(fold.train, options);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("order validation, training part of " + fold.name + ": " +
+                                e.what());
+  }
+}
+
 // The largest s all training splits allow, or the one asked for.
 Eigen::Index common_block_rows(const std::vector<Fold>& folds, const IdentifyOptions& options) {
   if (options.block_rows > 0) return options.block_rows;
@@ -98,7 +110,7 @@ OrderValidation validate_orders(std::span<const Experiment> experiments,
     candidate.order = n;
     double sum = 0;
     for (const Fold& fold : folds)
-      sum += held_out_fit(identify(fold.train, candidate), fold.held_out);
+      sum += held_out_fit(identify_fold(fold, candidate), fold.held_out);
     out.fit(n - 1) = sum / static_cast<double>(folds.size());
   }
   const double best = out.fit.maxCoeff();
