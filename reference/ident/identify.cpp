@@ -96,17 +96,7 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
     if (joint) {
       bd = input_matrices_joint(A, C, experiments, options.feedthrough, options.threads);
     } else {
-      // Eq. (11) needs U_n-perp, the complement of Gamma_s's column space: the full left
-      // singular basis of L32 (the default path computes only the leading n vectors).
-      const Eigen::Index yf = 2 * s * m + s * p;
-      const detail::LeftSvd full = detail::left_svd(L.block(yf, s * m, s * p, s * (m + p)));
-      bd = input_matrices_eq11(A,
-                               C,
-                               full.U.rightCols(s * p - n),
-                               L.topLeftCorner(s * m, s * m),
-                               L.block(yf, 0, s * p, s * m),
-                               s,
-                               options.feedthrough);
+      bd = input_matrices_eq11(A, C, L, s, options.feedthrough);
     }
     out.B = std::move(bd.B);
     out.D = std::move(bd.D);

@@ -23,7 +23,7 @@ enum class OrderRule {
 /// How B and D are estimated once A and C are known.
 enum class BdMethod {
   kJointLeastSquares,  ///< default: y_j = C A^t x0_j + conv(C A^k B, u_j) + D u_j over all j
-  kEq11,               ///< the paper's eq. (11): least squares on L31 L11^{-1} and U_n-perp
+  kEq11,  ///< the paper's eq. (11): U_n-perp^T [L31 L32 L41] = U_n-perp^T H [L21 L22 L11]
 };
 
 /// How each experiment's initial state is estimated.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -144,39 +145,60 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
 
 InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& U2,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& L11,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& L31,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& L,
                                   Eigen::Index s,
                                   bool feedthrough) {
-  const Eigen::Index n = A.rows(), p = C.rows(), m = L11.rows() / s, r = U2.cols();
-  // Xi = U2^T L31 L11^{-1}, via L11^T Xi^T = (U2^T L31)^T (L11 lower triangular).
-  const Eigen::MatrixXd U2tL31 = U2.transpose() * L31;
-  const Eigen::MatrixXd Xi =
-      L11.transpose().triangularView<Eigen::Upper>().solve(U2tL31.transpose()).transpose();
-  // CA[k] = C A^k for k = 0..s-2.
-  std::vector<Eigen::MatrixXd> CA(static_cast<std::size_t>(std::max<Eigen::Index>(s - 1, 0)));
-  if (s > 1) CA[0] = C;
-  for (Eigen::Index k = 1; k + 1 < s; ++k)
+  const Eigen::Index n = A.rows(), p = C.rows(), m = L.rows() / (2 * s) - p;
+  const Eigen::Index sm = s * m, sp = s * p, yp = 2 * sm, yf = 2 * sm + sp, r = sp - n;
+  // CA[k] = C A^k for k = 0..s-1: the model's Gamma_s, whose complement is U2, and H_s's blocks.
+  std::vector<Eigen::MatrixXd> CA(static_cast<std::size_t>(s));
+  CA[0] = C;
+  for (Eigen::Index k = 1; k < s; ++k)
     CA[static_cast<std::size_t>(k)] = CA[static_cast<std::size_t>(k - 1)] * A;
+  Eigen::MatrixXd Gamma(sp, n);
+  for (Eigen::Index k = 0; k < s; ++k) Gamma.middleRows(k * p, p) = CA[static_cast<std::size_t>(k)];
+  // U2 spans the complement of this (A, C)'s Gamma_s, so that U2^T Gamma_s X = 0 holds exactly for
+  // the model being completed. The SVD's U_n (Gamma_s before the shift-invariance fit) leaves part
+  // of the state term in the equation on noisy data (CD player: 58.8 % fit against 66.8 %).
+  const Eigen::MatrixXd U2 =
+      Eigen::MatrixXd(Eigen::HouseholderQR<Eigen::MatrixXd>(Gamma).householderQ()).rightCols(r);
+  // G = [L31 L32 L41], W = [L21 L22 L11] (row blocks U_f, U_p, Y_p, Y_f of sizes sm, sm, sp,
+  // sp): Y_p on every input direction, Y_f on U_f's, where U2^T removes the state term and the
+  // noise is uncorrelated with the inputs (Verhaegen 1994, PO-MOESP).
+  Eigen::MatrixXd G(sp, 3 * sm), W(sm, 3 * sm);
+  G << L.block(yp, 0, sp, 2 * sm), L.block(yf, 0, sp, sm);
+  W << L.block(sm, 0, sm, 2 * sm), L.topLeftCorner(sm, sm);
+  // W^T = Qw T (thin QR): ||U2^T G - U2^T H W||_F^2 = ||U2^T G Qw - U2^T H T^T||_F^2 + a term
+  // without H, so the least squares shrinks from 3sm to sm columns.
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(W.transpose());
+  const Eigen::MatrixXd Qw = qr.householderQ() * Eigen::MatrixXd::Identity(3 * sm, sm);
+  const Eigen::MatrixXd rhs = U2.transpose() * G * Qw;  // r x sm
+  const Eigen::MatrixXd Tt = qr.matrixQR().topRows(sm).triangularView<Eigen::Upper>().transpose();
 
-  const Eigen::Index unknowns = (feedthrough ? p : 0) + n;  // rows of [D; B]
-  Eigen::MatrixXd M(s * r, unknowns), rhs(s * r, m);
+  // U2^T H = [N_0 Theta, ..., N_{s-1} Theta] with Theta = [D; B] and
+  // N_i = [M_i, sum_{k>i} M_k C A^{k-i-1}], M_k = U2^T(:, kp:(k+1)p) (H is block-lower-triangular
+  // Toeplitz in D, CB, CAB, ...). Then vec(U2^T H T^T) = sum_i (T^T_i^T kron N_i) vec(Theta),
+  // T^T_i = rows im..(i+1)m of T^T: one linear least squares in vec(Theta).
+  const Eigen::Index q = (feedthrough ? p : 0) + n;  // rows of Theta
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(r * sm, q * m), Ni(r, q);
   for (Eigen::Index i = 0; i < s; ++i) {
-    auto rows = M.middleRows(i * r, r);
-    if (feedthrough) rows.leftCols(p) = U2.middleRows(i * p, p).transpose();
-    auto b_cols = rows.rightCols(n);
+    if (feedthrough) Ni.leftCols(p) = U2.middleRows(i * p, p).transpose();
+    auto b_cols = Ni.rightCols(n);
     b_cols.setZero();
     for (Eigen::Index k = i + 1; k < s; ++k)
       b_cols.noalias() +=
           U2.middleRows(k * p, p).transpose() * CA[static_cast<std::size_t>(k - i - 1)];
-    rhs.middleRows(i * r, r) = Xi.middleCols(i * m, m);
+    for (Eigen::Index c = 0; c < sm; ++c)
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (const double w = Tt(i * m + j, c); w != 0) X.block(c * r, j * q, r, q) += w * Ni;
   }
-  const detail::LeastSquares ls = detail::solve_least_squares(M, rhs);
+  const detail::LeastSquares ls =
+      detail::solve_least_squares(X, Eigen::Map<const Eigen::VectorXd>(rhs.data(), rhs.size()));
+  const Eigen::Map<const Eigen::MatrixXd> theta(ls.solution.data(), q, m);
   InputMatrices out;
   out.condition_bd = ls.condition;
-  out.D = feedthrough ? Eigen::MatrixXd(ls.solution.topRows(p)) : Eigen::MatrixXd::Zero(p, m);
-  out.B = ls.solution.bottomRows(n);
+  out.D = feedthrough ? Eigen::MatrixXd(theta.topRows(p)) : Eigen::MatrixXd::Zero(p, m);
+  out.B = theta.bottomRows(n);
   return out;
 }
 

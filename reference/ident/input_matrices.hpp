@@ -29,16 +29,15 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    bool feedthrough,
                                    int threads = 1);
 
-/// The paper's eq. (11) (Verhaegen's MOESP B/D step): with U2 the orthogonal complement of
-/// Gamma_s's column space (s p x (s p - n)) and L11, L31 blocks of the R factor,
-///   U2^T L31 L11^{-1} = U2^T H_s,  H_s the block-Toeplitz matrix of D, CB, CAB, ...
-/// Block column i of that equation reads M_i D + sum_{k>i} M_k C A^{k-i-1} B = Xi_i with
-/// M_k = U2^T(:, kp:(k+1)p): linear in [D; B], solved by least squares. x0 is left empty.
+/// The paper's eq. (11) (Suleiman et al., after Verhaegen's PO-MOESP): with L the R factor (row
+/// and column blocks U_f, U_p, Y_p, Y_f of sizes sm, sm, sp, sp; L_ij block i, j) and U2 an
+/// orthonormal basis of the complement of Gamma_s = [C; CA; ...; CA^{s-1}] (s p x (s p - n)),
+///   U2^T [L31 L32 L41] = U2^T H_s [L21 L22 L11],  H_s the block-Toeplitz matrix of D, CB, CAB...
+/// H_s is linear in [D; B]; the equation is solved for [D; B] by least squares (Frobenius norm of
+/// the residual). D = 0 if !feedthrough. x0 is left empty.
 InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& U2,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& L11,
-                                  const Eigen::Ref<const Eigen::MatrixXd>& L31,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& L,
                                   Eigen::Index s,
                                   bool feedthrough);
 

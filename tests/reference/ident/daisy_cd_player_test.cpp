@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "metrics/model_scores.hpp"
 #include "reference/ident/identify.hpp"
@@ -72,6 +74,27 @@ TEST_F(DaisyCdPlayer, FitOfOrderEightIsWithinOnePointOfSlicots) {
   RecordProperty("fit_slicot", std::to_string(theirs.fit_percent_mean));
   EXPECT_GT(ours.fit_percent_mean, theirs.fit_percent_mean - 1.0)
       << "ours " << ours.fit_percent_mean << " slicot " << theirs.fit_percent_mean;
+}
+
+// The paper's eq. (11) with all three column blocks on real data (n = 8, s = 15 as in SLICOT's
+// deck). The bar is 60 %: an independent implementation of the full eq. (11) fits 67 %,
+// the joint least squares 75.5 % (measured here: 66.8 % and 75.5 %). The U_f block alone solved
+// through L11^{-1}, which `--bd eq11` used to be, fitted -38 000 %.
+TEST_F(DaisyCdPlayer, FullEq11FitsAtLeastSixtyPercent) {
+  const std::vector<Experiment> data{experiment_};
+  IdentifyOptions options;
+  options.block_rows = 15;
+  options.order = 8;
+  options.stability = StabilityMethod::kNone;
+  std::map<BdMethod, double> fit;
+  for (BdMethod bd : {BdMethod::kJointLeastSquares, BdMethod::kEq11}) {
+    options.bd = bd;
+    const IdentifyResult r = identify(data, options);
+    fit[bd] = metrics::simulation_fit(r.model, data, r.x0).fit_percent_mean;
+    RecordProperty(std::string("fit_") + to_string(bd), std::to_string(fit[bd]));
+  }
+  EXPECT_GE(fit[BdMethod::kEq11], 60.0)
+      << "joint least squares: " << fit[BdMethod::kJointLeastSquares];
 }
 
 }  // namespace

@@ -19,16 +19,21 @@ constexpr double kExactTolerance = 1e-10;
 using Shape = std::tuple<int, int, int>;  // n, m, p
 class IdentifyExactTest : public ::testing::TestWithParam<Shape> {};
 
+// Both B/D methods: the joint least squares and the paper's eq. (11) are exact on exact data.
 TEST_P(IdentifyExactTest, RecoversMarkovParametersAndFrequencyResponse) {
   const auto [n, m, p] = GetParam();
   const testing::Case c = testing::make_case(7 + n * 100 + m * 10 + p, n, m, p, 4, 300 + 20 * n);
-  IdentifyOptions options;
-  options.order = n;
-  options.block_rows = std::max(2 * n, n + 2);
-  const IdentifyResult r = identify(c.data.experiments, options);
-  ASSERT_EQ(r.status, IdentifyStatus::kSuccess) << r.message;
-  EXPECT_LT(metrics::markov_rel_error(c.truth, r.model), kExactTolerance);
-  EXPECT_LT(metrics::hinf_rel_error(c.truth, r.model), kExactTolerance);
+  for (BdMethod bd : {BdMethod::kJointLeastSquares, BdMethod::kEq11}) {
+    IdentifyOptions options;
+    options.order = n;
+    options.block_rows = std::max(2 * n, n + 2);
+    options.bd = bd;
+    const IdentifyResult r = identify(c.data.experiments, options);
+    ASSERT_EQ(r.status, IdentifyStatus::kSuccess) << to_string(bd) << ": " << r.message;
+    EXPECT_LT(metrics::markov_rel_error(c.truth, r.model), kExactTolerance) << to_string(bd);
+    EXPECT_LT(metrics::hinf_rel_error(c.truth, r.model), kExactTolerance) << to_string(bd);
+    EXPECT_EQ(r.x0.size(), c.data.experiments.size()) << to_string(bd);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes,
@@ -49,18 +54,6 @@ TEST(IdentifyExact, AutomaticOrderFindsTheTrueOrderOnExactData) {
   const IdentifyResult r = identify(c.data.experiments, options);
   EXPECT_EQ(r.order, 6);
   EXPECT_LT(metrics::markov_rel_error(c.truth, r.model), kExactTolerance);
-}
-
-TEST(IdentifyExact, Eq11GivesTheSameModelAsJointLeastSquares) {
-  const testing::Case c = testing::make_case(12, 5, 2, 4);
-  IdentifyOptions options;
-  options.order = 5;
-  options.block_rows = 10;
-  options.bd = BdMethod::kEq11;
-  const IdentifyResult r = identify(c.data.experiments, options);
-  ASSERT_EQ(r.status, IdentifyStatus::kSuccess) << r.message;
-  EXPECT_LT(metrics::markov_rel_error(c.truth, r.model), kExactTolerance);
-  ASSERT_EQ(r.x0.size(), c.data.experiments.size());
 }
 
 TEST(IdentifyExact, NoFeedthroughFixesDToZero) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "metrics/model_scores.hpp"
@@ -114,6 +116,26 @@ TEST(IdentifyConsistency, MarkovErrorFallsLikeInverseSquareRootOfN) {
   const double slope = sxy / sxx;
   EXPECT_GT(slope, -0.8);
   EXPECT_LT(slope, -0.3);
+}
+
+// Eq. (11) and the joint least squares complete the same A, C with B, D: the joint least squares
+// is the output-error optimum, eq. (11) an instrumental-variable estimate from the R factor
+// (inputs as instruments). Both are consistent, so their Markov errors are of one size: measured
+// ratios 0.97-1.84 over these four draws at 30 dB; 2.5 leaves a margin for other BLAS builds.
+TEST(IdentifyNoise, Eq11IsCloseToJointLeastSquares) {
+  double worst_ratio = 0;
+  for (std::uint64_t seed : {51, 52, 53, 54}) {
+    const testing::Case c = testing::make_case(seed, 4, 2, 3, 4, 1000, 30);
+    IdentifyOptions options = fixed(4, 8);
+    const double ls =
+        metrics::markov_rel_error(c.truth, identify(c.data.experiments, options).model);
+    options.bd = BdMethod::kEq11;
+    const double eq11 =
+        metrics::markov_rel_error(c.truth, identify(c.data.experiments, options).model);
+    worst_ratio = std::max(worst_ratio, eq11 / ls);
+  }
+  RecordProperty("worst_markov_ratio_eq11_to_ls", std::to_string(worst_ratio));
+  EXPECT_LT(worst_ratio, 2.5);
 }
 
 // n = 15, (m, p) = (3, 12) at 10, 20 and 30 dB. At high SNR every mode stands above the noise bulk;
