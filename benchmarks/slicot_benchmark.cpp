@@ -15,8 +15,9 @@
 namespace locoid::bench {
 namespace {
 
-using slicot::slicot_moesp;
+using slicot::slicot_ib01;
 using slicot::SlicotAlgorithm;
+using slicot::SlicotMethod;
 using slicot::SlicotResult;
 
 void add_slicot_counters(benchmark::State& state, double rfactor, double system, double x0) {
@@ -31,7 +32,7 @@ void BM_slicot(benchmark::State& state, double snr_db, SlicotAlgorithm algorithm
   double rfactor = 0, system = 0, x0 = 0;
   const double rss = reset_peak_rss();
   for (auto _ : state) {
-    const SlicotResult result = slicot_moesp(data, 10, 20, algorithm);
+    const SlicotResult result = slicot_ib01(data, 10, 20, algorithm, SlicotMethod::kMoesp);
     rfactor += result.rfactor_seconds;
     system += result.system_seconds;
     x0 += result.x0_seconds;
@@ -52,7 +53,8 @@ void BM_slicot_workload(benchmark::State& state, SlicotAlgorithm algorithm) {
   int failures = 0;
   for (auto _ : state) {
     for (const WorkloadModel& model : models) {
-      const SlicotResult result = slicot_moesp(model.experiments, model.n, 2 * model.n, algorithm);
+      const SlicotResult result =
+          slicot_ib01(model.experiments, model.n, 2 * model.n, algorithm, SlicotMethod::kMoesp);
       rfactor += result.rfactor_seconds;
       system += result.system_seconds;
       x0 += result.x0_seconds;

@@ -17,7 +17,8 @@ Implementation slicot_implementation() {
   Implementation i;
   i.name = "slicot";
   i.identify = [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
-    return slicot::slicot_identify(experiments, options.order, options.block_rows);
+    return slicot::slicot_identify(
+        experiments, options.order, options.block_rows, slicot::SlicotMethod::kCombined);
   };
   return i;
 }

@@ -138,22 +138,52 @@ std::string failure(const char* routine, int info) {
   return std::string(routine) + " returned INFO = " + std::to_string(info);
 }
 
+// IB01BD's minimum LDWORK for JOB = A, JOBCK = N as its code checks it (the 5.0 docs' formulas
+// differ from the code for some METH/JOBCK pairs: notes/SLICOT.md 3). LDUNN = (l s - l) n.
+int ib01bd_min_workspace(SlicotMethod method, int n, int m, int l, int s) {
+  const bool moesp = method == SlicotMethod::kMoesp, n4sid = method == SlicotMethod::kN4sid;
+  const int ls = l * s, ms = m * s, ldunn = (ls - l) * n, nn = n * n, npl = n + l;
+  const int id = n4sid ? n : 0;
+  int minwrk = ldunn + 4 * n;
+  if (!n4sid) minwrk = std::max({minwrk, 2 * ldunn + 2 * n, ldunn + nn + 7 * n});  // A and C
+  int iaw = 0;
+  if (m > 0 || !moesp) {
+    minwrk = std::max(minwrk, 2 * ldunn + nn + id + 7 * n);
+    if (moesp)
+      minwrk = std::max(
+          {minwrk, ldunn + n + 6 * ms, ldunn + n + std::max(l + ms, ls + std::max(3 * ls, m))});
+  } else if (!n4sid) {
+    iaw = n + nn;
+  }
+  if (!moesp) {  // N4SID's B, D (and A, C for METH = N) keep an l s x n block in front
+    minwrk = std::max({minwrk,
+                       ldunn + iaw + 2 * n + std::max(5 * n, ls + 2 * ms + l),
+                       id + 4 * (ms + n),
+                       id + ms + n + npl});
+    if (m > 0)
+      minwrk = std::max(minwrk, ms * npl * (m * npl + 1) + std::max(npl * npl, 4 * m * npl + 1));
+    minwrk += ls * n;
+  }
+  return minwrk;
+}
+
 }  // namespace
 
-SlicotResult slicot_moesp(std::span<const Experiment> experiments,
-                          Eigen::Index n_in,
-                          Eigen::Index s_in,
-                          SlicotAlgorithm algorithm) {
-  if (experiments.empty()) throw std::invalid_argument("slicot_moesp: no experiments");
+SlicotResult slicot_ib01(std::span<const Experiment> experiments,
+                         Eigen::Index n_in,
+                         Eigen::Index s_in,
+                         SlicotAlgorithm algorithm,
+                         SlicotMethod method) {
+  if (experiments.empty()) throw std::invalid_argument("slicot_ib01: no experiments");
   if (!(s_in >= 2 && n_in >= 0 && n_in < s_in))
     throw std::invalid_argument(
-        "slicot_moesp: expected s >= 2 and 0 <= n < s, got n = " + std::to_string(n_in) +
+        "slicot_ib01: expected s >= 2 and 0 <= n < s, got n = " + std::to_string(n_in) +
         ", s = " + std::to_string(s_in) + " (hint: IB01BD needs more block rows than states)");
   for (std::size_t j = 0; j < experiments.size(); ++j)
     if (experiments[j].u.rows() != experiments.front().u.rows() ||
         experiments[j].y.rows() != experiments.front().y.rows() ||
         experiments[j].u.cols() != experiments[j].y.cols())
-      throw std::invalid_argument("slicot_moesp: experiment " + std::to_string(j) + " has u " +
+      throw std::invalid_argument("slicot_ib01: experiment " + std::to_string(j) + " has u " +
                                   std::to_string(experiments[j].u.rows()) + " x " +
                                   std::to_string(experiments[j].u.cols()) + " and y " +
                                   std::to_string(experiments[j].y.rows()) + " x " +
@@ -181,6 +211,11 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
   // TOL = -1: with the order left to IB01AD it takes the largest log10 gap (notes/SLICOT.md 7).
   const double rcond = 0, tol = 0, tol_order = n_in == 0 ? -1.0 : 0.0;
   const char alg = algorithm == SlicotAlgorithm::kQr ? 'Q' : 'C';
+  // IB01AD's METH and JOBD for IB01BD's METH: JOBD = M keeps R_1c, R_2c for MOESP's B and D; the
+  // combined method takes B and D from the N4SID blocks, which JOBD = N leaves in R.
+  const char meth_a = method == SlicotMethod::kN4sid ? 'N' : 'M';
+  const char jobd = method == SlicotMethod::kMoesp ? 'M' : 'N';
+  const char meth_b = *to_string(method);
   int n_estimated = 0, iwarn = 0, info = 0;
   const std::size_t count = experiments.size();
   for (std::size_t j = 0; j < count; ++j) {
@@ -188,9 +223,9 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
     const Eigen::MatrixXd U = samples_by_channels(experiments[j].u);
     const Eigen::MatrixXd Y = experiments[j].y.transpose();
     const int nsmp = to_int(Y.rows()), ldu = to_int(U.rows()), ldy = nsmp;
-    ib01ad_("M",
+    ib01ad_(&meth_a,
             &alg,
-            "M",
+            &jobd,
             &batch,
             "N",
             "N",
@@ -238,14 +273,10 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
     return out;
   }
 
-  // IB01BD, METH = M, JOB = A, JOBCK = N (the documented LDWORK is right without covariances).
-  const int lsl = l * s - l, nsmpl = to_int(total);
-  int ldw1 = std::max(2 * lsl * n + 2 * n, lsl * n + n * n + 7 * n);
-  if (m > 0)
-    ldw1 = std::max({2 * lsl * n + n * n + 7 * n,
-                     lsl * n + n + 6 * m * s,
-                     lsl * n + n + std::max(l + m * s, l * s + std::max(3 * l * s, m))});
-  int ldwork_b = 2 * ldw1 + 64 * nr;  // "should be larger" for good performance
+  // IB01BD, JOB = A, JOBCK = N: twice the minimum and 64 NR more ("should be larger" for good
+  // performance).
+  const int nsmpl = to_int(total);
+  int ldwork_b = 2 * ib01bd_min_workspace(method, n, m, l, s) + 64 * nr;
   std::vector<double> dwork_b(static_cast<std::size_t>(ldwork_b));
   std::vector<int> iwork_b(static_cast<std::size_t>(std::max({l * s, m * s + n, m * (n + l)}) + n));
   int bwork = 0, one = 1;
@@ -253,7 +284,7 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
   Eigen::MatrixXd A(n, n), C(l, n), B = Eigen::MatrixXd::Zero(n, std::max(m, 1)),
                                     D = Eigen::MatrixXd::Zero(l, std::max(m, 1));
   const int lda = n, ldc = l, ldb = n, ldd = l;
-  ib01bd_("M",
+  ib01bd_(&meth_b,
           "A",
           "N",
           &s,
@@ -355,6 +386,18 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
 
 const char* to_string(SlicotAlgorithm algorithm) {
   return algorithm == SlicotAlgorithm::kQr ? "Q" : "C";
+}
+
+const char* to_string(SlicotMethod method) {
+  switch (method) {
+    case SlicotMethod::kCombined:
+      return "C";
+    case SlicotMethod::kMoesp:
+      return "M";
+    case SlicotMethod::kN4sid:
+      return "N";
+  }
+  return "?";
 }
 
 }  // namespace locoid::slicot

@@ -1,7 +1,7 @@
 /// @file
-/// SLICOT's multi-experiment MOESP (Debian libslicot 5.0, Fortran, no header): IB01AD (R factor,
-/// METH = M, JOBD = M, sequential BATCH = F/I/L, CONCT = N) + IB01BD (METH = M, JOB = A,
-/// JOBCK = N: A, B, C, D) + IB01CD (JOBX0 = X, COMUSE = U: one x0 per experiment).
+/// SLICOT's multi-experiment subspace identification (Debian libslicot 5.0, Fortran, no header):
+/// IB01AD (R factor, sequential BATCH = F/I/L, CONCT = N) + IB01BD (JOB = A, JOBCK = N: A, B, C,
+/// D) + IB01CD (JOBX0 = X, COMUSE = U: one x0 per experiment), with the METH pair of SlicotMethod.
 /// The benchmarks time it beside locoid; the suite's built-in `slicot` implementation
 /// (slicot_identify.hpp) scores it beside the reference. No fallback from ALG = C to ALG = Q.
 /// See /work/shared/notes/SLICOT.md for the facts behind the calling sequence and workspaces.
@@ -21,6 +21,16 @@ namespace locoid::slicot {
 /// correlation matrix; fails with INFO = 1 on exact multi-experiment data).
 enum class SlicotAlgorithm { kQr, kCholesky };
 
+/// Which subspace method: the METH arguments of IB01AD and IB01BD.
+enum class SlicotMethod {
+  kCombined,  ///< IB01AD METH = M, JOBD = N; IB01BD METH = C (A, C by MOESP; B, D by N4SID):
+              ///< SLICOT's published DaISy runs (TIB01BD.f forces IB01AD's METH = M, JOBD = N;
+              ///< IB01AD METH = N, as octave's moen4 calls it, gives the same model on the CD
+              ///< player: equal fit to 6 digits, 7.5e-9 Markov difference to the published one)
+  kMoesp,     ///< IB01AD METH = M, JOBD = M; IB01BD METH = M (B, D from R_1c, R_2c)
+  kN4sid,     ///< IB01AD METH = N; IB01BD METH = N
+};
+
 /// info when n = 0 was asked and IB01AD's estimate is not in 0 < n < s.
 inline constexpr int kUnusableOrder = 1000;
 
@@ -36,17 +46,20 @@ struct SlicotResult {
   bool ok() const { return info == 0; }
 };
 
-/// SLICOT's MOESP of order n with s block rows over all experiments (u: m x N_j, y: p x N_j;
-/// m = 0 allowed). n = 0 takes IB01AD's own estimate with TOL = -1 (the largest gap in the
-/// log10 singular values: SLICOT's rule, OrderRule::kLargestGap in the reference).
-/// Never throws on a SLICOT failure: info/message say what happened (an illegal argument comes
-/// back as info < 0 through this file's own xerbla_). Throws std::invalid_argument on an empty
-/// span, experiments that disagree in m or p, s < 2, or n >= s.
-SlicotResult slicot_moesp(std::span<const Experiment> experiments,
-                          Eigen::Index n,
-                          Eigen::Index s,
-                          SlicotAlgorithm algorithm);
+/// SLICOT's identification by `method` of order n with s block rows over all experiments
+/// (u: m x N_j, y: p x N_j; m = 0 allowed). n = 0 takes IB01AD's own estimate with TOL = -1 (the
+/// largest gap in the log10 singular values: SLICOT's rule, OrderRule::kLargestGap in the
+/// reference). Never throws on a SLICOT failure: info/message say what happened (an illegal
+/// argument comes back as info < 0 through this file's own xerbla_). Throws std::invalid_argument
+/// on an empty span, experiments that disagree in m or p, s < 2, or n >= s.
+SlicotResult slicot_ib01(std::span<const Experiment> experiments,
+                         Eigen::Index n,
+                         Eigen::Index s,
+                         SlicotAlgorithm algorithm,
+                         SlicotMethod method);
 
 const char* to_string(SlicotAlgorithm algorithm);
+/// "C", "M" or "N": IB01BD's METH.
+const char* to_string(SlicotMethod method);
 
 }  // namespace locoid::slicot

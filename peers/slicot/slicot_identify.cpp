@@ -3,18 +3,18 @@
 #include <stdexcept>
 #include <string>
 
-#include "peers/slicot/slicot_ib01.hpp"
-
 namespace locoid::slicot {
 
 IdentifyResult slicot_identify(std::span<const Experiment> experiments,
                                Eigen::Index order,
-                               Eigen::Index block_rows) {
+                               Eigen::Index block_rows,
+                               SlicotMethod method) {
   if (experiments.empty()) throw std::invalid_argument("slicot: no experiments");
   const Eigen::Index s = block_rows > 0 ? block_rows : block_rows_default(experiments, order);
-  const SlicotResult r = slicot_moesp(experiments, order, s, SlicotAlgorithm::kQr);
+  const SlicotResult r = slicot_ib01(experiments, order, s, SlicotAlgorithm::kQr, method);
   if (!r.ok())
-    throw std::runtime_error("SLICOT failed (n = " + std::to_string(order) +
+    throw std::runtime_error(std::string("SLICOT (IB01BD METH = ") + to_string(method) +
+                             ") failed (n = " + std::to_string(order) +
                              ", s = " + std::to_string(s) + "): " + r.message);
   IdentifyResult result;
   result.model = r.model;

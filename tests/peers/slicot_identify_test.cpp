@@ -5,9 +5,10 @@
 #include <filesystem>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 
 #include "metrics/model_scores.hpp"
-#include "reference/ident/initial_state.hpp"
 #include "reference/io/daisy.hpp"
 #include "synthetic/random_system.hpp"
 
@@ -38,16 +39,24 @@ Exact exact_problem(std::uint64_t seed, Eigen::Index n, Eigen::Index m, Eigen::I
 // margin that conditioning (cond(T) = 10, poles up to 0.95) may take on other machines.
 constexpr double kAgreement = 1e-8;
 
-class SlicotAgreesWithReference
-    : public ::testing::TestWithParam<std::tuple<Eigen::Index, Eigen::Index, Eigen::Index>> {};
+using slicot::SlicotMethod;
+// SLICOT's published settings (IB01BD METH = C): the suite's `slicot`.
+constexpr SlicotMethod kPublished = SlicotMethod::kCombined;
+constexpr SlicotMethod kMethods[] = {
+    SlicotMethod::kCombined, SlicotMethod::kMoesp, SlicotMethod::kN4sid};
+
+using Shape = std::tuple<Eigen::Index, Eigen::Index, Eigen::Index>;  // n, m, p
+class SlicotAgreesWithReference : public ::testing::TestWithParam<std::tuple<Shape, SlicotMethod>> {
+};
 
 TEST_P(SlicotAgreesWithReference, OnNoiseFreeData) {
-  const auto [n, m, p] = GetParam();
+  const auto [shape, method] = GetParam();
+  const auto [n, m, p] = shape;
   const Exact e = exact_problem(100 + static_cast<std::uint64_t>(n * 100 + m * 10 + p), n, m, p);
   IdentifyOptions options;
   options.order = n;
   const IdentifyResult ours = identify(e.experiments, options);
-  const IdentifyResult theirs = slicot::slicot_identify(e.experiments, n, 0);
+  const IdentifyResult theirs = slicot::slicot_identify(e.experiments, n, 0, method);
   EXPECT_EQ(theirs.order, n);
   EXPECT_EQ(theirs.block_rows, ours.block_rows);
   EXPECT_LT(metrics::markov_rel_error(ours.model, theirs.model), kAgreement);
@@ -56,7 +65,9 @@ TEST_P(SlicotAgreesWithReference, OnNoiseFreeData) {
   ASSERT_EQ(theirs.x0.size(), e.experiments.size());
   EXPECT_GT(metrics::simulation_fit(theirs.model, e.experiments, theirs.x0).fit_percent_min,
             99.9999);
-  // The singular values of the same R factor (same s) agree, relative to the largest.
+  // The singular values of the same R factor (same s) agree, relative to the largest (for
+  // METH = N too: SLICOT's N4SID weighting makes its oblique projection's singular values those
+  // of the MOESP block).
   ASSERT_EQ(theirs.singular_values.size(), ours.singular_values.size());
   EXPECT_LT((theirs.singular_values - ours.singular_values).cwiseAbs().maxCoeff(),
             1e-10 * ours.singular_values(0));
@@ -64,16 +75,17 @@ TEST_P(SlicotAgreesWithReference, OnNoiseFreeData) {
 
 INSTANTIATE_TEST_SUITE_P(Shapes,
                          SlicotAgreesWithReference,
-                         ::testing::Values(std::make_tuple(1, 1, 1),
-                                           std::make_tuple(4, 2, 3),
-                                           std::make_tuple(6, 1, 1),
-                                           std::make_tuple(3, 4, 1),
-                                           std::make_tuple(8, 2, 2),
-                                           std::make_tuple(10, 3, 24)));
+                         ::testing::Combine(::testing::Values(Shape{1, 1, 1},
+                                                              Shape{4, 2, 3},
+                                                              Shape{6, 1, 1},
+                                                              Shape{3, 4, 1},
+                                                              Shape{8, 2, 2},
+                                                              Shape{10, 3, 24}),
+                                            ::testing::ValuesIn(kMethods)));
 
 TEST(SlicotIdentify, EstimatesTheOrderOfExactDataByTheLargestGap) {
   const Exact e = exact_problem(7, 5, 2, 3);
-  const IdentifyResult theirs = slicot::slicot_identify(e.experiments, 0, 12);
+  const IdentifyResult theirs = slicot::slicot_identify(e.experiments, 0, 12, kPublished);
   EXPECT_EQ(theirs.order, 5);
   EXPECT_LT(metrics::markov_rel_error(e.truth, theirs.model), kAgreement);
 }
@@ -85,19 +97,22 @@ TEST(SlicotIdentify, OutputOnlyRecords) {
   spec.samples_min = spec.samples_max = 800;
   const synthetic::SyntheticData data =
       synthetic::sinusoid_experiments(rng, {0.3, 1.1}, {1.0, 0.998}, 2, spec);
-  const IdentifyResult theirs = slicot::slicot_identify(data.experiments, 4, 8);
-  // Eigenvalues on or next to the unit circle, well separated: rounding error only.
-  EXPECT_LT(metrics::eig_match_error(data.truth, theirs.model), 1e-8);
-  ASSERT_EQ(theirs.x0.size(), 2u);
-  EXPECT_GT(metrics::simulation_fit(theirs.model, data.experiments, theirs.x0).fit_percent_min,
-            99.9999);
+  for (SlicotMethod method : kMethods) {
+    const IdentifyResult theirs = slicot::slicot_identify(data.experiments, 4, 8, method);
+    // Eigenvalues on or next to the unit circle, well separated: rounding error only.
+    EXPECT_LT(metrics::eig_match_error(data.truth, theirs.model), 1e-8) << to_string(method);
+    ASSERT_EQ(theirs.x0.size(), 2u);
+    EXPECT_GT(metrics::simulation_fit(theirs.model, data.experiments, theirs.x0).fit_percent_min,
+              99.9999)
+        << to_string(method);
+  }
 }
 
 TEST(SlicotIdentify, FailuresThrowWithAClearMessageInsteadOfStopping) {
   const Exact e = exact_problem(9, 4, 2, 3);
   // n >= s is rejected before SLICOT is called.
   try {
-    slicot::slicot_identify(e.experiments, 6, 5);
+    slicot::slicot_identify(e.experiments, 6, 5, kPublished);
     FAIL() << "n >= s was accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("0 <= n < s"), std::string::npos) << error.what();
@@ -108,7 +123,7 @@ TEST(SlicotIdentify, FailuresThrowWithAClearMessageInsteadOfStopping) {
   short_records[1].u.conservativeResize(Eigen::NoChange, 20);
   short_records[1].y.conservativeResize(Eigen::NoChange, 20);
   try {
-    slicot::slicot_identify(short_records, 4, 20);
+    slicot::slicot_identify(short_records, 4, 20, kPublished);
     FAIL() << "a record of 20 samples with s = 20 was accepted";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("IB01AD returned INFO = -"), std::string::npos)
@@ -116,31 +131,55 @@ TEST(SlicotIdentify, FailuresThrowWithAClearMessageInsteadOfStopping) {
   }
 }
 
-// The CD player arm: SLICOT's singular values on the same data as the published deck (s = 15);
-// with ALG = Q here against the published ALG = C, agreement is limited by the Cholesky path's
-// squared condition number (tests/reference/ident/daisy_cd_player_test.cpp: up to 8e-8).
-TEST(SlicotIdentify, DaisyCdPlayerSingularValuesMatchThePublishedOnes) {
-  const std::filesystem::path data = LOCOID_DATA_DIR "/daisy";
-  if (!std::filesystem::exists(data / "CD_player_arm.dat"))
-    GTEST_SKIP() << "DaISy data not found under " << data << " (tests/CMakeLists.txt)";
-  const Eigen::MatrixXd table = io::read_numeric_table(data / "CD_player_arm.dat");
-  const std::vector<Experiment> record{
-      {table.leftCols(2).transpose(), table.rightCols(2).transpose()}};
-  const IdentifyResult theirs = slicot::slicot_identify(record, 8, 15);
-  const Eigen::VectorXd published = io::read_diary_matrix(
-      data / "reference_results/slicot_ib01_octave-forge/CD_player_arm_dat_order.dia", "sval");
+class SlicotCdPlayer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(kData / "CD_player_arm.dat"))
+      GTEST_SKIP() << "DaISy data not found under " << kData << " (tests/CMakeLists.txt)";
+    const Eigen::MatrixXd table = io::read_numeric_table(kData / "CD_player_arm.dat");
+    record_ = {{table.leftCols(2).transpose(), table.rightCols(2).transpose()}};
+  }
+  const std::filesystem::path kData = LOCOID_DATA_DIR "/daisy";
+  const std::filesystem::path kPublishedDir = kData / "reference_results/slicot_ib01_octave-forge";
+  std::vector<Experiment> record_;
+};
+
+// SLICOT's singular values on the same data as the published deck (s = 15); with ALG = Q here
+// against the published ALG = C, agreement is limited by the Cholesky path's squared condition
+// number (tests/reference/ident/daisy_cd_player_test.cpp: up to 8e-8).
+TEST_F(SlicotCdPlayer, SingularValuesMatchThePublishedOnes) {
+  const IdentifyResult theirs = slicot::slicot_identify(record_, 8, 15, kPublished);
+  const Eigen::VectorXd published =
+      io::read_diary_matrix(kPublishedDir / "CD_player_arm_dat_order.dia", "sval");
   ASSERT_EQ(theirs.singular_values.size(), published.size());
   EXPECT_LT((theirs.singular_values - published).cwiseQuotient(published).cwiseAbs().maxCoeff(),
             1e-6);
-  // Measured, not judged here (the suite's daisy/cd-player-arm case judges the fit): the
-  // simulation fit of SLICOT's METH = M model is far below the reference's 75 %, and is the
-  // same with IB01CD's x0 and with least-squares x0, so it comes from IB01BD's B and D.
-  const double fit_ib01cd_x0 =
-      metrics::simulation_fit(theirs.model, record, theirs.x0).fit_percent_mean;
-  const std::vector<Eigen::VectorXd> ls_x0{initial_state_least_squares(theirs.model, record[0]).x0};
-  const double fit_ls_x0 = metrics::simulation_fit(theirs.model, record, ls_x0).fit_percent_mean;
-  RecordProperty("fit_ib01cd_x0", std::to_string(fit_ib01cd_x0));
-  RecordProperty("fit_least_squares_x0", std::to_string(fit_ls_x0));
+}
+
+// The published settings reproduce SLICOT's published model (sident.dia, x0 from findBD.dia),
+// compared through the project's simulation fit and the Markov parameters. ALG = Q against the
+// published ALG = C changes the singular values by up to 8e-8 relative: measured Markov
+// difference 7.5e-9 and equal fits to 6 digits; 1e-6 and 0.01 points leave margins and still
+// reject METH = M's B, D (Markov difference 33, fit -15 500 %).
+TEST_F(SlicotCdPlayer, PublishedSettingsReproduceThePublishedModel) {
+  const std::filesystem::path sident = kPublishedDir / "CD_player_arm_dat_sident.dia";
+  const StateSpaceModel published{io::read_diary_matrix(sident, "A"),
+                                  io::read_diary_matrix(sident, "B"),
+                                  io::read_diary_matrix(sident, "C"),
+                                  io::read_diary_matrix(sident, "D")};
+  const std::vector<Eigen::VectorXd> published_x0{
+      io::read_diary_matrix(kPublishedDir / "CD_player_arm_dat_findBD.dia", "x0")};
+  const double published_fit =
+      metrics::simulation_fit(published, record_, published_x0).fit_percent_mean;
+  RecordProperty("fit_published", std::to_string(published_fit));
+  for (SlicotMethod method : kMethods) {
+    const IdentifyResult theirs = slicot::slicot_identify(record_, 8, 15, method);
+    const double fit = metrics::simulation_fit(theirs.model, record_, theirs.x0).fit_percent_mean;
+    RecordProperty(std::string("fit_meth_") + to_string(method), std::to_string(fit));
+    if (method != kPublished) continue;
+    EXPECT_LT(metrics::markov_rel_error(published, theirs.model), 1e-6);
+    EXPECT_NEAR(fit, published_fit, 0.01);
+  }
 }
 
 }  // namespace
