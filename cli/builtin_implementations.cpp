@@ -3,6 +3,18 @@
 #include "peers/slicot/slicot_identify.hpp"
 
 namespace locoid::cli {
+namespace {
+
+Implementation slicot_implementation(const char* name, slicot::SlicotMethod method) {
+  Implementation i;
+  i.name = name;
+  i.identify = [method](std::span<const Experiment> experiments, const IdentifyOptions& options) {
+    return slicot::slicot_identify(experiments, options.order, options.block_rows, method);
+  };
+  return i;
+}
+
+}  // namespace
 
 Implementation reference_implementation() {
   Implementation i;
@@ -13,14 +25,10 @@ Implementation reference_implementation() {
   return i;
 }
 
-Implementation slicot_implementation() {
-  Implementation i;
-  i.name = "slicot";
-  i.identify = [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
-    return slicot::slicot_identify(
-        experiments, options.order, options.block_rows, slicot::SlicotMethod::kCombined);
-  };
-  return i;
+std::vector<Implementation> slicot_implementations() {
+  return {slicot_implementation("slicot", slicot::SlicotMethod::kCombined),
+          slicot_implementation("slicot-moesp", slicot::SlicotMethod::kMoesp),
+          slicot_implementation("slicot-n4sid", slicot::SlicotMethod::kN4sid)};
 }
 
 }  // namespace locoid::cli

@@ -61,7 +61,8 @@ std::optional<fs::path> data_dir(const SuiteOptions& o) {
 }
 
 std::vector<Implementation> implementations(const SuiteOptions& o) {
-  std::vector<Implementation> all = {reference_implementation(), slicot_implementation()};
+  std::vector<Implementation> all = {reference_implementation()};
+  for (Implementation& i : slicot_implementations()) all.push_back(std::move(i));
   for (const std::string& text : o.impls) {
     const ImplementationSpec spec = parse_implementation_spec(text);
     for (const Implementation& i : all)

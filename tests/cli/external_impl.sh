@@ -19,10 +19,10 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["schema_version"] >= 2
 names = [i["name"] for i in r["run"]["implementations"]]
-assert names == ["reference", "slicot", "mine"], names
+assert names == ["reference", "slicot", "slicot-moesp", "slicot-n4sid", "mine"], names
 for case in r["cases"]:
     impls = {i["implementation"]: i for i in case["implementations"]}
-    assert case["applies_to"] == ["reference", "slicot", "mine"], case["applies_to"]
+    assert case["applies_to"] == ["reference", "slicot", "slicot-moesp", "slicot-n4sid", "mine"], case["applies_to"]
     mine = impls["mine"]
     assert mine["passed"], (case["name"], mine["message"])
     # Scored exactly like the reference: Markov error to rounding, agreement with the reference.
