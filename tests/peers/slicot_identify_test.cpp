@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -73,6 +74,16 @@ TEST_P(SlicotAgreesWithReference, OnNoiseFreeData) {
             1e-10 * ours.singular_values(0));
 }
 
+std::string shape_and_method_name(
+    const ::testing::TestParamInfo<std::tuple<Shape, SlicotMethod>>& info) {
+  const auto [shape, method] = info.param;
+  const auto [n, m, p] = shape;
+  // A stream, not operator+: GCC 12's -Wrestrict misfires on this std::string concatenation.
+  std::ostringstream name;
+  name << 'n' << n << "_m" << m << "_p" << p << "_meth_" << to_string(method);
+  return name.str();
+}
+
 INSTANTIATE_TEST_SUITE_P(Shapes,
                          SlicotAgreesWithReference,
                          ::testing::Combine(::testing::Values(Shape{1, 1, 1},
@@ -81,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(Shapes,
                                                               Shape{3, 4, 1},
                                                               Shape{8, 2, 2},
                                                               Shape{10, 3, 24}),
-                                            ::testing::ValuesIn(kMethods)));
+                                            ::testing::ValuesIn(kMethods)),
+                         shape_and_method_name);
 
 TEST(SlicotIdentify, EstimatesTheOrderOfExactDataByTheLargestGap) {
   const Exact e = exact_problem(7, 5, 2, 3);
