@@ -127,7 +127,8 @@ ImplementationSpec parse_implementation_spec(const std::string& text) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
       throw std::invalid_argument("--impl: name '" + spec.name +
                                   "' may hold only letters, digits, '_', '-' and '.'" + form);
-  if (spec.name == "reference" || spec.name == "slicot")
+  if (spec.name == "reference" || spec.name == "slicot" || spec.name == "slicot-moesp" ||
+      spec.name == "slicot-n4sid")
     throw std::invalid_argument("--impl: '" + spec.name +
                                 "' is a built-in implementation; choose another name" + form);
   for (const char* needed : {"{dataset}", "{model}"})
