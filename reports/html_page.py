@@ -38,6 +38,10 @@ def _plot_section(section):
     parts.append(f"<p>{escape(section.shows)}</p>")
     if section.image:
         parts.append(f'<img src="{escape(section.image)}" alt="{escape(section.title)}">')
+    for caption, image in section.figures:
+        parts.append(f'<figure><img src="{escape(image)}" alt="{escape(caption)}">'
+                     f"<figcaption>{escape(caption)}</figcaption></figure>")
+    parts.append(section.html)
     if section.table:
         header, rows = section.table
         head = "".join(f"<th>{escape(h)}</th>" for h in header)

@@ -42,6 +42,8 @@ class PlotSection:
     image: str = None  # file name inside OUT, None when the section is not in this run
     note: str = ""  # e.g. that only the first MAX_PANELS cases are shown, or why it is absent
     table: tuple = None  # optional (header, rows) of plain values shown under the figure
+    figures: tuple = ()  # more (caption, file name) images after `image`, one per entry
+    html: str = ""  # markup the section builds itself (the 3D player), shown after the figures
 
 
 def absent(anchor, title, shows, why):

@@ -3,6 +3,7 @@ plots.locomotion.stick_figure (world positions in metres, Y up, a few frames ove
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.collections import LineCollection
 
 from plot_common import PlotSection, absent, entry_title, locomotion, save_figure
 
@@ -17,13 +18,18 @@ MAX_ROWS = 3
 IN_PLACE_M = 0.2  # a root travelling less than this is a walk in place: frames are spaced apart
 
 
-def _strip_coordinates(sketch):
+def root_of(parents):
+    parents = list(parents)
+    return parents.index(-1) if -1 in parents else 0
+
+
+def strip_coordinates(frames, parents):
     """frames x joints x 3 -> (along, sideways, up) per point, and whether frames were spaced.
 
     'along' is the root's main horizontal direction of travel (the principal axis of its x-z
     positions), so a walk in any direction reads left to right."""
-    points = np.array(sketch["frames"], dtype=float)  # F x J x 3, Y up
-    root = sketch["parents"].index(-1) if -1 in sketch["parents"] else 0
+    points = np.asarray(frames, dtype=float)  # F x J x 3, Y up
+    root = root_of(parents)
     path = points[:, root, :][:, [0, 2]]
     travel = path - path[0]
     direction = np.array([1.0, 0.0])
@@ -42,18 +48,25 @@ def _strip_coordinates(sketch):
     return along, sideways, up, spaced
 
 
-def _draw(ax, xs, ys, parents):
+def draw_skeletons(ax, xs, ys, parents, joint_colours=None):
+    """Draws one skeleton per frame (xs, ys: frames x joints), bones as one LineCollection: each
+    frame in its own shade (early dark, late light), or every bone in the colour of its joint
+    when joint_colours (one per joint) is given."""
     shades = plt.cm.viridis(np.linspace(0.0, 0.85, len(xs)))
-    for frame, colour in enumerate(shades):
-        for joint, parent in enumerate(parents):
-            if parent >= 0:
-                ax.plot([xs[frame, parent], xs[frame, joint]],
-                        [ys[frame, parent], ys[frame, joint]],
-                        "-", color=colour, lw=1.4, solid_capstyle="round")
-        ax.plot(xs[frame], ys[frame], ".", color=colour, ms=2.5)
+    bones = [(joint, parent) for joint, parent in enumerate(parents) if parent >= 0]
+    segments = [[(xs[f, p], ys[f, p]), (xs[f, j], ys[f, j])]
+                for f in range(len(xs)) for j, p in bones]
+    if joint_colours is None:
+        colours = [shades[f] for f in range(len(xs)) for _ in bones]
+        dots = np.repeat(shades, len(parents), axis=0)
+    else:
+        colours = [joint_colours[j] for _ in range(len(xs)) for j, _ in bones]
+        dots = list(joint_colours) * len(xs)
+    ax.add_collection(LineCollection(segments, colors=colours, linewidths=1.4, capstyle="round"))
+    ax.scatter(xs.ravel(), ys.ravel(), s=2.0, c=dots, linewidths=0)
 
 
-def _extent(values, pad=0.05, minimum=0.3):
+def extent(values, pad=0.05, minimum=0.3):
     low, high = float(values.min()) - pad, float(values.max()) + pad
     if high - low < minimum:
         middle = (low + high) / 2
@@ -64,11 +77,11 @@ def _extent(values, pad=0.05, minimum=0.3):
 def _panel_heights(along, sideways, up):
     """Axes heights (inches) that draw both views to the same scale as the strip's width, within
     [MIN_HEIGHT_IN, MAX_HEIGHT_IN]; outside that range the aspect is kept by widening the limits."""
-    x_low, x_high = _extent(along)
+    x_low, x_high = extent(along)
     scale = STRIP_WIDTH_IN / (x_high - x_low)
     heights = []
     for values in (sideways, up):
-        low, high = _extent(values)
+        low, high = extent(values)
         heights.append(min(MAX_HEIGHT_IN, max(MIN_HEIGHT_IN, (high - low) * scale)))
     return heights
 
@@ -85,8 +98,8 @@ def render(results, out_dir, colors):
     if len(entries) > MAX_ROWS:
         note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
         entries = entries[:MAX_ROWS]
-    strips = [(case, impl, loco["stick_figure"], _strip_coordinates(loco["stick_figure"]))
-              for case, impl, loco in entries]
+    strips = [(case, impl, sketch, strip_coordinates(sketch["frames"], sketch["parents"]))
+              for case, impl, sketch in ((c, i, loco["stick_figure"]) for c, i, loco in entries)]
     heights = [h for *_, (along, sideways, up, _) in strips
                for h in _panel_heights(along, sideways, up)]
     between, top, bottom, left, right = 0.6, 0.3, 0.45, 0.7, 0.2  # inches: titles, labels
@@ -100,11 +113,11 @@ def render(results, out_dir, colors):
                         top=1 - top / height, hspace=between / (sum(heights) / len(heights)))
     for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
         top, profile = axes[2 * row][0], axes[2 * row + 1][0]
-        _draw(top, along, sideways, sketch["parents"])
-        _draw(profile, along, up, sketch["parents"])
+        draw_skeletons(top, along, sideways, sketch["parents"])
+        draw_skeletons(profile, along, up, sketch["parents"])
         for ax, vertical in ((top, sideways), (profile, up)):
-            ax.set_xlim(*_extent(along))
-            ax.set_ylim(*_extent(vertical))
+            ax.set_xlim(*extent(along))
+            ax.set_ylim(*extent(vertical))
             ax.set_aspect("equal", adjustable="datalim")
         where = " (a walk in place: frames spaced apart)" if spaced else ""
         top.set_title(f"{entry_title(case, impl, 60)}: from above, {len(along)} frames{where}")

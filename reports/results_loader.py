@@ -12,6 +12,8 @@ sections that use it.
 import json
 import math
 
+from synthesis_records import parse_synthesis
+
 SCHEMA_NAME = "locoid-suite-results"
 # Version 1 is the first suite; version 2 added samples/snr_db/poles/stability per run and
 # plots/stderr per implementation, all optional, so both are read by the same code.
@@ -277,6 +279,10 @@ def _check_case(c, case, path):
     impls = c.array(c.require(case, "implementations", path), f"{path}.implementations")
     for i, impl in enumerate(impls):
         _check_implementation(c, impl, f"{path}.implementations[{i}]")
+        if "synthesis" in impl["plots"]:
+            impl["plots"]["synthesis"] = parse_synthesis(
+                c, impl["plots"]["synthesis"], f"{path}.implementations[{i}].plots.synthesis",
+                case["name"], impl["implementation"])
 
 
 def _check_baseline(c, value):
