@@ -24,6 +24,8 @@ import plot_singular_values
 import plot_stability
 import plot_stages
 import plot_stick_figure
+import plot_synthesis
+import synthesis_player
 from results_loader import ResultsError, load_results
 
 # The plot families, in page order.
@@ -35,6 +37,8 @@ PLOT_FAMILIES = (
     plot_joint_curves,
     plot_footskate,
     plot_stick_figure,
+    plot_synthesis,
+    synthesis_player,
     plot_stages,
 )
 
@@ -46,7 +50,8 @@ def render(out_dir, results_path):
     sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
     index = os.path.join(out_dir, "index.html")
     html_page.write_atomic(index, html_page.page(results, sections, colors.names))
-    _remove_stale_images(out_dir, {s.image for s in sections if s.image})
+    images = {s.image for s in sections if s.image} | {f for s in sections for _, f in s.figures}
+    _remove_stale_images(out_dir, images)
     return index
 
 

@@ -6,6 +6,7 @@ new, frozen records; the input is not changed. Per-frame series become float arr
 null (a gap in the plots).
 """
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,8 +36,10 @@ class SynthesisWalk:
     label: str
     speed_m_s: float
     frame_time_s: float
-    bvh: str  # relative to the folder of results.json
+    bvh: str  # as written: relative to the folder of results.json
     captured_bvh: str  # relative likewise, None when absent
+    bvh_file: str  # bvh resolved against the folder of the results.json read
+    captured_bvh_file: str  # likewise, None when absent
     joint_names: tuple
     parents: tuple  # parent index per joint, -1 for the root
     filmstrip_interval_s: float
@@ -170,6 +173,10 @@ def _walk(c, value, path, case, implementation):
     gait = _gait_point(c, c.require(value, "gait", path), f"{path}.gait", False)
     captures = c.array(value.get("captures", []), f"{path}.captures")
     captured_bvh = value.get("captured_bvh")
+    if captured_bvh is not None:
+        captured_bvh = _relative_path(c, captured_bvh, f"{path}.captured_bvh")
+    bvh = _relative_path(c, c.require(value, "bvh", path), f"{path}.bvh")
+    base = os.path.dirname(os.path.abspath(c.file))
     return SynthesisWalk(
         case=case,
         implementation=implementation,
@@ -177,9 +184,10 @@ def _walk(c, value, path, case, implementation):
         speed_m_s=speed,
         frame_time_s=_positive(c, c.require(value, "frame_time_s", path), f"{path}.frame_time_s",
                                "seconds per frame"),
-        bvh=_relative_path(c, c.require(value, "bvh", path), f"{path}.bvh"),
-        captured_bvh=None if captured_bvh is None
-        else _relative_path(c, captured_bvh, f"{path}.captured_bvh"),
+        bvh=bvh,
+        captured_bvh=captured_bvh,
+        bvh_file=os.path.join(base, bvh),
+        captured_bvh_file=None if captured_bvh is None else os.path.join(base, captured_bvh),
         joint_names=names,
         parents=parents,
         filmstrip_interval_s=interval,

@@ -108,16 +108,17 @@ def static_problems(page_path, text):
     return problems
 
 
-def with_probe(text):
+def with_probe(text, probe=PROBE):
     """The page with the probe first in <head> (or first in the document without a <head>)."""
     match = re.search(r"<head[^>]*>", text, re.IGNORECASE)
     at = match.end() if match else 0
-    return text[:at] + PROBE + text[at:]
+    return text[:at] + probe + text[at:]
 
 
-def run_chromium(chromium, probe_page, screenshot, profile):
+def run_chromium(chromium, probe_page, screenshot, profile, extra_flags=()):
     command = [
         chromium,
+        *extra_flags,
         "--headless",
         "--no-sandbox",  # run as root in the test environment
         "--disable-gpu",

@@ -1,0 +1,182 @@
+#!/usr/bin/python3
+"""Checks the report's 3D player (reports/synthesis_player.py) in headless Chromium, WebGL drawn
+by SwiftShader (no GPU here).
+
+    /usr/bin/python3 tests/reports/check_player.py PAGE.html --screenshot SHOT.png
+
+Passes (exit 0, one line on stdout) when the page passes check_page.py (images, no network, no
+console error up to load) and, in a second Chromium run that lets the player draw,
+  1. the player loaded its first walk and drew it, and then MIN_FRAMES more frames on demand,
+     its clock advancing by STEP_S per frame;
+  2. its canvas is not blank: read back (it is made with preserveDrawingBuffer), at least
+     MIN_FIGURE_PIXELS pixels of each figure's colour (orange: the synthesized walk; blue: the
+     captured one, when the walk has one) and more than the background;
+  3. no script error, unhandled rejection or console.error happened during the whole run;
+  4. the screenshot, scrolled to the player, was written; the canvas as read back is written
+     beside it as SHOT-canvas.png.
+Otherwise exit 1 with one line per problem on stderr.
+"""
+
+import argparse
+import base64
+import html
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+import check_page
+
+MIN_FRAMES = 5  # drawn by the probe, STEP_S of playback apart
+STEP_S = 0.1
+MIN_FIGURE_PIXELS = 200
+MARK = "LOCOID-PLAYER-CHECK"
+# WebGL through SwiftShader (Chromium's software renderer): the flags that work on this machine
+# (/work/.library/env/machines/cpp.md); --disable-gpu alone also falls back to it today.
+WEBGL_FLAGS = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
+
+PROBE = """<script>
+(function () {
+  var errors = [];
+  window.addEventListener("error", function (e) {
+    errors.push(e.target && e.target !== window && e.target.tagName
+                ? "failed to load " + e.target.tagName + " " + (e.target.src || "")
+                : "script error: " + e.message);
+  }, true);
+  window.addEventListener("unhandledrejection", function (e) {
+    errors.push("unhandled rejection: " + e.reason);
+  });
+  var consoleError = console.error;
+  console.error = function () {
+    errors.push("console.error: " + Array.prototype.join.call(arguments, " "));
+    consoleError.apply(console, arguments);
+  };
+  function pixels(canvas) {
+    var copy = document.createElement("canvas");
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    var context = copy.getContext("2d");
+    context.drawImage(canvas, 0, 0);
+    var data = context.getImageData(0, 0, copy.width, copy.height).data;
+    var counts = {orange: 0, blue: 0, background: 0, other: 0};
+    for (var i = 0; i < data.length; i += 4) {
+      var r = data[i], g = data[i + 1], b = data[i + 2];
+      if (r - b > 60 && r > g) counts.orange++;
+      else if (b - r > 40) counts.blue++;
+      else if (r > 235 && g > 235 && b > 235) counts.background++;
+      else counts.other++;
+    }
+    return counts;
+  }
+  function verdict(extra) {
+    var player = window.LocoidPlayer || {};
+    var canvas = document.getElementById("player-canvas");
+    var status = document.getElementById("player-status");
+    var result = {errors: errors, frames: player.framesDrawn || 0,
+                  captured: !!(player.figures && player.figures.length > 1),
+                  status: status ? status.textContent : null,
+                  pixels: canvas ? pixels(canvas) : null,
+                  png: canvas ? canvas.toDataURL("image/png") : null};
+    if (canvas) canvas.scrollIntoView();
+    var out = document.createElement("pre");
+    out.style.display = "none";
+    out.textContent = "%s " + JSON.stringify(Object.assign(result, extra));
+    document.body.appendChild(out);
+  }
+  window.addEventListener("load", function () {
+    var waited = 0;
+    (function poll() {
+      var player = window.LocoidPlayer;
+      if (player && player.ready) {
+        // Frames drawn on demand, STEP_S apart: requestAnimationFrame runs only now and then
+        // in headless Chromium's virtual time.
+        var before = player.t;
+        for (var i = 0; i < %d; i++) player.step(%g);
+        return verdict({advanced_s: player.t - before});
+      }
+      if ((waited += 100) > 4000) return verdict({timeout: true});
+      setTimeout(poll, 100);
+    })();
+  });
+})();
+</script>""" % (MARK, MIN_FRAMES, STEP_S)
+
+
+def player_problems(verdict):
+    errors = verdict["errors"]
+    problems = errors[:3] + ([f"... and {len(errors) - 3} more errors"] if len(errors) > 3 else [])
+    if verdict.get("timeout"):
+        problems.append(f"the player never drew a walk (status: {verdict['status']!r})")
+    if not verdict.get("timeout") and abs(verdict["advanced_s"] - MIN_FRAMES * STEP_S) > 1e-6:
+        problems.append(f"the player's clock advanced {verdict['advanced_s']} s over "
+                        f"{MIN_FRAMES} frames of {STEP_S} s, expected {MIN_FRAMES * STEP_S} s")
+    pixels = verdict["pixels"]
+    if pixels is None:
+        return problems + ["no <canvas id=\"player-canvas\"> in the page"]
+    figures = [("orange", "the synthesized figure")]
+    if verdict["captured"]:
+        figures.append(("blue", "the captured figure"))
+    for colour, what in figures:
+        if pixels[colour] < MIN_FIGURE_PIXELS:
+            problems.append(f"the canvas shows {pixels[colour]} {colour} pixels of {what}, "
+                            f"expected at least {MIN_FIGURE_PIXELS}: {pixels}")
+    if pixels["background"] == 0 or pixels["other"] == 0:
+        problems.append(f"the canvas has no background or no grid: {pixels}")
+    return problems
+
+
+def canvas_png(screenshot):
+    """Where the player's canvas, as read back, is written: beside the screenshot."""
+    return os.path.splitext(screenshot)[0] + "-canvas.png"
+
+
+def check(page_path, screenshot):
+    """(problems, the player's verdict or None)."""
+    problems, _ = check_page.check(page_path, screenshot)
+    chromium = shutil.which("chromium")
+    if chromium is None:
+        return problems, None
+    with open(page_path, encoding="utf-8") as f:
+        text = f.read()
+    directory = os.path.dirname(os.path.abspath(page_path))
+    probe_page = os.path.join(directory, ".check-player-" + os.path.basename(page_path))
+    with open(probe_page, "w", encoding="utf-8") as f:
+        f.write(check_page.with_probe(text, PROBE))
+    try:
+        with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
+            result = check_page.run_chromium(chromium, probe_page, screenshot, profile,
+                                             WEBGL_FLAGS)
+    finally:
+        os.unlink(probe_page)
+    lines = [line for line in result.stdout.splitlines() if MARK + " " in line]
+    if not lines:
+        return problems + ["the player check never finished (no verdict in the dumped DOM)"], None
+    verdict = json.loads(html.unescape(lines[-1].split(MARK + " ", 1)[1].split("</pre>", 1)[0]))
+    problems += player_problems(verdict)
+    if verdict.get("png"):
+        with open(canvas_png(screenshot), "wb") as f:
+            f.write(base64.b64decode(verdict.pop("png").split(",", 1)[1]))
+    problems += [f"console: {line}" for line in check_page.console_errors(result.stderr)]
+    if not os.path.isfile(screenshot):
+        problems.append(f"no screenshot was written to {screenshot}")
+    return problems, verdict
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="check_player", description=__doc__.splitlines()[0])
+    parser.add_argument("page")
+    parser.add_argument("--screenshot", required=True)
+    args = parser.parse_args(argv)
+    problems, verdict = check(args.page, args.screenshot)
+    for problem in problems:
+        print(f"check_player: {args.page}: {problem}", file=sys.stderr)
+    if problems:
+        return 1
+    print(f"check_player: {args.page}: {verdict['frames']} frames drawn, canvas {verdict['pixels']}"
+          f", no console error, screenshot {args.screenshot}, canvas {canvas_png(args.screenshot)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
