@@ -3,7 +3,8 @@
 
     /usr/bin/python3 reports/render_report.py OUT [--results FILE]
 
-The page is static: inline CSS, no script, no network; the images are PNG files in OUT. Bad input
+The page is static: inline CSS, no network; the images are PNG files in OUT, and the only
+scripts are the 3D player's, copied to OUT/player/. Bad input
 (a missing file, not JSON, another schema, a field of the wrong type) ends with one line
 `render_report: error: FILE: FIELD: expected ..., found ... (hint: ...)` on stderr and exit code 1;
 no index.html is written then. Nothing is printed on success. See reports/README.md for what each

@@ -216,8 +216,8 @@ def render(results, out_dir, colors):
         try:
             data = _walk_data(walk)
         except (OSError, BvhError) as e:
-            problems.append(str(e) if isinstance(e, BvhError)
-                            else f"{e.filename}: {e.strerror}")
+            why = str(e) if isinstance(e, BvhError) else f"{e.filename}: {e.strerror}"
+            problems.append(f"{walk.case} ({walk.implementation}): {walk.label}: {why}")
             continue
         name = f"walk-{number:02d}.js"
         _write(out_dir, name, f"LocoidPlayer.walkLoaded({json.dumps(f'{number:02d}')}, "

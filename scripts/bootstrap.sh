@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev
   libsdp-dev libslicot-dev
   python3 python3-numpy python3-h5py python3-matplotlib
-  clang libclang-rt-14-dev clang-format chromium
+  clang libclang-rt-14-dev clang-format chromium libjs-three
 )
 
 missing=()

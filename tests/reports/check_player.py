@@ -12,8 +12,8 @@ console error up to load) and, in a second Chromium run that lets the player dra
      MIN_FIGURE_PIXELS pixels of each figure's colour (orange: the synthesized walk; blue: the
      captured one, when the walk has one) and more than the background;
   3. no script error, unhandled rejection or console.error happened during the whole run;
-  4. the screenshot, scrolled to the player, was written; the canvas as read back is written
-     beside it as SHOT-canvas.png.
+  4. check_page's screenshot of the page was written; the player's canvas as read back is
+     written beside it as SHOT-canvas.png.
 Otherwise exit 1 with one line per problem on stderr.
 """
 
@@ -78,7 +78,6 @@ PROBE = """<script>
                   status: status ? status.textContent : null,
                   pixels: canvas ? pixels(canvas) : null,
                   png: canvas ? canvas.toDataURL("image/png") : null};
-    if (canvas) canvas.scrollIntoView();
     var out = document.createElement("pre");
     out.style.display = "none";
     out.textContent = "%s " + JSON.stringify(Object.assign(result, extra));
@@ -145,7 +144,10 @@ def check(page_path, screenshot):
         f.write(check_page.with_probe(text, PROBE))
     try:
         with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
-            result = check_page.run_chromium(chromium, probe_page, screenshot, profile,
+            # This run's screenshot is not kept: check_page's shows the page, the canvas's
+            # read-back (below) the player.
+            result = check_page.run_chromium(chromium, probe_page,
+                                             os.path.join(profile, "shot.png"), profile,
                                              WEBGL_FLAGS)
     finally:
         os.unlink(probe_page)
@@ -158,8 +160,6 @@ def check(page_path, screenshot):
         with open(canvas_png(screenshot), "wb") as f:
             f.write(base64.b64decode(verdict.pop("png").split(",", 1)[1]))
     problems += [f"console: {line}" for line in check_page.console_errors(result.stderr)]
-    if not os.path.isfile(screenshot):
-        problems.append(f"no screenshot was written to {screenshot}")
     return problems, verdict
 
 

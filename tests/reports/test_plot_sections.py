@@ -96,7 +96,8 @@ class PlotSections(unittest.TestCase):
         sketch = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"][
             "stick_figure"
         ]
-        along, sideways, up, spaced = plot_stick_figure._strip_coordinates(sketch)
+        along, sideways, up, spaced = plot_stick_figure.strip_coordinates(sketch["frames"],
+                                                                          sketch["parents"])
         self.assertFalse(spaced)
         # The fixture walks along +x at 1.2 m/s: the root moves forward, not sideways.
         self.assertGreater(along[-1, 0] - along[0, 0], 1.5)
@@ -104,7 +105,8 @@ class PlotSections(unittest.TestCase):
         # Rotated 90 degrees (walking along -z) it reads the same.
         turned = copy.deepcopy(sketch)
         turned["frames"] = [[(z, y, -x) for x, y, z in frame] for frame in sketch["frames"]]
-        along_turned, _, up_turned, _ = plot_stick_figure._strip_coordinates(turned)
+        along_turned, _, up_turned, _ = plot_stick_figure.strip_coordinates(turned["frames"],
+                                                                            turned["parents"])
         np.testing.assert_allclose(along_turned, along, atol=1e-9)
         np.testing.assert_allclose(up_turned, up)
 
@@ -116,7 +118,8 @@ class PlotSections(unittest.TestCase):
         sketch["frames"] = [
             [(x - frame[root][0], y, z) for x, y, z in frame] for frame in sketch["frames"]
         ]
-        along, _, _, spaced = plot_stick_figure._strip_coordinates(sketch)
+        along, _, _, spaced = plot_stick_figure.strip_coordinates(sketch["frames"],
+                                                                  sketch["parents"])
         self.assertTrue(spaced)
         self.assertTrue(np.all(np.diff(along[:, root]) > 0))
         self.assertIsNotNone(self.render(plot_stick_figure).image)

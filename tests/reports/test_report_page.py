@@ -7,6 +7,7 @@ report-fixture/ and report-quick/ (index.html, plots, screenshot.png).
     LOCOID_EXE=build/cli/locoid /usr/bin/python3 -m unittest test_report_page   # from tests/reports
 """
 
+import json
 import os
 import shutil
 import subprocess
@@ -20,6 +21,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, REPORTS)
 
 import check_page  # noqa: E402
+import synthesis_fixture  # noqa: E402
 import render_report  # noqa: E402
 
 # Every plot family of the page; the fixture fills all of them.
@@ -93,7 +95,13 @@ class RenderedPages(unittest.TestCase):
 
     def test_fixture_report(self):
         out_dir = fresh_directory("report-fixture")
-        shutil.copy(os.path.join(HERE, "fixtures", "results.json"), out_dir)
+        # The fixture with a synthesis case added (its BVH is not there: the player says so).
+        with open(os.path.join(HERE, "fixtures", "results.json"), encoding="utf-8") as f:
+            results = json.load(f)
+        synthesis_fixture.add_cases(results, [synthesis_fixture.synthesis_case(
+            "synthesis/line", [{"label": "10 m line at 1.1 m/s", "speed": 1.1}])])
+        with open(os.path.join(out_dir, "results.json"), "w", encoding="utf-8") as f:
+            json.dump(results, f)
         text = self.render_and_check(out_dir, PLOT_FAMILIES)
         self.assertNotIn("Not in this run", text)
         for name in ("exactness/n4-m2-p3", "broken on purpose", "command exited with status 1"):
