@@ -248,7 +248,9 @@
       state.t = parseFloat(element("player-time").value);
     });
     load(view, choice.options[choice.selectedIndex]);
-    requestAnimationFrame(function (t) { frame(view, t); });
+    // A test (tests/reports/check_player.py) sets LocoidPlayerManualFrames before the page loads and draws
+    // the frames itself with step(): the continuous loop would keep a software renderer busy.
+    if (!window.LocoidPlayerManualFrames) requestAnimationFrame(function (t) { frame(view, t); });
   }
 
   window.addEventListener("load", start);

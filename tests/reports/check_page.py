@@ -158,8 +158,19 @@ def png_size(path):
     return int.from_bytes(header[16:20], "big"), int.from_bytes(header[20:24], "big")
 
 
-def check(page_path, screenshot):
-    """The list of problems (empty when the page passes) and the number of images seen."""
+def dumped(stdout, mark):
+    """The JSON a probe wrote after `mark` into the dumped DOM (the last one), or None."""
+    lines = [line for line in stdout.splitlines() if mark + " " in line]
+    if not lines:
+        return None
+    return json.loads(html.unescape(lines[-1].split(mark + " ", 1)[1].split("</pre>", 1)[0]))
+
+
+def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=None):
+    """The list of problems (empty when the page passes) and the number of images seen.
+
+    A caller checking more (check_player.py) adds a probe of its own (inserted before this one),
+    Chromium flags, and extra_verdict(stdout), which returns the problems its probe found."""
     with open(page_path, encoding="utf-8") as f:
         text = f.read()
     problems = static_problems(page_path, text)
@@ -169,30 +180,29 @@ def check(page_path, screenshot):
     directory = os.path.dirname(os.path.abspath(page_path))
     probe_page = os.path.join(directory, ".check-" + os.path.basename(page_path))
     with open(probe_page, "w", encoding="utf-8") as f:
-        f.write(with_probe(text))
+        f.write(with_probe(text, extra_probe + PROBE))
     if os.path.exists(screenshot):
         os.unlink(screenshot)
     try:
         with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
-            result = run_chromium(chromium, probe_page, screenshot, profile)
+            result = run_chromium(chromium, probe_page, screenshot, profile, extra_flags)
     except subprocess.TimeoutExpired:
         return problems + [f"Chromium did not finish within {CHROMIUM_TIMEOUT_S} s"], 0
     finally:
         os.unlink(probe_page)
-    verdicts = [line for line in result.stdout.splitlines() if VERDICT_MARK + " " in line]
+    verdict = dumped(result.stdout, VERDICT_MARK)
     images = 0
     if result.returncode != 0:
         problems.append(f"Chromium exited with status {result.returncode}: "
                         + " | ".join(result.stderr.strip().splitlines()[-3:]))
-    if not verdicts:
+    if verdict is None:
         problems.append("the page never finished loading (no verdict in the dumped DOM)")
     else:
-        verdict_json = verdicts[-1].split(VERDICT_MARK + " ", 1)[1]
-        verdict_json = verdict_json.split("</pre>", 1)[0]
-        verdict = json.loads(html.unescape(verdict_json))
         images = verdict["images"]
         problems += [f"image did not load: {b}" for b in verdict["broken"]]
         problems += verdict["errors"]
+    if extra_verdict is not None:
+        problems += extra_verdict(result.stdout)
     problems += [f"console: {line}" for line in console_errors(result.stderr)]
     if not os.path.isfile(screenshot):
         problems.append(f"no screenshot was written to {screenshot}")

@@ -5,26 +5,23 @@ by SwiftShader (no GPU here).
     /usr/bin/python3 tests/reports/check_player.py PAGE.html --screenshot SHOT.png
 
 Passes (exit 0, one line on stdout) when the page passes check_page.py (images, no network, no
-console error up to load) and, in a second Chromium run that lets the player draw,
+console error up to load) and, in the same Chromium run,
   1. the player loaded its first walk and drew it, and then MIN_FRAMES more frames on demand,
-     its clock advancing by STEP_S per frame;
+     its clock advancing by STEP_S per frame (the probe turns the player's animation loop off:
+     in headless virtual time it comes rarely and keeps the software renderer busy);
   2. its canvas is not blank: read back (it is made with preserveDrawingBuffer), at least
      MIN_FIGURE_PIXELS pixels of each figure's colour (orange: the synthesized walk; blue: the
      captured one, when the walk has one) and more than the background;
   3. no script error, unhandled rejection or console.error happened during the whole run;
-  4. check_page's screenshot of the page was written; the player's canvas as read back is
-     written beside it as SHOT-canvas.png.
+  4. the screenshot of the page was written; the player's canvas as read back is written
+     beside it as SHOT-canvas.png.
 Otherwise exit 1 with one line per problem on stderr.
 """
 
 import argparse
 import base64
-import html
-import json
 import os
-import shutil
 import sys
-import tempfile
 
 import check_page
 
@@ -38,6 +35,7 @@ WEBGL_FLAGS = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
 
 PROBE = """<script>
 (function () {
+  window.LocoidPlayerManualFrames = true;  // no animation loop: the probe draws the frames
   var errors = [];
   window.addEventListener("error", function (e) {
     errors.push(e.target && e.target !== window && e.target.tagName
@@ -131,36 +129,23 @@ def canvas_png(screenshot):
 
 
 def check(page_path, screenshot):
-    """(problems, the player's verdict or None)."""
-    problems, _ = check_page.check(page_path, screenshot)
-    chromium = shutil.which("chromium")
-    if chromium is None:
-        return problems, None
-    with open(page_path, encoding="utf-8") as f:
-        text = f.read()
-    directory = os.path.dirname(os.path.abspath(page_path))
-    probe_page = os.path.join(directory, ".check-player-" + os.path.basename(page_path))
-    with open(probe_page, "w", encoding="utf-8") as f:
-        f.write(check_page.with_probe(text, PROBE))
-    try:
-        with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
-            # This run's screenshot is not kept: check_page's shows the page, the canvas's
-            # read-back (below) the player.
-            result = check_page.run_chromium(chromium, probe_page,
-                                             os.path.join(profile, "shot.png"), profile,
-                                             WEBGL_FLAGS)
-    finally:
-        os.unlink(probe_page)
-    lines = [line for line in result.stdout.splitlines() if MARK + " " in line]
-    if not lines:
-        return problems + ["the player check never finished (no verdict in the dumped DOM)"], None
-    verdict = json.loads(html.unescape(lines[-1].split(MARK + " ", 1)[1].split("</pre>", 1)[0]))
-    problems += player_problems(verdict)
-    if verdict.get("png"):
-        with open(canvas_png(screenshot), "wb") as f:
-            f.write(base64.b64decode(verdict.pop("png").split(",", 1)[1]))
-    problems += [f"console: {line}" for line in check_page.console_errors(result.stderr)]
-    return problems, verdict
+    """(problems, the player's verdict or None): check_page's checks and the player's, in one
+    Chromium run with both probes."""
+    found = {}
+
+    def player_verdict(stdout):
+        verdict = check_page.dumped(stdout, MARK)
+        if verdict is None:
+            return ["the player check never finished (no verdict in the dumped DOM)"]
+        png = verdict.pop("png", None)
+        if png:
+            with open(canvas_png(screenshot), "wb") as f:
+                f.write(base64.b64decode(png.split(",", 1)[1]))
+        found["verdict"] = verdict
+        return player_problems(verdict)
+
+    problems, _ = check_page.check(page_path, screenshot, PROBE, WEBGL_FLAGS, player_verdict)
+    return problems, found.get("verdict")
 
 
 def main(argv):
