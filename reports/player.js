@@ -169,6 +169,7 @@
     }
     state.duration = Math.max.apply(null, state.figures.map(function (f) { return f.duration; }));
     state.t = 0;
+    state.shown = number;
     view.controls.target.set(0, 0.9, 0);
     view.camera.position.copy(CAMERA_OFFSET);
     element("player-time").max = state.duration;

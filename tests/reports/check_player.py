@@ -8,7 +8,8 @@ Passes (exit 0, one line on stdout) when the page passes check_page.py (images, 
 console error up to load) and, in the same Chromium run,
   1. the player loaded its first walk and drew it, and then MIN_FRAMES more frames on demand,
      its clock advancing by STEP_S per frame (the probe turns the player's animation loop off:
-     in headless virtual time it comes rarely and keeps the software renderer busy);
+     in headless virtual time it comes rarely and keeps the software renderer busy); Pause
+     stops the clock, speed 2 x doubles it, and the menu's second walk (if any) loads and draws;
   2. its canvas is not blank: read back (it is made with preserveDrawingBuffer), at least
      MIN_FIGURE_PIXELS pixels of each figure's colour (orange: the synthesized walk; blue: the
      captured one, when the walk has one) and more than the background;
@@ -78,26 +79,74 @@ PROBE = """<script>
                   png: canvas ? canvas.toDataURL("image/png") : null};
     var out = document.createElement("pre");
     out.style.display = "none";
-    out.textContent = "%s " + JSON.stringify(Object.assign(result, extra));
+    // The mark in two parts: this script's own text, dumped too, must not hold it.
+    out.textContent =
+        "%(mark_head)s" + "%(mark_tail)s " + JSON.stringify(Object.assign(result, extra));
     document.body.appendChild(out);
   }
-  window.addEventListener("load", function () {
+  function waitFor(test, then) {
     var waited = 0;
     (function poll() {
-      var player = window.LocoidPlayer;
-      if (player && player.ready) {
-        // Frames drawn on demand, STEP_S apart: requestAnimationFrame runs only now and then
-        // in headless Chromium's virtual time.
-        var before = player.t;
-        for (var i = 0; i < %d; i++) player.step(%g);
-        return verdict({advanced_s: player.t - before});
-      }
-      if ((waited += 100) > 4000) return verdict({timeout: true});
+      if (test()) return then(true);
+      if ((waited += 100) > 4000) return then(false);
       setTimeout(poll, 100);
     })();
+  }
+  function advance(player, frames) {
+    var before = player.t;
+    for (var i = 0; i < frames; i++) player.step(%(step)g);
+    return player.t - before;
+  }
+  function control(id, value) {
+    var input = document.getElementById(id);
+    if (!input) return errors.push("no control #" + id + " in the page");
+    if (value === undefined) return input.click();
+    input.value = value;
+    input.dispatchEvent(new Event("change"));
+  }
+  window.addEventListener("load", function () {
+    waitFor(function () { return window.LocoidPlayer && LocoidPlayer.ready; }, function (ok) {
+      if (!ok) return verdict({timeout: true});
+      var player = window.LocoidPlayer, result = {};
+      // Frames drawn on demand, STEP_S apart: requestAnimationFrame runs only now and then in
+      // headless Chromium's virtual time.
+      result.advanced_s = advance(player, %(frames)d);
+      control("player-play");
+      result.paused_s = advance(player, 1);
+      control("player-play");
+      control("player-speed", "2");
+      result.fast_s = advance(player, 1);
+      var choice = document.getElementById("player-walk");
+      if (!choice || choice.options.length < 2) return verdict(result);
+      var second = choice.options[1].value;
+      control("player-walk", second);
+      waitFor(function () { return player.shown === second; }, function (shown) {
+        advance(player, 1);
+        result.second = {shown: shown, captured: player.figures.length > 1,
+                         pixels: pixels(document.getElementById("player-canvas"))};
+        control("player-walk", choice.options[0].value);  // the first walk for the read-back
+        verdict(result);
+      });
+    });
   });
 })();
-</script>""" % (MARK, MIN_FRAMES, STEP_S)
+</script>""" % {"mark_head": MARK[:7], "mark_tail": MARK[7:], "frames": MIN_FRAMES,
+                "step": STEP_S}
+
+
+def control_problems(verdict):
+    """Pause stops the clock, speed 2 doubles it, the second walk of the menu loads and draws."""
+    problems = []
+    for key, expected, what in (("paused_s", 0.0, "paused"), ("fast_s", 2 * STEP_S, "at 2 x")):
+        if abs(verdict[key] - expected) > 1e-6:
+            problems.append(f"{what}, a frame of {STEP_S} s advanced the clock {verdict[key]} s, "
+                            f"expected {expected} s")
+    second = verdict.get("second")
+    if second is not None and not second["shown"]:
+        problems.append("the second walk of the menu was never shown")
+    elif second is not None and second["pixels"]["orange"] < MIN_FIGURE_PIXELS:
+        problems.append(f"the second walk's canvas shows no synthesized figure: {second['pixels']}")
+    return problems
 
 
 def player_problems(verdict):
@@ -108,6 +157,8 @@ def player_problems(verdict):
     if not verdict.get("timeout") and abs(verdict["advanced_s"] - MIN_FRAMES * STEP_S) > 1e-6:
         problems.append(f"the player's clock advanced {verdict['advanced_s']} s over "
                         f"{MIN_FRAMES} frames of {STEP_S} s, expected {MIN_FRAMES * STEP_S} s")
+    if not verdict.get("timeout"):
+        problems += control_problems(verdict)
     pixels = verdict["pixels"]
     if pixels is None:
         return problems + ["no <canvas id=\"player-canvas\"> in the page"]

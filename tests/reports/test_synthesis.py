@@ -252,6 +252,7 @@ class PlayerChecker(unittest.TestCase):
             problems, _ = check_player.check(page, os.path.join(directory, "shot.png"))
         self.assertTrue(any("clock advanced 0 s" in p for p in problems), problems)
         self.assertTrue(any("0 orange pixels" in p for p in problems), problems)
+        self.assertIn("no control #player-play in the page", problems)
 
 
 @unittest.skipUnless(os.environ.get("LOCOID_EXE"), "LOCOID_EXE (the locoid executable) not set")
@@ -283,6 +284,11 @@ class SynthesisPage(unittest.TestCase):
         problems, verdict = check_player.check(index, screenshot)
         self.assertEqual(problems, [])
         self.assertTrue(verdict["captured"])
+        # The menu's second walk has no capture: the synthesized figure alone.
+        self.assertEqual(verdict["second"]["shown"], True)
+        self.assertFalse(verdict["second"]["captured"])
+        self.assertEqual(verdict["paused_s"], 0)
+        self.assertAlmostEqual(verdict["fast_s"], 2 * check_player.STEP_S)
         self.assertGreater(os.path.getsize(check_player.canvas_png(screenshot)), 10000)
 
 
