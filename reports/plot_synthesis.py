@@ -66,12 +66,17 @@ def unrolled_side_view(strip, parents):
 
 def strip_rows(walked):
     """Sample index ranges of the filmstrip's rows (ROW_M of walking each), and whether rows in
-    the middle were left out."""
-    row = np.floor((walked - walked[0]) / ROW_M).astype(int)
-    rows = [np.flatnonzero(row == r) for r in np.unique(row)]
+    the middle were left out: then the first rows start at the start and the last rows end at
+    the end (counted back from it), so neither end is a short fragment."""
+    def rows_of(distance):
+        row = np.floor(distance / ROW_M + 1e-9).astype(int)
+        return [np.flatnonzero(row == r) for r in np.unique(row)]
+
+    rows = rows_of(walked - walked[0])
     if len(rows) <= MAX_STRIP_ROWS:
         return rows, False
-    return rows[:MAX_STRIP_ROWS // 2] + rows[-(MAX_STRIP_ROWS // 2):], True
+    half = MAX_STRIP_ROWS // 2
+    return rows[:half] + rows_of(walked[-1] - walked)[:half][::-1], True
 
 
 def time_windows(duration):
@@ -144,7 +149,7 @@ def _walk_figure(walk, out_dir, number):
     heights = [max(0.6, np.ptp(extent(ys)) * scale)
                for _, top_y, _, side_y, _ in rows for ys in (top_y, side_y)]
     windows = len(time_windows(walk.times_s[-1]))
-    left, right, top, bottom, gap, series_gap, block_gap = 1.6, 0.2, 0.7, 0.45, 0.45, 0.1, 0.6
+    left, right, top, bottom, gap, series_gap, block_gap = 1.6, 0.2, 0.8, 0.45, 0.45, 0.1, 0.6
     film_height = sum(heights) + gap * len(heights)
     series_height = SERIES_ROWS * (SERIES_HEIGHT_IN + series_gap)
     width = STRIP_WIDTH_IN + left + right

@@ -159,6 +159,8 @@ class SynthesisPlots(unittest.TestCase):
         self.assertEqual(len(rows), 4)
         self.assertEqual(rows[0][0], 0)
         self.assertEqual(rows[-1][-1], len(walked) - 1)
+        # Rows count back from the end: the last is a full row, not a fragment.
+        self.assertGreater(walked[rows[-1][-1]] - walked[rows[-1][0]], plot_synthesis.ROW_M - 1)
 
     def test_side_view_unrolls_an_arc(self):
         arc = self.walks(self.load())[1]
