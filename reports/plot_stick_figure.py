@@ -11,7 +11,7 @@ ANCHOR, TITLE = "stick-figure", "Stick figures of a synthesized walk"
 SHOWS = (
     "Per locomotion case and implementation, the skeleton of the synthesized walk at a few frames "
     "spread over it, early frames dark and late frames light: from above (top strip; walking "
-    "direction across, sideways up) and from the side (bottom strip; walking direction across, "
+    "direction across, the walker's left up) and from the side (bottom strip; walking direction across, "
     "height up), in metres, to scale."
 )
 MAX_ROWS = 3
@@ -27,7 +27,7 @@ def strip_coordinates(frames, parents):
     """frames x joints x 3 -> (along, sideways, up) per point, and whether frames were spaced.
 
     'along' is the root's main horizontal direction of travel (the principal axis of its x-z
-    positions), so a walk in any direction reads left to right."""
+    positions), so a walk in any direction reads left to right; 'sideways' is to its left."""
     points = np.asarray(frames, dtype=float)  # F x J x 3, Y up
     root = root_of(parents)
     path = points[:, root, :][:, [0, 2]]
@@ -36,7 +36,9 @@ def strip_coordinates(frames, parents):
     if len(path) > 1 and np.linalg.norm(travel, axis=1).max() >= IN_PLACE_M:
         _, _, vt = np.linalg.svd(travel - travel.mean(axis=0))
         direction = vt[0] if vt[0] @ (travel[-1]) >= 0 else -vt[0]
-    side = np.array([-direction[1], direction[0]])
+    # The walker's left (Y up, right-handed: heading x up = right), so that from above, walking
+    # left to right, its left is up the page as seen from above (not mirrored as from below).
+    side = np.array([direction[1], -direction[0]])
     horizontal = points[:, :, [0, 2]] - path[0]
     along = horizontal @ direction
     sideways = horizontal @ side

@@ -3,6 +3,7 @@ per walk a filmstrip from above and from the side (one skeleton every 0.3 s), th
 horizontal speed with stance shaded, and knee flexion; and one figure of cadence and step length
 against speed, the walks beside the training captures."""
 
+import math
 import re
 
 import matplotlib.pyplot as plt
@@ -14,8 +15,9 @@ from plot_stick_figure import IN_PLACE_M, draw_skeletons, extent, root_of, strip
 ANCHOR, TITLE = "synthesis", "Synthesized walks"
 SHOWS = (
     "Per synthesis case, implementation and walk: a filmstrip, one skeleton every 0.3 s (left "
-    "limbs blue, right limbs red), from above (the walk's main direction across) and from the "
-    "side (unrolled along the path: each skeleton seen from its own left at the distance walked), "
+    "limbs blue, right limbs red), from above (the walk's main direction across, its left up) and "
+    "from the side (unrolled along the path: each skeleton seen from its right at the distance "
+    "walked), "
     "to scale, wrapped into rows of 8 m; under it the toes' height above the floor and horizontal "
     "speed, each foot's stance shaded grey, and the knee flexion (0 = straight). Walks longer "
     "than 20 s show their first and last 10 s. The last figure puts every walk's cadence and "
@@ -49,8 +51,8 @@ def walks(results):
 
 def unrolled_side_view(strip, parents):
     """(along, up) per sample and joint: each skeleton in its own heading frame (the root's
-    direction of travel at that sample), put at the distance its root has walked, so a curved
-    path reads like a straight one. A walk in place is spaced out instead."""
+    direction of travel at that sample), seen from its right, put at the distance its root has
+    walked, so a curved path reads like a straight one. A walk in place is spaced out instead."""
     root = strip[:, root_of(parents), :][:, [0, 2]]
     steps = np.linalg.norm(np.diff(root, axis=0), axis=1)
     walked = np.concatenate([[0.0], np.cumsum(steps)])
@@ -65,18 +67,19 @@ def unrolled_side_view(strip, parents):
 
 
 def strip_rows(walked):
-    """Sample index ranges of the filmstrip's rows (ROW_M of walking each), and whether rows in
-    the middle were left out: then the first rows start at the start and the last rows end at
-    the end (counted back from it), so neither end is a short fragment."""
-    def rows_of(distance):
-        row = np.floor(distance / ROW_M + 1e-9).astype(int)
-        return [np.flatnonzero(row == r) for r in np.unique(row)]
-
-    rows = rows_of(walked - walked[0])
+    """Sample index ranges of the filmstrip's rows, and whether rows in the middle were left
+    out: the walk cut into the fewest rows of equal length up to ROW_M, so no row is a short
+    fragment; of more than MAX_STRIP_ROWS, the first and the last ones are kept."""
+    distance = walked - walked[0]
+    count = max(1, math.ceil(distance[-1] / ROW_M - 1e-9))
+    row = np.minimum((distance / (distance[-1] / count if distance[-1] > 0 else 1.0)).astype(int),
+                     count - 1)
+    rows = [np.flatnonzero(row == r) for r in range(count)]
+    rows = [r for r in rows if len(r)]
     if len(rows) <= MAX_STRIP_ROWS:
         return rows, False
     half = MAX_STRIP_ROWS // 2
-    return rows[:half] + rows_of(walked[-1] - walked)[:half][::-1], True
+    return rows[:half] + rows[-half:], True
 
 
 def time_windows(duration):
@@ -164,7 +167,7 @@ def _walk_figure(walk, out_dir, number):
     for i, (top_x, top_y, side_x, side_y, samples) in enumerate(rows):
         t0, t1 = samples[0] * walk.filmstrip_interval_s, samples[-1] * walk.filmstrip_interval_s
         for k, (xs, ys, view, ylabel, xlabel) in enumerate((
-                (top_x, top_y, "from above", "sideways (m)", "along the walk (m)"),
+                (top_x, top_y, "from above", "to the left (m)", "along the walk (m)"),
                 (side_x, side_y, "from the side", "height (m)", "distance walked (m)"))):
             ax = fig.add_subplot(film[2 * i + k, 0])
             draw_skeletons(ax, xs, ys, walk.parents, colours)
@@ -201,21 +204,25 @@ def _gait_figure(entries, colors, out_dir):
         points = [(p.speed_m_s, getattr(p, key)) for p in captures if getattr(p, key) is not None]
         if points:
             ax.scatter(*zip(*points), color="0.6", s=14, label="captures")
-        labelled = set()
+        labelled, crowd = set(), {}
         for walk in entries:
             value = getattr(walk.gait, key)
             if value is None:
                 continue
+            # Walks on the same point (arcs and lines at one speed) get their labels stacked.
+            spot = (round(walk.speed_m_s, 2), round(value, 3))
+            crowd[spot] = crowd.get(spot, -1) + 1
             colour = colors(walk.implementation)
             ax.scatter(walk.speed_m_s, value, color=colour, s=22, zorder=3,
                        label=None if walk.implementation in labelled else walk.implementation)
             labelled.add(walk.implementation)
             ax.annotate(short_case_name(walk.label, 24), (walk.speed_m_s, value), fontsize=6,
-                        xytext=(3, 3), textcoords="offset points")
+                        xytext=(4, 2 - 8 * crowd[spot]), textcoords="offset points")
             if key == "step_length_m" and walk.gait.cadence_steps_min:
                 carries = walk.speed_m_s * 60.0 / walk.gait.cadence_steps_min
                 ax.plot([walk.speed_m_s] * 2, [value, carries], ":", color=colour, lw=0.8)
                 ax.scatter(walk.speed_m_s, carries, s=22, facecolors="none", edgecolors=colour)
+        ax.margins(x=0.2, y=0.12)  # room for the labels
         ax.set_xlabel("speed (m/s)")
         ax.set_ylabel(label)
         ax.legend(loc="best")

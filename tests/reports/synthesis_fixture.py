@@ -27,8 +27,8 @@ def cadence(speed):
 
 
 def _path(kind, distance):
-    """Pelvis x, z and heading (rad) after `distance` metres: a line along +x or an arc of
-    radius 2 m turning left."""
+    """Pelvis x, z and heading (rad, from +x towards +z) after `distance` metres: a line along
+    +x or an arc of radius 2 m turning right (towards +z)."""
     if kind == "line":
         return distance, 0.0 * distance, 0.0 * distance
     radius = 2.0
@@ -52,7 +52,8 @@ def walk_record(case, implementation, label, speed, kind="line", seconds=4.0, fp
     stride_s = 2 * 60.0 / cadence(speed)
     x, z, heading = _path(kind, speed * t)
     forward = np.stack([np.cos(heading), np.sin(heading)], axis=1)
-    side = np.stack([-forward[:, 1], forward[:, 0]], axis=1)  # to the walker's left
+    # To the walker's left: Y up, right-handed, so heading x up points to its right.
+    side = np.stack([forward[:, 1], -forward[:, 0]], axis=1)
     positions = np.zeros((len(t), len(JOINTS), 3))
 
     def place(joint, ahead, up, left):

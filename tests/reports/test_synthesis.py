@@ -29,6 +29,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "reports"))
 
 import check_player  # noqa: E402
 import plot_common  # noqa: E402
+import plot_stick_figure  # noqa: E402
 import plot_synthesis  # noqa: E402
 import render_report  # noqa: E402
 import synthesis_fixture  # noqa: E402
@@ -171,6 +172,17 @@ class SynthesisPlots(unittest.TestCase):
         # Each skeleton seen from its own side: its feet stay within a stride of its pelvis.
         self.assertLess(np.abs(along - along[:, :1]).max(), 0.6)
         np.testing.assert_allclose(up, arc.filmstrip[:, :, 1])
+
+    def test_from_above_the_left_is_up(self):
+        line, arc = self.walks(self.load())
+        _, sideways, _, _ = plot_stick_figure.strip_coordinates(line.filmstrip, line.parents)
+        left, right = line.joint_names.index("left_hip"), line.joint_names.index("right_hip")
+        self.assertTrue(np.all(sideways[:, left] > 0.05) and np.all(sideways[:, right] < -0.05))
+        # The arc turns right (from +x towards +z), drawn along its chord: from above it starts
+        # up the page (to the chord's left) and bulges there, away from its centre on the right.
+        _, sideways, _, _ = plot_stick_figure.strip_coordinates(arc.filmstrip, arc.parents)
+        self.assertGreater(sideways[1, 0], sideways[0, 0])
+        self.assertGreater(sideways[len(sideways) // 2, 0], 0.4)
 
     def test_sides_from_joint_names(self):
         for name, side in (("left_knee", "left"), ("LeftUpLeg", "left"), ("LThigh", "left"),
