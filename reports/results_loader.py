@@ -106,6 +106,24 @@ class _Checker:
             )
         return obj[key]
 
+    def skeleton(self, value, path):
+        """joint_names (strings) and parents (one index per joint, -1 for the root) of the
+        object at path, as tuples."""
+        names = self.array(self.require(value, "joint_names", path), f"{path}.joint_names")
+        for i, name in enumerate(names):
+            self.string(name, f"{path}.joint_names[{i}]")
+        parents = self.array(self.require(value, "parents", path), f"{path}.parents")
+        hint = "parents[j] is the index of joint j's parent, -1 for the root"
+        if len(parents) != len(names) or not names:
+            self.fail(f"{path}.parents", f"{len(names)} entries (one per joint name, at least 1)",
+                      parents, hint)
+        for j, parent in enumerate(parents):
+            self.integer(parent, f"{path}.parents[{j}]", minimum=-1)
+            if parent >= len(names) or parent == j:
+                self.fail(f"{path}.parents[{j}]",
+                          f"-1 or a joint index in [0, {len(names)}) other than {j}", parent, hint)
+        return tuple(names), tuple(parents)
+
     def numbers(self, value, path, allow_null):
         self.array(value, path)
         check = self.number_or_null if allow_null else self.number
@@ -197,19 +215,7 @@ def _check_footskate(c, value, path):
 
 def _check_stick_figure(c, value, path):
     c.object(value, path)
-    names = c.array(c.require(value, "joint_names", path), f"{path}.joint_names")
-    for i, name in enumerate(names):
-        c.string(name, f"{path}.joint_names[{i}]")
-    parents = c.array(c.require(value, "parents", path), f"{path}.parents")
-    if len(parents) != len(names) or not names:
-        c.fail(f"{path}.parents", f"{len(names)} entries (one per joint name, at least 1)",
-               parents, "parents[j] is the index of joint j's parent, -1 for the root")
-    for j, parent in enumerate(parents):
-        c.integer(parent, f"{path}.parents[{j}]", minimum=-1)
-        if parent >= len(names) or parent == j:
-            c.fail(f"{path}.parents[{j}]",
-                   f"-1 or a joint index in [0, {len(names)}) other than {j}", parent,
-                   "parents[j] is the index of joint j's parent, -1 for the root")
+    names, _ = c.skeleton(value, path)
     frames = c.array(c.require(value, "frames", path), f"{path}.frames")
     if not frames:
         c.fail(f"{path}.frames", "at least one frame", frames, "about 8-12 frames of the walk")

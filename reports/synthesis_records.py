@@ -73,24 +73,6 @@ def _series(c, value, path, frames):
     return np.array([np.nan if v is None else v for v in values], dtype=float)
 
 
-def _skeleton(c, value, path):
-    c.object(value, path)
-    names = c.array(c.require(value, "joint_names", path), f"{path}.joint_names")
-    for i, name in enumerate(names):
-        c.string(name, f"{path}.joint_names[{i}]")
-    parents = c.array(c.require(value, "parents", path), f"{path}.parents")
-    hint = "parents[j] is the index of joint j's parent, -1 for the root"
-    if len(parents) != len(names) or not names:
-        c.fail(f"{path}.parents", f"{len(names)} entries (one per joint name, at least 1)",
-               parents, hint)
-    for j, parent in enumerate(parents):
-        c.integer(parent, f"{path}.parents[{j}]", minimum=-1)
-        if parent >= len(names) or parent == j:
-            c.fail(f"{path}.parents[{j}]",
-                   f"-1 or a joint index in [0, {len(names)}) other than {j}", parent, hint)
-    return tuple(names), tuple(parents)
-
-
 def _filmstrip(c, value, path, joints):
     c.object(value, path)
     interval = _positive(c, c.require(value, "interval_s", path), f"{path}.interval_s",
@@ -141,7 +123,8 @@ def _walk(c, value, path, case, implementation):
         if found != expected:
             c.fail(f"{path}.{key}", f'"{expected}" (the enclosing {key})', found,
                    "a walk record sits under the case and implementation that made it")
-    names, parents = _skeleton(c, c.require(value, "skeleton", path), f"{path}.skeleton")
+    skeleton = c.object(c.require(value, "skeleton", path), f"{path}.skeleton")
+    names, parents = c.skeleton(skeleton, f"{path}.skeleton")
     interval, strip = _filmstrip(c, c.require(value, "filmstrip", path), f"{path}.filmstrip",
                                  len(names))
     knees = c.object(c.require(value, "knee_flexion_deg", path), f"{path}.knee_flexion_deg")

@@ -54,6 +54,7 @@ PROBE = """<script>
     errors.push("console.error: " + Array.prototype.join.call(arguments, " "));
     consoleError.apply(console, arguments);
   };
+  window.LocoidPageCheck = {errors: errors};  // for a further probe (check_player.py)
   window.addEventListener("load", function () {
     var images = document.images;
     for (var i = 0; i < images.length; i++) {
@@ -169,8 +170,9 @@ def dumped(stdout, mark):
 def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=None):
     """The list of problems (empty when the page passes) and the number of images seen.
 
-    A caller checking more (check_player.py) adds a probe of its own (inserted before this one),
-    Chromium flags, and extra_verdict(stdout), which returns the problems its probe found."""
+    A caller checking more (check_player.py) adds a probe of its own (inserted after this one,
+    whose errors it can read in window.LocoidPageCheck), Chromium flags, and
+    extra_verdict(stdout), which returns the problems its probe found."""
     with open(page_path, encoding="utf-8") as f:
         text = f.read()
     problems = static_problems(page_path, text)
@@ -180,7 +182,7 @@ def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=N
     directory = os.path.dirname(os.path.abspath(page_path))
     probe_page = os.path.join(directory, ".check-" + os.path.basename(page_path))
     with open(probe_page, "w", encoding="utf-8") as f:
-        f.write(with_probe(text, extra_probe + PROBE))
+        f.write(with_probe(text, PROBE + extra_probe))
     if os.path.exists(screenshot):
         os.unlink(screenshot)
     try:
@@ -218,15 +220,26 @@ def main(argv):
     parser.add_argument("--screenshot", required=True)
     parser.add_argument("--min-images", type=int, default=0,
                         help="fail when the page holds fewer <img> elements than this")
+    parser.add_argument("--player", action="store_true",
+                        help="check the report's 3D player too (check_player.py)")
     args = parser.parse_args(argv)
-    problems, images = check(args.page, args.screenshot)
+    drawn = ""
+    if args.player:
+        import check_player  # here: it imports this module
+
+        problems, images, verdict = check_player.check(args.page, args.screenshot)
+        if verdict:
+            drawn = (f", the player drew {verdict['frames']} frames (its canvas: "
+                     f"{check_player.canvas_png(args.screenshot)})")
+    else:
+        problems, images = check(args.page, args.screenshot)
     if images < args.min_images and not problems:
         problems.append(f"expected at least {args.min_images} images, found {images}")
     for problem in problems:
         print(f"check_page: {args.page}: {problem}", file=sys.stderr)
     if problems:
         return 1
-    print(f"check_page: {args.page}: {images} images loaded, no console error, "
+    print(f"check_page: {args.page}: {images} images loaded{drawn}, no console error, "
           f"screenshot {args.screenshot}")
     return 0
 

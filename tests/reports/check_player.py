@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """Checks the report's 3D player (reports/synthesis_player.py) in headless Chromium, WebGL drawn
 by SwiftShader (no GPU here).
 
-    /usr/bin/python3 tests/reports/check_player.py PAGE.html --screenshot SHOT.png
+    /usr/bin/python3 tests/reports/check_page.py PAGE.html --screenshot SHOT.png --player
 
-Passes (exit 0, one line on stdout) when the page passes check_page.py (images, no network, no
+Passes when the page passes check_page.py (images, no network, no
 console error up to load) and, in the same Chromium run,
   1. the player loaded its first walk and drew it, and then MIN_FRAMES more frames on demand,
      its clock advancing by STEP_S per frame (the probe turns the player's animation loop off:
@@ -16,13 +15,11 @@ console error up to load) and, in the same Chromium run,
   3. no script error, unhandled rejection or console.error happened during the whole run;
   4. the screenshot of the page was written; the player's canvas as read back is written
      beside it as SHOT-canvas.png.
-Otherwise exit 1 with one line per problem on stderr.
+Otherwise check() returns one line per problem.
 """
 
-import argparse
 import base64
 import os
-import sys
 
 import check_page
 
@@ -37,20 +34,9 @@ WEBGL_FLAGS = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
 PROBE = """<script>
 (function () {
   window.LocoidPlayerManualFrames = true;  // no animation loop: the probe draws the frames
-  var errors = [];
-  window.addEventListener("error", function (e) {
-    errors.push(e.target && e.target !== window && e.target.tagName
-                ? "failed to load " + e.target.tagName + " " + (e.target.src || "")
-                : "script error: " + e.message);
-  }, true);
-  window.addEventListener("unhandledrejection", function (e) {
-    errors.push("unhandled rejection: " + e.reason);
-  });
-  var consoleError = console.error;
-  console.error = function () {
-    errors.push("console.error: " + Array.prototype.join.call(arguments, " "));
-    consoleError.apply(console, arguments);
-  };
+  // check_page's probe, first in <head>, collects the errors; those up to load are in its own
+  // verdict, the later ones in this one's.
+  var errors = window.LocoidPageCheck.errors, atLoad = 0;
   function pixels(canvas) {
     var copy = document.createElement("canvas");
     copy.width = canvas.width;
@@ -72,7 +58,7 @@ PROBE = """<script>
     var player = window.LocoidPlayer || {};
     var canvas = document.getElementById("player-canvas");
     var status = document.getElementById("player-status");
-    var result = {errors: errors, frames: player.framesDrawn || 0,
+    var result = {errors: errors.slice(atLoad), frames: player.framesDrawn || 0,
                   captured: !!(player.figures && player.figures.length > 1),
                   status: status ? status.textContent : null,
                   pixels: canvas ? pixels(canvas) : null,
@@ -105,6 +91,7 @@ PROBE = """<script>
     input.dispatchEvent(new Event("change"));
   }
   window.addEventListener("load", function () {
+    atLoad = errors.length;
     waitFor(function () { return window.LocoidPlayer && LocoidPlayer.ready; }, function (ok) {
       if (!ok) return verdict({timeout: true});
       var player = window.LocoidPlayer, result = {};
@@ -180,8 +167,8 @@ def canvas_png(screenshot):
 
 
 def check(page_path, screenshot):
-    """(problems, the player's verdict or None): check_page's checks and the player's, in one
-    Chromium run with both probes."""
+    """(problems, images seen, the player's verdict or None): check_page's checks and the
+    player's, in one Chromium run with both probes."""
     found = {}
 
     def player_verdict(stdout):
@@ -195,24 +182,6 @@ def check(page_path, screenshot):
         found["verdict"] = verdict
         return player_problems(verdict)
 
-    problems, _ = check_page.check(page_path, screenshot, PROBE, WEBGL_FLAGS, player_verdict)
-    return problems, found.get("verdict")
-
-
-def main(argv):
-    parser = argparse.ArgumentParser(prog="check_player", description=__doc__.splitlines()[0])
-    parser.add_argument("page")
-    parser.add_argument("--screenshot", required=True)
-    args = parser.parse_args(argv)
-    problems, verdict = check(args.page, args.screenshot)
-    for problem in problems:
-        print(f"check_player: {args.page}: {problem}", file=sys.stderr)
-    if problems:
-        return 1
-    print(f"check_player: {args.page}: {verdict['frames']} frames drawn, canvas {verdict['pixels']}"
-          f", no console error, screenshot {args.screenshot}, canvas {canvas_png(args.screenshot)}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    problems, images = check_page.check(page_path, screenshot, PROBE, WEBGL_FLAGS,
+                                        player_verdict)
+    return problems, images, found.get("verdict")

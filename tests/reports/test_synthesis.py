@@ -263,7 +263,7 @@ class PlayerChecker(unittest.TestCase):
                         '<canvas id="player-canvas" width="200" height="100"></canvas><script>'
                         'window.LocoidPlayer = {ready: true, t: 0, framesDrawn: 1, figures: [],'
                         ' step: function () {}};</script></body></html>')
-            problems, _ = check_player.check(page, os.path.join(directory, "shot.png"))
+            problems, _, _ = check_player.check(page, os.path.join(directory, "shot.png"))
         self.assertTrue(any("clock advanced 0 s" in p for p in problems), problems)
         self.assertTrue(any("0 orange pixels" in p for p in problems), problems)
         self.assertIn("no control #player-play in the page", problems)
@@ -295,7 +295,7 @@ class SynthesisPage(unittest.TestCase):
         self.assertNotIn("Not shown", text)
         self.assertIn('<canvas id="player-canvas"', text)
         screenshot = os.path.join(out_dir, "screenshot.png")
-        problems, verdict = check_player.check(index, screenshot)
+        problems, _, verdict = check_player.check(index, screenshot)
         self.assertEqual(problems, [])
         self.assertTrue(verdict["captured"])
         # The menu's second walk has no capture: the synthesized figure alone.
