@@ -11,8 +11,8 @@ ANCHOR, TITLE = "stick-figure", "Stick figures of a synthesized walk"
 SHOWS = (
     "Per locomotion case and implementation, the skeleton of the synthesized walk at a few frames "
     "spread over it, early frames dark and late frames light: from above (top strip; walking "
-    "direction across, the walker's left up) and from the side (bottom strip; walking direction across, "
-    "height up), in metres, to scale."
+    "direction across, the walker's left up) and from the side (bottom strip; walking "
+    "direction across, height up), in metres, to scale."
 )
 MAX_ROWS = 3
 IN_PLACE_M = 0.2  # a root travelling less than this is a walk in place: frames are spaced apart

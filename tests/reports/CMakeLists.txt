@@ -33,6 +33,6 @@ if(TARGET locoid)
   add_test(NAME reports.synthesis_player_page
            COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_synthesis.py -v SynthesisPage)
   set_tests_properties(reports.synthesis_player_page PROPERTIES
-                       TIMEOUT 180 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        ENVIRONMENT "LOCOID_EXE=$<TARGET_FILE:locoid>")
 endif()

@@ -116,7 +116,8 @@ def with_probe(text, probe=PROBE):
     return text[:at] + probe + text[at:]
 
 
-def run_chromium(chromium, probe_page, screenshot, profile, extra_flags=()):
+def run_chromium(chromium, probe_page, screenshot, profile, extra_flags=(),
+                 timeout_s=CHROMIUM_TIMEOUT_S):
     command = [
         chromium,
         *extra_flags,
@@ -138,7 +139,7 @@ def run_chromium(chromium, probe_page, screenshot, profile, extra_flags=()):
         "file://" + os.path.abspath(probe_page),
     ]
     return subprocess.run(
-        command, capture_output=True, text=True, timeout=CHROMIUM_TIMEOUT_S, errors="replace"
+        command, capture_output=True, text=True, timeout=timeout_s, errors="replace"
     )
 
 
@@ -167,12 +168,13 @@ def dumped(stdout, mark):
     return json.loads(html.unescape(lines[-1].split(mark + " ", 1)[1].split("</pre>", 1)[0]))
 
 
-def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=None):
+def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=None,
+          timeout_s=CHROMIUM_TIMEOUT_S):
     """The list of problems (empty when the page passes) and the number of images seen.
 
     A caller checking more (check_player.py) adds a probe of its own (inserted after this one,
     whose errors it can read in window.LocoidPageCheck), Chromium flags, and
-    extra_verdict(stdout), which returns the problems its probe found."""
+    extra_verdict(stdout), which returns the problems its probe found, and a longer time limit."""
     with open(page_path, encoding="utf-8") as f:
         text = f.read()
     problems = static_problems(page_path, text)
@@ -187,9 +189,10 @@ def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=N
         os.unlink(screenshot)
     try:
         with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
-            result = run_chromium(chromium, probe_page, screenshot, profile, extra_flags)
+            result = run_chromium(chromium, probe_page, screenshot, profile, extra_flags,
+                                  timeout_s)
     except subprocess.TimeoutExpired:
-        return problems + [f"Chromium did not finish within {CHROMIUM_TIMEOUT_S} s"], 0
+        return problems + [f"Chromium did not finish within {timeout_s} s"], 0
     finally:
         os.unlink(probe_page)
     verdict = dumped(result.stdout, VERDICT_MARK)

@@ -26,6 +26,9 @@ import check_page
 MIN_FRAMES = 5  # drawn by the probe, STEP_S of playback apart
 STEP_S = 0.1
 MIN_FIGURE_PIXELS = 200
+# WebGL in software takes ~15 s on an idle 2-core machine (check_page's pages ~10 s); the limit
+# allows for one loaded by parallel builds and tests (seen: over 50 s).
+CHROMIUM_TIMEOUT_S = 150
 MARK = "LOCOID-PLAYER-CHECK"
 # WebGL through SwiftShader (Chromium's software renderer): the flags that work on this machine
 # (/work/.library/env/machines/cpp.md); --disable-gpu alone also falls back to it today.
@@ -183,5 +186,5 @@ def check(page_path, screenshot):
         return player_problems(verdict)
 
     problems, images = check_page.check(page_path, screenshot, PROBE, WEBGL_FLAGS,
-                                        player_verdict)
+                                        player_verdict, CHROMIUM_TIMEOUT_S)
     return problems, images, found.get("verdict")
