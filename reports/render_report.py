@@ -3,7 +3,8 @@
 
     /usr/bin/python3 reports/render_report.py OUT [--results FILE]
 
-The page is static: inline CSS, no script, no network; the images are PNG files in OUT. Bad input
+The page is static: inline CSS, no network; the images are PNG files in OUT, and the only
+scripts are the 3D player's, copied to OUT/player/. Bad input
 (a missing file, not JSON, another schema, a field of the wrong type) ends with one line
 `render_report: error: FILE: FIELD: expected ..., found ... (hint: ...)` on stderr and exit code 1;
 no index.html is written then. Nothing is printed on success. See reports/README.md for what each
@@ -24,6 +25,8 @@ import plot_singular_values
 import plot_stability
 import plot_stages
 import plot_stick_figure
+import plot_synthesis
+import synthesis_player
 from results_loader import ResultsError, load_results
 
 # The plot families, in page order.
@@ -35,6 +38,8 @@ PLOT_FAMILIES = (
     plot_joint_curves,
     plot_footskate,
     plot_stick_figure,
+    plot_synthesis,
+    synthesis_player,
     plot_stages,
 )
 
@@ -46,7 +51,8 @@ def render(out_dir, results_path):
     sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
     index = os.path.join(out_dir, "index.html")
     html_page.write_atomic(index, html_page.page(results, sections, colors.names))
-    _remove_stale_images(out_dir, {s.image for s in sections if s.image})
+    images = {s.image for s in sections if s.image} | {f for s in sections for _, f in s.figures}
+    _remove_stale_images(out_dir, images)
     return index
 
 

@@ -54,6 +54,7 @@ PROBE = """<script>
     errors.push("console.error: " + Array.prototype.join.call(arguments, " "));
     consoleError.apply(console, arguments);
   };
+  window.LocoidPageCheck = {errors: errors};  // for a further probe (check_player.py)
   window.addEventListener("load", function () {
     var images = document.images;
     for (var i = 0; i < images.length; i++) {
@@ -108,16 +109,18 @@ def static_problems(page_path, text):
     return problems
 
 
-def with_probe(text):
+def with_probe(text, probe=PROBE):
     """The page with the probe first in <head> (or first in the document without a <head>)."""
     match = re.search(r"<head[^>]*>", text, re.IGNORECASE)
     at = match.end() if match else 0
-    return text[:at] + PROBE + text[at:]
+    return text[:at] + probe + text[at:]
 
 
-def run_chromium(chromium, probe_page, screenshot, profile):
+def run_chromium(chromium, probe_page, screenshot, profile, extra_flags=(),
+                 timeout_s=CHROMIUM_TIMEOUT_S):
     command = [
         chromium,
+        *extra_flags,
         "--headless",
         "--no-sandbox",  # run as root in the test environment
         "--disable-gpu",
@@ -136,7 +139,7 @@ def run_chromium(chromium, probe_page, screenshot, profile):
         "file://" + os.path.abspath(probe_page),
     ]
     return subprocess.run(
-        command, capture_output=True, text=True, timeout=CHROMIUM_TIMEOUT_S, errors="replace"
+        command, capture_output=True, text=True, timeout=timeout_s, errors="replace"
     )
 
 
@@ -157,8 +160,21 @@ def png_size(path):
     return int.from_bytes(header[16:20], "big"), int.from_bytes(header[20:24], "big")
 
 
-def check(page_path, screenshot):
-    """The list of problems (empty when the page passes) and the number of images seen."""
+def dumped(stdout, mark):
+    """The JSON a probe wrote after `mark` into the dumped DOM (the last one), or None."""
+    lines = [line for line in stdout.splitlines() if mark + " " in line]
+    if not lines:
+        return None
+    return json.loads(html.unescape(lines[-1].split(mark + " ", 1)[1].split("</pre>", 1)[0]))
+
+
+def check(page_path, screenshot, extra_probe="", extra_flags=(), extra_verdict=None,
+          timeout_s=CHROMIUM_TIMEOUT_S):
+    """The list of problems (empty when the page passes) and the number of images seen.
+
+    A caller checking more (check_player.py) adds a probe of its own (inserted after this one,
+    whose errors it can read in window.LocoidPageCheck), Chromium flags, and
+    extra_verdict(stdout), which returns the problems its probe found, and a longer time limit."""
     with open(page_path, encoding="utf-8") as f:
         text = f.read()
     problems = static_problems(page_path, text)
@@ -168,30 +184,30 @@ def check(page_path, screenshot):
     directory = os.path.dirname(os.path.abspath(page_path))
     probe_page = os.path.join(directory, ".check-" + os.path.basename(page_path))
     with open(probe_page, "w", encoding="utf-8") as f:
-        f.write(with_probe(text))
+        f.write(with_probe(text, PROBE + extra_probe))
     if os.path.exists(screenshot):
         os.unlink(screenshot)
     try:
         with tempfile.TemporaryDirectory(prefix="locoid-chromium-") as profile:
-            result = run_chromium(chromium, probe_page, screenshot, profile)
+            result = run_chromium(chromium, probe_page, screenshot, profile, extra_flags,
+                                  timeout_s)
     except subprocess.TimeoutExpired:
-        return problems + [f"Chromium did not finish within {CHROMIUM_TIMEOUT_S} s"], 0
+        return problems + [f"Chromium did not finish within {timeout_s} s"], 0
     finally:
         os.unlink(probe_page)
-    verdicts = [line for line in result.stdout.splitlines() if VERDICT_MARK + " " in line]
+    verdict = dumped(result.stdout, VERDICT_MARK)
     images = 0
     if result.returncode != 0:
         problems.append(f"Chromium exited with status {result.returncode}: "
                         + " | ".join(result.stderr.strip().splitlines()[-3:]))
-    if not verdicts:
+    if verdict is None:
         problems.append("the page never finished loading (no verdict in the dumped DOM)")
     else:
-        verdict_json = verdicts[-1].split(VERDICT_MARK + " ", 1)[1]
-        verdict_json = verdict_json.split("</pre>", 1)[0]
-        verdict = json.loads(html.unescape(verdict_json))
         images = verdict["images"]
         problems += [f"image did not load: {b}" for b in verdict["broken"]]
         problems += verdict["errors"]
+    if extra_verdict is not None:
+        problems += extra_verdict(result.stdout)
     problems += [f"console: {line}" for line in console_errors(result.stderr)]
     if not os.path.isfile(screenshot):
         problems.append(f"no screenshot was written to {screenshot}")
@@ -207,15 +223,26 @@ def main(argv):
     parser.add_argument("--screenshot", required=True)
     parser.add_argument("--min-images", type=int, default=0,
                         help="fail when the page holds fewer <img> elements than this")
+    parser.add_argument("--player", action="store_true",
+                        help="check the report's 3D player too (check_player.py)")
     args = parser.parse_args(argv)
-    problems, images = check(args.page, args.screenshot)
+    drawn = ""
+    if args.player:
+        import check_player  # here: it imports this module
+
+        problems, images, verdict = check_player.check(args.page, args.screenshot)
+        if verdict:
+            drawn = (f", the player drew {verdict['frames']} frames (its canvas: "
+                     f"{check_player.canvas_png(args.screenshot)})")
+    else:
+        problems, images = check(args.page, args.screenshot)
     if images < args.min_images and not problems:
         problems.append(f"expected at least {args.min_images} images, found {images}")
     for problem in problems:
         print(f"check_page: {args.page}: {problem}", file=sys.stderr)
     if problems:
         return 1
-    print(f"check_page: {args.page}: {images} images loaded, no console error, "
+    print(f"check_page: {args.page}: {images} images loaded{drawn}, no console error, "
           f"screenshot {args.screenshot}")
     return 0
 
