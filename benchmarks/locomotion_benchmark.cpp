@@ -18,9 +18,9 @@ namespace {
 const LocomotionModel& procedural_model() {
   static const LocomotionModel model = [] {
     std::vector<Capture> captures;
-    for (WalkerParams p : random_walker_params(8, 5)) {
+    for (synthetic::WalkerParams p : synthetic::random_walker_params(8, 5)) {
       p.frame_time_s = 1.0 / 30.0;
-      WalkTrial t = make_walk_trial(p);
+      synthetic::WalkTrial t = synthetic::make_walk_trial(p);
       captures.push_back({"trial", t.skeleton, t.motion});
     }
     return learn_locomotion(captures, {});

@@ -21,18 +21,18 @@ using nlohmann::json;
 struct EvalArgs {
   std::string model;
   std::vector<std::string> captures;
-  FootskateParams params;
+  metrics::FootskateParams params;
 };
 
 // NaN (no contact frames) becomes null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json stats_json(const AngleStats& s) {
+json stats_json(const metrics::AngleStats& s) {
   return {{"mean", s.mean_deg}, {"rms", s.rms_deg}, {"p95", s.p95_deg}, {"max", s.max_deg}};
 }
 
-json footskate_json(const Footskate& f) {
-  const auto foot = [](const FootScore& s) {
+json footskate_json(const metrics::Footskate& f) {
+  const auto foot = [](const metrics::FootScore& s) {
     return json{{"ratio", s.skate_ratio},
                 {"contact_speed_cm_s", number(s.contact_speed_cm_s)},
                 {"contact_frames", s.contact_frames}};
@@ -46,8 +46,9 @@ json footskate_json(const Footskate& f) {
 json scores_json(const LocomotionModel& model,
                  const Motion& truth,
                  const Motion& estimate,
-                 const FootskateParams& params) {
-  const JointAngleError e = joint_angle_error(model.skeleton, model.chains, truth, estimate);
+                 const metrics::FootskateParams& params) {
+  const metrics::JointAngleError e =
+      metrics::joint_angle_error(model.skeleton, model.chains, truth, estimate);
   json angles = stats_json(e.all);
   angles["per_joint"] = json::object();
   for (const auto& [name, s] : e.per_joint) angles["per_joint"][name] = stats_json(s);
@@ -55,11 +56,11 @@ json scores_json(const LocomotionModel& model,
   for (const auto& [name, s] : e.per_chain) angles["per_chain"][name] = stats_json(s);
   return {{"joint_angle_deg", angles},
           {"position_error_mm",
-           mean_joint_position_error_mm(
+           metrics::mean_joint_position_error_mm(
                model.skeleton, model.chains, truth, estimate, model.meters_per_unit)},
           {"footskate",
-           footskate_json(
-               footskate(model.skeleton, model.chains, estimate, model.meters_per_unit, params))}};
+           footskate_json(metrics::footskate(
+               model.skeleton, model.chains, estimate, model.meters_per_unit, params))}};
 }
 
 void run_eval(const EvalArgs& a) {
@@ -89,7 +90,7 @@ void run_eval(const EvalArgs& a) {
 
 json evaluate_capture(const LocomotionModel& model,
                       const Capture& capture,
-                      const FootskateParams& params) {
+                      const metrics::FootskateParams& params) {
   const Replay replay = replay_capture(model, capture);
   const GaitSignals& g = replay.signals;
   const Motion& truth = replay.truth;
@@ -107,7 +108,7 @@ json evaluate_capture(const LocomotionModel& model,
   r["baseline_nearest_trial"] = scores_json(model, truth, walk_motion(model, nearest), params);
   r["baseline_nearest_trial"]["trial"] = trial;
   r["captured"] = {{"footskate",
-                    footskate_json(footskate(
+                    footskate_json(metrics::footskate(
                         model.skeleton, model.chains, truth, model.meters_per_unit, params))}};
   return r;
 }

@@ -20,7 +20,7 @@ namespace locoid::cli {
 /// the capture's joint angles is given to the model or to the baselines.
 nlohmann::json evaluate_capture(const LocomotionModel& model,
                                 const Capture& capture,
-                                const FootskateParams& params);
+                                const metrics::FootskateParams& params);
 
 /// Registers `eval` on `app`.
 void add_eval_command(CLI::App& app);

@@ -135,9 +135,9 @@ SuiteCase procedural_case() {
                 "captured_footskate_ratio"};
   c.run = [](const Implementation&) {
     std::vector<Capture> trials;
-    for (WalkerParams p : random_walker_params(9, 11)) {
+    for (synthetic::WalkerParams p : synthetic::random_walker_params(9, 11)) {
       p.frame_time_s = 1.0 / 30.0;
-      WalkTrial t = make_walk_trial(p);
+      synthetic::WalkTrial t = synthetic::make_walk_trial(p);
       trials.push_back({"procedural " + std::to_string(trials.size()), t.skeleton, t.motion});
     }
     const std::vector<Capture> held_out = {trials.back()};

@@ -110,8 +110,8 @@ struct SynthWalkOptions {
 };
 
 /// The ground truth a trial was made from, for the JSON sidecar (docs/locomotion_data.md).
-nlohmann::json walk_truth_json(const WalkTrial& trial) {
-  const WalkerParams& p = trial.params;
+nlohmann::json walk_truth_json(const synthetic::WalkTrial& trial) {
+  const synthetic::WalkerParams& p = trial.params;
   nlohmann::json root_path = nlohmann::json::array(), height = nlohmann::json::array(),
                  heading = nlohmann::json::array(), right = nlohmann::json::array(),
                  left = nlohmann::json::array();
@@ -155,7 +155,7 @@ std::filesystem::path sidecar_path(const std::filesystem::path& bvh) {
 
 /// Writes the sidecar, then the BVH (both atomically); if the BVH fails the sidecar is removed,
 /// so no half trial is left behind.
-void write_trial(const WalkTrial& trial, const std::filesystem::path& bvh) {
+void write_trial(const synthetic::WalkTrial& trial, const std::filesystem::path& bvh) {
   const std::filesystem::path truth = sidecar_path(bvh);
   write_text_atomic(truth, walk_truth_json(trial).dump() + "\n");
   try {
@@ -178,15 +178,15 @@ void run_synth_walk(const SynthWalkOptions& o) {
     const std::filesystem::path dir = o.output;
     std::filesystem::create_directories(dir);
     int index = 0;
-    for (WalkerParams p : random_walker_params(o.trials, o.seed)) {
+    for (synthetic::WalkerParams p : synthetic::random_walker_params(o.trials, o.seed)) {
       p.frame_time_s = 1.0 / o.fps;
       char name[32];
       std::snprintf(name, sizeof name, "walk_%03d.bvh", index++);
-      write_trial(make_walk_trial(p), dir / name);
+      write_trial(synthetic::make_walk_trial(p), dir / name);
     }
     return;
   }
-  WalkerParams p;
+  synthetic::WalkerParams p;
   p.speed_m_s = o.speed_m_s;
   p.step_length_m = o.step_length_m;
   p.frame_time_s = 1.0 / o.fps;
@@ -196,7 +196,7 @@ void run_synth_walk(const SynthWalkOptions& o) {
     p.path.segments = {LineSegment{5.0}, ArcSegment{2.0, std::numbers::pi / 2}};
   else
     p.path = io::read_path_json(o.path);
-  write_trial(make_walk_trial(p), o.output);
+  write_trial(synthetic::make_walk_trial(p), o.output);
 }
 
 }  // namespace

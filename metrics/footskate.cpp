@@ -9,7 +9,7 @@
 
 #include "metrics/motion_scores.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 namespace {
 
 struct FootTrack {
@@ -128,4 +128,4 @@ Footskate footskate(const Skeleton& skeleton,
   return result;
 }
 
-}  // namespace locoid
+}  // namespace locoid::metrics

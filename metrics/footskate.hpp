@@ -8,7 +8,7 @@
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 
 /// The thresholds, as parameters (defaults: GMD's).
 struct FootskateParams {
@@ -53,4 +53,4 @@ Footskate footskate(const Skeleton& skeleton,
                     double meters_per_unit,
                     const FootskateParams& params = {});
 
-}  // namespace locoid
+}  // namespace locoid::metrics

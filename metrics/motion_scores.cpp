@@ -8,7 +8,7 @@
 #include "reference/locomotion/path.hpp"
 #include "reference/rotation/rotation.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
@@ -142,4 +142,4 @@ double mean_joint_position_error_mm(const Skeleton& skeleton,
   return count == 0 ? 0.0 : 1000.0 * meters_per_unit * sum / static_cast<double>(count);
 }
 
-}  // namespace locoid
+}  // namespace locoid::metrics

@@ -12,7 +12,7 @@
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 
 /// Statistics of a set of angles, in degrees. p95 is the 95th percentile with linear
 /// interpolation between order statistics (numpy's default).
@@ -63,4 +63,4 @@ void validate_motion(const Skeleton& skeleton,
                      const std::string& who,
                      int min_frames = 1);
 
-}  // namespace locoid
+}  // namespace locoid::metrics

@@ -12,7 +12,7 @@
 #include "reference/skeleton/chains.hpp"
 #include "synthetic/walker_gait.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -338,4 +338,4 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
   return trial;
 }
 
-}  // namespace locoid
+}  // namespace locoid::synthetic

@@ -32,7 +32,7 @@
 #include "reference/locomotion/path.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 
 struct WalkerParams {
   double speed_m_s = 1.3;            ///< in [0.3, 2.5]
@@ -64,4 +64,4 @@ WalkTrial make_walk_trial(const WalkerParams& params);
 /// Beziers 3-5 m long. Throws std::invalid_argument unless trials >= 0.
 std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed);
 
-}  // namespace locoid
+}  // namespace locoid::synthetic

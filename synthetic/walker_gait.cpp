@@ -9,7 +9,7 @@
 #include "reference/rotation/euler.hpp"
 #include "synthetic/detail/random.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
@@ -158,4 +158,4 @@ std::vector<Eigen::Quaterniond> gait_rotations(const Skeleton& canonical,
   return q;
 }
 
-}  // namespace locoid
+}  // namespace locoid::synthetic

@@ -14,7 +14,7 @@
 
 #include "reference/skeleton/skeleton.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 
 /// c0 + sum_k a_k cos(k theta) + b_k sin(k theta), k = 1..4, in degrees.
 struct Harmonics {
@@ -58,4 +58,4 @@ std::vector<Eigen::Quaterniond> gait_rotations(const Skeleton& canonical,
                                                double t_s,
                                                const GaitShape& shape);
 
-}  // namespace locoid
+}  // namespace locoid::synthetic

@@ -6,7 +6,7 @@
 #include "synthetic/detail/random.hpp"
 #include "synthetic/walker.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 
 std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed) {
   if (trials < 0)
@@ -49,4 +49,4 @@ std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed) {
   return out;
 }
 
-}  // namespace locoid
+}  // namespace locoid::synthetic

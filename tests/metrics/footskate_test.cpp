@@ -9,7 +9,7 @@
 #include "reference/io/bvh.hpp"
 #include "synthetic/walker.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 namespace {
 
 // The canonical skeleton in its rest pose for `frames` frames, the pelvis at height 0.95 m (toe
@@ -95,9 +95,9 @@ TEST(Footskate, OneFastStepIsNotSkatingInTheMovingAverage) {
 }
 
 TEST(Footskate, WalkerGroundTruthHasNoSkatingAndTheSlidMotionHas) {
-  WalkerParams p;
+  synthetic::WalkerParams p;
   p.path.segments = {LineSegment{5.0}, ArcSegment{2.0, std::numbers::pi / 2}};
-  const WalkTrial t = make_walk_trial(p);
+  const synthetic::WalkTrial t = synthetic::make_walk_trial(p);
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   const Footskate truth = footskate(t.skeleton, chains, t.motion, 1.0);
   // The anchored toe keeps its ground position exactly and the double-support foot is held by
@@ -118,8 +118,8 @@ TEST(Footskate, WalkerGroundTruthHasNoSkatingAndTheSlidMotionHas) {
 TEST(Footskate, RandomWalkerTrialsAreNearlyFree) {
   // Measured on these 6 trials: ratios 0 .. 0.7 %, from swing steps whose toe dips below the
   // 5 cm contact height when the joint noise lowers the swing foot, never from a stance foot.
-  for (const WalkerParams& p : random_walker_params(6, 7)) {
-    const WalkTrial t = make_walk_trial(p);
+  for (const synthetic::WalkerParams& p : synthetic::random_walker_params(6, 7)) {
+    const synthetic::WalkTrial t = synthetic::make_walk_trial(p);
     const Footskate fs = footskate(t.skeleton, assign_chains(t.skeleton, &t.motion), t.motion, 1.0);
     EXPECT_LT(fs.skate_ratio, 0.01);
     EXPECT_LT(fs.contact_speed_cm_s, 5);
@@ -165,4 +165,4 @@ TEST(Footskate, RejectsBadInput) {
 }
 
 }  // namespace
-}  // namespace locoid
+}  // namespace locoid::metrics

@@ -10,7 +10,7 @@
 #include "reference/rotation/euler.hpp"
 #include "synthetic/walker.hpp"
 
-namespace locoid {
+namespace locoid::metrics {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -19,12 +19,12 @@ constexpr double kAngleTol_deg = 1e-9;
 // Positions of metre-sized chains through the same conversions, in mm.
 constexpr double kPositionTol_mm = 1e-9;
 
-const WalkTrial& trial() {
-  static const WalkTrial t = [] {
-    WalkerParams p;
+const synthetic::WalkTrial& trial() {
+  static const synthetic::WalkTrial t = [] {
+    synthetic::WalkerParams p;
     p.path.segments = {LineSegment{2.0}, ArcSegment{1.5, 1.0}};
     p.noise_deg = 1.0;
-    return make_walk_trial(p);
+    return synthetic::make_walk_trial(p);
   }();
   return t;
 }
@@ -58,7 +58,7 @@ TEST(AngleStats, HandComputed) {
 }
 
 TEST(JointAngleError, ZeroForIdenticalMotions) {
-  const WalkTrial& t = trial();
+  const synthetic::WalkTrial& t = trial();
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   const JointAngleError e = joint_angle_error(t.skeleton, chains, t.motion, t.motion);
   EXPECT_EQ(e.all.max_deg, 0);
@@ -70,7 +70,7 @@ TEST(JointAngleError, ZeroForIdenticalMotions) {
 }
 
 RC_GTEST_PROP(JointAngleErrorProperty, InvariantToHeadingAndTranslation, ()) {
-  const WalkTrial& t = trial();
+  const synthetic::WalkTrial& t = trial();
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   const double yaw = *rc::gen::inRange(-314, 314) * 1e-2;
   const Eigen::Vector3d shift(*rc::gen::inRange(-500, 500) * 1e-2,
@@ -84,7 +84,7 @@ RC_GTEST_PROP(JointAngleErrorProperty, InvariantToHeadingAndTranslation, ()) {
 }
 
 TEST(JointAngleError, KnownPerturbationGivesItsAngle) {
-  const WalkTrial& t = trial();
+  const synthetic::WalkTrial& t = trial();
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   // Every frame's right knee turned by 10 degrees more about its own X axis: that joint's error
   // is 10 degrees in every frame, every other joint's 0.
@@ -115,7 +115,7 @@ TEST(JointAngleError, KnownPerturbationGivesItsAngle) {
 RC_GTEST_PROP(JointAngleErrorProperty, AnyJointTurnedByAnAngleScoresThatAngle, ()) {
   // One chain joint's local rotation turned, in every frame, by theta about a random axis of
   // its own frame: that joint scores theta in every frame, every other joint 0.
-  const WalkTrial& t = trial();
+  const synthetic::WalkTrial& t = trial();
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   const int joint = *rc::gen::inRange(1, t.skeleton.size());
   const double theta_deg = *rc::gen::inRange(1, 1700) * 0.1;
@@ -166,7 +166,7 @@ TEST(MeanJointPositionError, KnownPerturbationInTheRestPose) {
 }
 
 TEST(JointAngleError, RejectsMismatchedMotions) {
-  const WalkTrial& t = trial();
+  const synthetic::WalkTrial& t = trial();
   const ChainAssignment chains = assign_chains(t.skeleton, &t.motion);
   Motion shorter = t.motion;
   shorter.values.conservativeResize(t.motion.frames() - 1, Eigen::NoChange);
@@ -183,4 +183,4 @@ TEST(JointAngleError, RejectsMismatchedMotions) {
 }
 
 }  // namespace
-}  // namespace locoid
+}  // namespace locoid::metrics

@@ -9,7 +9,7 @@
 #include "reference/rotation/rotation.hpp"
 #include "reference/skeleton/chains.hpp"
 
-namespace locoid {
+namespace locoid::synthetic {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -246,4 +246,4 @@ TEST(Walker, RejectsBadParametersNamingThem) {
 }
 
 }  // namespace
-}  // namespace locoid
+}  // namespace locoid::synthetic

@@ -69,9 +69,9 @@ TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
   const GaitSignals& g = replay.signals;
   const Motion& truth = replay.truth;
   const Walk& walk = replay.walk;
-  const JointAngleError e =
-      joint_angle_error(model.skeleton, model.chains, truth, walk_motion(model, walk));
-  const JointAngleError mean = joint_angle_error(
+  const metrics::JointAngleError e =
+      metrics::joint_angle_error(model.skeleton, model.chains, truth, walk_motion(model, walk));
+  const metrics::JointAngleError mean = metrics::joint_angle_error(
       model.skeleton,
       model.chains,
       truth,

@@ -16,9 +16,9 @@ inline std::vector<Capture> procedural_captures(int count,
                                                 std::uint64_t seed,
                                                 double frame_time_s = 1.0 / 30.0) {
   std::vector<Capture> captures;
-  for (WalkerParams p : random_walker_params(count, seed)) {
+  for (synthetic::WalkerParams p : synthetic::random_walker_params(count, seed)) {
     p.frame_time_s = frame_time_s;
-    WalkTrial t = make_walk_trial(p);
+    synthetic::WalkTrial t = synthetic::make_walk_trial(p);
     captures.push_back({"trial " + std::to_string(captures.size()), t.skeleton, t.motion});
   }
   return captures;
