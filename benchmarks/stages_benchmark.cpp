@@ -7,9 +7,9 @@
 
 #include "benchmarks/bench_util.hpp"
 #include "benchmarks/benchmarks.hpp"
+#include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/input_matrices.hpp"
-#include "reference/ident/lapack.hpp"
-#include "reference/ident/least_squares.hpp"
 #include "reference/ident/r_factor.hpp"
 #include "reference/ident/stability.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "reference/ident/stopwatch.hpp"
+#include "reference/ident/detail/stopwatch.hpp"
 
 // SLICOT 5.0 entry points (gfortran: every argument by reference, INTEGER = int, LOGICAL = int,
 // then one hidden size_t length per CHARACTER argument, in order). Argument lists from the

@@ -1,6 +1,6 @@
 #include "reference/ident/hankel.hpp"
 
-#include "reference/ident/huge_pages.hpp"
+#include "reference/ident/detail/huge_pages.hpp"
 
 namespace locoid {
 

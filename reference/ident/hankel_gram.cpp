@@ -1,13 +1,13 @@
-#include "reference/ident/hankel_gram.hpp"
+#include "reference/ident/detail/hankel_gram.hpp"
 
 #include <vector>
 
+#include "reference/ident/detail/huge_pages.hpp"
+#include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/parallel.hpp"
 #include "reference/ident/hankel.hpp"
-#include "reference/ident/huge_pages.hpp"
-#include "reference/ident/lapack.hpp"
-#include "reference/ident/parallel.hpp"
 
-namespace locoid {
+namespace locoid::detail {
 namespace {
 
 // Where signal (offset o, channel c) sits among H's rows [U_f; U_p; Y_p; Y_f]: U_f holds u at
@@ -101,4 +101,4 @@ Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Inde
   return G;
 }
 
-}  // namespace locoid
+}  // namespace locoid::detail

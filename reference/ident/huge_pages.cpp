@@ -1,4 +1,4 @@
-#include "reference/ident/huge_pages.hpp"
+#include "reference/ident/detail/huge_pages.hpp"
 
 #include <sys/mman.h>
 

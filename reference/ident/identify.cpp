@@ -5,13 +5,13 @@
 #include <limits>
 #include <string>
 
-#include "reference/ident/identify_checks.hpp"
+#include "reference/ident/detail/identify_checks.hpp"
+#include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/stopwatch.hpp"
 #include "reference/ident/initial_state.hpp"
 #include "reference/ident/input_matrices.hpp"
-#include "reference/ident/lapack.hpp"
-#include "reference/ident/least_squares.hpp"
 #include "reference/ident/order_selection.hpp"
-#include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
 namespace {

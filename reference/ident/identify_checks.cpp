@@ -1,4 +1,4 @@
-#include "reference/ident/identify_checks.hpp"
+#include "reference/ident/detail/identify_checks.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,7 @@
 #include "reference/ident/initial_state.hpp"
 
-#include "reference/ident/least_squares.hpp"
-#include "reference/ident/output_regressor.hpp"
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/output_regressor.hpp"
 
 namespace locoid {
 namespace {

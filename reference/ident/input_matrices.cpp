@@ -7,10 +7,10 @@
 #include <limits>
 #include <optional>
 
-#include "reference/ident/least_squares.hpp"
-#include "reference/ident/output_gram.hpp"
-#include "reference/ident/output_regressor.hpp"
-#include "reference/ident/parallel.hpp"
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/output_gram.hpp"
+#include "reference/ident/detail/output_regressor.hpp"
+#include "reference/ident/detail/parallel.hpp"
 
 namespace locoid {
 namespace {

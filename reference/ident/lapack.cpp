@@ -1,4 +1,4 @@
-#include "reference/ident/lapack.hpp"
+#include "reference/ident/detail/lapack.hpp"
 
 #include <cblas.h>
 #include <lapacke.h>

@@ -1,10 +1,10 @@
-#include "reference/ident/least_squares.hpp"
+#include "reference/ident/detail/least_squares.hpp"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <limits>
 
-#include "reference/ident/lapack.hpp"
+#include "reference/ident/detail/lapack.hpp"
 
 namespace locoid::detail {
 

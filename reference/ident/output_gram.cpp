@@ -1,11 +1,11 @@
-#include "reference/ident/output_gram.hpp"
+#include "reference/ident/detail/output_gram.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
-#include "reference/ident/lapack.hpp"
+#include "reference/ident/detail/lapack.hpp"
 
 namespace locoid::detail {
 namespace {

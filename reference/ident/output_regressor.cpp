@@ -1,4 +1,4 @@
-#include "reference/ident/output_regressor.hpp"
+#include "reference/ident/detail/output_regressor.hpp"
 
 #include <algorithm>
 

@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "reference/ident/detail/hankel_gram.hpp"
+#include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/parallel.hpp"
+#include "reference/ident/detail/stopwatch.hpp"
 #include "reference/ident/hankel.hpp"
-#include "reference/ident/hankel_gram.hpp"
-#include "reference/ident/lapack.hpp"
-#include "reference/ident/parallel.hpp"
-#include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
 namespace {
@@ -70,7 +70,7 @@ RFactor r_factor(std::span<const Experiment> experiments,
   RFactor out;
   detail::Stopwatch clock;
   if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
-    Eigen::MatrixXd G = hankel_gram(experiments, s, threads);
+    Eigen::MatrixXd G = detail::hankel_gram(experiments, s, threads);
     out.hankel_seconds = clock.lap();
     double rcond = 0;
     const bool positive = detail::cholesky_lower(G, rcond);

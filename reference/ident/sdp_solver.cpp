@@ -1,4 +1,4 @@
-#include "reference/ident/sdp_solver.hpp"
+#include "reference/ident/detail/sdp_solver.hpp"
 
 #include <cstdlib>
 #include <map>

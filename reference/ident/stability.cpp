@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "reference/ident/least_squares.hpp"
-#include "reference/ident/sdp_solver.hpp"
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/sdp_solver.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {

@@ -1,5 +1,5 @@
 // The two-step SVD against the one-shot dgesdd.
-#include "reference/ident/lapack.hpp"
+#include "reference/ident/detail/lapack.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>

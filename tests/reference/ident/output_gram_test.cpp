@@ -1,5 +1,5 @@
 // The structured Gram of the output regression against the Gram of its folded rows.
-#include "reference/ident/output_gram.hpp"
+#include "reference/ident/detail/output_gram.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -7,9 +7,9 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/output_regressor.hpp"
 #include "reference/ident/input_matrices.hpp"
-#include "reference/ident/least_squares.hpp"
-#include "reference/ident/output_regressor.hpp"
 
 namespace locoid {
 namespace {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include "reference/ident/detail/hankel_gram.hpp"
 #include "reference/ident/hankel.hpp"
-#include "reference/ident/hankel_gram.hpp"
 #include "tests/reference/ident/test_systems.hpp"
 
 namespace locoid {
@@ -61,7 +61,7 @@ RC_GTEST_PROP(HankelGramProperty, EqualsTheProductOfTheStackedHankelMatrix, ()) 
   const testing::Case c = testing::make_case(seed, 2, m, p, experiments, N, 20.0);
   const Eigen::MatrixXd Ht = stacked_hankel_transposed(c.data.experiments, s);
   const Eigen::MatrixXd expected = Ht.transpose() * Ht;
-  const Eigen::MatrixXd got = hankel_gram(c.data.experiments, s, threads);
+  const Eigen::MatrixXd got = detail::hankel_gram(c.data.experiments, s, threads);
   // The same sums of products in another order: rounding of ~K eps relative to ||H||^2.
   RC_ASSERT((got - expected).norm() <= 1e-12 * expected.norm());
 }

@@ -8,8 +8,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "reference/ident/detail/sdp_solver.hpp"
 #include "reference/ident/identify.hpp"
-#include "reference/ident/sdp_solver.hpp"
 #include "stability_systems.hpp"
 
 namespace locoid {

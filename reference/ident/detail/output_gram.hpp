@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "reference/ident/output_regressor.hpp"
+#include "reference/ident/detail/output_regressor.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {

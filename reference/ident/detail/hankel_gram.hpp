@@ -8,7 +8,7 @@
 
 #include "reference/ident/state_space.hpp"
 
-namespace locoid {
+namespace locoid::detail {
 
 /// G = H H^T, r x r, for H = [U_f; U_p; Y_p; Y_f] over all experiments side by side.
 /// Every row of H is a signal z_c (z = [u; y]) at an offset o in [0, 2s), so
@@ -24,4 +24,4 @@ Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments,
                             Eigen::Index s,
                             int threads = 1);
 
-}  // namespace locoid
+}  // namespace locoid::detail

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "reference/ident/least_squares.hpp"
+#include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {
