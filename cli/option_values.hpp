@@ -17,31 +17,14 @@ Eigen::Index parse_order(const std::string& value, const std::string& option);
 /// "auto" gives 0; otherwise a positive integer.
 Eigen::Index parse_block_rows(const std::string& value, const std::string& option);
 
-/// "ls" or "eq11".
-BdMethod parse_bd_method(const std::string& value);
-
-/// "ls" or "eq16".
-X0Method parse_x0_method(const std::string& value);
-
-/// "noise-floor" or "largest-gap".
-OrderRule parse_order_rule(const std::string& value);
-
-/// "qr", "stream", "gram" or "auto".
-RFactorStrategy parse_rfactor(const std::string& value);
-
-/// "auto", "none", "lmi", "cg" or "pad".
-StabilityMethod parse_stability(const std::string& value);
-
-/// "white", "prbs", "multisine" or "lowpass".
-synthetic::InputKind parse_input_kind(const std::string& value);
-
-/// The command-line spelling of each value, the inverse of the parsers above.
-const char* option_name(BdMethod method);
-const char* option_name(X0Method method);
-const char* option_name(OrderRule rule);
-const char* option_name(RFactorStrategy strategy);
-const char* option_name(StabilityMethod method);
-const char* option_name(synthetic::InputKind kind);
+/// The option parsers: the spellings of each enum's table (reference/enum_names.hpp), whose
+/// to_string is their inverse; anything else throws "<option>: expected one of ..., got '...'".
+BdMethod parse_bd_method(const std::string& value);         ///< --bd: "ls" or "eq11"
+X0Method parse_x0_method(const std::string& value);         ///< --x0: "ls" or "eq16"
+OrderRule parse_order_rule(const std::string& value);       ///< "noise-floor" or "largest-gap"
+RFactorStrategy parse_rfactor(const std::string& value);    ///< "qr", "stream", "gram", "auto"
+StabilityMethod parse_stability(const std::string& value);  ///< "auto", "none", "lmi", "cg", "pad"
+synthetic::InputKind parse_input_kind(const std::string& value);  ///< "white", "prbs", ...
 
 /// Throws std::invalid_argument("<option>: expected <what>, got <value>") unless `ok`.
 void require(bool ok, const std::string& option, const std::string& what, const std::string& got);

@@ -151,20 +151,20 @@ nlohmann::json system_json(std::uint64_t seed,
           {"feedthrough", system.feedthrough},
           {"experiments", spec.experiments},
           {"samples", {spec.samples_min, spec.samples_max}},
-          {"input", option_name(spec.input)},
+          {"input", to_string(spec.input)},
           {"snr_db", number_or_null(spec.snr_db)}};  // null: no noise
 }
 
 nlohmann::json options_json(const IdentifyOptions& o) {
   return {{"order", o.order == 0 ? nlohmann::json("auto") : nlohmann::json(o.order)},
           {"block_rows", o.block_rows == 0 ? nlohmann::json("auto") : nlohmann::json(o.block_rows)},
-          {"order_rule", option_name(o.order_rule)},
+          {"order_rule", to_string(o.order_rule)},
           {"feedthrough", o.feedthrough},
-          {"bd", option_name(o.bd)},
-          {"x0", option_name(o.x0)},
+          {"bd", to_string(o.bd)},
+          {"x0", to_string(o.x0)},
           {"remove_mean", o.remove_operating_point},
-          {"rfactor", option_name(o.rfactor)},
-          {"stability", option_name(o.stability)}};
+          {"rfactor", to_string(o.rfactor)},
+          {"stability", to_string(o.stability)}};
 }
 
 SuiteCase variants_case(std::string name,

@@ -95,7 +95,7 @@ void run_synth_lti(const SynthLtiOptions& o) {
       {"min_pole_radius", o.min_pole_radius},
       {"snr_db", o.snr_db},
       {"feedthrough", static_cast<std::int64_t>(system.feedthrough ? 1 : 0)},
-      {"input", std::string(option_name(spec.input))},
+      {"input", std::string(to_string(spec.input))},
       {"x0_scale", spec.x0_scale},
   };
   io::write_dataset(o.output, file);

@@ -140,18 +140,4 @@ Eigen::MatrixXd make_input(std::mt19937_64& rng, InputKind kind, Eigen::Index m,
   return make_input(rng, kind, m, N, InputOptions{});
 }
 
-const char* to_string(InputKind kind) {
-  switch (kind) {
-    case InputKind::kWhiteGaussian:
-      return "white_gaussian";
-    case InputKind::kPrbs:
-      return "prbs";
-    case InputKind::kMultisine:
-      return "multisine";
-    case InputKind::kLowPass:
-      return "low_pass";
-  }
-  return "unknown";
-}
-
 }  // namespace locoid::synthetic

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::synthetic {
@@ -41,6 +43,13 @@ struct SystemSpec {
 StateSpaceModel random_system(std::mt19937_64& rng, const SystemSpec& spec);
 
 enum class InputKind { kWhiteGaussian, kPrbs, kMultisine, kLowPass };
+/// The one spelling of each kind: to_string, --input, the data file's input attribute, JSON.
+constexpr std::array<EnumName<InputKind>, 4> enum_names(InputKind) {
+  return {{{InputKind::kWhiteGaussian, "white"},
+           {InputKind::kPrbs, "prbs"},
+           {InputKind::kMultisine, "multisine"},
+           {InputKind::kLowPass, "lowpass"}}};
+}
 
 /// Knobs of the input signals; the defaults are what make_input(rng, kind, m, N) uses.
 struct InputOptions {
@@ -125,6 +134,6 @@ SyntheticData sinusoid_experiments(std::mt19937_64& rng,
                                    Eigen::Index p,
                                    const ExperimentSpec& spec);
 
-const char* to_string(InputKind kind);
+inline const char* to_string(InputKind kind) { return enum_name(kind); }
 
 }  // namespace locoid::synthetic

@@ -353,8 +353,4 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
   return out;
 }
 
-const char* to_string(SlicotAlgorithm algorithm) {
-  return algorithm == SlicotAlgorithm::kQr ? "Q" : "C";
-}
-
 }  // namespace locoid::slicot

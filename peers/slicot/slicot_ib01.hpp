@@ -9,10 +9,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::slicot {
@@ -20,6 +22,10 @@ namespace locoid::slicot {
 /// IB01AD's data compression: 'Q' (QR, MB04OD folds for later blocks) or 'C' (Cholesky of the
 /// correlation matrix; fails with INFO = 1 on exact multi-experiment data).
 enum class SlicotAlgorithm { kQr, kCholesky };
+/// IB01AD's METH letter of each algorithm (also the benchmarks' labels).
+constexpr std::array<EnumName<SlicotAlgorithm>, 2> enum_names(SlicotAlgorithm) {
+  return {{{SlicotAlgorithm::kQr, "Q"}, {SlicotAlgorithm::kCholesky, "C"}}};
+}
 
 /// info when n = 0 was asked and IB01AD's estimate is not in 0 < n < s.
 inline constexpr int kUnusableOrder = 1000;
@@ -47,6 +53,6 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
                           Eigen::Index s,
                           SlicotAlgorithm algorithm);
 
-const char* to_string(SlicotAlgorithm algorithm);
+inline const char* to_string(SlicotAlgorithm algorithm) { return enum_name(algorithm); }
 
 }  // namespace locoid::slicot

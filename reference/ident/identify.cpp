@@ -295,48 +295,4 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   return result;
 }
 
-const char* to_string(IdentifyStatus status) {
-  switch (status) {
-    case IdentifyStatus::kSuccess:
-      return "success";
-    case IdentifyStatus::kNotPersistentlyExciting:
-      return "not_persistently_exciting";
-    case IdentifyStatus::kIllConditioned:
-      return "ill_conditioned";
-    case IdentifyStatus::kStabilityNotEnforced:
-      return "stability_not_enforced";
-  }
-  return "unknown";
-}
-
-const char* to_string(OrderRule rule) {
-  switch (rule) {
-    case OrderRule::kNoiseFloor:
-      return "noise_floor";
-    case OrderRule::kLargestGap:
-      return "largest_gap";
-  }
-  return "unknown";
-}
-
-const char* to_string(BdMethod method) {
-  switch (method) {
-    case BdMethod::kJointLeastSquares:
-      return "ls";
-    case BdMethod::kEq11:
-      return "eq11";
-  }
-  return "unknown";
-}
-
-const char* to_string(X0Method method) {
-  switch (method) {
-    case X0Method::kLeastSquares:
-      return "ls";
-    case X0Method::kEq16:
-      return "eq16";
-  }
-  return "unknown";
-}
-
 }  // namespace locoid

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/r_factor.hpp"
 #include "reference/ident/stability.hpp"
 #include "reference/ident/state_space.hpp"
@@ -19,18 +21,30 @@ enum class OrderRule {
   kNoiseFloor,  ///< default: numerical rank on exact data, else Gavish-Donoho threshold
   kLargestGap,  ///< SLICOT's rule (IB01AD with TOL < 0): the largest gap in log10(sigma)
 };
+/// The one spelling of each rule: to_string, --order-rule, the model file's order_rule, JSON.
+constexpr std::array<EnumName<OrderRule>, 2> enum_names(OrderRule) {
+  return {{{OrderRule::kNoiseFloor, "noise-floor"}, {OrderRule::kLargestGap, "largest-gap"}}};
+}
 
 /// How B and D are estimated once A and C are known.
 enum class BdMethod {
   kJointLeastSquares,  ///< default: y_j = C A^t x0_j + conv(C A^k B, u_j) + D u_j over all j
   kEq11,               ///< the paper's eq. (11): least squares on L31 L11^{-1} and U_n-perp
 };
+/// The one spelling of each method: to_string, --bd, the model file's bd_method, JSON.
+constexpr std::array<EnumName<BdMethod>, 2> enum_names(BdMethod) {
+  return {{{BdMethod::kJointLeastSquares, "ls"}, {BdMethod::kEq11, "eq11"}}};
+}
 
 /// How each experiment's initial state is estimated.
 enum class X0Method {
   kLeastSquares,  ///< default: least squares over the whole record
   kEq16,          ///< the paper's eq. (16): pseudo-inverse on the first s samples
 };
+/// The one spelling of each method: to_string, --x0, the model file's x0_method, JSON.
+constexpr std::array<EnumName<X0Method>, 2> enum_names(X0Method) {
+  return {{{X0Method::kLeastSquares, "ls"}, {X0Method::kEq16, "eq16"}}};
+}
 
 struct IdentifyOptions {
   Eigen::Index block_rows = 0;  ///< s; 0 chooses s = max(2 n_max, ...) (see block_rows_default)
@@ -59,6 +73,13 @@ enum class IdentifyStatus {
   kIllConditioned,           ///< a least-squares step had condition number above 1e12
   kStabilityNotEnforced,     ///< the stability step failed (solver failure, rho still >= 1)
 };
+/// The one spelling of each status: to_string, the model file's status, results.json.
+constexpr std::array<EnumName<IdentifyStatus>, 4> enum_names(IdentifyStatus) {
+  return {{{IdentifyStatus::kSuccess, "success"},
+           {IdentifyStatus::kNotPersistentlyExciting, "not_persistently_exciting"},
+           {IdentifyStatus::kIllConditioned, "ill_conditioned"},
+           {IdentifyStatus::kStabilityNotEnforced, "stability_not_enforced"}}};
+}
 
 /// Condition number estimates (2-norm) of each least-squares step.
 struct ConditionEstimates {
@@ -101,9 +122,9 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
 /// largest s <= 20 that the data allows (each N_j >= 2s and K >= 2s(m+p)).
 Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order);
 
-const char* to_string(IdentifyStatus status);
-const char* to_string(OrderRule rule);
-const char* to_string(BdMethod method);
-const char* to_string(X0Method method);
+inline const char* to_string(IdentifyStatus status) { return enum_name(status); }
+inline const char* to_string(OrderRule rule) { return enum_name(rule); }
+inline const char* to_string(BdMethod method) { return enum_name(method); }
+inline const char* to_string(X0Method method) { return enum_name(method); }
 
 }  // namespace locoid

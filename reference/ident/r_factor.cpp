@@ -107,18 +107,4 @@ RFactor r_factor(std::span<const Experiment> experiments,
   return out;
 }
 
-const char* to_string(RFactorStrategy strategy) {
-  switch (strategy) {
-    case RFactorStrategy::kDenseQr:
-      return "qr";
-    case RFactorStrategy::kStream:
-      return "stream";
-    case RFactorStrategy::kGram:
-      return "gram";
-    case RFactorStrategy::kAuto:
-      return "auto";
-  }
-  return "unknown";
-}
-
 }  // namespace locoid

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {
@@ -20,6 +22,13 @@ enum class RFactorStrategy {
              ///< is unsafe (not positive definite, or reciprocal condition below 1e-13)
   kAuto,     ///< the fastest safe choice: kGram with its fallback
 };
+/// The one spelling of each strategy: to_string, --rfactor, the model file, JSON.
+constexpr std::array<EnumName<RFactorStrategy>, 4> enum_names(RFactorStrategy) {
+  return {{{RFactorStrategy::kDenseQr, "qr"},
+           {RFactorStrategy::kStream, "stream"},
+           {RFactorStrategy::kGram, "gram"},
+           {RFactorStrategy::kAuto, "auto"}}};
+}
 
 /// L with how it was obtained.
 struct RFactor {
@@ -40,6 +49,6 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  RFactorStrategy strategy,
                  int threads = 1);
 
-const char* to_string(RFactorStrategy strategy);
+inline const char* to_string(RFactorStrategy strategy) { return enum_name(strategy); }
 
 }  // namespace locoid

@@ -354,30 +354,4 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
   return finish();
 }
 
-const char* to_string(StabilityMethod method) {
-  switch (method) {
-    case StabilityMethod::kAuto:
-      return "auto";
-    case StabilityMethod::kNone:
-      return "none";
-    case StabilityMethod::kLmi:
-      return "lmi";
-    case StabilityMethod::kConstraintGeneration:
-      return "cg";
-    case StabilityMethod::kPad:
-      return "pad";
-  }
-  return "unknown";
-}
-
-StabilityMethod stability_method_from_string(const std::string& name) {
-  for (StabilityMethod m : {StabilityMethod::kAuto,
-                            StabilityMethod::kNone,
-                            StabilityMethod::kLmi,
-                            StabilityMethod::kConstraintGeneration,
-                            StabilityMethod::kPad})
-    if (name == to_string(m)) return m;
-  throw std::invalid_argument("stability: expected auto, none, lmi, cg or pad, got '" + name + "'");
-}
-
 }  // namespace locoid

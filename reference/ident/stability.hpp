@@ -6,7 +6,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
+
+#include "reference/enum_names.hpp"
 
 namespace locoid {
 
@@ -17,6 +20,14 @@ enum class StabilityMethod {
   kConstraintGeneration,  ///< Siddiqi, Boots and Gordon (2007): LS with cuts u^T A v <= 1 - margin
   kPad,                   ///< Maciejowski (1995): A = Gamma^+ [Gamma_down; 0]
 };
+/// The one spelling of each method: to_string, --stability, the model file, results.json.
+constexpr std::array<EnumName<StabilityMethod>, 5> enum_names(StabilityMethod) {
+  return {{{StabilityMethod::kAuto, "auto"},
+           {StabilityMethod::kNone, "none"},
+           {StabilityMethod::kLmi, "lmi"},
+           {StabilityMethod::kConstraintGeneration, "cg"},
+           {StabilityMethod::kPad, "pad"}}};
+}
 
 /// What the stability step did. Filled for every method (kNone included).
 struct StabilityReport {
@@ -58,9 +69,6 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma,
 /// (after - before) / before; +inf when before = 0 < after, 0 when both are 0.
 double relative_increase(double before, double after);
 
-const char* to_string(StabilityMethod method);
-
-/// Parses "auto", "none", "lmi", "cg" or "pad"; throws std::invalid_argument otherwise.
-StabilityMethod stability_method_from_string(const std::string& name);
+inline const char* to_string(StabilityMethod method) { return enum_name(method); }
 
 }  // namespace locoid

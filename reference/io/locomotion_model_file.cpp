@@ -31,7 +31,7 @@ std::string chain_of(const ChainAssignment& chains, int joint) {
   if (joint == chains.pelvis) return kPelvisChain;
   for (Chain c : kAllChains)
     for (int j : chains.chain(c))
-      if (j == joint) return chain_key(c);
+      if (j == joint) return std::string(to_string(c));
   return "";
 }
 
@@ -167,7 +167,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
       detail::write_samples(g, "zigzag_local", t.zigzag_local);
       detail::write_samples(g, "pelvis_rotation", t.pelvis_rotation);
       for (Chain c : kAllChains)
-        detail::write_samples(g, chain_key(c), t.chains[static_cast<std::size_t>(c)]);
+        detail::write_samples(g, std::string(to_string(c)), t.chains[static_cast<std::size_t>(c)]);
     }
   });
 }
@@ -205,7 +205,7 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
       }
       bool known = chain.empty();
       for (Chain c : kAllChains)
-        if (chain == chain_key(c)) {
+        if (chain == to_string(c)) {
           m.chains.chains[static_cast<std::size_t>(c)].push_back(index);
           known = true;
         }
@@ -234,7 +234,7 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
         detail::fail(g, g.path, "expected zigzag_local and pelvis_rotation of shape (N, 3)");
       for (Chain c : kAllChains)
         t.chains[static_cast<std::size_t>(c)] =
-            detail::read_samples(g, chain_key(c), "(N, 3 joints)");
+            detail::read_samples(g, std::string(to_string(c)), "(N, 3 joints)");
       m.trials.push_back(std::move(t));
     }
   }

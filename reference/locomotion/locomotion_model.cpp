@@ -86,18 +86,6 @@ void check_sub_model(const LocomotionModel& m, SubModelId id) {
 
 }  // namespace
 
-const char* to_string(SubModelId id) {
-  static constexpr std::array<const char*, kSubModelCount> kNames = {
-      "preprocessing", "ps", "s1", "s2", "s3", "s4", "s5"};
-  return kNames[static_cast<std::size_t>(id)];
-}
-
-const char* chain_key(Chain chain) {
-  static constexpr std::array<const char*, 5> kNames = {
-      "right_leg", "left_leg", "spine", "right_arm", "left_arm"};
-  return kNames[static_cast<std::size_t>(chain)];
-}
-
 Eigen::Index stride_frames(const LocomotionModel& model) {
   return std::max<Eigen::Index>(1,
                                 std::lround(2.0 / (model.step_frequency_hz * model.frame_time_s)));
@@ -155,10 +143,10 @@ void validate_locomotion_model(const LocomotionModel& m) {
       const Eigen::MatrixXd& s = t.chains[static_cast<std::size_t>(c)];
       const Eigen::Index rows = 3 * static_cast<Eigen::Index>(m.chains.chain(c).size());
       if (s.rows() != rows || s.cols() != N)
-        fail(g + "/" + chain_key(c),
+        fail(g + "/" + std::string(to_string(c)),
              "expected shape (" + str(N) + ", " + str(rows) + "), found (" + str(s.cols()) + ", " +
                  str(s.rows()) + ")");
-      check_finite(g + "/" + chain_key(c), s);
+      check_finite(g + "/" + std::string(to_string(c)), s);
     }
     check_finite(g + "/zigzag_local", t.zigzag_local);
     check_finite(g + "/pelvis_rotation", t.pelvis_rotation);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/identify.hpp"
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/skeleton.hpp"
@@ -19,10 +20,18 @@ namespace locoid {
 /// The seven sub-models, in the order of the --orders list.
 enum class SubModelId { kPreprocessing = 0, kPs = 1, kS1 = 2, kS2 = 3, kS3 = 4, kS4 = 5, kS5 = 6 };
 inline constexpr std::size_t kSubModelCount = 7;
-/// "preprocessing", "ps", "s1", ..., "s5": also the HDF5 group names.
-const char* to_string(SubModelId id);
-/// "right_leg", "left_leg", "spine", "right_arm", "left_arm": the chains' names in files.
-const char* chain_key(Chain chain);
+/// The one spelling of each sub-model: the model file's group names, the CLI's output, messages.
+constexpr std::array<EnumName<SubModelId>, kSubModelCount> enum_names(SubModelId) {
+  return {{{SubModelId::kPreprocessing, "preprocessing"},
+           {SubModelId::kPs, "ps"},
+           {SubModelId::kS1, "s1"},
+           {SubModelId::kS2, "s2"},
+           {SubModelId::kS3, "s3"},
+           {SubModelId::kS4, "s4"},
+           {SubModelId::kS5, "s5"}}};
+}
+/// "preprocessing", "ps", "s1", ..., "s5".
+inline const char* to_string(SubModelId id) { return enum_name(id); }
 /// The paper's orders: preprocessing 10, PS 10, S1 15, S2 15, S3 10, S4 10, S5 10.
 inline constexpr std::array<Eigen::Index, kSubModelCount> kPaperOrders = {
     10, 10, 15, 15, 10, 10, 10};

@@ -17,22 +17,21 @@ constexpr double kGimbalTol = 4 * std::numeric_limits<double>::epsilon();
 
 struct OrderInfo {
   EulerOrder order;
-  std::string_view name;
   std::array<int, 3> axes;
 };
 constexpr std::array<OrderInfo, 12> kOrders = {{
-    {EulerOrder::kXYZ, "XYZ", {0, 1, 2}},
-    {EulerOrder::kXZY, "XZY", {0, 2, 1}},
-    {EulerOrder::kYXZ, "YXZ", {1, 0, 2}},
-    {EulerOrder::kYZX, "YZX", {1, 2, 0}},
-    {EulerOrder::kZXY, "ZXY", {2, 0, 1}},
-    {EulerOrder::kZYX, "ZYX", {2, 1, 0}},
-    {EulerOrder::kXYX, "XYX", {0, 1, 0}},
-    {EulerOrder::kXZX, "XZX", {0, 2, 0}},
-    {EulerOrder::kYXY, "YXY", {1, 0, 1}},
-    {EulerOrder::kYZY, "YZY", {1, 2, 1}},
-    {EulerOrder::kZXZ, "ZXZ", {2, 0, 2}},
-    {EulerOrder::kZYZ, "ZYZ", {2, 1, 2}},
+    {EulerOrder::kXYZ, {0, 1, 2}},
+    {EulerOrder::kXZY, {0, 2, 1}},
+    {EulerOrder::kYXZ, {1, 0, 2}},
+    {EulerOrder::kYZX, {1, 2, 0}},
+    {EulerOrder::kZXY, {2, 0, 1}},
+    {EulerOrder::kZYX, {2, 1, 0}},
+    {EulerOrder::kXYX, {0, 1, 0}},
+    {EulerOrder::kXZX, {0, 2, 0}},
+    {EulerOrder::kYXY, {1, 0, 1}},
+    {EulerOrder::kYZY, {1, 2, 1}},
+    {EulerOrder::kZXZ, {2, 0, 2}},
+    {EulerOrder::kZYZ, {2, 1, 2}},
 }};
 
 const OrderInfo& info(EulerOrder order) { return kOrders[static_cast<std::size_t>(order)]; }
@@ -55,19 +54,6 @@ std::array<int, 3> euler_axes(EulerOrder order) { return info(order).axes; }
 bool is_tait_bryan(EulerOrder order) {
   const auto& a = info(order).axes;
   return a[0] != a[2];
-}
-
-std::string_view to_string(EulerOrder order) { return info(order).name; }
-
-std::optional<EulerOrder> parse_euler_order(std::string_view text) {
-  if (text.size() != 3) return std::nullopt;
-  for (const auto& o : kOrders) {
-    bool same = true;
-    for (std::size_t i = 0; i < 3; ++i)
-      same = same && std::toupper(static_cast<unsigned char>(text[i])) == o.name[i];
-    if (same) return o.order;
-  }
-  return std::nullopt;
 }
 
 std::optional<EulerOrder> euler_order_from_axes(const std::array<int, 3>& axes) {

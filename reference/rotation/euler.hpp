@@ -13,10 +13,27 @@
 #include <optional>
 #include <string_view>
 
+#include "reference/enum_names.hpp"
+
 namespace locoid {
 
 /// The 6 Tait-Bryan orders (three distinct axes) and the 6 proper Euler orders (a b a).
 enum class EulerOrder { kXYZ, kXZY, kYXZ, kYZX, kZXY, kZYX, kXYX, kXZX, kYXY, kYZY, kZXZ, kZYZ };
+/// The one spelling of each order (the axes of its rotation channels, as BVH names them).
+constexpr std::array<EnumName<EulerOrder>, 12> enum_names(EulerOrder) {
+  return {{{EulerOrder::kXYZ, "XYZ"},
+           {EulerOrder::kXZY, "XZY"},
+           {EulerOrder::kYXZ, "YXZ"},
+           {EulerOrder::kYZX, "YZX"},
+           {EulerOrder::kZXY, "ZXY"},
+           {EulerOrder::kZYX, "ZYX"},
+           {EulerOrder::kXYX, "XYX"},
+           {EulerOrder::kXZX, "XZX"},
+           {EulerOrder::kYXY, "YXY"},
+           {EulerOrder::kYZY, "YZY"},
+           {EulerOrder::kZXZ, "ZXZ"},
+           {EulerOrder::kZYZ, "ZYZ"}}};
+}
 
 /// All 12, Tait-Bryan first.
 inline constexpr std::array<EulerOrder, 12> kAllEulerOrders = {EulerOrder::kXYZ,
@@ -37,9 +54,11 @@ std::array<int, 3> euler_axes(EulerOrder order);
 /// True for the 6 orders with three distinct axes.
 bool is_tait_bryan(EulerOrder order);
 /// "ZXY" etc.
-std::string_view to_string(EulerOrder order);
+inline std::string_view to_string(EulerOrder order) { return enum_name(order); }
 /// Parses "ZXY" (case-insensitive); nullopt for anything else.
-std::optional<EulerOrder> parse_euler_order(std::string_view text);
+inline std::optional<EulerOrder> parse_euler_order(std::string_view text) {
+  return find_enum<EulerOrder>(text, /*ignore_case=*/true);
+}
 /// The order whose axes are `axes` (each 0..2); nullopt if they form none of the 12.
 std::optional<EulerOrder> euler_order_from_axes(const std::array<int, 3>& axes);
 

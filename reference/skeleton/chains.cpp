@@ -167,15 +167,6 @@ std::string_view bare(std::string_view name) {
   return pos == std::string_view::npos ? name : name.substr(pos + 1);
 }
 
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
-
 const NameEntry* lookup(const NameMap& map, std::string_view name) {
   const std::string_view b = bare(name);
   for (const NameEntry& e : map.entries)
@@ -335,12 +326,6 @@ std::pair<int, int> right_left(
 }
 
 }  // namespace
-
-std::string_view to_string(Chain chain) {
-  static constexpr std::array<std::string_view, 5> kNames = {
-      "right leg", "left leg", "spine", "right arm", "left arm"};
-  return kNames[static_cast<std::size_t>(chain)];
-}
 
 std::optional<std::string> canonical_role(std::string_view naming, std::string_view joint_name) {
   for (const NameMap& m : name_maps())

@@ -17,8 +17,17 @@ namespace locoid {
 enum class Chain { kRightLeg = 0, kLeftLeg = 1, kSpine = 2, kRightArm = 3, kLeftArm = 4 };
 inline constexpr std::array<Chain, 5> kAllChains = {
     Chain::kRightLeg, Chain::kLeftLeg, Chain::kSpine, Chain::kRightArm, Chain::kLeftArm};
-/// "right leg", ...
-std::string_view to_string(Chain chain);
+/// The one spelling of each chain: the model file's chain attributes and datasets, eval's JSON,
+/// messages.
+constexpr std::array<EnumName<Chain>, 5> enum_names(Chain) {
+  return {{{Chain::kRightLeg, "right_leg"},
+           {Chain::kLeftLeg, "left_leg"},
+           {Chain::kSpine, "spine"},
+           {Chain::kRightArm, "right_arm"},
+           {Chain::kLeftArm, "left_arm"}}};
+}
+/// "right_leg", ...
+inline std::string_view to_string(Chain chain) { return enum_name(chain); }
 
 /// A joint that is in neither the pelvis nor a chain, and why.
 struct DroppedJoint {

@@ -9,27 +9,9 @@
 namespace locoid {
 
 namespace {
-constexpr std::array<std::string_view, 6> kChannelNames = {
-    "Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-bool iequals(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
 }  // namespace
-
-std::string_view to_string(Channel c) { return kChannelNames[static_cast<std::size_t>(c)]; }
-
-std::optional<Channel> parse_channel(std::string_view name) {
-  for (std::size_t i = 0; i < kChannelNames.size(); ++i)
-    if (iequals(name, kChannelNames[i])) return static_cast<Channel>(i);
-  return std::nullopt;
-}
 
 bool is_rotation(Channel c) { return static_cast<int>(c) >= 3; }
 int channel_axis(Channel c) { return static_cast<int>(c) % 3; }

@@ -12,22 +12,35 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/rotation/euler.hpp"
 
 namespace locoid {
 
 /// One BVH channel.
 enum class Channel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
+/// The one spelling of each channel: BVH files, the model file's channels attribute, messages.
+constexpr std::array<EnumName<Channel>, 6> enum_names(Channel) {
+  return {{{Channel::kXposition, "Xposition"},
+           {Channel::kYposition, "Yposition"},
+           {Channel::kZposition, "Zposition"},
+           {Channel::kXrotation, "Xrotation"},
+           {Channel::kYrotation, "Yrotation"},
+           {Channel::kZrotation, "Zrotation"}}};
+}
 
 /// "Xposition" ... "Zrotation".
-std::string_view to_string(Channel c);
+inline std::string_view to_string(Channel c) { return enum_name(c); }
 /// Parses a BVH channel name (exact spelling, case-insensitive); nullopt if unknown.
-std::optional<Channel> parse_channel(std::string_view name);
+inline std::optional<Channel> parse_channel(std::string_view name) {
+  return find_enum<Channel>(name, /*ignore_case=*/true);
+}
 bool is_rotation(Channel c);
 /// 0, 1, 2 for X, Y, Z.
 int channel_axis(Channel c);

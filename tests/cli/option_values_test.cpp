@@ -26,26 +26,26 @@ TEST(ParseOrder, RejectsEverythingElseWithTheOptionName) {
 
 TEST(ParseChoices, RoundTripThroughTheirNames) {
   for (BdMethod m : {BdMethod::kJointLeastSquares, BdMethod::kEq11})
-    EXPECT_EQ(parse_bd_method(option_name(m)), m);
+    EXPECT_EQ(parse_bd_method(to_string(m)), m);
   for (X0Method m : {X0Method::kLeastSquares, X0Method::kEq16})
-    EXPECT_EQ(parse_x0_method(option_name(m)), m);
+    EXPECT_EQ(parse_x0_method(to_string(m)), m);
   for (OrderRule r : {OrderRule::kNoiseFloor, OrderRule::kLargestGap})
-    EXPECT_EQ(parse_order_rule(option_name(r)), r);
+    EXPECT_EQ(parse_order_rule(to_string(r)), r);
   for (RFactorStrategy r : {RFactorStrategy::kDenseQr,
                             RFactorStrategy::kStream,
                             RFactorStrategy::kGram,
                             RFactorStrategy::kAuto})
-    EXPECT_EQ(parse_rfactor(option_name(r)), r);
+    EXPECT_EQ(parse_rfactor(to_string(r)), r);
   for (StabilityMethod m : {StabilityMethod::kAuto,
                             StabilityMethod::kNone,
                             StabilityMethod::kLmi,
                             StabilityMethod::kConstraintGeneration,
                             StabilityMethod::kPad})
-    EXPECT_EQ(parse_stability(option_name(m)), m);
+    EXPECT_EQ(parse_stability(to_string(m)), m);
   using synthetic::InputKind;
   for (InputKind k :
        {InputKind::kWhiteGaussian, InputKind::kPrbs, InputKind::kMultisine, InputKind::kLowPass})
-    EXPECT_EQ(parse_input_kind(option_name(k)), k);
+    EXPECT_EQ(parse_input_kind(to_string(k)), k);
 }
 
 TEST(ParseChoices, RejectUnknownNames) {

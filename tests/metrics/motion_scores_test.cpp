@@ -65,7 +65,7 @@ TEST(JointAngleError, ZeroForIdenticalMotions) {
   ASSERT_EQ(e.per_joint.size(), 23u);  // pelvis + 22 chain joints
   EXPECT_EQ(e.per_joint.front().first, "pelvis");
   ASSERT_EQ(e.per_chain.size(), 5u);
-  EXPECT_EQ(e.per_chain[0].first, "right leg");
+  EXPECT_EQ(e.per_chain[0].first, "right_leg");
   EXPECT_EQ(mean_joint_position_error_mm(t.skeleton, chains, t.motion, t.motion, 1.0), 0);
 }
 

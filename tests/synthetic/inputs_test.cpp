@@ -170,10 +170,10 @@ TEST(MakeInput, RejectsBadArguments) {
 }
 
 TEST(MakeInput, Names) {
-  EXPECT_STREQ(to_string(InputKind::kWhiteGaussian), "white_gaussian");
+  EXPECT_STREQ(to_string(InputKind::kWhiteGaussian), "white");
   EXPECT_STREQ(to_string(InputKind::kPrbs), "prbs");
   EXPECT_STREQ(to_string(InputKind::kMultisine), "multisine");
-  EXPECT_STREQ(to_string(InputKind::kLowPass), "low_pass");
+  EXPECT_STREQ(to_string(InputKind::kLowPass), "lowpass");
 }
 
 }  // namespace

@@ -129,8 +129,8 @@ TEST(Stability, MethodNamesRoundTrip) {
                             StabilityMethod::kLmi,
                             StabilityMethod::kConstraintGeneration,
                             StabilityMethod::kPad})
-    EXPECT_EQ(stability_method_from_string(to_string(m)), m);
-  EXPECT_THROW(stability_method_from_string("lyapunov"), std::invalid_argument);
+    EXPECT_EQ(parse_enum<StabilityMethod>(to_string(m), "stability"), m);
+  EXPECT_THROW(parse_enum<StabilityMethod>("lyapunov", "stability"), std::invalid_argument);
 }
 
 // For any data (unstable, marginal or stable truth; short records; heavy noise) every enforced
