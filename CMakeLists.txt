@@ -40,6 +40,9 @@ if(LOCOID_SANITIZE)
   target_link_options(locoid_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(LocoidLibrary)
+
 enable_testing()
 include(GoogleTest)
 

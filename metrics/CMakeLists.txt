@@ -1,13 +1,5 @@
-add_library(locoid_metrics
-  model_scores.cpp
-  simulation_fit.cpp
-  assignment.cpp
-  motion_scores.cpp
-  footskate.cpp
-)
-add_library(locoid::metrics ALIAS locoid_metrics)
-target_include_directories(locoid_metrics PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_metrics PUBLIC cxx_std_20)
-target_link_libraries(locoid_metrics PUBLIC locoid::ident Eigen3::Eigen PRIVATE locoid_warnings)
-# Motion scores (issue 5) need forward kinematics and the heading split of the path model.
-target_link_libraries(locoid_metrics PUBLIC locoid::skeleton locoid::rotation locoid::locomotion)
+# locoid_metrics: model scores (Markov, poles, fit), motion scores (joint angles, positions) and
+# footskate; the motion scores need forward kinematics and the heading split of the path model.
+locoid_add_library(metrics
+  SOURCES model_scores.cpp simulation_fit.cpp assignment.cpp motion_scores.cpp footskate.cpp
+  PUBLIC locoid::ident locoid::skeleton locoid::rotation locoid::locomotion Eigen3::Eigen)

@@ -1,12 +1,13 @@
-# locoid_io: the only target that knows file formats. HDF5 files (hdf5.cmake) and BVH (bvh.cmake)
-# are kept in separate lists because they are separate jobs.
-add_library(locoid_io daisy.cpp)
-add_library(locoid::io ALIAS locoid_io)
-target_include_directories(locoid_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_io PUBLIC cxx_std_20)
-target_link_libraries(locoid_io PUBLIC locoid::ident Eigen3::Eigen PRIVATE locoid_warnings)
-include(hdf5.cmake)
-include(bvh.cmake)
-# The walking-path JSON file (issue 5).
-target_sources(locoid_io PRIVATE path_json.cpp)
-target_link_libraries(locoid_io PUBLIC locoid::locomotion nlohmann_json::nlohmann_json)
+# locoid_io: the only target that knows file formats: DaISy text files, HDF5 data and model files
+# (HDF5 C library), the locomotion model file, BVH, and the walking-path JSON file.
+locoid_add_library(io
+  SOURCES
+    daisy.cpp
+    hdf5_detail.cpp
+    hdf5_files.cpp
+    locomotion_model_file.cpp
+    bvh.cpp
+    path_json.cpp
+  PUBLIC locoid::ident locoid::locomotion locoid::skeleton locoid::rotation Eigen3::Eigen
+         nlohmann_json::nlohmann_json
+  PRIVATE hdf5::hdf5)
