@@ -20,18 +20,18 @@ using nlohmann::json;
 struct EvalArgs {
   std::string model;
   std::vector<std::string> captures;
-  FootskateParams params;
+  metrics::FootskateParams params;
 };
 
 // NaN (no contact frames) becomes null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json stats_json(const AngleStats& s) {
+json stats_json(const metrics::AngleStats& s) {
   return {{"mean", s.mean_deg}, {"rms", s.rms_deg}, {"p95", s.p95_deg}, {"max", s.max_deg}};
 }
 
-json footskate_json(const Footskate& f) {
-  const auto foot = [](const FootScore& s) {
+json footskate_json(const metrics::Footskate& f) {
+  const auto foot = [](const metrics::FootScore& s) {
     return json{{"ratio", s.skate_ratio},
                 {"contact_speed_cm_s", number(s.contact_speed_cm_s)},
                 {"contact_frames", s.contact_frames}};

@@ -101,11 +101,11 @@ io::ModelFile make_model_file(const IdentifyResult& result,
       {"seconds_x0", t.x0},
       {"seconds_stability", t.stability},
       {"seconds_total", t.total},
-      {"rfactor", std::string(option_name(result.rfactor_used))},
-      {"rfactor_requested", std::string(option_name(options.rfactor))},
+      {"rfactor", std::string(to_string(result.rfactor_used))},
+      {"rfactor_requested", std::string(to_string(options.rfactor))},
       {"rfactor_note", result.rfactor_note},
-      {"stability", std::string(option_name(result.stability.method))},
-      {"stability_requested", std::string(option_name(options.stability))},
+      {"stability", std::string(to_string(result.stability.method))},
+      {"stability_requested", std::string(to_string(options.stability))},
       {"stability_margin", options.stability_margin},
       {"threads", static_cast<std::int64_t>(options.threads)},
       {"stability_changed", static_cast<std::int64_t>(result.stability.changed ? 1 : 0)},
@@ -126,11 +126,11 @@ io::ModelFile make_model_file(const IdentifyResult& result,
       {"fit_before", result.stability.fit_before},
       {"fit_after", result.stability.fit_after},
       {"fit_increase", result.stability.fit_increase},
-      {"order_rule", std::string(option_name(options.order_rule))},
+      {"order_rule", std::string(to_string(options.order_rule))},
       {"order_requested", static_cast<std::int64_t>(options.order)},
       {"block_rows_requested", static_cast<std::int64_t>(options.block_rows)},
-      {"bd_method", std::string(option_name(options.bd))},
-      {"x0_method", std::string(option_name(options.x0))},
+      {"bd_method", std::string(to_string(options.bd))},
+      {"x0_method", std::string(to_string(options.x0))},
       {"feedthrough", static_cast<std::int64_t>(options.feedthrough ? 1 : 0)},
       {"remove_mean", static_cast<std::int64_t>(options.remove_operating_point ? 1 : 0)},
   };
@@ -145,7 +145,7 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--order", o->order, "n, a positive integer, or auto")->capture_default_str();
   cmd->add_option("--block-rows", o->block_rows, "s, a positive integer > n, or auto")
       ->capture_default_str();
-  cmd->add_option("--order-rule", o->order_rule, "noise-floor|largest-gap (with --order auto)")
+  cmd->add_option("--order-rule", o->order_rule, "noise-floor|largest-gap|validation (with --order auto)")
       ->capture_default_str();
   cmd->add_flag("--no-feedthrough", o->no_feedthrough, "fix D = 0");
   cmd->add_option("--bd", o->bd, "B/D estimate: ls (joint least squares) or eq11")

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "reference/ident/stopwatch.hpp"
+#include "reference/ident/detail/stopwatch.hpp"
 
 // SLICOT 5.0 entry points (gfortran: every argument by reference, INTEGER = int, LOGICAL = int,
 // then one hidden size_t length per CHARACTER argument, in order). Argument lists from the
@@ -382,22 +382,6 @@ SlicotResult slicot_ib01(std::span<const Experiment> experiments,
   }
   out.x0_seconds = clock.lap();
   return out;
-}
-
-const char* to_string(SlicotAlgorithm algorithm) {
-  return algorithm == SlicotAlgorithm::kQr ? "Q" : "C";
-}
-
-const char* to_string(SlicotMethod method) {
-  switch (method) {
-    case SlicotMethod::kCombined:
-      return "C";
-    case SlicotMethod::kMoesp:
-      return "M";
-    case SlicotMethod::kN4sid:
-      return "N";
-  }
-  return "?";
 }
 
 }  // namespace locoid::slicot

@@ -9,10 +9,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "reference/enum_names.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::slicot {
@@ -20,6 +22,10 @@ namespace locoid::slicot {
 /// IB01AD's data compression: 'Q' (QR, MB04OD folds for later blocks) or 'C' (Cholesky of the
 /// correlation matrix; fails with INFO = 1 on exact multi-experiment data).
 enum class SlicotAlgorithm { kQr, kCholesky };
+/// IB01AD's METH letter of each algorithm (also the benchmarks' labels).
+constexpr std::array<EnumName<SlicotAlgorithm>, 2> enum_names(SlicotAlgorithm) {
+  return {{{SlicotAlgorithm::kQr, "Q"}, {SlicotAlgorithm::kCholesky, "C"}}};
+}
 
 /// Which subspace method: the METH arguments of IB01AD and IB01BD.
 enum class SlicotMethod {
@@ -30,6 +36,12 @@ enum class SlicotMethod {
   kMoesp,     ///< IB01AD METH = M, JOBD = M; IB01BD METH = M (B, D from R_1c, R_2c)
   kN4sid,     ///< IB01AD METH = N; IB01BD METH = N
 };
+
+/// IB01BD's METH letter of each method.
+constexpr std::array<EnumName<SlicotMethod>, 3> enum_names(SlicotMethod) {
+  return {
+      {{SlicotMethod::kCombined, "C"}, {SlicotMethod::kMoesp, "M"}, {SlicotMethod::kN4sid, "N"}}};
+}
 
 /// info when n = 0 was asked and IB01AD's estimate is not in 0 < n < s.
 inline constexpr int kUnusableOrder = 1000;
@@ -58,8 +70,8 @@ SlicotResult slicot_ib01(std::span<const Experiment> experiments,
                          SlicotAlgorithm algorithm,
                          SlicotMethod method);
 
-const char* to_string(SlicotAlgorithm algorithm);
+inline const char* to_string(SlicotAlgorithm algorithm) { return enum_name(algorithm); }
 /// "C", "M" or "N": IB01BD's METH.
-const char* to_string(SlicotMethod method);
+inline const char* to_string(SlicotMethod method) { return enum_name(method); }
 
 }  // namespace locoid::slicot

@@ -5,14 +5,14 @@
 #include <limits>
 #include <string>
 
-#include "reference/ident/identify_checks.hpp"
+#include "reference/ident/detail/identify_checks.hpp"
+#include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/detail/stopwatch.hpp"
 #include "reference/ident/initial_state.hpp"
 #include "reference/ident/input_matrices.hpp"
-#include "reference/ident/lapack.hpp"
-#include "reference/ident/least_squares.hpp"
 #include "reference/ident/order_selection.hpp"
 #include "reference/ident/order_validation.hpp"
-#include "reference/ident/stopwatch.hpp"
 
 namespace locoid {
 namespace {
@@ -295,52 +295,6 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   }
   result.seconds.total = total.lap();
   return result;
-}
-
-const char* to_string(IdentifyStatus status) {
-  switch (status) {
-    case IdentifyStatus::kSuccess:
-      return "success";
-    case IdentifyStatus::kNotPersistentlyExciting:
-      return "not_persistently_exciting";
-    case IdentifyStatus::kIllConditioned:
-      return "ill_conditioned";
-    case IdentifyStatus::kStabilityNotEnforced:
-      return "stability_not_enforced";
-  }
-  return "unknown";
-}
-
-const char* to_string(OrderRule rule) {
-  switch (rule) {
-    case OrderRule::kNoiseFloor:
-      return "noise_floor";
-    case OrderRule::kLargestGap:
-      return "largest_gap";
-    case OrderRule::kValidation:
-      return "validation";
-  }
-  return "unknown";
-}
-
-const char* to_string(BdMethod method) {
-  switch (method) {
-    case BdMethod::kJointLeastSquares:
-      return "ls";
-    case BdMethod::kEq11:
-      return "eq11";
-  }
-  return "unknown";
-}
-
-const char* to_string(X0Method method) {
-  switch (method) {
-    case X0Method::kLeastSquares:
-      return "ls";
-    case X0Method::kEq16:
-      return "eq16";
-  }
-  return "unknown";
 }
 
 }  // namespace locoid
