@@ -4,6 +4,7 @@
 #include <lapacke.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,10 @@ void check_argument(lapack_int info, const char* routine) {
     throw std::logic_error(std::string("LAPACKE_") + routine + ": argument " +
                            std::to_string(-info) + " is invalid (bug in locoid)");
 }
+
+// Orthogonality loss per row of the bidiagonal accepted from dbdsvdx, in units of eps: dgesdd's
+// vectors reach ~1e-15 on the L32 blocks; 1e3 eps per row leaves room and catches the ~1e-2 loss.
+constexpr double kOrthogonalityTolerance = 1e3 * std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
@@ -85,8 +90,7 @@ LeftSvd left_svd(Eigen::MatrixXd A) {
                                          k);
   check_argument(info, "dgesdd");
   if (info > 0)
-    throw std::runtime_error("SVD did not converge (LAPACK dgesdd info " + std::to_string(info) +
-                             ")");
+    throw NumericalError("SVD did not converge (LAPACK dgesdd info " + std::to_string(info) + ")");
   return out;
 }
 
@@ -127,8 +131,7 @@ LeadingSvd::LeadingSvd(Eigen::MatrixXd A) : reduced_(std::move(A)) {
                                          1);
   check_argument(info, "dbdsqr");
   if (info > 0)
-    throw std::runtime_error("SVD did not converge (LAPACK dbdsqr info " + std::to_string(info) +
-                             ")");
+    throw NumericalError("SVD did not converge (LAPACK dbdsqr info " + std::to_string(info) + ")");
 }
 
 Eigen::MatrixXd LeadingSvd::leading_left_vectors(Eigen::Index k) const {
@@ -138,8 +141,18 @@ Eigen::MatrixXd LeadingSvd::leading_left_vectors(Eigen::Index k) const {
   const auto wanted = static_cast<lapack_int>(k);
   if (wanted < 1 || wanted > nb)
     throw std::logic_error("leading_left_vectors: k out of range (bug in locoid)");
-  Eigen::VectorXd d = diagonal_, e = off_diagonal_, s(nb);
-  Eigen::MatrixXd z(2 * nb, wanted);  // rows 0..nb-1: left vectors of B, then right ones
+  // dbdsvdx finds the singular triplets as eigenpairs of the 2N x 2N Golub-Kahan matrix, whose
+  // eigenvalues are +-sigma_i. Its documentation sizes S as N and Z as "at least K = NS+1
+  // columns", but with RANGE = 'I' it asks dstevx for every eigenvalue in an interval widened by
+  // 2 N ulp sigma_max, and only trims the surplus afterwards: clustered values count, a zero
+  // singular value counts twice (+0 and -0) and adds one more vector, and a zero inside the
+  // bidiagonal (a split) parks a vector in column N + 1. Each diagonal block of size ntgk
+  // yields at most ntgk values, so S and the columns of Z are bounded by 2N + 1 (valgrind showed
+  // writes past N values of S and past IU - IL + 1 columns of Z on rank-deficient and clustered
+  // spectra). Rows 0..nb-1 of Z hold the left vectors of B, the right ones follow.
+  const lapack_int slots = 2 * nb + 1;
+  Eigen::VectorXd d = diagonal_, e = off_diagonal_, s(slots);
+  Eigen::MatrixXd z(2 * nb, slots);
   std::vector<lapack_int> superb(12 * static_cast<std::size_t>(nb));
   lapack_int found = 0;
   lapack_int info = LAPACKE_dbdsvdx(LAPACK_COL_MAJOR,
@@ -159,11 +172,39 @@ Eigen::MatrixXd LeadingSvd::leading_left_vectors(Eigen::Index k) const {
                                     2 * nb,
                                     superb.data());
   check_argument(info, "dbdsvdx");
-  if (info > 0 || found != wanted)
-    throw std::runtime_error("singular vectors did not converge (LAPACK dbdsvdx info " +
-                             std::to_string(info) + ")");
   Eigen::MatrixXd U = Eigen::MatrixXd::Zero(rows, wanted);
-  U.topRows(nb) = z.topRows(nb);
+  U.topRows(nb) = z.topLeftCorner(nb, wanted);
+  // dbdsvdx's inverse iteration loses orthogonality between vectors of singular values at
+  // rounding level (an order above the numerical rank gives ||U^T U - I|| ~ 4e-2): then, as when
+  // it fails, the vectors come from dbdsqr, which is slower (all nb vectors) but orthogonal to
+  // working precision.
+  const double orthogonality =
+      (U.topRows(nb).transpose() * U.topRows(nb) - Eigen::MatrixXd::Identity(wanted, wanted))
+          .norm();
+  if (info > 0 || found != wanted || !(orthogonality <= kOrthogonalityTolerance * nb)) {
+    Eigen::MatrixXd vectors = Eigen::MatrixXd::Identity(nb, nb);
+    d = diagonal_;
+    e = off_diagonal_;
+    info = LAPACKE_dbdsqr(LAPACK_COL_MAJOR,
+                          uplo_,
+                          nb,
+                          0,
+                          nb,
+                          0,
+                          d.data(),
+                          e.data(),
+                          nullptr,
+                          1,
+                          vectors.data(),
+                          nb,
+                          nullptr,
+                          1);
+    check_argument(info, "dbdsqr");
+    if (info > 0)
+      throw NumericalError("SVD did not converge (LAPACK dbdsvdx, then dbdsqr info " +
+                           std::to_string(info) + ")");
+    U.topRows(nb) = vectors.leftCols(wanted);
+  }
   info = LAPACKE_dormbr(LAPACK_COL_MAJOR,
                         'Q',
                         'L',

@@ -6,8 +6,16 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <stdexcept>
 
 namespace locoid::detail {
+
+/// A numerical outcome that leaves no usable result (an SVD that did not converge). identify()
+/// turns it into IdentifyStatus::kNumericalFailure; it never leaves the library.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Overwrites A (rows x cols, rows >= cols) by its QR factorization with dgeqrf and returns the
 /// cols x cols upper-triangular R (not sign normalized). Not rank revealing.
@@ -29,7 +37,7 @@ struct LeftSvd {
   Eigen::VectorXd sigma;  ///< decreasing, min(rows, cols)
 };
 
-/// Throws std::runtime_error if the SVD did not converge (dgesdd info > 0).
+/// Throws NumericalError if the SVD did not converge (dgesdd info > 0).
 LeftSvd left_svd(Eigen::MatrixXd A);
 
 /// The SVD of A in two steps, so that only the left singular vectors that are used get computed
@@ -39,12 +47,13 @@ LeftSvd left_svd(Eigen::MatrixXd A);
 /// About 3x faster than left_svd for the paper's L32 blocks.
 class LeadingSvd {
  public:
-  /// Throws std::runtime_error if dbdsqr does not converge.
+  /// Throws NumericalError if dbdsqr does not converge.
   explicit LeadingSvd(Eigen::MatrixXd A);
   /// Decreasing, min(rows, cols).
   const Eigen::VectorXd& sigma() const { return sigma_; }
-  /// The left singular vectors of sigma(0 .. k-1), rows x k. Throws std::runtime_error if
-  /// dbdsvdx fails.
+  /// The left singular vectors of sigma(0 .. k-1), rows x k, orthonormal to working precision.
+  /// Computed by dbdsvdx; where it fails or loses orthogonality (vectors of singular values at
+  /// rounding level), by dbdsqr. Throws NumericalError if that does not converge either.
   Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const;
 
  private:

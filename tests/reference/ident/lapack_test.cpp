@@ -4,6 +4,11 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <random>
 
 namespace locoid {
@@ -36,6 +41,71 @@ RC_GTEST_PROP(LeadingSvd, MatchesDgesddValuesAndLeadingSubspace, ()) {
   RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm() <= kTolerance);
   const Eigen::MatrixXd overlap = full.U.leftCols(k).transpose() * U;
   RC_ASSERT((overlap.cwiseAbs() - Eigen::MatrixXd::Identity(k, k)).norm() <= 1e-6);
+}
+
+// Matrices whose spectra stress dbdsvdx: exact zeros (rank deficient, which zeroes entries of
+// the bidiagonal and splits it) and singular values that agree to a few ulps (clusters, which
+// make the index range IL..IU hold more values than asked before LAPACK trims them).
+enum class Spectrum { kRandom, kRankDeficient, kClustered };
+
+Eigen::MatrixXd with_spectrum(Eigen::Index rows,
+                              Eigen::Index cols,
+                              Spectrum kind,
+                              std::uint32_t seed) {
+  if (kind == Spectrum::kRandom) return random_matrix(rows, cols, seed);
+  const Eigen::Index k = std::min(rows, cols);
+  std::mt19937 rng(seed);
+  Eigen::VectorXd sigma(k);
+  if (kind == Spectrum::kRankDeficient) {
+    const Eigen::Index rank = std::uniform_int_distribution<Eigen::Index>(0, k - 1)(rng);
+    sigma.setZero();
+    for (Eigen::Index i = 0; i < rank; ++i)
+      sigma(i) = std::pow(10.0, -0.5 * static_cast<double>(i));
+  } else {
+    // Two or three clusters, each of values equal to within 4 ulps of their level.
+    std::uniform_int_distribution<int> ulps(0, 4);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const double level = i < k / 3 ? 1.0 : (i < 2 * k / 3 ? 1e-3 : 1e-8);
+      sigma(i) = level * (1 + ulps(rng) * std::numeric_limits<double>::epsilon());
+    }
+    std::sort(sigma.data(), sigma.data() + k, std::greater<>());
+  }
+  // Haar-like orthonormal bases from the QR of Gaussian matrices.
+  const Eigen::MatrixXd Q1 =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(random_matrix(rows, k, seed + 1)).householderQ() *
+      Eigen::MatrixXd::Identity(rows, k);
+  const Eigen::MatrixXd Q2 =
+      Eigen::HouseholderQR<Eigen::MatrixXd>(random_matrix(cols, k, seed + 2)).householderQ() *
+      Eigen::MatrixXd::Identity(cols, k);
+  return Q1 * sigma.asDiagonal() * Q2.transpose();
+}
+
+// Any shape and spectrum: the singular values agree with dgesdd's, the k vectors are orthonormal
+// left singular vectors (A A^T U = U diag(sigma^2)), and where sigma_k is separated from
+// sigma_{k+1} they span dgesdd's leading subspace. Run under ASan (CI) or valgrind, this also
+// checks that dbdsvdx stays inside its Z buffer: it writes up to N + 1 columns on these spectra.
+RC_GTEST_PROP(LeadingSvd, MatchesDgesddOnAnySpectrum, ()) {
+  const Eigen::Index rows = *rc::gen::inRange(1, 40), cols = *rc::gen::inRange(1, 40);
+  const Eigen::Index k = *rc::gen::inRange<Eigen::Index>(1, std::min(rows, cols) + 1);
+  const auto kind =
+      *rc::gen::element(Spectrum::kRandom, Spectrum::kRankDeficient, Spectrum::kClustered);
+  const Eigen::MatrixXd A = with_spectrum(rows, cols, kind, *rc::gen::arbitrary<std::uint32_t>());
+  const detail::LeftSvd full = detail::left_svd(A);
+  const detail::LeadingSvd two_step(A);
+  const double scale = std::max(full.sigma(0), std::numeric_limits<double>::min());
+  RC_ASSERT((two_step.sigma() - full.sigma).norm() <= kTolerance * scale);
+  const Eigen::MatrixXd U = two_step.leading_left_vectors(k);
+  RC_ASSERT(U.rows() == rows);
+  RC_ASSERT(U.cols() == k);
+  RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm() <= kTolerance);
+  const Eigen::VectorXd s2 = two_step.sigma().head(k).array().square();
+  RC_ASSERT((A * (A.transpose() * U) - U * s2.asDiagonal()).norm() <= kTolerance * scale * scale);
+  const double next = k < full.sigma.size() ? full.sigma(k) : 0.0;
+  const bool separated = full.sigma(k - 1) - next > 1e-3 * scale;
+  if (separated) {
+    const Eigen::MatrixXd Uf = full.U.leftCols(k);
+    RC_ASSERT((U * U.transpose() - Uf * Uf.transpose()).norm() <= 1e-6);
+  }
 }
 
 TEST(LeadingSvd, RejectsMoreVectorsThanSingularValues) {
