@@ -1,6 +1,5 @@
 # The `locoid` command. Everything but main.cpp is a library so tests/cli can link the pieces.
 add_library(locoid_cli STATIC
-  atomic_file.cpp
   option_values.cpp
   synth_command.cpp
   identify_command.cpp

@@ -10,7 +10,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/atomic_file.hpp"
 #include "cli/baseline.hpp"
 #include "cli/builtin_implementations.hpp"
 #include "cli/external_implementation.hpp"
@@ -19,6 +18,7 @@
 #include "cli/suite_cases.hpp"
 #include "cli/suite_runner.hpp"
 #include "cli/summary_table.hpp"
+#include "reference/io/atomic_file.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -119,9 +119,9 @@ void run_suite_command(const SuiteOptions& o) {
     json["baseline"] = comparison->to_json();
   }
   const fs::path results_file = dir / "results.json";
-  write_text_atomic(results_file, json.dump(2) + "\n");
+  io::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())
-    write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
+    io::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
   std::cout << summary_table(results, seconds) << "results: " << results_file.string() << '\n';
   if (comparison) {
     for (const Regression& r : comparison->regressions)

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "cli/atomic_file.hpp"
 #include "cli/option_values.hpp"
+#include "reference/io/atomic_file.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/hdf5_files.hpp"
 #include "reference/io/path_json.hpp"
@@ -157,7 +157,7 @@ std::filesystem::path sidecar_path(const std::filesystem::path& bvh) {
 /// so no half trial is left behind.
 void write_trial(const WalkTrial& trial, const std::filesystem::path& bvh) {
   const std::filesystem::path truth = sidecar_path(bvh);
-  write_text_atomic(truth, walk_truth_json(trial).dump() + "\n");
+  io::write_text_atomic(truth, walk_truth_json(trial).dump() + "\n");
   try {
     io::write_bvh_file(bvh, trial.skeleton, trial.motion);
   } catch (...) {

@@ -10,6 +10,7 @@
 #include "reference/ident/input_matrices.hpp"
 #include "reference/ident/lapack.hpp"
 #include "reference/ident/least_squares.hpp"
+#include "reference/ident/message_text.hpp"
 #include "reference/ident/order_selection.hpp"
 #include "reference/ident/stopwatch.hpp"
 
@@ -177,17 +178,13 @@ Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::
   return allowed;
 }
 
-IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options) {
-  detail::Stopwatch total, clock;
-  detail::check_experiments(experiments);
-  const Eigen::Index s =
-      options.block_rows > 0 ? options.block_rows : block_rows_default(experiments, options.order);
-  if (options.block_rows < 0)
-    throw std::invalid_argument("identify: expected block rows s >= 2 (or 0 = automatic), got " +
-                                std::to_string(options.block_rows));
-  detail::check_dimensions(experiments, s, options.order);
-  detail::check_options(experiments, options);
+namespace {
 
+// Stages 1-6 on checked data with s block rows.
+IdentifyResult identify_checked(std::span<const Experiment> experiments,
+                                const IdentifyOptions& options,
+                                Eigen::Index s) {
+  detail::Stopwatch total, clock;
   IdentifyResult result;
   result.block_rows = s;
   Centered centered;
@@ -273,13 +270,22 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
          IdentifyStatus::kStabilityNotEnforced,
          std::string("stability (") + to_string(method) + "): " + result.stability.message);
 
+  if (m == 0 && method == StabilityMethod::kNone && !(result.stability.rho_after < 1))
+    flag(result,
+         IdentifyStatus::kUnstable,
+         "the output-only model is unstable: rho(A) = " +
+             detail::number_text(result.stability.rho_after) +
+             " >= 1 (hint: --stability lmi, cg or pad enforces rho(A) < 1 for m = 0 too)");
+
   const double worst = std::max({result.condition.ac, result.condition.bd, result.condition.x0});
   if (!(worst <= kConditionLimit))
+    // With m = 0 there is no B/D step (eq. 20): its condition number is not reported.
     flag(result,
          IdentifyStatus::kIllConditioned,
          "a least-squares step is ill conditioned (condition numbers: A/C " +
-             std::to_string(result.condition.ac) + ", B/D " + std::to_string(result.condition.bd) +
-             ", x0 " + std::to_string(result.condition.x0) + ")");
+             detail::number_text(result.condition.ac) +
+             (m > 0 ? ", B/D " + detail::number_text(result.condition.bd) : std::string()) +
+             ", x0 " + detail::number_text(result.condition.x0) + ")");
   if (!model_finite(result)) {
     // Never hand out NaN or Inf: the model is replaced by zeros of the right shape.
     result.model = {Eigen::MatrixXd::Zero(n, n),
@@ -295,6 +301,35 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   return result;
 }
 
+}  // namespace
+
+IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options) {
+  detail::check_experiments(experiments);
+  const Eigen::Index s =
+      options.block_rows > 0 ? options.block_rows : block_rows_default(experiments, options.order);
+  if (options.block_rows < 0)
+    throw std::invalid_argument("identify: expected block rows s >= 2 (or 0 = automatic), got " +
+                                std::to_string(options.block_rows));
+  detail::check_dimensions(experiments, s, options.order);
+  detail::check_options(experiments, options);
+  try {
+    return identify_checked(experiments, options, s);
+  } catch (const detail::NumericalError& e) {
+    // No model to hand out: an empty one (n = 0) of the data's m and p, with the reason.
+    const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+    IdentifyResult failed;
+    failed.block_rows = s;
+    failed.model = {Eigen::MatrixXd(0, 0),
+                    Eigen::MatrixXd(0, m),
+                    Eigen::MatrixXd(p, 0),
+                    Eigen::MatrixXd::Zero(p, m)};
+    failed.x0.assign(experiments.size(), Eigen::VectorXd(0));
+    failed.status = IdentifyStatus::kNumericalFailure;
+    failed.message = e.what();
+    return failed;
+  }
+}
+
 const char* to_string(IdentifyStatus status) {
   switch (status) {
     case IdentifyStatus::kSuccess:
@@ -305,6 +340,10 @@ const char* to_string(IdentifyStatus status) {
       return "ill_conditioned";
     case IdentifyStatus::kStabilityNotEnforced:
       return "stability_not_enforced";
+    case IdentifyStatus::kNumericalFailure:
+      return "numerical_failure";
+    case IdentifyStatus::kUnstable:
+      return "unstable";
   }
   return "unknown";
 }

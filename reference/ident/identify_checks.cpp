@@ -4,6 +4,7 @@
 #include <string>
 
 #include "reference/ident/hankel.hpp"
+#include "reference/ident/message_text.hpp"
 
 namespace locoid::detail {
 namespace {
@@ -44,7 +45,7 @@ void check_options(std::span<const Experiment> experiments, const IdentifyOption
         "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
         "the default --bd ls)");
   if (!(options.stability_margin >= 0 && options.stability_margin < 1))
-    fail("expected a stability margin in [0, 1), got " + std::to_string(options.stability_margin) +
+    fail("expected a stability margin in [0, 1), got " + number_text(options.stability_margin) +
          " (hint: rho(A) <= 1 - margin)");
   if (options.threads < 1 || options.threads > 256)
     fail("expected threads in [1, 256], got " + std::to_string(options.threads) +

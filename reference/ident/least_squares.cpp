@@ -11,6 +11,13 @@ namespace locoid::detail {
 LeastSquares solve_triangular_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& R,
                                             const Eigen::Ref<const Eigen::MatrixXd>& rhs) {
   LeastSquares out;
+  if (!R.allFinite() || !rhs.allFinite()) {
+    // An overflowed regression (see QrAccumulator::add_rows) has no solution to report.
+    out.solution =
+        Eigen::MatrixXd::Constant(R.cols(), rhs.cols(), std::numeric_limits<double>::quiet_NaN());
+    out.condition = std::numeric_limits<double>::infinity();
+    return out;
+  }
   if (R.cols() == 0) {
     out.solution = Eigen::MatrixXd(0, rhs.cols());
     out.condition = 1;
@@ -48,7 +55,13 @@ LeastSquares solve_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& M,
 QrAccumulator::QrAccumulator(Eigen::Index cols) : R_(Eigen::MatrixXd::Zero(cols, cols)) {}
 
 void QrAccumulator::add_rows(const Eigen::Ref<const Eigen::MatrixXd>& rows) {
-  if (rows.rows() == 0) return;
+  if (rows.rows() == 0 || !R_.allFinite()) return;
+  if (!rows.allFinite()) {
+    // The regressors C A^t of an unstable A overflow on long records: the factor becomes NaN,
+    // which the solvers report as an infinite condition number (not a LAPACK call on NaN).
+    R_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   Eigen::MatrixXd stacked(R_.rows() + rows.rows(), R_.cols());
   stacked << R_, rows;
   R_ = qr_r(stacked);

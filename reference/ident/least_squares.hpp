@@ -18,6 +18,7 @@ LeastSquares solve_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& M,
                                  const Eigen::Ref<const Eigen::MatrixXd>& rhs);
 
 /// The same for a square upper-triangular R (a QR-compressed problem): argmin ||R X - rhs||.
+/// A non-finite R or rhs gives a NaN solution with an infinite condition number.
 LeastSquares solve_triangular_least_squares(const Eigen::Ref<const Eigen::MatrixXd>& R,
                                             const Eigen::Ref<const Eigen::MatrixXd>& rhs);
 
@@ -27,6 +28,7 @@ class QrAccumulator {
  public:
   explicit QrAccumulator(Eigen::Index cols);
   /// Folds rows (any count, cols() columns) into R: R_new^T R_new = R^T R + rows^T rows.
+  /// Rows with a NaN or Inf turn R into NaN for good (the regression overflowed).
   void add_rows(const Eigen::Ref<const Eigen::MatrixXd>& rows);
   /// The cols x cols upper-triangular factor so far (zero rows where fewer rows were added).
   const Eigen::MatrixXd& r() const { return R_; }

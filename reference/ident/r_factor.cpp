@@ -7,6 +7,7 @@
 #include "reference/ident/hankel.hpp"
 #include "reference/ident/hankel_gram.hpp"
 #include "reference/ident/lapack.hpp"
+#include "reference/ident/message_text.hpp"
 #include "reference/ident/parallel.hpp"
 #include "reference/ident/stopwatch.hpp"
 
@@ -80,7 +81,7 @@ RFactor r_factor(std::span<const Experiment> experiments,
       out.used = RFactorStrategy::kGram;
       return out;
     }
-    out.note = positive ? "gram: reciprocal condition " + std::to_string(rcond) +
+    out.note = positive ? "gram: reciprocal condition " + detail::number_text(rcond) +
                               " below 1e-13, fell back to stream"
                         : "gram: Cholesky failed (Gram matrix not positive definite), fell back "
                           "to stream";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/ident/least_squares.hpp"
+#include "reference/ident/message_text.hpp"
 #include "reference/ident/sdp_solver.hpp"
 #include "reference/ident/state_space.hpp"
 
@@ -243,7 +244,7 @@ void check_inputs(const Eigen::Ref<const Eigen::MatrixXd>& Gamma,
   const Eigen::Index n = Gamma.cols();
   if (!(margin >= 0 && margin < 1))
     throw std::invalid_argument("enforce_stability: expected a margin in [0, 1), got " +
-                                std::to_string(margin) + " (hint: rho(A) <= 1 - margin)");
+                                detail::number_text(margin) + " (hint: rho(A) <= 1 - margin)");
   if (p < 1 || Gamma.rows() < n + p || Gamma.rows() % p != 0)
     throw std::invalid_argument(
         "enforce_stability: expected Gamma with s p rows, s p >= n + p, got " +
@@ -283,7 +284,7 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
     if (method != StabilityMethod::kNone && !(rep.rho_after < 1)) {
       rep.success = false;
       rep.message += (rep.message.empty() ? "" : "; ") + std::string("rho(A) = ") +
-                     std::to_string(rep.rho_after) + " >= 1 after enforcement";
+                     detail::number_text(rep.rho_after) + " >= 1 after enforcement";
     }
     return out;
   };
@@ -294,8 +295,8 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
   }
   if (rep.rho_before <= rho_bar) {
     rep.already_stable = true;
-    rep.message =
-        "already stable (rho = " + std::to_string(rep.rho_before) + " <= 1 - margin), unchanged";
+    rep.message = "already stable (rho = " + detail::number_text(rep.rho_before) +
+                  " <= 1 - margin), unchanged";
     return finish();
   }
   if (method == StabilityMethod::kPad) {
@@ -307,7 +308,7 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
     rep.message = "zero block-row padding";
     finish();
     if (rep.success && rep.rho_after > rho_bar)
-      rep.message += " (rho = " + std::to_string(rep.rho_after) +
+      rep.message += " (rho = " + detail::number_text(rep.rho_after) +
                      " > 1 - margin: padding does not honour the margin)";
     return out;
   }

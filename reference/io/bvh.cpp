@@ -4,11 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <ostream>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <vector>
+
+#include "reference/io/atomic_file.hpp"
 
 namespace locoid::io {
 
@@ -514,29 +515,7 @@ void write_bvh_file(const std::filesystem::path& path,
                     const Skeleton& s,
                     const Motion& m,
                     const BvhWriteOptions& options) {
-  const std::string text = to_bvh_string(s, m, options);
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::random_device rd;
-  const std::filesystem::path tmp =
-      dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw FileError(path, "write", "cannot create the temporary file " + tmp.string());
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    f.close();
-    if (!f) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw FileError(path, "write", "writing " + tmp.string() + " failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw FileError(path, "write", "cannot rename the temporary file: " + ec.message());
-  }
+  write_text_atomic(path, to_bvh_string(s, m, options));
 }
 
 }  // namespace locoid::io

@@ -70,7 +70,7 @@ std::string to_bvh_string(const Skeleton& skeleton,
                           const Motion& motion,
                           const BvhWriteOptions& options = {});
 
-/// Writes atomically: to a temporary file in the same directory, then std::filesystem::rename,
+/// Writes atomically (write_text_atomic: a synced temporary in the same folder, renamed),
 /// so a reader never sees half a file. Throws FileError if the file cannot be written.
 void write_bvh_file(const std::filesystem::path& path,
                     const Skeleton& skeleton,

@@ -1,14 +1,11 @@
 #include "reference/io/hdf5_detail.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <limits>
 #include <system_error>
 
+#include "reference/io/atomic_file.hpp"
 #include "reference/io/file_error.hpp"
 
 namespace locoid::io::detail {
@@ -199,14 +196,39 @@ std::string read_string(const Hdf5Node& node,
   return value;
 }
 
-AttributeValue read_attribute_value(const Hdf5Node& node,
-                                    const std::string& where,
-                                    const Hdf5Handle& attribute) {
+// Whether an attribute of a type locoid does not use is an error (a known attribute, whose type
+// is checked) or is skipped (a member the contract does not know: other writers put arrays,
+// complex numbers and compound values there).
+enum class Foreign { kFail, kSkip };
+
+// h5py writes numpy bool as an enum of int8 with the members FALSE = 0 and TRUE = 1.
+std::optional<std::int64_t> bool_enum_value(const Hdf5Node& node,
+                                            const std::string& where,
+                                            const Hdf5Handle& attribute,
+                                            const Hdf5Handle& type) {
+  if (H5Tget_nmembers(type.get()) != 2) return std::nullopt;
+  const Hdf5Handle native = datatype_handle(H5Tget_native_type(type.get(), H5T_DIR_ASCEND));
+  if (!native) fail(node, where, "could not read the enum type" + hdf5_message());
+  std::vector<unsigned char> raw(H5Tget_size(native.get()));
+  if (raw.empty() || H5Aread(attribute.get(), native.get(), raw.data()) < 0)
+    fail(node, where, "could not read the enum" + hdf5_message());
+  char name[8] = {};
+  if (H5Tenum_nameof(native.get(), raw.data(), name, sizeof name) < 0) return std::nullopt;
+  if (std::string(name) == "TRUE") return 1;
+  if (std::string(name) == "FALSE") return 0;
+  return std::nullopt;
+}
+
+std::optional<AttributeValue> read_attribute_value(const Hdf5Node& node,
+                                                   const std::string& where,
+                                                   const Hdf5Handle& attribute,
+                                                   Foreign foreign) {
   const Hdf5Handle type = datatype_handle(H5Aget_type(attribute.get()));
   const Hdf5Handle space = dataspace_handle(H5Aget_space(attribute.get()));
   if (!type || !space) fail(node, where, "could not read its type" + hdf5_message());
   const H5T_class_t type_class = H5Tget_class(type.get());
   if (H5Sget_simple_extent_type(space.get()) != H5S_SCALAR) {
+    if (foreign == Foreign::kSkip) return std::nullopt;
     const hssize_t count = H5Sget_simple_extent_npoints(space.get());
     fail(node,
          where,
@@ -220,11 +242,13 @@ AttributeValue read_attribute_value(const Hdf5Node& node,
         std::uint64_t value = 0;
         if (H5Aread(attribute.get(), H5T_NATIVE_UINT64, &value) < 0)
           fail(node, where, "could not read the integer" + hdf5_message());
-        if (value > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        if (value > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+          if (foreign == Foreign::kSkip) return std::nullopt;
           fail(node,
                where,
                "expected an integer that fits int64, found " + std::to_string(value),
                "store it as a float or a string");
+        }
         return static_cast<std::int64_t>(value);
       }
       std::int64_t value = 0;
@@ -240,15 +264,19 @@ AttributeValue read_attribute_value(const Hdf5Node& node,
     }
     case H5T_STRING:
       return read_string(node, where, attribute, type);
+    case H5T_ENUM:
+      // A flag may be a numpy bool: it reads as the integer 0 or 1.
+      if (const std::optional<std::int64_t> flag = bool_enum_value(node, where, attribute, type))
+        return *flag;
+      [[fallthrough]];
     default:
+      if (foreign == Foreign::kSkip) return std::nullopt;
       fail(node,
            where,
-           "expected an integer, float or string, found " + class_text(type_class),
-           "store booleans as integers 0/1 and structured values as separate attributes");
+           "expected an integer, float, string or bool, found " + class_text(type_class),
+           "store structured values as separate attributes");
   }
 }
-
-std::atomic<unsigned> temporary_counter{0};
 
 }  // namespace
 
@@ -461,7 +489,7 @@ std::optional<AttributeValue> read_attribute(const Hdf5Node& node, const std::st
   const Hdf5Handle attribute =
       attribute_handle(H5Aopen(node.handle.get(), name.c_str(), H5P_DEFAULT));
   if (!attribute) fail(node, where, "could not open the attribute" + hdf5_message());
-  return read_attribute_value(node, where, attribute);
+  return read_attribute_value(node, where, attribute, Foreign::kFail);
 }
 
 Attributes read_attributes(const Hdf5Node& node) {
@@ -474,7 +502,15 @@ Attributes read_attributes(const Hdf5Node& node) {
   if (H5Aiterate2(node.handle.get(), H5_INDEX_NAME, H5_ITER_INC, &position, collect, &names) < 0)
     fail(node, node.path, "could not list the attributes" + hdf5_message());
   Attributes attributes;
-  for (const std::string& name : names) attributes.emplace(name, *read_attribute(node, name));
+  for (const std::string& name : names) {
+    const Hdf5Handle attribute =
+        attribute_handle(H5Aopen(node.handle.get(), name.c_str(), H5P_DEFAULT));
+    const std::string where = node.attribute_where(name);
+    if (!attribute) fail(node, where, "could not open the attribute" + hdf5_message());
+    if (std::optional<AttributeValue> value =
+            read_attribute_value(node, where, attribute, Foreign::kSkip))
+      attributes.emplace(name, std::move(*value));
+  }
   return attributes;
 }
 
@@ -503,13 +539,7 @@ std::optional<double> read_number_attribute(const Hdf5Node& node, const std::str
 
 void write_atomically(const fs::path& file, const std::function<void(const Hdf5Node&)>& body) {
   silence_hdf5_errors();
-  fs::path temporary = file;
-  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temporary_counter++);
-  const auto discard = [&temporary] {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-  };
-  try {
+  write_file_atomic(file, [&](const fs::path& temporary) {
     Hdf5Node root{file, "/", {}};
     // Closing fails (instead of silently keeping the file open) if a handle leaked.
     const Hdf5Handle fapl = plist_handle(H5Pcreate(H5P_FILE_ACCESS));
@@ -529,23 +559,7 @@ void write_atomically(const fs::path& file, const std::function<void(const Hdf5N
            "/",
            "could not finish writing " + temporary.string() + hdf5_message(),
            "is the disk full?");
-    // Make the content durable before the rename makes it visible.
-    const int fd = ::open(temporary.c_str(), O_RDONLY);
-    const bool synced = fd >= 0 && ::fsync(fd) == 0;
-    if (fd >= 0) ::close(fd);
-    if (!synced)
-      fail(root, "/", "could not sync " + temporary.string() + " to disk", "is the disk full?");
-    std::error_code ec;
-    fs::rename(temporary, file, ec);
-    if (ec)
-      fail(root,
-           "/",
-           "could not rename " + temporary.string() + " to the output: " + ec.message(),
-           "is the output a directory?");
-  } catch (...) {
-    discard();
-    throw;
-  }
+  });
 }
 
 Hdf5Node create_group(const Hdf5Node& parent, const std::string& name) {

@@ -94,10 +94,13 @@ Eigen::VectorXd read_vector(const Hdf5Node& parent,
 
 /// Reads the scalar attribute `name` of `node`: integers (signed, or unsigned up to INT64_MAX)
 /// as int64, floats as double, fixed- or variable-length strings (ASCII or UTF-8) as std::string.
-/// Returns nullopt if there is no such attribute; throws FileError for arrays, booleans
-/// (h5py's enum) and other types.
+/// A numpy bool (h5py's enum FALSE = 0, TRUE = 1) reads as the integer 0 or 1, so it is accepted
+/// where a flag is expected. Returns nullopt if there is no such attribute; throws FileError for
+/// arrays and other types (a known attribute keeps its type check).
 std::optional<AttributeValue> read_attribute(const Hdf5Node& node, const std::string& name);
-/// Every attribute of `node`, read as read_attribute does.
+/// Every attribute of `node` that read_attribute can represent. The others (arrays, complex or
+/// compound values, enums other than bool, unsigned integers above INT64_MAX) are ignored: the
+/// file contract says unknown members are ignored, and other writers put any type there.
 Attributes read_attributes(const Hdf5Node& node);
 /// A required string attribute.
 std::string read_string_attribute(const Hdf5Node& node,

@@ -57,8 +57,10 @@ Eigen::Matrix3d to_matrix(const EulerAngles& e);
 
 /// The angles of R in `order`, with alpha, gamma in (-pi, pi] and beta in [-pi/2, pi/2]
 /// (Tait-Bryan) or [0, pi] (proper). All angles come from atan2.
-/// At gimbal lock (cos beta = 0 for Tait-Bryan, sin beta = 0 for proper; detected below 1e-12)
-/// only alpha + gamma or alpha - gamma is defined: gamma = 0 is chosen. to_matrix of the result
+/// At gimbal lock (cos beta = 0 for Tait-Bryan, sin beta = 0 for proper; detected when the
+/// entries that carry it are at rounding level, |cos beta| or |sin beta| <= 4 eps) only
+/// alpha + gamma or alpha - gamma is defined: gamma = 0 is chosen. Above 4 eps the angles are
+/// still determined (to ~eps / cos beta), so they are returned as computed rather than snapped. to_matrix of the result
 /// reproduces R to machine precision in every case.
 /// Precondition: R is a rotation (not checked here; see is_rotation).
 EulerAngles to_euler(const Eigen::Matrix3d& R, EulerOrder order);

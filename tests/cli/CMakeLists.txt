@@ -5,10 +5,12 @@ add_executable(cli_tests option_values_test.cpp suite_runner_test.cpp baseline_t
 target_link_libraries(cli_tests PRIVATE locoid_cli GTest::gtest_main locoid_warnings)
 gtest_discover_tests(cli_tests)
 
-foreach(script acceptance malformed_inputs h5py_roundtrip external_impl locomotion_cli suite_baseline)
+foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli
+    suite_baseline)
   add_test(NAME cli.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
-  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)
+  set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1
+                       SKIP_RETURN_CODE 77)
 endforeach()
 # `locoid synth walk`: BVH parses back, sidecar matches, bad inputs (tests/cli/synth_walk.sh).
 add_test(NAME cli.synth_walk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_walk.sh $<TARGET_FILE:locoid>)

@@ -4,6 +4,7 @@ add_executable(ident_tests
   identify_exact_test.cpp
   identify_noise_test.cpp
   lapack_test.cpp
+  near_minimum_test.cpp
   output_gram_test.cpp
   output_only_test.cpp
   r_factor_test.cpp

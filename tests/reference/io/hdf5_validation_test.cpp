@@ -194,13 +194,23 @@ TEST_F(Hdf5BadDataset, InfInTruthA) {
   expect_error({"/truth/A", "Inf at [1, 2]"});
 }
 
-TEST_F(Hdf5BadDataset, TruthArrayAttribute) {
+// Unknown attributes of any type are ignored (the contract says unknown members are), so files
+// of other writers load; known attributes keep their type checks.
+TEST_F(Hdf5BadDataset, UnknownArrayAttributeIsIgnored) {
   const double values[3] = {1, 2, 3};
   put_attribute(file(), "/truth", "poles", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values, 3);
-  expect_error({"attribute \"poles\" of /truth", "expected a scalar", "array of 3"});
+  const DatasetFile back = read_dataset(file());
+  EXPECT_EQ(back.truth_attributes.count("poles"), 0u);
 }
 
-TEST_F(Hdf5BadDataset, TruthEnumAttribute) {
+TEST_F(Hdf5BadDataset, UnknownHugeUnsignedAttributeIsIgnored) {
+  const std::uint64_t big = std::numeric_limits<std::uint64_t>::max();
+  put_attribute(file(), "/truth", "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, &big);
+  EXPECT_EQ(read_dataset(file()).truth_attributes.count("seed"), 0u);
+}
+
+// h5py stores numpy bool as an enum {FALSE = 0, TRUE = 1}: it reads as the integer flag 1.
+TEST_F(Hdf5BadDataset, NumpyBoolAttributeReadsAsAFlag) {
   edit_file(file(), [](hid_t f) {
     Hdf5Handle type = detail::datatype_handle(H5Tenum_create(H5T_NATIVE_INT8));
     const std::int8_t no = 0, yes = 1;
@@ -212,13 +222,16 @@ TEST_F(Hdf5BadDataset, TruthEnumAttribute) {
     ASSERT_TRUE(a.valid());
     ASSERT_GE(H5Awrite(a.get(), type.get(), &yes), 0);
   });
-  expect_error({"attribute \"noisy\" of /truth", "found an enum", "booleans as integers"});
+  const DatasetFile back = read_dataset(file());
+  ASSERT_EQ(back.truth_attributes.count("noisy"), 1u);
+  EXPECT_EQ(std::get<std::int64_t>(back.truth_attributes.at("noisy")), 1);
 }
 
-TEST_F(Hdf5BadDataset, HugeUnsignedAttribute) {
-  const std::uint64_t big = std::numeric_limits<std::uint64_t>::max();
-  put_attribute(file(), "/truth", "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, &big);
-  expect_error({"attribute \"seed\" of /truth", "fits int64", "18446744073709551615"});
+TEST_F(Hdf5BadDataset, KnownAttributeAsAnArrayIsRefused) {
+  const std::int64_t versions[2] = {1, 1};
+  remove_attribute(file(), "/", "version");
+  put_attribute(file(), "/", "version", H5T_STD_I64LE, H5T_NATIVE_INT64, versions, 2);
+  expect_error({"attribute " version " of /", "expected a scalar", "array of 2"});
 }
 
 TEST_F(Hdf5BadDataset, ExperimentNameNotAnIndex) {
