@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/option_values.hpp"
+#include "reference/io/model_file_attributes.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -54,7 +55,7 @@ void run_identify(const IdentifyCommandOptions& o) {
   const IdentifyResult result = identify(dataset.experiments, options);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  io::ModelFile model = make_model_file(result, options, wall);
+  io::ModelFile model = io::make_model_file(result, options, wall);
   io::write_model(o.output, model);
   if (result.status != IdentifyStatus::kSuccess)
     std::cerr << "locoid: warning: " << o.output << " written with status "
@@ -62,80 +63,6 @@ void run_identify(const IdentifyCommandOptions& o) {
 }
 
 }  // namespace
-
-io::ModelFile make_model_file(const IdentifyResult& result,
-                              const IdentifyOptions& options,
-                              double wall_seconds) {
-  const StateSpaceModel& m = result.model;
-  if (!m.A.allFinite() || !m.B.allFinite() || !m.C.allFinite() || !m.D.allFinite())
-    throw std::runtime_error("identification produced a model with NaN or Inf (status " +
-                             std::string(to_string(result.status)) + ": " + result.message +
-                             "); no model written");
-  for (const auto& x0 : result.x0)
-    if (!x0.allFinite())
-      throw std::runtime_error(
-          "identification produced an initial state with NaN or Inf; "
-          "no model written");
-
-  io::ModelFile file;
-  file.model = m;
-  file.x0 = result.x0;
-  file.singular_values = result.singular_values;
-  file.implementation = "reference";
-  file.seconds = wall_seconds;
-  file.operating_point = result.operating_point;
-  const StageTimes& t = result.seconds;
-  file.attributes = {
-      {"order", static_cast<std::int64_t>(result.order)},
-      {"block_rows", static_cast<std::int64_t>(result.block_rows)},
-      {"status", std::string(to_string(result.status))},
-      {"message", result.message},
-      {"condition_ac", result.condition.ac},
-      {"condition_bd", result.condition.bd},
-      {"condition_x0", result.condition.x0},
-      {"seconds_hankel", t.hankel},
-      {"seconds_rfactor", t.rfactor},
-      {"seconds_svd", t.svd},
-      {"seconds_ac", t.ac},
-      {"seconds_bd", t.bd},
-      {"seconds_x0", t.x0},
-      {"seconds_stability", t.stability},
-      {"seconds_total", t.total},
-      {"rfactor", std::string(option_name(result.rfactor_used))},
-      {"rfactor_requested", std::string(option_name(options.rfactor))},
-      {"rfactor_note", result.rfactor_note},
-      {"stability", std::string(option_name(result.stability.method))},
-      {"stability_requested", std::string(option_name(options.stability))},
-      {"stability_margin", options.stability_margin},
-      {"threads", static_cast<std::int64_t>(options.threads)},
-      {"stability_changed", static_cast<std::int64_t>(result.stability.changed ? 1 : 0)},
-      {"stability_success", static_cast<std::int64_t>(result.stability.success ? 1 : 0)},
-      {"stability_solver", result.stability.solver},
-      {"stability_message", result.stability.message},
-      {"rho_before", result.stability.rho_before},
-      {"rho_after", result.stability.rho_after},
-      {"stability_solver_status", result.stability.solver_status},
-      {"stability_solver_code", static_cast<std::int64_t>(result.stability.solver_code)},
-      {"stability_iterations", static_cast<std::int64_t>(result.stability.iterations)},
-      {"stability_cuts", static_cast<std::int64_t>(result.stability.cuts)},
-      {"stability_already_stable",
-       static_cast<std::int64_t>(result.stability.already_stable ? 1 : 0)},
-      {"residual_before", result.stability.residual_before},
-      {"residual_after", result.stability.residual_after},
-      {"residual_increase", result.stability.residual_increase},
-      {"fit_before", result.stability.fit_before},
-      {"fit_after", result.stability.fit_after},
-      {"fit_increase", result.stability.fit_increase},
-      {"order_rule", std::string(option_name(options.order_rule))},
-      {"order_requested", static_cast<std::int64_t>(options.order)},
-      {"block_rows_requested", static_cast<std::int64_t>(options.block_rows)},
-      {"bd_method", std::string(option_name(options.bd))},
-      {"x0_method", std::string(option_name(options.x0))},
-      {"feedthrough", static_cast<std::int64_t>(options.feedthrough ? 1 : 0)},
-      {"remove_mean", static_cast<std::int64_t>(options.remove_operating_point ? 1 : 0)},
-  };
-  return file;
-}
 
 void add_identify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("identify", "Identify one LTI model from a dataset file");

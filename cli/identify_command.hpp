@@ -10,22 +10,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <string>
-
-#include "reference/ident/identify.hpp"
-#include "reference/io/hdf5_files.hpp"
 
 namespace locoid::cli {
 
 /// Registers `identify` on `app`.
 void add_identify_command(CLI::App& app);
-
-/// The model file of one reference run: model, x0s, singular values, operating point and the
-/// attributes order, block_rows, status, message, condition_*, seconds_*, rfactor, stability_*,
-/// rho_before/after and the options asked for.
-/// Throws std::runtime_error if the model or an x0 is not finite.
-io::ModelFile make_model_file(const IdentifyResult& result,
-                              const IdentifyOptions& options,
-                              double wall_seconds);
 
 }  // namespace locoid::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "reference/ident/experiment_checks.hpp"
 #include "reference/ident/stopwatch.hpp"
 
 // SLICOT 5.0 entry points (gfortran: every argument by reference, INTEGER = int, LOGICAL = int,
@@ -144,21 +145,11 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
                           Eigen::Index n_in,
                           Eigen::Index s_in,
                           SlicotAlgorithm algorithm) {
-  if (experiments.empty()) throw std::invalid_argument("slicot_moesp: no experiments");
+  check_experiments(experiments, "slicot_moesp");
   if (!(s_in >= 2 && n_in >= 0 && n_in < s_in))
     throw std::invalid_argument(
         "slicot_moesp: expected s >= 2 and 0 <= n < s, got n = " + std::to_string(n_in) +
         ", s = " + std::to_string(s_in) + " (hint: IB01BD needs more block rows than states)");
-  for (std::size_t j = 0; j < experiments.size(); ++j)
-    if (experiments[j].u.rows() != experiments.front().u.rows() ||
-        experiments[j].y.rows() != experiments.front().y.rows() ||
-        experiments[j].u.cols() != experiments[j].y.cols())
-      throw std::invalid_argument("slicot_moesp: experiment " + std::to_string(j) + " has u " +
-                                  std::to_string(experiments[j].u.rows()) + " x " +
-                                  std::to_string(experiments[j].u.cols()) + " and y " +
-                                  std::to_string(experiments[j].y.rows()) + " x " +
-                                  std::to_string(experiments[j].y.cols()) +
-                                  ", expected the channels of experiment 0 and equal lengths");
   SlicotResult out;
   detail::Stopwatch clock;
   const int m = to_int(experiments.front().u.rows()), l = to_int(experiments.front().y.rows());

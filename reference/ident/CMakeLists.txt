@@ -8,6 +8,7 @@ add_library(locoid_ident
   hankel_gram.cpp
   huge_pages.cpp
   identify.cpp
+  experiment_checks.cpp
   identify_checks.cpp
   initial_state.cpp
   input_matrices.cpp

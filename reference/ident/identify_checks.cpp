@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/experiment_checks.hpp"
 #include "reference/ident/hankel.hpp"
 #include "reference/ident/message_text.hpp"
 
@@ -18,25 +19,7 @@ std::string str(Eigen::Index v) { return std::to_string(v); }
 }  // namespace
 
 void check_experiments(std::span<const Experiment> experiments) {
-  if (experiments.empty()) fail("no experiments given (hint: pass at least one record)");
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
-  for (std::size_t j = 0; j < experiments.size(); ++j) {
-    const Experiment& e = experiments[j];
-    const std::string which = "experiment " + std::to_string(j) + ": ";
-    if (e.y.rows() != p)
-      fail(which + "expected " + str(p) + " outputs (as experiment 0), got " + str(e.y.rows()) +
-           " (hint: y is p x N, one column per sample)");
-    if (e.u.rows() != m)
-      fail(which + "expected " + str(m) + " inputs (as experiment 0), got " + str(e.u.rows()) +
-           " (hint: u is m x N, one column per sample)");
-    if (e.u.cols() != e.y.cols())
-      fail(which + "u has " + str(e.u.cols()) + " samples but y has " + str(e.y.cols()) +
-           " (hint: u and y need one column per sample each)");
-    if (!e.u.allFinite()) fail(which + "u contains NaN or Inf");
-    if (!e.y.allFinite()) fail(which + "y contains NaN or Inf");
-  }
-  if (p < 1) fail("expected at least 1 output, got 0");
-  (void)m;  // m = 0 is the output-only model (eq. 20)
+  locoid::check_experiments(experiments, "identify");
 }
 
 void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options) {

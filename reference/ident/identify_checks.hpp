@@ -8,8 +8,7 @@
 
 namespace locoid::detail {
 
-/// Throws unless the experiments are non-empty, agree in m and p, have p >= 1 (m = 0 is allowed:
-/// output-only), and hold only finite values.
+/// locoid::check_experiments (experiment_checks.hpp) with who = "identify".
 void check_experiments(std::span<const Experiment> experiments);
 
 /// Throws on options that do not fit the data: eq. (11) with m = 0, a margin outside [0, 1).

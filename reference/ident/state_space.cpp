@@ -4,22 +4,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/experiment_checks.hpp"
+
 namespace locoid {
 namespace {
-
-std::string shape(const Eigen::MatrixXd& M) {
-  return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
-}
 
 void expect_shape(const std::string& who,
                   const char* name,
                   const Eigen::MatrixXd& M,
                   Eigen::Index rows,
                   Eigen::Index cols) {
-  if (M.rows() != rows || M.cols() != cols)
-    throw std::invalid_argument(who + ": " + name + ": expected " + std::to_string(rows) + " x " +
-                                std::to_string(cols) + ", got " + shape(M) +
-                                " (hint: A is n x n, B n x m, C p x n, D p x m)");
+  check_shape(who, name, M, rows, cols, "A is n x n, B n x m, C p x n, D p x m");
   if (!M.allFinite()) throw std::invalid_argument(who + ": " + name + " contains NaN or Inf");
 }
 

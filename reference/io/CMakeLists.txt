@@ -1,6 +1,6 @@
 # locoid_io: the only target that knows file formats. HDF5 files (hdf5.cmake) and BVH (bvh.cmake)
 # are kept in separate lists because they are separate jobs.
-add_library(locoid_io atomic_file.cpp daisy.cpp)
+add_library(locoid_io atomic_file.cpp daisy.cpp model_file_attributes.cpp)
 add_library(locoid::io ALIAS locoid_io)
 target_include_directories(locoid_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(locoid_io PUBLIC cxx_std_20)

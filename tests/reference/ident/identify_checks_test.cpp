@@ -64,8 +64,8 @@ TEST(IdentifyChecks, SampleCountMismatch) {
   data[0].u = Eigen::MatrixXd::Ones(1, 99);
   expect_error(data,
                with(2, 4),
-               "identify: experiment 0: u has 99 samples but y has 100 (hint: u and y need one "
-               "column per sample each)");
+               "identify: experiment 0: expected as many u samples as y samples (100), got 99 "
+               "(hint: u and y need one column per sample each)");
 }
 
 TEST(IdentifyChecks, NaNAndInf) {
