@@ -270,12 +270,14 @@ IdentifyResult identify_checked(std::span<const Experiment> experiments,
          IdentifyStatus::kStabilityNotEnforced,
          std::string("stability (") + to_string(method) + "): " + result.stability.message);
 
-  if (m == 0 && method == StabilityMethod::kNone && !(result.stability.rho_after < 1))
+  // rho(A) = 1 is an undamped oscillator (exact sinusoids identify to 1 +- 1e-12): only a
+  // spectral radius beyond rounding of 1 is called unstable.
+  if (m == 0 && method == StabilityMethod::kNone && !(result.stability.rho_after <= 1 + 1e-6))
     flag(result,
          IdentifyStatus::kUnstable,
          "the output-only model is unstable: rho(A) = " +
              detail::number_text(result.stability.rho_after) +
-             " >= 1 (hint: --stability lmi, cg or pad enforces rho(A) < 1 for m = 0 too)");
+             " > 1 (hint: --stability lmi, cg or pad enforces rho(A) < 1 for m = 0 too)");
 
   const double worst = std::max({result.condition.ac, result.condition.bd, result.condition.x0});
   if (!(worst <= kConditionLimit))

@@ -60,7 +60,7 @@ enum class IdentifyStatus {
   kIllConditioned,           ///< a least-squares step had condition number above 1e12
   kStabilityNotEnforced,     ///< the stability step failed (solver failure, rho still >= 1)
   kNumericalFailure,         ///< an SVD did not converge: no model (n = 0, all matrices empty)
-  kUnstable,  ///< an output-only model (m = 0, no enforcement asked) with rho(A) >= 1
+  kUnstable,                 ///< an output-only model (m = 0, no enforcement asked) with rho(A) > 1
 };
 
 /// Condition number estimates (2-norm) of each least-squares step.
