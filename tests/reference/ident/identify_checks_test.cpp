@@ -98,7 +98,7 @@ TEST(IdentifyChecks, StabilityMarginOutOfRange) {
   options.stability_margin = 1;
   expect_error(records(2, 1, 1, 100),
                options,
-               "identify: expected a stability margin in [0, 1), got 1.000000 (hint: rho(A) <= 1 "
+               "identify: expected a stability margin in [0, 1), got 1 (hint: rho(A) <= 1 "
                "- margin)");
 }
 
