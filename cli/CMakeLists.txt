@@ -1,18 +1,7 @@
 # The `locoid` command: main.cpp, one file per command, option parsing. The suite engine is
 # locoid_suite (suite/). Everything but main.cpp is a library so tests/cli can link the pieces.
-
-# Option spellings and atomic text writes, shared with locoid_suite (which the commands link).
-add_library(locoid_cli_common STATIC
-  atomic_file.cpp
-  option_values.cpp
-)
-target_include_directories(locoid_cli_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_cli_common PUBLIC cxx_std_20)
-target_link_libraries(locoid_cli_common
-  PUBLIC locoid::ident locoid::synthetic
-  PRIVATE locoid_warnings)
-
 add_library(locoid_cli STATIC
+  option_values.cpp
   synth_command.cpp
   identify_command.cpp
   score_command.cpp
@@ -29,7 +18,7 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)
 endif()
 target_link_libraries(locoid_cli
-  PUBLIC locoid_cli_common locoid::suite locoid::ident locoid::synthetic locoid::metrics
+  PUBLIC locoid::suite locoid::ident locoid::synthetic locoid::metrics
          locoid::io locoid::skeleton locoid::rotation nlohmann_json::nlohmann_json
   PRIVATE locoid_warnings)
 

@@ -34,9 +34,7 @@ target_compile_features(locoid_suite PUBLIC cxx_std_20)
 # The report renderer (reports/render_report.py) and the default data folder (../shared/data)
 # are found beside the source tree the binary was built from.
 target_compile_definitions(locoid_suite PRIVATE LOCOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# locoid_cli_common: the option spellings (options_json) and the atomic text write, which live in
-# cli/ until they move to the reference.
 target_link_libraries(locoid_suite
   PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io locoid::skeleton locoid::slicot
-         locoid::rotation locoid::locomotion nlohmann_json::nlohmann_json locoid_cli_common
+         locoid::rotation locoid::locomotion nlohmann_json::nlohmann_json
   PRIVATE locoid_warnings)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/atomic_file.hpp"
+#include "reference/io/atomic_file.hpp"
 #include "suite/cases/battery.hpp"
 #include "suite/implementations/builtin.hpp"
 #include "suite/implementations/external.hpp"
@@ -112,9 +112,9 @@ SuiteRunResult run(const SuiteOptions& o) {
     json["baseline"] = comparison->to_json();
   }
   const fs::path results_file = dir / "results.json";
-  cli::write_text_atomic(results_file, json.dump(2) + "\n");
+  io::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())
-    cli::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
+    io::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
   std::cout << summary_table(results, seconds) << "results: " << results_file.string() << '\n';
   if (comparison) {
     for (const Regression& r : comparison->regressions)

@@ -9,6 +9,7 @@ locoid_add_library(ident
     hankel_gram.cpp
     huge_pages.cpp
     identify.cpp
+    experiment_checks.cpp
     identify_checks.cpp
     initial_state.cpp
     input_matrices.cpp

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/detail/message_text.hpp"
+#include "reference/ident/experiment_checks.hpp"
 #include "reference/ident/hankel.hpp"
 
 namespace locoid::detail {
@@ -17,25 +19,7 @@ std::string str(Eigen::Index v) { return std::to_string(v); }
 }  // namespace
 
 void check_experiments(std::span<const Experiment> experiments) {
-  if (experiments.empty()) fail("no experiments given (hint: pass at least one record)");
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
-  for (std::size_t j = 0; j < experiments.size(); ++j) {
-    const Experiment& e = experiments[j];
-    const std::string which = "experiment " + std::to_string(j) + ": ";
-    if (e.y.rows() != p)
-      fail(which + "expected " + str(p) + " outputs (as experiment 0), got " + str(e.y.rows()) +
-           " (hint: y is p x N, one column per sample)");
-    if (e.u.rows() != m)
-      fail(which + "expected " + str(m) + " inputs (as experiment 0), got " + str(e.u.rows()) +
-           " (hint: u is m x N, one column per sample)");
-    if (e.u.cols() != e.y.cols())
-      fail(which + "u has " + str(e.u.cols()) + " samples but y has " + str(e.y.cols()) +
-           " (hint: u and y need one column per sample each)");
-    if (!e.u.allFinite()) fail(which + "u contains NaN or Inf");
-    if (!e.y.allFinite()) fail(which + "y contains NaN or Inf");
-  }
-  if (p < 1) fail("expected at least 1 output, got 0");
-  (void)m;  // m = 0 is the output-only model (eq. 20)
+  locoid::check_experiments(experiments, "identify");
 }
 
 void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options) {
@@ -44,7 +28,7 @@ void check_options(std::span<const Experiment> experiments, const IdentifyOption
         "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
         "the default --bd ls)");
   if (!(options.stability_margin >= 0 && options.stability_margin < 1))
-    fail("expected a stability margin in [0, 1), got " + std::to_string(options.stability_margin) +
+    fail("expected a stability margin in [0, 1), got " + number_text(options.stability_margin) +
          " (hint: rho(A) <= 1 - margin)");
   if (options.threads < 1 || options.threads > 256)
     fail("expected threads in [1, 256], got " + std::to_string(options.threads) +

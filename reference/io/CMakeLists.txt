@@ -2,10 +2,12 @@
 # (HDF5 C library), the locomotion model file, BVH, and the walking-path JSON file.
 locoid_add_library(io
   SOURCES
+    atomic_file.cpp
     daisy.cpp
     hdf5_detail.cpp
     hdf5_files.cpp
     locomotion_model_file.cpp
+    model_file_attributes.cpp
     bvh.cpp
     path_json.cpp
   PUBLIC locoid::ident locoid::locomotion locoid::skeleton locoid::rotation Eigen3::Eigen
