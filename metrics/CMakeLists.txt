@@ -4,6 +4,7 @@ add_library(locoid_metrics
   assignment.cpp
   motion_scores.cpp
   footskate.cpp
+  gait_metrics.cpp
 )
 add_library(locoid::metrics ALIAS locoid_metrics)
 target_include_directories(locoid_metrics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,9 +4,13 @@ add_executable(metrics_tests
   assignment_test.cpp
   motion_scores_test.cpp
   footskate_test.cpp
+  gait_metrics_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE locoid::metrics locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
 gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
 # The footskate test reads two real captures (skipped when LOCOID_DATA_DIR has none).
 target_link_libraries(metrics_tests PRIVATE locoid::io)
 target_compile_definitions(metrics_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
+# The measuring tool of the gait metrics (not a test): prints their table for BVH files.
+add_executable(gait_metrics_tool gait_metrics_tool.cpp)
+target_link_libraries(gait_metrics_tool PRIVATE locoid::metrics locoid::io locoid_warnings)
