@@ -8,6 +8,7 @@ add_library(locoid_locomotion
   learn.cpp
   synthesis.cpp
   path_walk.cpp
+  gait_oscillator.cpp
   baselines.cpp
 )
 add_library(locoid::locomotion ALIAS locoid_locomotion)

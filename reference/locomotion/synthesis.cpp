@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "reference/ident/initial_state.hpp"
+#include "reference/locomotion/gait_oscillator.hpp"
 #include "reference/locomotion/learn.hpp"
 
 namespace locoid {
@@ -155,7 +157,8 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
                             const InitialStates& x0,
-                            Eigen::Index warmup_frames) {
+                            Eigen::Index warmup_frames,
+                            ZigzagOscillator oscillator) {
   check_states(model, x0);
   if (heading_rad.size() != smooth_path.cols())
     throw std::invalid_argument("walk: expected one heading per path point (" +
@@ -164,12 +167,38 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   const Eigen::Index k = std::max<Eigen::Index>(0, std::min(warmup_frames, smooth_path.cols() - 1));
   if (k > 0) {
     const auto [X, theta] = reflect_start(smooth_path, heading_rad, k);
-    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0), k);
+    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0, oscillator), k);
   }
   const SubModel& pre = model.sub(SubModelId::kPreprocessing);
-  // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
-  Eigen::MatrixXd zigzag = simulate_free(
-      pre.model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], smooth_path.cols());
+  Eigen::MatrixXd zigzag;
+  const double speed = mean_horizontal_speed(smooth_path, model.frame_time_s);
+  if (oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()) {
+    // The state: least squares of the sustained model (at that trial's own step frequency by
+    // the same relation) on the zig-zag of the training trial nearest in speed. Its identified
+    // x0 is not the start: it was fitted to the decaying free response, which starts the
+    // fast-decaying harmonics large so that their average over the trial is right; on the unit
+    // circle they would stay that large (Bandai: knee range 74-82 degrees, captures 68).
+    const double f0 = model.step_frequency_hz;
+    const double stride_rad = std::numbers::pi * f0 * model.frame_time_s;
+    const auto ratio = [&](double v) {
+      return step_frequency_at(v, model.mean_speed_m_s, f0) / f0;
+    };
+    std::size_t j = 0;
+    nearest_trial_initial_states(model, speed, &j);
+    const TrainingTrial& trial = model.trials[j];
+    const Experiment record{Eigen::MatrixXd(0, trial.frames()),
+                            trial.zigzag_local.colwise() - pre.operating_point.y_mean};
+    const Eigen::VectorXd z0 =
+        initial_state_least_squares(
+            sustained_oscillator(pre.model, stride_rad, ratio(trial.speed_m_s)), record)
+            .x0;
+    zigzag = simulate_free(
+        sustained_oscillator(pre.model, stride_rad, ratio(speed)), z0, smooth_path.cols());
+  } else {
+    // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
+    zigzag = simulate_free(
+        pre.model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], smooth_path.cols());
+  }
   zigzag.colwise() += pre.operating_point.y_mean;
   Eigen::Matrix3Xd X(3, smooth_path.cols());
   for (Eigen::Index t = 0; t < X.cols(); ++t)

@@ -76,6 +76,19 @@ struct Replay {
 };
 Replay replay_capture(const LocomotionModel& model, const Capture& capture);
 
+/// How walk_along_smooth_path plays the zig-zag oscillator (the output-only model of eq. 20).
+enum class ZigzagOscillator {
+  /// sustained_oscillator (gait_oscillator.hpp) at r = step_frequency_at(v) / step frequency, v
+  /// the path's mean speed: the gait keeps its amplitude for any duration and its cadence
+  /// follows speed (Bandai, 60 s line: knee range 40 -> 1 deg with the free response). Its
+  /// state is fitted to the zig-zag of the training trial nearest in speed (x0's preprocessing
+  /// entry is not used).
+  kSustained,
+  /// The paper's free response C A^t z0 + y_mean: it decays (rho(A) = 0.998 on Bandai, 1/e in
+  /// 17 s) at the training cadence whatever the speed.
+  kFreeResponse,
+};
+
 /// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
 /// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then
 /// walk_from_pelvis. warmup_frames as there (the reflected smooth path, zig-zags included).
@@ -83,7 +96,8 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
                             const InitialStates& x0,
-                            Eigen::Index warmup_frames = 0);
+                            Eigen::Index warmup_frames = 0,
+                            ZigzagOscillator oscillator = ZigzagOscillator::kSustained);
 
 /// The walk as a motion on the model's skeleton (compose_motion with the template frame).
 Motion walk_motion(const LocomotionModel& model, const Walk& walk);

@@ -1,0 +1,103 @@
+// The sustained, speed-aware zig-zag oscillator (reference/locomotion/gait_oscillator.hpp) and
+// what it gives a walk along a path.
+#include "reference/locomotion/gait_oscillator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "metrics/gait_metrics.hpp"
+#include "reference/locomotion/path_walk.hpp"
+#include "reference/locomotion/synthesis.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
+
+namespace locoid {
+namespace {
+
+// A real 2x2 block with eigenvalues rho e^{+-i w}.
+Eigen::Matrix2d rotation_block(double rho, double w) {
+  Eigen::Matrix2d b;
+  b << std::cos(w), -std::sin(w), std::sin(w), std::cos(w);
+  return rho * b;
+}
+
+TEST(GaitOscillator, ModesGoOntoTheUnitCircleAtExactHarmonicsWithTheirShape) {
+  const double stride = 0.2;  // rad per frame
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(7, 7);
+  D.block<2, 2>(0, 0) = rotation_block(0.97, 1.03 * stride);  // the stride, a little off
+  D.block<2, 2>(2, 2) = rotation_block(0.95, 2.06 * stride);  // its second harmonic
+  D.block<2, 2>(4, 4) = rotation_block(0.9, 0.3 * stride);    // slower than half a stride
+  D(6, 6) = 0.5;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(7, 7);
+  T(0, 3) = 0.4;
+  T(2, 6) = -0.7;
+  T(5, 1) = 0.3;  // a non-orthogonal basis: the eigenvectors are not the axes
+  StateSpaceModel m;
+  m.A = T * D * T.inverse();
+  m.C = Eigen::MatrixXd::Ones(2, 7);
+  const double r = 1.2;
+  const StateSpaceModel s = sustained_oscillator(m, stride, r);
+  const Eigen::EigenSolver<Eigen::MatrixXd> before(m.A);
+  for (Eigen::Index k = 0; k < 7; ++k) {
+    const std::complex<double> l = before.eigenvalues()(k);
+    const Eigen::VectorXcd v = before.eigenvectors().col(k);
+    const double h = std::round(std::abs(std::arg(l)) / stride);
+    const std::complex<double> expected =
+        std::abs(l.imag()) < 1e-12 || h == 0
+            ? l
+            : std::polar(1.0, std::copysign(h * r * stride, std::arg(l)));
+    // The same eigenvector, the new eigenvalue.
+    EXPECT_LT((s.A.cast<std::complex<double>>() * v - expected * v).norm(), 1e-12) << l;
+  }
+  EXPECT_EQ(s.C, m.C);
+}
+
+TEST(GaitOscillator, RefusesAFrequencyPastNyquist) {
+  StateSpaceModel m;
+  m.A = rotation_block(0.99, 0.8);
+  m.C = Eigen::MatrixXd::Ones(1, 2);
+  EXPECT_NO_THROW(sustained_oscillator(m, 0.8, 3.9));
+  EXPECT_THROW(sustained_oscillator(m, 0.8, 4.0), std::invalid_argument);
+  EXPECT_THROW(sustained_oscillator(m, 0.8, 0.0), std::invalid_argument);
+}
+
+TEST(GaitOscillator, StepFrequencyFollowsThePublishedRelation) {
+  EXPECT_DOUBLE_EQ(step_frequency_at(1.2, 1.2, 1.8), 1.8);
+  EXPECT_NEAR(step_frequency_at(1.6, 0.8, 1.5), 1.5 * std::pow(2.0, 0.58), 1e-12);
+  EXPECT_THROW(step_frequency_at(0, 1, 1), std::invalid_argument);
+}
+
+TEST(GaitOscillator, AWalkAlongALineKeepsItsGaitAndItsCadenceFollowsSpeed) {
+  // Learned on procedural trials (1.0-1.6 m/s), walked along a 45 m line: the knee range of the
+  // last 10 s within 15 % of the first 10 s's (the free response of this model, rho(A) > 1,
+  // grows by a factor 19), and
+  // the cadence at 1.6 m/s at least 1.15 times that at 0.8 m/s.
+  const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 3), {});
+  Path line;
+  line.segments = {LineSegment{45}};
+  const auto walk = [&](double speed, ZigzagOscillator oscillator) {
+    const SmoothPath p = sample_path_walk(line, speed, model.frame_time_s, model.pelvis_height_m);
+    const Walk w = walk_along_smooth_path(model,
+                                          p.points,
+                                          p.heading_rad,
+                                          nearest_trial_initial_states(model, speed),
+                                          stride_frames(model),
+                                          oscillator);
+    return metrics::gait_metrics(model.skeleton, model.chains, walk_motion(model, w), 1.0);
+  };
+  const metrics::GaitMetrics sustained = walk(1.3, ZigzagOscillator::kSustained);
+  const metrics::GaitMetrics free = walk(1.3, ZigzagOscillator::kFreeResponse);
+  EXPECT_GT(sustained.duration_s, 30);
+  EXPECT_NEAR(sustained.knee_trend, 1, 0.15);
+  EXPECT_GT(sustained.knee_range_deg, 15);
+  EXPECT_FALSE(std::abs(free.knee_trend - 1) < 0.15) << free.knee_trend;
+  const metrics::GaitMetrics slow = walk(0.8, ZigzagOscillator::kSustained);
+  const metrics::GaitMetrics fast = walk(1.6, ZigzagOscillator::kSustained);
+  EXPECT_GE(fast.cadence_steps_min, 1.15 * slow.cadence_steps_min);
+}
+
+}  // namespace
+}  // namespace locoid
