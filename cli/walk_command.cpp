@@ -11,6 +11,7 @@
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
 #include "reference/io/path_json.hpp"
+#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
 #include "reference/locomotion/synthesis.hpp"
@@ -23,6 +24,7 @@ struct WalkArgs {
   std::string model, path, pelvis_from, start_pose, out;
   double speed = 0;  // 0: the model's mean training speed
   double fps = 0;    // 0: the model's frame rate
+  bool no_foot_lock = false;
 };
 
 Capture read_capture(const std::string& file) {
@@ -68,6 +70,7 @@ void run_walk(const WalkArgs& a) {
   const std::string initial =
       a.start_pose.empty() ? "zero, warmed up on one stride (zig-zag: nearest training trial)"
                            : "eq. (16) on " + a.start_pose;
+  if (!a.no_foot_lock) walk = foot_lock(model, walk);
   Motion motion = walk_motion(model, walk);
   if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
   io::write_bvh_file(a.out, model.skeleton, motion);
@@ -95,6 +98,9 @@ void add_walk_command(CLI::App& app) {
   cmd->add_option(
       "--speed", args->speed, "walking speed along --path, m/s (default: training mean)");
   cmd->add_option("--fps", args->fps, "output frame rate (default: the model's)");
+  cmd->add_flag("--no-foot-lock",
+                args->no_foot_lock,
+                "write the raw model output, without the foot-contact cleanup");
   cmd->callback([args] { run_walk(*args); });
 }
 

@@ -9,6 +9,7 @@ add_library(locoid_locomotion
   synthesis.cpp
   path_walk.cpp
   gait_oscillator.cpp
+  foot_lock.cpp
   baselines.cpp
 )
 add_library(locoid::locomotion ALIAS locoid_locomotion)

@@ -6,5 +6,5 @@ target_compile_definitions(locomotion_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DA
 gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
                      PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20241213")
 # The path model (reference/locomotion/path.hpp).
-target_sources(locomotion_tests PRIVATE path_test.cpp gait_oscillator_test.cpp)
+target_sources(locomotion_tests PRIVATE path_test.cpp gait_oscillator_test.cpp foot_lock_test.cpp)
 target_link_libraries(locomotion_tests PRIVATE rapidcheck_gtest)

@@ -1,0 +1,180 @@
+#include "reference/locomotion/foot_lock.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "reference/locomotion/learn.hpp"
+#include "reference/rotation/rotation.hpp"
+
+namespace locoid {
+namespace {
+
+std::size_t at(int j) { return static_cast<std::size_t>(j); }
+std::size_t at(Eigen::Index j) { return static_cast<std::size_t>(j); }
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+// Runs of `true` longer than min_frames, after gaps shorter than max_gap frames were filled.
+std::vector<std::pair<Eigen::Index, Eigen::Index>> contact_runs(std::vector<bool> c,
+                                                                Eigen::Index min_frames,
+                                                                Eigen::Index max_gap) {
+  const auto n = static_cast<Eigen::Index>(c.size());
+  for (Eigen::Index t = 0; t < n;) {
+    if (c[at(t)]) {
+      ++t;
+      continue;
+    }
+    Eigen::Index e = t;
+    while (e < n && !c[at(e)]) ++e;
+    if (t > 0 && e < n && e - t < max_gap)
+      for (Eigen::Index k = t; k < e; ++k) c[at(k)] = true;
+    t = e;
+  }
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> runs;
+  for (Eigen::Index t = 0; t < n;) {
+    if (!c[at(t)]) {
+      ++t;
+      continue;
+    }
+    Eigen::Index e = t;
+    while (e < n && c[at(e)]) ++e;
+    if (e - t >= min_frames) runs.emplace_back(t, e);  // [t, e)
+    t = e;
+  }
+  return runs;
+}
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3 - 2 * x);
+}
+
+}  // namespace
+
+double training_floor_m(const LocomotionModel& model) {
+  std::vector<double> floors;
+  const std::array<int, 2> feet = {model.chains.chain(Chain::kRightLeg).back(),
+                                   model.chains.chain(Chain::kLeftLeg).back()};
+  for (const TrainingTrial& trial : model.trials) {
+    Eigen::Matrix3Xd pelvis = Eigen::Matrix3Xd::Zero(3, trial.frames());
+    pelvis.row(1) = trial.zigzag_local.row(1).array() + model.pelvis_height_m;
+    const Motion m = compose_motion(model.skeleton,
+                                    model.chains,
+                                    model.template_frame,
+                                    model.meters_per_unit,
+                                    model.frame_time_s,
+                                    pelvis,
+                                    Eigen::VectorXd::Zero(trial.frames()),
+                                    trial.pelvis_rotation,
+                                    trial.chains);
+    std::vector<double> h;
+    for (int f = 0; f < m.frames(); ++f) {
+      const Pose pose = forward_kinematics(model.skeleton, m, f);
+      for (int foot : feet) h.push_back(model.meters_per_unit * pose.world_p[at(foot)].y());
+    }
+    floors.push_back(percentile(h, 0.25));
+  }
+  return floors.empty() ? 0.0 : percentile(floors, 0.5);
+}
+
+Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOptions& o) {
+  const Skeleton& sk = model.skeleton;
+  const double mpu = model.meters_per_unit, dt = model.frame_time_s;
+  const Motion raw = walk_motion(model, walk);
+  const Eigen::Index N = raw.frames();
+  if (N < 3) return walk;
+  const double floor_m = training_floor_m(model);
+  const double speed = std::max(mean_horizontal_speed(walk.pelvis_position, dt), 0.1);
+  std::vector<Pose> poses;
+  poses.reserve(static_cast<std::size_t>(N));
+  for (Eigen::Index t = 0; t < N; ++t)
+    poses.push_back(forward_kinematics(sk, raw, static_cast<int>(t)));
+  Walk out = walk;
+  const std::array<Chain, 2> legs = {Chain::kRightLeg, Chain::kLeftLeg};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::vector<int>& leg = model.chains.chain(legs[k]);
+    if (leg.size() < 3) continue;
+    const int hip = leg[0], knee = leg[1], ankle = leg[2], foot = leg.back();
+    // Toe joint track (metres), contacts, their lock points.
+    std::vector<Eigen::Vector3d> toe(static_cast<std::size_t>(N));
+    for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[at(t)].world_p[at(foot)];
+    std::vector<bool> contact(static_cast<std::size_t>(N));
+    for (Eigen::Index t = 0; t < N; ++t) {
+      const std::size_t a = at(std::max<Eigen::Index>(t - 1, 0));
+      const std::size_t b = at(std::min<Eigen::Index>(t + 1, N - 1));
+      const Eigen::Vector3d d = toe[b] - toe[a];
+      const double v = std::hypot(d.x(), d.z()) / (dt * static_cast<double>(b - a));
+      contact[at(t)] =
+          toe[at(t)].y() - floor_m < o.contact_height_m && v < o.contact_speed_fraction * speed;
+    }
+    const auto frames = [dt](double s) { return static_cast<Eigen::Index>(std::lround(s / dt)); };
+    const auto runs = contact_runs(contact, frames(o.min_contact_s), frames(o.max_gap_s));
+    // Target per frame: raw toe, blended towards the nearest run's lock point.
+    std::vector<Eigen::Vector3d> target(toe);
+    const double blend = std::max(1.0, static_cast<double>(frames(o.blend_s)));
+    for (const auto& [s, e] : runs) {
+      Eigen::Vector3d lock = Eigen::Vector3d::Zero();
+      for (Eigen::Index t = s; t < e; ++t) lock += toe[at(t)];
+      lock /= static_cast<double>(e - s);
+      lock.y() = std::max(lock.y(), floor_m);
+      const Eigen::Index from = std::max<Eigen::Index>(0, s - static_cast<Eigen::Index>(blend));
+      const Eigen::Index to = std::min<Eigen::Index>(N, e + static_cast<Eigen::Index>(blend));
+      for (Eigen::Index t = from; t < to; ++t) {
+        const double w = t < s    ? smoothstep(1 - static_cast<double>(s - t) / blend)
+                         : t >= e ? smoothstep(1 - static_cast<double>(t - e + 1) / blend)
+                                  : 1.0;
+        Eigen::Vector3d& g = target[at(t)];
+        g = (1 - w) * g + w * lock;
+      }
+    }
+    Eigen::MatrixXd& chain = out.chains[static_cast<std::size_t>(legs[k])];
+    for (Eigen::Index t = 0; t < N; ++t) {
+      const Pose& p = poses[at(t)];
+      Eigen::Vector3d goal = target[at(t)];
+      goal.y() = std::max(goal.y(), floor_m);
+      if ((goal - toe[at(t)]).norm() < 1e-6) continue;
+      // In file units from here on.
+      const Eigen::Vector3d H = p.world_p[at(hip)], K = p.world_p[at(knee)],
+                            A = p.world_p[at(ankle)];
+      const Eigen::Vector3d T = A + (goal / mpu - p.world_p[at(foot)]);
+      const Eigen::Vector3d thigh = K - H, shank = A - K;
+      const double a = thigh.norm(), b = shank.norm();
+      const double c = std::clamp((T - H).norm(), std::abs(a - b) + 1e-9 * a, (a + b) * (1 - 1e-9));
+      // Flexion = the angle between the thigh's and the shank's directions.
+      const double flex_now = std::atan2(thigh.cross(shank).norm(), thigh.dot(shank));
+      const double flex_new =
+          std::numbers::pi -
+          std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0));
+      Eigen::Vector3d axis = thigh.cross(shank);
+      if (axis.norm() < 0.05 * a * b) {
+        // Nearly straight: bend about the pelvis's left axis (the hips' line).
+        const Eigen::Vector3d left = p.world_p[at(model.chains.chain(Chain::kLeftLeg).front())] -
+                                     p.world_p[at(model.chains.chain(Chain::kRightLeg).front())];
+        // The part of left perpendicular to the thigh: the sign of thigh x shank for a knee
+        // bending backwards.
+        axis = left - left.dot(thigh) / (a * a) * thigh;
+      }
+      const Eigen::Quaterniond bend(Eigen::AngleAxisd(flex_new - flex_now, axis.normalized()));
+      const Eigen::Vector3d A_bent = K + bend * shank;
+      const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A_bent - H, T - H);
+      const Eigen::Quaterniond hip_w = swing * p.world_q[at(hip)];
+      const Eigen::Quaterniond knee_w = swing * bend * p.world_q[at(knee)];
+      const Eigen::Quaterniond ankle_w = p.world_q[at(ankle)];
+      const Eigen::Quaterniond parent_w = p.world_q[at(sk.joint(hip).parent)];
+      const std::array<Eigen::Quaterniond, 3> local = {
+          parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
+      for (std::size_t j = 0; j < 3; ++j)
+        chain.block<3, 1>(3 * static_cast<Eigen::Index>(j), t) = log_map(local[j].normalized());
+    }
+  }
+  return out;
+}
+
+}  // namespace locoid

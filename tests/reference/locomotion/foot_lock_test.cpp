@@ -1,0 +1,80 @@
+// The foot-contact cleanup (reference/locomotion/foot_lock.hpp).
+#include "reference/locomotion/foot_lock.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "metrics/gait_metrics.hpp"
+#include "metrics/motion_scores.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/path_walk.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
+
+namespace locoid {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(FootLock, PlantsTheFeetOfAWalkAlongAPath) {
+  // Learned on procedural trials, a 12 m line: raw, the stance feet slide; locked, they are
+  // still and step x cadence carries the speed, and no toe goes below the training floor.
+  const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 5), {});
+  Path line;
+  line.segments = {LineSegment{12}};
+  const SmoothPath p = sample_path_walk(line, 1.3, model.frame_time_s, model.pelvis_height_m);
+  const Walk raw = walk_along_smooth_path(model,
+                                          p.points,
+                                          p.heading_rad,
+                                          nearest_trial_initial_states(model, 1.3),
+                                          stride_frames(model));
+  metrics::GaitParams params;
+  params.floor_m = training_floor_m(model);
+  const auto measure = [&](const Walk& w) {
+    return metrics::gait_metrics(model.skeleton, model.chains, walk_motion(model, w), 1.0, params);
+  };
+  const metrics::GaitMetrics before = measure(raw), after = measure(foot_lock(model, raw));
+  for (const metrics::FootGait* f : {&after.right, &after.left}) {
+    EXPECT_LE(f->stance_speed_median_cm_s, 10);
+    EXPECT_GE(f->still_fraction, 0.25);
+    EXPECT_LE(f->penetration_cm, 0.5);
+  }
+  EXPECT_NEAR(after.step_speed_ratio, 1, 0.15);
+  EXPECT_GT(before.right.stance_speed_median_cm_s, 2 * after.right.stance_speed_median_cm_s + 5);
+}
+
+TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
+  // Leave-one-out on the Bandai walks (learn on 9, replay the 10th through the model): the lock
+  // moves the joint-angle error by less than 0.5 degrees (measured on walk 008: 3.95 raw, 4.40
+  // locked).
+  const fs::path dir = fs::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no captures under " << dir;
+  std::vector<Capture> captures;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".bvh") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    io::BvhFile b = io::read_bvh(f);
+    captures.push_back({f.filename().string(), std::move(b.skeleton), std::move(b.motion)});
+  }
+  const Capture held_out = captures.back();  // walk 008
+  captures.pop_back();
+  const LocomotionModel model = learn_locomotion(captures, {});
+  const Replay r = replay_capture(model, held_out);
+  const double raw =
+      joint_angle_error(model.skeleton, model.chains, r.truth, walk_motion(model, r.walk))
+          .all.mean_deg;
+  const double locked =
+      joint_angle_error(
+          model.skeleton, model.chains, r.truth, walk_motion(model, foot_lock(model, r.walk)))
+          .all.mean_deg;
+  EXPECT_LT(std::abs(locked - raw), 0.5) << raw << " -> " << locked;
+}
+
+}  // namespace
+}  // namespace locoid
