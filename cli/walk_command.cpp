@@ -63,14 +63,21 @@ void run_walk(const WalkArgs& a) {
     const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
     if (a.start_pose.empty()) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
     walk = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0, warmup);
+    check_walk(model, walk, &smooth.points);
   } else {
     const GaitSignals g = model_signals(model, read_capture(a.pelvis_from));
     walk = walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, x0, warmup);
+    check_walk(model, walk, nullptr);
   }
+  // --pelvis-from uses no zig-zag model.
   const std::string initial =
-      a.start_pose.empty() ? "zero, warmed up on one stride (zig-zag: nearest training trial)"
-                           : "eq. (16) on " + a.start_pose;
-  if (!a.no_foot_lock) walk = foot_lock(model, walk);
+      !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
+      : a.path.empty()      ? "zero, warmed up on one stride"
+                            : "zero, warmed up on one stride (zig-zag: nearest training trial)";
+  if (!a.no_foot_lock) {
+    walk = foot_lock(model, walk);
+    check_walk(model, walk, nullptr);
+  }
   Motion motion = walk_motion(model, walk);
   if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
   io::write_bvh_file(a.out, model.skeleton, motion);

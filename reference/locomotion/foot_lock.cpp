@@ -9,6 +9,7 @@
 
 #include "reference/locomotion/learn.hpp"
 #include "reference/rotation/rotation.hpp"
+#include "reference/rotation/series.hpp"
 
 namespace locoid {
 namespace {
@@ -170,8 +171,12 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
       const Eigen::Quaterniond parent_w = p.world_q[at(sk.joint(hip).parent)];
       const std::array<Eigen::Quaterniond, 3> local = {
           parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
-      for (std::size_t j = 0; j < 3; ++j)
-        chain.block<3, 1>(3 * static_cast<Eigen::Index>(j), t) = log_map(local[j].normalized());
+      // The 2 pi-equivalent nearest the raw exp-map: the signal stays continuous (and in the
+      // training's branch, which check_walk compares with).
+      for (std::size_t j = 0; j < 3; ++j) {
+        auto v = chain.block<3, 1>(3 * static_cast<Eigen::Index>(j), t);
+        v = unwrap_exp_map(log_map(local[j].normalized()), Eigen::Vector3d(v));
+      }
     }
   }
   return out;

@@ -206,6 +206,60 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   return walk_from_pelvis(model, X, heading_rad, x0);
 }
 
+void check_walk(const LocomotionModel& model,
+                const Walk& walk,
+                const Eigen::Matrix3Xd* smooth_path) {
+  const auto fail = [](const std::string& what) {
+    throw std::runtime_error("walk: the synthesized walk diverges: " + what +
+                             " (hint: the model may be unstable, e.g. learned from few or short "
+                             "captures; try learn --fps 30 or more captures)");
+  };
+  const auto finite = [&](const Eigen::MatrixXd& m, const char* name) {
+    if (!m.allFinite()) fail(std::string(name) + " holds NaN or Inf");
+  };
+  finite(walk.pelvis_position, "the pelvis position");
+  finite(walk.heading_rad, "the heading");
+  finite(walk.pelvis_rotation, "the pelvis rotation");
+  for (const Eigen::MatrixXd& c : walk.chains) finite(c, "a chain");
+  if (smooth_path != nullptr && smooth_path->cols() == walk.pelvis_position.cols())
+    for (Eigen::Index t = 0; t < smooth_path->cols(); ++t) {
+      const double d = std::hypot(walk.pelvis_position(0, t) - (*smooth_path)(0, t),
+                                  walk.pelvis_position(2, t) - (*smooth_path)(2, t));
+      if (d > kPelvisPathToleranceM)
+        fail("frame " + std::to_string(t) + ": the pelvis is " + std::to_string(d) +
+             " m from the path, expected at most " + std::to_string(kPelvisPathToleranceM) + " m");
+    }
+  const auto in_range = [&](const Eigen::MatrixXd& got, auto training, const std::string& name) {
+    Eigen::VectorXd lo =
+        Eigen::VectorXd::Constant(got.rows(), std::numeric_limits<double>::infinity());
+    Eigen::VectorXd hi = -lo;
+    for (const TrainingTrial& trial : model.trials) {
+      const Eigen::MatrixXd m = training(trial);
+      lo = lo.cwiseMin(m.rowwise().minCoeff());
+      hi = hi.cwiseMax(m.rowwise().maxCoeff());
+    }
+    for (Eigen::Index r = 0; r < got.rows(); ++r) {
+      const double margin = std::max(0.5 * (hi(r) - lo(r)), kTrainingRangeMarginRad);
+      for (Eigen::Index t = 0; t < got.cols(); ++t)
+        if (got(r, t) < lo(r) - margin || got(r, t) > hi(r) + margin)
+          fail(name + " exp-map component " + std::to_string(r) + ", frame " + std::to_string(t) +
+               ": " + std::to_string(got(r, t)) + " rad, expected within the training range [" +
+               std::to_string(lo(r)) + ", " + std::to_string(hi(r)) + "] +- " +
+               std::to_string(margin));
+    }
+  };
+  if (model.trials.empty()) return;
+  in_range(
+      walk.pelvis_rotation,
+      [](const TrainingTrial& t) -> Eigen::MatrixXd { return t.pelvis_rotation; },
+      "the pelvis");
+  for (std::size_t c = 0; c < 5; ++c)
+    in_range(
+        walk.chains[c],
+        [c](const TrainingTrial& t) -> Eigen::MatrixXd { return t.chains[c]; },
+        std::string(to_string(kAllChains[c])));
+}
+
 Motion walk_motion(const LocomotionModel& model, const Walk& walk) {
   return compose_motion(model.skeleton,
                         model.chains,

@@ -99,6 +99,22 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                             Eigen::Index warmup_frames = 0,
                             ZigzagOscillator oscillator = ZigzagOscillator::kSustained);
 
+/// How far the pelvis may stray horizontally from the smooth path it walks (m): the zig-zag is a
+/// few centimetres; a diverging zig-zag oscillator goes metres away.
+inline constexpr double kPelvisPathToleranceM = 0.5;
+/// How far an exp-map component may leave the training range [min, max] of its channel (rad):
+/// max(half the range, 20 degrees). A walk off by more is not a walk the model learned.
+inline constexpr double kTrainingRangeMarginRad = 0.35;
+
+/// Throws std::runtime_error with one line ("walk: the synthesized walk diverges: ...": what,
+/// where, the value, the bound, a hint) unless every value of the walk is finite, the pelvis
+/// stays within kPelvisPathToleranceM of `smooth_path` (horizontally; skipped when null) and
+/// every exp-map component of the pelvis rotation and the chains stays within the training
+/// trials' range of its channel widened by max(half the range, kTrainingRangeMarginRad).
+void check_walk(const LocomotionModel& model,
+                const Walk& walk,
+                const Eigen::Matrix3Xd* smooth_path);
+
 /// The walk as a motion on the model's skeleton (compose_motion with the template frame).
 Motion walk_motion(const LocomotionModel& model, const Walk& walk);
 

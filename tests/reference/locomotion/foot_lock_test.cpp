@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,40 @@ TEST(FootLock, PlantsTheFeetOfAWalkAlongAPath) {
   }
   EXPECT_NEAR(after.step_speed_ratio, 1, 0.15);
   EXPECT_GT(before.right.stance_speed_median_cm_s, 2 * after.right.stance_speed_median_cm_s + 5);
+}
+
+TEST(CheckWalk, RefusesWhatDiverges) {
+  // A good walk passes; NaN, a pelvis 1 m off the path, a joint far out of the training range
+  // each fail with one line naming what.
+  const LocomotionModel model = learn_locomotion(test::procedural_captures(6, 7), {});
+  Path line;
+  line.segments = {LineSegment{6}};
+  const SmoothPath p = sample_path_walk(line, 1.3, model.frame_time_s, model.pelvis_height_m);
+  const Walk good = walk_along_smooth_path(model,
+                                           p.points,
+                                           p.heading_rad,
+                                           nearest_trial_initial_states(model, 1.3),
+                                           stride_frames(model));
+  EXPECT_NO_THROW(check_walk(model, good, &p.points));
+  EXPECT_NO_THROW(check_walk(model, foot_lock(model, good), &p.points));
+  const auto fails = [&](Walk w, const std::string& what) {
+    try {
+      check_walk(model, w, &p.points);
+      ADD_FAILURE() << "accepted " << what;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+  };
+  Walk nan = good;
+  nan.chains[2](4, 20) = std::nan("");
+  fails(nan, "NaN");
+  Walk off = good;
+  off.pelvis_position.row(0).array() += 1.0;
+  fails(off, "from the path");
+  Walk wild = good;
+  wild.chains[0](3, 30) += 3.0;
+  fails(wild, "right leg exp-map component 3, frame 30");
 }
 
 TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
