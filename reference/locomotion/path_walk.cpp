@@ -1,5 +1,6 @@
 #include "reference/locomotion/path_walk.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -22,10 +23,11 @@ SmoothPath sample_path_walk(const Path& path,
   const double length = sampled.length_m();
   if (!(length > 0))
     throw std::invalid_argument("walk: the path has no length (hint: give at least one segment)");
-  const double step = speed_m_s * frame_time_s;
+  // Equal steps that end on the path's end: a short last step made the speed drop in the last
+  // frame, and PS answered with a kick (Bandai, 10 m line: knee 91 degrees, toe 21 cm up).
+  const double steps = std::max(1.0, std::round(length / (speed_m_s * frame_time_s)));
   std::vector<double> s;
-  for (double a = 0; a <= length + 1e-12; a = step * static_cast<double>(s.size())) s.push_back(a);
-  if (length - s.back() > 1e-9) s.push_back(length);
+  for (double k = 0; k <= steps; ++k) s.push_back(length * k / steps);
   SmoothPath out;
   out.points.resize(3, static_cast<Eigen::Index>(s.size()));
   out.heading_rad.resize(static_cast<Eigen::Index>(s.size()));

@@ -15,8 +15,9 @@ struct SmoothPath {
   Eigen::VectorXd heading_rad;  ///< theta = psi + pi / 2 (facing_rotation), unwrapped
 };
 
-/// Frames t = 0 .. floor(length / (speed dt)) at arc length s = speed dt t, plus a last frame at
-/// the end of the path when the last step falls short. Throws std::invalid_argument for a speed
+/// Frames t = 0 .. K at arc length s = length t / K, K = round(length / (speed dt)) (at least 1):
+/// equal steps, the speed within half a frame's step of speed_m_s, the last frame on the path's
+/// end. Throws std::invalid_argument for a speed
 /// or frame time that is not positive and finite, or a path of zero length.
 SmoothPath sample_path_walk(const Path& path,
                             double speed_m_s,

@@ -25,7 +25,10 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
 }
 
 // The trajectory with the time-reflected copy of frames k .. 1 in front (odd reflection about
-// frame 0: continuous position and velocity there).
+// frame 0: continuous position and velocity there). The point-reflected path moves, at -k, in
+// the direction it moves at +k, so the heading there is theta(k): 2 theta(0) - theta(k) turned
+// the body sideways to its motion on a curving start (an S-curve began with the knee at 92
+// degrees and the toe 27 cm up; now 72 and 10).
 std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3Xd& X,
                                                            const Eigen::VectorXd& theta,
                                                            Eigen::Index k) {
@@ -33,7 +36,7 @@ std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3X
   Eigen::VectorXd te(theta.size() + k);
   for (Eigen::Index j = 0; j < k; ++j) {
     Xe.col(j) = 2 * X.col(0) - X.col(k - j);
-    te(j) = 2 * theta(0) - theta(k - j);
+    te(j) = theta(k - j);
   }
   Xe.rightCols(X.cols()) = X;
   te.tail(theta.size()) = theta;

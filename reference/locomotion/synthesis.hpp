@@ -56,7 +56,7 @@ struct Walk {
 /// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
 /// drive PS and S1..S5; no preprocessing.
 /// With warmup_frames > 0 the cascade first runs through a time-reflected copy of the start
-/// (X(-k) = 2 X(0) - X(k), theta(-k) = 2 theta(0) - theta(k), k = warmup_frames .. 1, at most
+/// (X(-k) = 2 X(0) - X(k), theta(-k) = theta(k), k = warmup_frames .. 1, at most
 /// N - 1), starting from x0 there, and those frames are dropped: the walk then starts in the
 /// state its own input leads to instead of a transient (zero states: up to 180 degrees of knee
 /// error in the first 20 frames of a Bandai walk).
