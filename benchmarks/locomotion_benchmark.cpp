@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
 #include "reference/locomotion/synthesis.hpp"
@@ -46,6 +47,26 @@ void BM_LocomotionCascade(benchmark::State& state) {
       benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_LocomotionCascade)->Unit(benchmark::kMillisecond);
+
+// The cascade and the foot-contact cleanup, what `locoid walk` runs (issue 12 asks >= 1e5
+// frames per second).
+void BM_LocomotionCascadeFootLock(benchmark::State& state) {
+  const LocomotionModel& model = procedural_model();
+  Path path;
+  path.segments.push_back(LineSegment{1000.0});
+  const SmoothPath smooth =
+      sample_path_walk(path, model.mean_speed_m_s, model.frame_time_s, model.pelvis_height_m);
+  const InitialStates x0 = nearest_trial_initial_states(model, model.mean_speed_m_s);
+  for (auto _ : state) {
+    Walk w = foot_lock(model, walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0));
+    benchmark::DoNotOptimize(w.chains[4].data());
+  }
+  const double frames = static_cast<double>(smooth.points.cols());
+  state.counters["frames"] = frames;
+  state.counters["frames_per_second"] =
+      benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_LocomotionCascadeFootLock)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace locoid::bench
