@@ -29,16 +29,16 @@ const LocomotionModel& procedural_model() {
   return model;
 }
 
-// The cascade only (the signals of every joint), as a real-time controller would run it.
-void BM_LocomotionCascade(benchmark::State& state) {
+// Runs `synthesize(model, smooth path, x0)` along a 1 km line and counts its frames per second.
+template <typename Synthesize>
+void run_kilometre(benchmark::State& state, const InitialStates& x0, Synthesize synthesize) {
   const LocomotionModel& model = procedural_model();
   Path path;
   path.segments.push_back(LineSegment{1000.0});
   const SmoothPath smooth =
       sample_path_walk(path, model.mean_speed_m_s, model.frame_time_s, model.pelvis_height_m);
-  InitialStates x0 = zero_initial_states(model);
   for (auto _ : state) {
-    Walk w = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0);
+    Walk w = synthesize(model, smooth, x0);
     benchmark::DoNotOptimize(w.chains[4].data());
   }
   const double frames = static_cast<double>(smooth.points.cols());
@@ -46,25 +46,26 @@ void BM_LocomotionCascade(benchmark::State& state) {
   state.counters["frames_per_second"] =
       benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
 }
+
+// The cascade only (the signals of every joint), as a real-time controller would run it.
+void BM_LocomotionCascade(benchmark::State& state) {
+  run_kilometre(state,
+                zero_initial_states(procedural_model()),
+                [](const LocomotionModel& m, const SmoothPath& p, const InitialStates& x0) {
+                  return walk_along_smooth_path(m, p.points, p.heading_rad, x0);
+                });
+}
 BENCHMARK(BM_LocomotionCascade)->Unit(benchmark::kMillisecond);
 
 // The cascade and the foot-contact cleanup, what `locoid walk` runs (issue 12 asks >= 1e5
 // frames per second).
 void BM_LocomotionCascadeFootLock(benchmark::State& state) {
   const LocomotionModel& model = procedural_model();
-  Path path;
-  path.segments.push_back(LineSegment{1000.0});
-  const SmoothPath smooth =
-      sample_path_walk(path, model.mean_speed_m_s, model.frame_time_s, model.pelvis_height_m);
-  const InitialStates x0 = nearest_trial_initial_states(model, model.mean_speed_m_s);
-  for (auto _ : state) {
-    Walk w = foot_lock(model, walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0));
-    benchmark::DoNotOptimize(w.chains[4].data());
-  }
-  const double frames = static_cast<double>(smooth.points.cols());
-  state.counters["frames"] = frames;
-  state.counters["frames_per_second"] =
-      benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
+  run_kilometre(state,
+                nearest_trial_initial_states(model, model.mean_speed_m_s),
+                [](const LocomotionModel& m, const SmoothPath& p, const InitialStates& x0) {
+                  return foot_lock(m, walk_along_smooth_path(m, p.points, p.heading_rad, x0));
+                });
 }
 BENCHMARK(BM_LocomotionCascadeFootLock)->Unit(benchmark::kMillisecond);
 

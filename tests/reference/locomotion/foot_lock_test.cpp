@@ -26,14 +26,7 @@ TEST(FootLock, PlantsTheFeetOfAWalkAlongAPath) {
   // Learned on procedural trials, a 12 m line: raw, the stance feet slide; locked, they are
   // still and step x cadence carries the speed, and no toe goes below the training floor.
   const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 5), {});
-  Path line;
-  line.segments = {LineSegment{12}};
-  const SmoothPath p = sample_path_walk(line, 1.3, model.frame_time_s, model.pelvis_height_m);
-  const Walk raw = walk_along_smooth_path(model,
-                                          p.points,
-                                          p.heading_rad,
-                                          nearest_trial_initial_states(model, 1.3),
-                                          stride_frames(model));
+  const Walk raw = test::walk_line(model, 12, 1.3).walk;
   metrics::GaitParams params;
   params.floor_m = training_floor_m(model);
   const auto measure = [&](const Walk& w) {
@@ -53,14 +46,7 @@ TEST(CheckWalk, RefusesWhatDiverges) {
   // A good walk passes; NaN, a pelvis 1 m off the path, a joint far out of the training range
   // each fail with one line naming what.
   const LocomotionModel model = learn_locomotion(test::procedural_captures(6, 7), {});
-  Path line;
-  line.segments = {LineSegment{6}};
-  const SmoothPath p = sample_path_walk(line, 1.3, model.frame_time_s, model.pelvis_height_m);
-  const Walk good = walk_along_smooth_path(model,
-                                           p.points,
-                                           p.heading_rad,
-                                           nearest_trial_initial_states(model, 1.3),
-                                           stride_frames(model));
+  const auto [p, good] = test::walk_line(model, 6, 1.3);
   EXPECT_NO_THROW(check_walk(model, good, &p.points));
   EXPECT_NO_THROW(check_walk(model, foot_lock(model, good), &p.points));
   const auto fails = [&](Walk w, const std::string& what) {

@@ -76,16 +76,8 @@ TEST(GaitOscillator, AWalkAlongALineKeepsItsGaitAndItsCadenceFollowsSpeed) {
   // grows by a factor 19), and
   // the cadence at 1.6 m/s at least 1.15 times that at 0.8 m/s.
   const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 3), {});
-  Path line;
-  line.segments = {LineSegment{45}};
   const auto walk = [&](double speed, ZigzagOscillator oscillator) {
-    const SmoothPath p = sample_path_walk(line, speed, model.frame_time_s, model.pelvis_height_m);
-    const Walk w = walk_along_smooth_path(model,
-                                          p.points,
-                                          p.heading_rad,
-                                          nearest_trial_initial_states(model, speed),
-                                          stride_frames(model),
-                                          oscillator);
+    const Walk w = test::walk_line(model, 45, speed, oscillator).walk;
     return metrics::gait_metrics(model.skeleton, model.chains, walk_motion(model, w), 1.0);
   };
   const metrics::GaitMetrics sustained = walk(1.3, ZigzagOscillator::kSustained);

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/path_walk.hpp"
+#include "reference/locomotion/synthesis.hpp"
 #include "synthetic/walker.hpp"
 
 namespace locoid::test {
@@ -22,6 +24,29 @@ inline std::vector<Capture> procedural_captures(int count,
     captures.push_back({"trial " + std::to_string(captures.size()), t.skeleton, t.motion});
   }
   return captures;
+}
+
+/// A walk along a straight line of length_m at speed_m_s, from the nearest trial's states warmed
+/// up on one stride (as `locoid walk` starts), and the smooth path it walked.
+struct LineWalk {
+  SmoothPath path;
+  Walk walk;
+};
+inline LineWalk walk_line(const LocomotionModel& model,
+                          double length_m,
+                          double speed_m_s,
+                          ZigzagOscillator oscillator = ZigzagOscillator::kSustained) {
+  Path line;
+  line.segments = {LineSegment{length_m}};
+  LineWalk w;
+  w.path = sample_path_walk(line, speed_m_s, model.frame_time_s, model.pelvis_height_m);
+  w.walk = walk_along_smooth_path(model,
+                                  w.path.points,
+                                  w.path.heading_rad,
+                                  nearest_trial_initial_states(model, speed_m_s),
+                                  stride_frames(model),
+                                  oscillator);
+  return w;
 }
 
 }  // namespace locoid::test
