@@ -9,5 +9,7 @@ locoid_add_library(locomotion
     learn.cpp
     synthesis.cpp
     path_walk.cpp
+    gait_oscillator.cpp
+    foot_lock.cpp
     baselines.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation Eigen3::Eigen)

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "reference/ident/initial_state.hpp"
+#include "reference/locomotion/gait_oscillator.hpp"
 #include "reference/locomotion/learn.hpp"
 
 namespace locoid {
@@ -23,7 +25,10 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
 }
 
 // The trajectory with the time-reflected copy of frames k .. 1 in front (odd reflection about
-// frame 0: continuous position and velocity there).
+// frame 0: continuous position and velocity there). The point-reflected path moves, at -k, in
+// the direction it moves at +k, so the heading there is theta(k): 2 theta(0) - theta(k) turned
+// the body sideways to its motion on a curving start (an S-curve began with the knee at 92
+// degrees and the toe 27 cm up; now 72 and 10).
 std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3Xd& X,
                                                            const Eigen::VectorXd& theta,
                                                            Eigen::Index k) {
@@ -31,7 +36,7 @@ std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3X
   Eigen::VectorXd te(theta.size() + k);
   for (Eigen::Index j = 0; j < k; ++j) {
     Xe.col(j) = 2 * X.col(0) - X.col(k - j);
-    te(j) = 2 * theta(0) - theta(k - j);
+    te(j) = theta(k - j);
   }
   Xe.rightCols(X.cols()) = X;
   te.tail(theta.size()) = theta;
@@ -155,7 +160,8 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
                             const InitialStates& x0,
-                            Eigen::Index warmup_frames) {
+                            Eigen::Index warmup_frames,
+                            ZigzagOscillator oscillator) {
   check_states(model, x0);
   if (heading_rad.size() != smooth_path.cols())
     throw std::invalid_argument("walk: expected one heading per path point (" +
@@ -164,17 +170,97 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   const Eigen::Index k = std::max<Eigen::Index>(0, std::min(warmup_frames, smooth_path.cols() - 1));
   if (k > 0) {
     const auto [X, theta] = reflect_start(smooth_path, heading_rad, k);
-    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0), k);
+    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0, oscillator), k);
   }
   const SubModel& pre = model.sub(SubModelId::kPreprocessing);
-  // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
-  Eigen::MatrixXd zigzag = simulate_free(
-      pre.model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], smooth_path.cols());
+  Eigen::MatrixXd zigzag;
+  const double speed = mean_horizontal_speed(smooth_path, model.frame_time_s);
+  if (oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()) {
+    // The state: least squares of the sustained model (at that trial's own step frequency by
+    // the same relation) on the zig-zag of the training trial nearest in speed. Its identified
+    // x0 is not the start: it was fitted to the decaying free response, which starts the
+    // fast-decaying harmonics large so that their average over the trial is right; on the unit
+    // circle they would stay that large (Bandai: knee range 74-82 degrees, captures 68).
+    const double f0 = model.step_frequency_hz;
+    const double stride_rad = std::numbers::pi * f0 * model.frame_time_s;
+    const auto ratio = [&](double v) {
+      return step_frequency_at(v, model.mean_speed_m_s, f0) / f0;
+    };
+    std::size_t j = 0;
+    nearest_trial_initial_states(model, speed, &j);
+    const TrainingTrial& trial = model.trials[j];
+    const Experiment record{Eigen::MatrixXd(0, trial.frames()),
+                            trial.zigzag_local.colwise() - pre.operating_point.y_mean};
+    const Eigen::VectorXd z0 =
+        initial_state_least_squares(
+            sustained_oscillator(pre.model, stride_rad, ratio(trial.speed_m_s)), record)
+            .x0;
+    zigzag = simulate_free(
+        sustained_oscillator(pre.model, stride_rad, ratio(speed)), z0, smooth_path.cols());
+  } else {
+    // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.
+    zigzag = simulate_free(
+        pre.model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], smooth_path.cols());
+  }
   zigzag.colwise() += pre.operating_point.y_mean;
   Eigen::Matrix3Xd X(3, smooth_path.cols());
   for (Eigen::Index t = 0; t < X.cols(); ++t)
     X.col(t) = smooth_path.col(t) + heading_rotation(heading_rad(t)) * zigzag.col(t);
   return walk_from_pelvis(model, X, heading_rad, x0);
+}
+
+void check_walk(const LocomotionModel& model,
+                const Walk& walk,
+                const Eigen::Matrix3Xd* smooth_path) {
+  const auto fail = [](const std::string& what) {
+    throw std::runtime_error("walk: the synthesized walk diverges: " + what +
+                             " (hint: the model may be unstable, e.g. learned from few or short "
+                             "captures; try learn --fps 30 or more captures)");
+  };
+  const auto finite = [&](const Eigen::MatrixXd& m, const char* name) {
+    if (!m.allFinite()) fail(std::string(name) + " holds NaN or Inf");
+  };
+  finite(walk.pelvis_position, "the pelvis position");
+  finite(walk.heading_rad, "the heading");
+  finite(walk.pelvis_rotation, "the pelvis rotation");
+  for (const Eigen::MatrixXd& c : walk.chains) finite(c, "a chain");
+  if (smooth_path != nullptr && smooth_path->cols() == walk.pelvis_position.cols())
+    for (Eigen::Index t = 0; t < smooth_path->cols(); ++t) {
+      const double d = std::hypot(walk.pelvis_position(0, t) - (*smooth_path)(0, t),
+                                  walk.pelvis_position(2, t) - (*smooth_path)(2, t));
+      if (d > kPelvisPathToleranceM)
+        fail("frame " + std::to_string(t) + ": the pelvis is " + std::to_string(d) +
+             " m from the path, expected at most " + std::to_string(kPelvisPathToleranceM) + " m");
+    }
+  const auto in_range = [&](const Eigen::MatrixXd& got, auto training, const std::string& name) {
+    Eigen::VectorXd lo =
+        Eigen::VectorXd::Constant(got.rows(), std::numeric_limits<double>::infinity());
+    Eigen::VectorXd hi = -lo;
+    for (const TrainingTrial& trial : model.trials) {
+      const Eigen::MatrixXd m = training(trial);
+      lo = lo.cwiseMin(m.rowwise().minCoeff());
+      hi = hi.cwiseMax(m.rowwise().maxCoeff());
+    }
+    for (Eigen::Index r = 0; r < got.rows(); ++r) {
+      const double margin = std::max(0.5 * (hi(r) - lo(r)), kTrainingRangeMarginRad);
+      for (Eigen::Index t = 0; t < got.cols(); ++t)
+        if (got(r, t) < lo(r) - margin || got(r, t) > hi(r) + margin)
+          fail(name + " exp-map component " + std::to_string(r) + ", frame " + std::to_string(t) +
+               ": " + std::to_string(got(r, t)) + " rad, expected within the training range [" +
+               std::to_string(lo(r)) + ", " + std::to_string(hi(r)) + "] +- " +
+               std::to_string(margin));
+    }
+  };
+  if (model.trials.empty()) return;
+  in_range(
+      walk.pelvis_rotation,
+      [](const TrainingTrial& t) -> Eigen::MatrixXd { return t.pelvis_rotation; },
+      "the pelvis");
+  for (std::size_t c = 0; c < 5; ++c)
+    in_range(
+        walk.chains[c],
+        [c](const TrainingTrial& t) -> Eigen::MatrixXd { return t.chains[c]; },
+        std::string(to_string(kAllChains[c])));
 }
 
 Motion walk_motion(const LocomotionModel& model, const Walk& walk) {

@@ -56,7 +56,7 @@ struct Walk {
 /// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
 /// drive PS and S1..S5; no preprocessing.
 /// With warmup_frames > 0 the cascade first runs through a time-reflected copy of the start
-/// (X(-k) = 2 X(0) - X(k), theta(-k) = 2 theta(0) - theta(k), k = warmup_frames .. 1, at most
+/// (X(-k) = 2 X(0) - X(k), theta(-k) = theta(k), k = warmup_frames .. 1, at most
 /// N - 1), starting from x0 there, and those frames are dropped: the walk then starts in the
 /// state its own input leads to instead of a transient (zero states: up to 180 degrees of knee
 /// error in the first 20 frames of a Bandai walk).
@@ -76,6 +76,19 @@ struct Replay {
 };
 Replay replay_capture(const LocomotionModel& model, const Capture& capture);
 
+/// How walk_along_smooth_path plays the zig-zag oscillator (the output-only model of eq. 20).
+enum class ZigzagOscillator {
+  /// sustained_oscillator (gait_oscillator.hpp) at r = step_frequency_at(v) / step frequency, v
+  /// the path's mean speed: the gait keeps its amplitude for any duration and its cadence
+  /// follows speed (Bandai, 60 s line: knee range 40 -> 1 deg with the free response). Its
+  /// state is fitted to the zig-zag of the training trial nearest in speed (x0's preprocessing
+  /// entry is not used).
+  kSustained,
+  /// The paper's free response C A^t z0 + y_mean: it decays (rho(A) = 0.998 on Bandai, 1/e in
+  /// 17 s) at the training cadence whatever the speed.
+  kFreeResponse,
+};
+
 /// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
 /// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then
 /// walk_from_pelvis. warmup_frames as there (the reflected smooth path, zig-zags included).
@@ -83,7 +96,24 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,
                             const InitialStates& x0,
-                            Eigen::Index warmup_frames = 0);
+                            Eigen::Index warmup_frames = 0,
+                            ZigzagOscillator oscillator = ZigzagOscillator::kSustained);
+
+/// How far the pelvis may stray horizontally from the smooth path it walks (m): the zig-zag is a
+/// few centimetres; a diverging zig-zag oscillator goes metres away.
+inline constexpr double kPelvisPathToleranceM = 0.5;
+/// How far an exp-map component may leave the training range [min, max] of its channel (rad):
+/// max(half the range, 20 degrees). A walk off by more is not a walk the model learned.
+inline constexpr double kTrainingRangeMarginRad = 0.35;
+
+/// Throws std::runtime_error with one line ("walk: the synthesized walk diverges: ...": what,
+/// where, the value, the bound, a hint) unless every value of the walk is finite, the pelvis
+/// stays within kPelvisPathToleranceM of `smooth_path` (horizontally; skipped when null) and
+/// every exp-map component of the pelvis rotation and the chains stays within the training
+/// trials' range of its channel widened by max(half the range, kTrainingRangeMarginRad).
+void check_walk(const LocomotionModel& model,
+                const Walk& walk,
+                const Eigen::Matrix3Xd* smooth_path);
 
 /// The walk as a motion on the model's skeleton (compose_motion with the template frame).
 Motion walk_motion(const LocomotionModel& model, const Walk& walk);
