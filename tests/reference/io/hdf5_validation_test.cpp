@@ -231,7 +231,7 @@ TEST_F(Hdf5BadDataset, KnownAttributeAsAnArrayIsRefused) {
   const std::int64_t versions[2] = {1, 1};
   remove_attribute(file(), "/", "version");
   put_attribute(file(), "/", "version", H5T_STD_I64LE, H5T_NATIVE_INT64, versions, 2);
-  expect_error({"attribute " version " of /", "expected a scalar", "array of 2"});
+  expect_error({"attribute \"version\" of /", "expected a scalar", "array of 2"});
 }
 
 TEST_F(Hdf5BadDataset, ExperimentNameNotAnIndex) {
