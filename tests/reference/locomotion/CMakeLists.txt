@@ -1,10 +1,17 @@
-# Locomotion tests: the model (signals, learning, synthesis) and its HDF5 file.
-add_executable(locomotion_tests locomotion_model_test.cpp ../io/locomotion_model_file_test.cpp)
-target_link_libraries(locomotion_tests PRIVATE locoid::locomotion locoid::io locoid::synthetic
-                                               locoid::metrics GTest::gtest_main locoid_warnings)
+# tests/reference/locomotion: one GoogleTest executable for reference/locomotion, a file per
+# source file: the low-pass filter, the gait signals, learning, synthesis, the baselines and the
+# path model. The learning tests also read the Bandai captures (skipped when absent).
+add_executable(locomotion_tests
+  baselines_test.cpp
+  gait_signals_test.cpp
+  locomotion_model_test.cpp
+  lowpass_test.cpp
+  path_test.cpp
+  synthesis_test.cpp
+)
+target_link_libraries(locomotion_tests PRIVATE
+  locoid::locomotion locoid::io locoid::synthetic locoid::metrics
+  GTest::gtest_main rapidcheck_gtest locoid_warnings)
 target_compile_definitions(locomotion_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
 gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
                      PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20241213")
-# The path model (reference/locomotion/path.hpp).
-target_sources(locomotion_tests PRIVATE path_test.cpp)
-target_link_libraries(locomotion_tests PRIVATE rapidcheck_gtest)
