@@ -5,6 +5,7 @@ add_executable(ident_tests
   identify_noise_test.cpp
   lapack_test.cpp
   output_gram_test.cpp
+  order_selection_test.cpp
   output_only_test.cpp
   r_factor_test.cpp
   stability_test.cpp
