@@ -13,7 +13,10 @@ namespace locoid {
 /// cutoff) run forward and then backward, so the result has no phase lag (magnitude response
 /// 1 / (1 + (f / fc)^8), -6 dB at fc). The ends are padded by odd reflection about the first and
 /// last sample (min(N - 1, 3 fs / fc) samples) and each pass starts from the filter's steady
-/// state for its first padded value, so a constant or a straight line passes unchanged.
+/// state for its first padded value, so a constant passes unchanged. A straight line passes
+/// only up to the ramp's start transient (the steady state is a constant's): 0.27 mm for a line
+/// at 1.2 m/s, 30 fps, fc = 0.45 Hz and N >= 3 fs / fc; 8 mm at N = 97, 6.7 cm at N = 50
+/// (tests/reference/locomotion/lowpass_test.cpp).
 /// signals: channels x N. Throws std::invalid_argument unless the frame time is > 0, the cutoff
 /// is in (0, Nyquist) and every value is finite.
 Eigen::MatrixXd zero_phase_lowpass(const Eigen::Ref<const Eigen::MatrixXd>& signals,
