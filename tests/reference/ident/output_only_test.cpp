@@ -165,7 +165,11 @@ TEST(OutputOnly, DaisyStyleFile) {
 }
 
 // A real DaISy record used output-only (the CD player arm's two outputs, input ignored): the
-// identification runs, one z0 per record, finite and not stabilized. Skipped without the data.
+// model has the order asked for, one z0 per record, is not stabilized (A exactly the
+// unconstrained estimate) and each z0 is the least-squares start of its record's free response:
+// a step along any coordinate of z0 only worsens it. The outputs are driven by the ignored
+// input, so the free response explains little of them (relative error 0.994 measured), but
+// still more than z0 = 0 (error 1). Skipped without the data.
 TEST(OutputOnly, DaisyCdPlayerOutputs) {
   const std::filesystem::path path = LOCOID_DATA_DIR "/daisy/CD_player_arm.dat";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "DaISy data not found: " << path;
@@ -179,11 +183,28 @@ TEST(OutputOnly, DaisyCdPlayerOutputs) {
   options.order = 8;
   options.block_rows = 15;
   const IdentifyResult r = identify(records, options);
-  EXPECT_NE(r.status, IdentifyStatus::kStabilityNotEnforced);
+  ASSERT_NE(r.status, IdentifyStatus::kStabilityNotEnforced) << r.message;
+  ASSERT_EQ(r.order, 8);
+  EXPECT_EQ(r.model.inputs(), 0);
   EXPECT_EQ(r.stability.method, StabilityMethod::kNone);
-  EXPECT_TRUE(r.model.A.allFinite() && r.model.C.allFinite());
+  EXPECT_FALSE(r.stability.changed);
+  options.stability = StabilityMethod::kNone;
+  EXPECT_EQ(r.model.A, identify(records, options).model.A);
+  ASSERT_TRUE(r.model.A.allFinite() && r.model.C.allFinite());
   ASSERT_EQ(r.x0.size(), 2u);
-  RecordProperty("free_response_error", std::to_string(free_response_error(r, records)));
+  const double error = free_response_error(r, records);
+  RecordProperty("free_response_error", std::to_string(error));
+  EXPECT_LT(error, 1.0);
+  for (std::size_t j = 0; j < 2; ++j) {
+    ASSERT_EQ(r.x0[j].size(), 8);
+    for (Eigen::Index k = 0; k < 8; ++k)
+      for (double step : {1e-3, -1e-3}) {
+        IdentifyResult moved = r;
+        moved.x0[j](k) += step * std::max(1.0, std::abs(r.x0[j](k)));
+        EXPECT_GT(free_response_error(moved, records), error)
+            << "record " << j << " z0(" << k << ")";
+      }
+  }
 }
 
 }  // namespace

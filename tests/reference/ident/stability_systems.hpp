@@ -1,13 +1,10 @@
 /// @file
 /// Test systems for the stability tests: poles at a chosen radius (stable, marginal or unstable),
-/// white-noise inputs, output noise at a chosen SNR, and a frequency-grid H-infinity error.
+/// white-noise inputs and output noise at a chosen SNR.
 #pragma once
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <cmath>
-#include <complex>
-#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -73,34 +70,6 @@ inline std::vector<Experiment> records_of(const StateSpaceModel& truth,
     out.push_back({u, y});
   }
   return out;
-}
-
-/// max over a grid of `points` frequencies in [0, pi], plus the pole angles of both models, of
-/// sigma_max(G_a(e^jw) - G_b(e^jw)), G = C (zI - A)^-1 B + D (b may be a zero model: then it is
-/// ||G_a||_inf). Unstable models are evaluated on the unit circle all the same.
-inline double hinf_error(const StateSpaceModel& a, const StateSpaceModel& b, int points = 2048) {
-  using Complex = std::complex<double>;
-  const auto response = [](const StateSpaceModel& s, Complex z) {
-    const Eigen::MatrixXcd zI_A =
-        z * Eigen::MatrixXcd::Identity(s.states(), s.states()) - s.A.cast<Complex>();
-    return Eigen::MatrixXcd(s.C.cast<Complex>() * zI_A.partialPivLu().solve(s.B.cast<Complex>()) +
-                            s.D.cast<Complex>());
-  };
-  std::vector<double> grid;
-  for (int k = 0; k < points; ++k) grid.push_back(std::numbers::pi * k / (points - 1));
-  for (const StateSpaceModel* s : {&a, &b})
-    if (s->states() > 0) {
-      const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(s->A).eigenvalues();
-      for (Eigen::Index i = 0; i < e.size(); ++i) grid.push_back(std::abs(std::arg(e(i))));
-    }
-  double worst = 0;
-  for (const double w : grid) {
-    const Complex z = std::polar(1.0, w);
-    const Eigen::MatrixXcd E = response(a, z) - response(b, z);
-    const double sigma = Eigen::JacobiSVD<Eigen::MatrixXcd>(E).singularValues()(0);
-    worst = std::max(worst, std::isfinite(sigma) ? sigma : std::numeric_limits<double>::infinity());
-  }
-  return worst;
 }
 
 }  // namespace locoid::testing

@@ -1,12 +1,12 @@
 // Stability enforcement: the CSDP wrapper, each method's guarantee (rho(A) < 1 for any data), the
-// already-stable case, independence from the initial states, and the comparison table.
+// already-stable case, independence from the initial states, and the hard regime of marginal
+// systems with noisy short records.
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
+#include <string>
 
 #include "reference/ident/identify.hpp"
 #include "reference/ident/sdp_solver.hpp"
@@ -76,6 +76,18 @@ TEST(SdpSolver, RejectsAVariableInNoBlock) {
   EXPECT_THROW(detail::solve_sdp(sdp), std::invalid_argument);
 }
 
+// ||y - y_sim||_F / ||y||_F over all experiments, each simulated from its x0 (the report's fit).
+double output_error(const StateSpaceModel& model,
+                    const std::vector<Eigen::VectorXd>& x0,
+                    const std::vector<Experiment>& data) {
+  double error = 0, energy = 0;
+  for (std::size_t j = 0; j < data.size(); ++j) {
+    error += (data[j].y - simulate(model, data[j].u, x0[j])).squaredNorm();
+    energy += data[j].y.squaredNorm();
+  }
+  return std::sqrt(error / energy);
+}
+
 // A marginal system, 10 dB, 200 samples: the acceptance case of issue 4.
 std::vector<Experiment> marginal_records(std::uint64_t seed, StateSpaceModel* truth = nullptr) {
   std::mt19937_64 rng(seed);
@@ -107,10 +119,25 @@ TEST(Stability, EveryMethodStabilizesAnUnstableEstimate) {
         EXPECT_EQ(rep.solver_status, "solved");
         EXPECT_GT(rep.iterations, 0);
       }
-      // B, D and x0 were estimated again for the new A: the fit is no better than the
-      // unconstrained one, and finite.
-      EXPECT_TRUE(std::isfinite(rep.fit_after));
+      // B, D and x0 were estimated again for the new A: the reported fit is the returned
+      // model's, its B, D and x0 are least-squares optimal for that A (a step along B, D or
+      // an x0 only worsens it), and fit_increase compares it with the unconstrained model's.
+      const double fit = output_error(r.model, r.x0, data);
+      EXPECT_NEAR(rep.fit_after, fit, 1e-12 * fit);
       EXPECT_NEAR(rep.fit_before, none.stability.fit_after, 1e-12);
+      EXPECT_NEAR(rep.fit_before, output_error(none.model, none.x0, data), 1e-12);
+      EXPECT_DOUBLE_EQ(rep.fit_increase, relative_increase(rep.fit_before, rep.fit_after));
+      EXPECT_GE(rep.residual_after, rep.residual_before);
+      for (double step : {1e-4, -1e-4}) {
+        StateSpaceModel b = r.model, d = r.model;
+        b.B.array() += step;
+        d.D.array() += step;
+        std::vector<Eigen::VectorXd> x0 = r.x0;
+        x0[0].array() += step;
+        EXPECT_GT(output_error(b, r.x0, data), fit);
+        EXPECT_GT(output_error(d, r.x0, data), fit);
+        EXPECT_GT(output_error(r.model, x0, data), fit);
+      }
     }
     return;
   }
@@ -119,8 +146,20 @@ TEST(Stability, EveryMethodStabilizesAnUnstableEstimate) {
 
 TEST(Stability, DefaultIsLmiWhenUnstableAndNoneForOutputOnly) {
   const auto data = marginal_records(3);
+  ASSERT_GE(spectral_radius(identify(data, options_for(StabilityMethod::kNone, 4)).model.A), 1)
+      << "seed 3 must give an unstable unconstrained estimate";
   const IdentifyResult r = identify(data, options_for(StabilityMethod::kAuto, 4));
   EXPECT_EQ(r.stability.method, StabilityMethod::kLmi);
+  EXPECT_TRUE(r.stability.changed);
+  EXPECT_LE(spectral_radius(r.model.A), 1 - r.stability.margin + 1e-12);
+  // The same outputs without the inputs (m = 0, eq. 20): not stabilized, A left as identified.
+  std::vector<Experiment> output_only;
+  for (const Experiment& e : data) output_only.push_back({Eigen::MatrixXd(0, e.samples()), e.y});
+  const IdentifyResult free = identify(output_only, options_for(StabilityMethod::kAuto, 4));
+  const IdentifyResult none = identify(output_only, options_for(StabilityMethod::kNone, 4));
+  EXPECT_EQ(free.stability.method, StabilityMethod::kNone);
+  EXPECT_FALSE(free.stability.changed);
+  EXPECT_EQ(free.model.A, none.model.A);
 }
 
 TEST(Stability, MethodNamesRoundTrip) {
@@ -208,22 +247,15 @@ RC_GTEST_PROP(StabilityProperty, IndependentOfInitialStates, ()) {
   }
 }
 
-// The comparison of issue 4 (also in `locoid suite`): poles at radius 0.98 to 0.999, 10 to 20 dB,
-// short records. Prints how often unconstrained PO-MOESP is unstable, and per method the loss of
-// fit, the H-infinity error against the truth and the time (never asserted).
+// The hard regime: poles at radius 0.98 to 0.999, 10 to 20 dB, one record of 100 samples (100
+// seeded cases). Unconstrained PO-MOESP is unstable on some of them; every enforcing method must
+// return rho(A) < 1 on every one of those (lmi and cg: rho <= 1 - margin), with B, D and x0
+// finite, and the unconstrained Gamma_s residual as a lower bound. How much fit and H-infinity
+// error each method costs there is a measurement, not a pass/fail property: the suite's
+// stability cases report it (docs/suite.md, "stability").
 TEST(StabilityComparison, MarginalSystemsNoisyShortRecords) {
-  struct Row {
-    double fit_increase = 0, hinf = 0, seconds = 0;
-    int count = 0, stable = 0;
-  };
-  const StabilityMethod methods[] = {StabilityMethod::kNone,
-                                     StabilityMethod::kLmi,
-                                     StabilityMethod::kConstraintGeneration,
-                                     StabilityMethod::kPad};
   constexpr Eigen::Index kSamples = 100;
-  Row rows[4];
-  int cases = 0, unstable = 0;
-  std::vector<double> hinf_medians[4];
+  int unstable = 0;
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {
     std::mt19937_64 rng(1000 + seed);
     const double radius = 0.98 + 0.019 * static_cast<double>((seed - 1) % 4) / 3;
@@ -231,62 +263,25 @@ TEST(StabilityComparison, MarginalSystemsNoisyShortRecords) {
     const Eigen::Index n = 2 + 2 * static_cast<Eigen::Index>(seed % 2);
     const StateSpaceModel truth = testing::system_with_radius(rng, n, 1, 2, radius, radius);
     const auto data = testing::records_of(truth, rng, 1, kSamples, snr);
-    ++cases;
     const IdentifyResult unc = identify(data, options_for(StabilityMethod::kNone, n));
     if (spectral_radius(unc.model.A) < 1) continue;
     ++unstable;
-    for (int k = 0; k < 4; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const IdentifyResult r = identify(data, options_for(methods[k], n));
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      Row& row = rows[k];
-      ++row.count;
-      row.stable += spectral_radius(r.model.A) < 1;
-      row.fit_increase += r.stability.fit_increase;
-      // Relative: ||G - G_hat||_inf / ||G||_inf (the resonances dominate the absolute error).
-      const StateSpaceModel zero{Eigen::MatrixXd::Zero(1, 1),
-                                 Eigen::MatrixXd::Zero(1, 1),
-                                 Eigen::MatrixXd::Zero(2, 1),
-                                 Eigen::MatrixXd::Zero(2, 1)};
-      const double h = testing::hinf_error(truth, r.model) / testing::hinf_error(truth, zero);
-      row.hinf += h;
-      hinf_medians[k].push_back(h);
-      row.seconds += seconds;
+    for (StabilityMethod method : kEnforcing) {
+      SCOPED_TRACE(std::string(to_string(method)) + ", seed " + std::to_string(seed));
+      const IdentifyResult r = identify(data, options_for(method, n));
+      EXPECT_TRUE(r.stability.success) << r.stability.message;
+      EXPECT_LT(spectral_radius(r.model.A), 1);
+      if (method != StabilityMethod::kPad) {
+        EXPECT_LE(spectral_radius(r.model.A), 1 - r.stability.margin + 1e-12);
+      }
+      EXPECT_TRUE(r.model.B.allFinite() && r.model.D.allFinite());
+      EXPECT_TRUE(std::all_of(
+          r.x0.begin(), r.x0.end(), [](const Eigen::VectorXd& x) { return x.allFinite(); }));
+      EXPECT_GE(r.stability.residual_after, unc.stability.residual_before);
     }
   }
-  std::printf(
-      "stability comparison: %d of %d cases (radius 0.98-0.999, 10-20 dB, one record of %d "
-      "samples) have an unstable unconstrained estimate\n",
-      unstable,
-      cases,
-      static_cast<int>(kSamples));
-  std::printf("%-6s %8s %14s %12s %14s %12s\n",
-              "method",
-              "stable",
-              "fit_increase",
-              "rel_hinf_mean",
-              "rel_hinf_median",
-              "ms_mean");
-  for (int k = 0; k < 4; ++k) {
-    const Row& row = rows[k];
-    if (row.count == 0) continue;
-    auto& h = hinf_medians[k];
-    std::sort(h.begin(), h.end());
-    std::printf("%-6s %5d/%-3d %13.4f%% %12.4g %14.4g %12.3f\n",
-                to_string(methods[k]),
-                row.stable,
-                row.count,
-                100 * row.fit_increase / row.count,
-                row.hinf / row.count,
-                h[h.size() / 2],
-                1e3 * row.seconds / row.count);
-    RecordProperty(std::string(to_string(methods[k])) + "_hinf_median",
-                   std::to_string(h[h.size() / 2]));
-  }
-  RecordProperty("unstable_fraction", std::to_string(static_cast<double>(unstable) / cases));
-  EXPECT_GT(unstable, 0);
-  for (int k = 1; k < 4; ++k) EXPECT_EQ(rows[k].stable, rows[k].count) << to_string(methods[k]);
+  RecordProperty("unstable_cases", unstable);
+  EXPECT_GT(unstable, 0) << "no case exercises the enforcement";
 }
 
 }  // namespace
