@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "reference/rotation/rotation.hpp"
@@ -85,6 +86,26 @@ RC_GTEST_PROP(EulerProperty, EulerMatrixEulerAwayFromGimbalLock, ()) {
   const EulerAngles back = to_euler(to_matrix(e), order);
   RC_ASSERT(back.order == order);
   RC_ASSERT((back.angles_rad - e.angles_rad).norm() < 1e-9);
+}
+
+// Close to (not at) gimbal lock, 1e-9 to 1e-3 rad away, for all 12 orders: the middle angle
+// comes back to rounding (it is an atan2 of well-scaled entries), the matrix exactly, and the
+// outer angles as well as the conditioning allows: their error grows like eps / distance.
+RC_GTEST_PROP(EulerProperty, EulerMatrixEulerNearGimbalLock, ()) {
+  const EulerOrder order = *rc::gen::elementOf(kAllEulerOrders);
+  const double distance = std::pow(10.0, -test::uniform(3, 9));
+  const bool tait_bryan = is_tait_bryan(order);
+  const bool upper = *rc::gen::arbitrary<bool>();
+  // Tait-Bryan locks at beta = +-pi/2, proper Euler at 0 and pi (beta in [0, pi]).
+  const double b = tait_bryan ? (upper ? kPi / 2 - distance : -kPi / 2 + distance)
+                              : (upper ? kPi - distance : distance);
+  const EulerAngles e{
+      order, Eigen::Vector3d(test::uniform(-kPi + 1e-3, kPi), b, test::uniform(-kPi + 1e-3, kPi))};
+  const Eigen::Matrix3d R = to_matrix(e);
+  const EulerAngles back = to_euler(R, order);
+  RC_ASSERT((to_matrix(back) - R).norm() < 1e-12);
+  RC_ASSERT(std::abs(back.angles_rad(1) - b) < 1e-12 / std::sqrt(distance));
+  RC_ASSERT((back.angles_rad - e.angles_rad).norm() < 1e-14 / distance);
 }
 
 RC_GTEST_PROP(EulerProperty, MatrixEulerMatrixAlways, ()) {

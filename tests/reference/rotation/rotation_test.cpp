@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numbers>
 
@@ -141,6 +143,35 @@ RC_GTEST_PROP(ExpMapProperty, LogOfExpIsVInsideTheBall, ()) {
 RC_GTEST_PROP(ExpMapProperty, LogOfExpNearZero, ()) {
   const Eigen::Vector3d v = test::random_exp_map(0, 1e-2);
   RC_ASSERT((log_map(exp_map(v)) - v).norm() <= 8 * kEps * v.norm());
+}
+
+// Near pi the quaternion's w = cos(theta / 2) is tiny but the angle comes from atan2 of the
+// vector part and w, so log stays exact: |v| from pi - 1e-3 down to pi (1 - 1e-12).
+RC_GTEST_PROP(ExpMapProperty, LogOfExpNearPi, ()) {
+  const double gap = std::pow(10.0, -test::uniform(3, 12));
+  const Eigen::Vector3d v = (kPi - gap * kPi) * test::random_axis();
+  const Eigen::Vector3d back = log_map(exp_map(v));
+  RC_ASSERT(back.norm() <= kPi);
+  RC_ASSERT((back - v).norm() < 32 * kEps * kPi);
+}
+
+// Quaternions with w within 1e-9 of 0 (rotations within 2e-9 rad of pi), either sign: exp of
+// log is the same rotation, and log lands in the closed ball of radius pi.
+RC_GTEST_PROP(ExpMapProperty, ExpOfLogNearPi, ()) {
+  const Eigen::Vector3d axis = test::random_axis();
+  const double w = test::uniform(-1e-9, 1e-9);
+  const double xyz = std::sqrt(1 - w * w) * (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0);
+  const Eigen::Quaterniond q(w, xyz * axis.x(), xyz * axis.y(), xyz * axis.z());
+  const Eigen::Vector3d v = log_map(q);
+  RC_ASSERT(v.norm() <= kPi + 4 * kEps);
+  RC_ASSERT(quat_distance_up_to_sign(exp_map(v), q) < 8 * kEps);
+}
+
+// The float instantiation keeps single precision on both sides of its Taylor switch (5e-2).
+RC_GTEST_PROP(ExpMapProperty, FloatRoundTrip, ()) {
+  const Eigen::Vector3f v = test::random_exp_map(0, 3.1).cast<float>();
+  constexpr float kFloatEps = std::numeric_limits<float>::epsilon();
+  RC_ASSERT((log_map(exp_map(v)) - v).norm() <= 64 * kFloatEps * std::max(1.0f, v.norm()));
 }
 
 RC_GTEST_PROP(ExpMapProperty, ReparameterizedIsTheSameRotation, ()) {

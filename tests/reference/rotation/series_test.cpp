@@ -4,6 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "reference/rotation/rotation.hpp"
 #include "tests/reference/rotation/generators.hpp"
@@ -46,6 +47,20 @@ TEST(Unwrap, PicksTheNegatedRepresentativeWhenCloser) {
   const Eigen::Vector3d u =
       unwrap_exp_map(((kPi - 0.1) * axis).eval(), (-(kPi + 0.05) * axis).eval());
   EXPECT_LT((u + (kPi + 0.1) * axis).norm(), 1e-14);
+}
+
+// Sign continuity on random sequences: q[0] untouched, every frame +-q[t] exactly (the same
+// rotation), and consecutive frames never point away from each other.
+RC_GTEST_PROP(SignContinuityProperty, NeighboursAgreeInSignAndRotationsAreKept, ()) {
+  const int frames = *rc::gen::inRange(1, 50);
+  std::vector<Eigen::Quaterniond> original;
+  for (int t = 0; t < frames; ++t) original.push_back(test::random_quaternion());
+  std::vector<Eigen::Quaterniond> q = original;
+  make_sign_continuous(q);
+  RC_ASSERT(q[0].coeffs() == original[0].coeffs());
+  for (int t = 0; t < frames; ++t)
+    RC_ASSERT(q[t].coeffs() == original[t].coeffs() || q[t].coeffs() == -original[t].coeffs());
+  for (int t = 1; t < frames; ++t) RC_ASSERT(q[t].coeffs().dot(q[t - 1].coeffs()) >= 0);
 }
 
 // A smooth random rotation path: small random steps from a random start inside the ball.
