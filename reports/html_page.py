@@ -1,11 +1,9 @@
 """The report page: inline CSS, navigation, run information, the case tables and the plot
-sections, written to OUT/index.html through a temporary file and a rename."""
+sections (render_report writes it with atomic_file.atomic_write)."""
 
-import os
-import tempfile
 from html import escape
 
-import html_tables
+from . import html_tables
 
 CSS = """
 body { font-family: sans-serif; font-size: 14px; margin: 0 2em 3em 2em; color: #222; }
@@ -68,18 +66,3 @@ def page(results, plot_sections, implementation_names):
         f"{''.join(_plot_section(s) for s in plot_sections)}"
         "</body></html>\n"
     )
-
-
-def write_atomic(path, text):
-    """Writes text to path through a temporary file in the same directory and a rename, so a
-    reader never sees a half-written page."""
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, temp = tempfile.mkstemp(prefix=".index.", suffix=".html", dir=directory)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(temp, 0o644)
-        os.replace(temp, path)
-    except BaseException:
-        os.unlink(temp)
-        raise

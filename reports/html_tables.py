@@ -36,12 +36,21 @@ def bounds(threshold):
     return "(no bound)"
 
 
-def within(threshold, value):
-    """The suite's rule (cli/suite_runner.hpp): a missing or null score fails, bounds inclusive."""
-    if value is None:
-        return False
-    low, high = threshold["min"], threshold["max"]
-    return (low is None or value >= low) and (high is None or value <= high)
+def missed_scores(case, impl):
+    """The threshold scores the suite failed for this implementation, read from what it wrote
+    (not judged again here): each missed threshold is one `failures` line that starts with the
+    score's name ("fit_percent_mean = 12.5 < 80", "x was not computed", "x is NaN", "x: ...").
+    A run that produced nothing (no runs, no scores) failed before any threshold was judged:
+    its one failure is "the run failed: ...", and every threshold counts as missed."""
+    names = [t["score"] for t in case["thresholds"]]
+    if not impl["passed"] and not impl["runs"] and not impl.get("scores"):
+        return set(names)
+    return {
+        name
+        for name in names
+        for line in impl.get("failures", [])
+        if line.startswith(name + " ") or line.startswith(name + ":")
+    }
 
 
 def verdict(passed):
@@ -143,10 +152,11 @@ def overview(results, implementation_names):
 
 def _implementation_rows(case, impl):
     scores = impl.get("scores", {})
+    missed = missed_scores(case, impl)
     judged = []
     for t in case["thresholds"]:
         value = scores.get(t["score"])
-        css = "ok" if within(t, value) else "miss"
+        css = "miss" if t["score"] in missed else "ok"
         judged.append(f'<td class="{css}">{number(value)}</td>')
     reported = "".join(f"<td>{number(scores.get(name))}</td>" for name in case["reported"])
     seconds = number(impl["seconds"]) if "seconds" in impl else "&ndash;"

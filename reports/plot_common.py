@@ -1,10 +1,9 @@
 """What every plot family shares: the Agg backend, one colour per implementation, small-multiple
-grids with a bounded number of panels, the section record the HTML page shows, and atomic saving.
+grids with a bounded number of panels, the section record the HTML page shows, and saving.
 """
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass
 
 import matplotlib
@@ -12,6 +11,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display: files only (and no Tk import, which is slow)
 import matplotlib.pyplot as plt  # noqa: E402  (after use())
 from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullLocator  # noqa: E402
+
+from .atomic_file import atomic_write  # noqa: E402
 
 # One figure per plot family, never one per run: a family with more panels shows the first
 # MAX_PANELS and says so, which keeps a full-suite render to a few seconds.
@@ -151,18 +152,11 @@ IMAGE_PREFIX = "plot-"
 
 
 def save_figure(fig, out_dir, name):
-    """Writes `fig` as OUT/name (PNG; name starts with IMAGE_PREFIX) through a temporary file and
-    a rename; returns name."""
+    """Writes `fig` as OUT/name (PNG; name starts with IMAGE_PREFIX) atomically; returns name."""
     assert name.startswith(IMAGE_PREFIX) and name.endswith(".png"), name
-    fd, temp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out_dir)
     try:
-        with os.fdopen(fd, "wb") as f:
+        with atomic_write(os.path.join(out_dir, name), "wb") as f:
             fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(temp, 0o644)
-        os.replace(temp, os.path.join(out_dir, name))
-    except BaseException:
-        os.unlink(temp)
-        raise
     finally:
         plt.close(fig)
     return name

@@ -6,7 +6,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from plot_common import (
+from .plot_common import (
     PlotSection,
     absent,
     bounded,

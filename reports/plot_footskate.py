@@ -3,7 +3,7 @@ plots.locomotion.footskate of each locomotion result."""
 
 import numpy as np
 
-from plot_common import (
+from .plot_common import (
     Margins,
     PlotSection,
     absent,

@@ -1,7 +1,7 @@
 """Joint-angle curves, captured (true) against synthesized by the identified model, for the few
 joints a locomotion case lists in plots.locomotion.joint_curves."""
 
-from plot_common import PlotSection, absent, entry_title, locomotion, panel_grid, save_figure
+from .plot_common import PlotSection, absent, entry_title, locomotion, panel_grid, save_figure
 
 ANCHOR, TITLE = "joint-curves", "Joint angles: captured against synthesized"
 SHOWS = (

@@ -3,7 +3,7 @@ first run that carries both poles_true and poles_estimated."""
 
 import numpy as np
 
-from plot_common import (
+from .plot_common import (
     PlotSection,
     absent,
     bounded,

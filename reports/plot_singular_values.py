@@ -3,7 +3,7 @@ implementation's first run that reports singular values."""
 
 import math
 
-from plot_common import (
+from .plot_common import (
     PlotSection,
     absent,
     bounded,

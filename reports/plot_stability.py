@@ -7,7 +7,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from plot_common import PlotSection, absent, implementations, panel_grid, save_figure
+from .plot_common import PlotSection, absent, implementations, panel_grid, save_figure
 
 ANCHOR, TITLE = "stability", "Stability methods: loss of fit and spectral radius"
 SHOWS = (

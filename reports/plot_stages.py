@@ -3,7 +3,7 @@ stage_seconds, in seconds and as a share of the implementation's time on the cas
 
 import numpy as np
 
-from plot_common import (
+from .plot_common import (
     Margins,
     PlotSection,
     absent,

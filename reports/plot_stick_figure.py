@@ -4,7 +4,7 @@ plots.locomotion.stick_figure (world positions in metres, Y up, a few frames ove
 import matplotlib.pyplot as plt
 import numpy as np
 
-from plot_common import PlotSection, absent, entry_title, locomotion, save_figure
+from .plot_common import PlotSection, absent, entry_title, locomotion, save_figure
 
 ANCHOR, TITLE = "stick-figure", "Stick figures of a synthesized walk"
 SHOWS = (

@@ -2,6 +2,7 @@
 """Renders OUT/index.html (and its plot images beside it) from OUT/results.json of `locoid suite`.
 
     /usr/bin/python3 reports/render_report.py OUT [--results FILE]
+    /usr/bin/python3 -m reports.render_report OUT [--results FILE]     # from the repository top
 
 The page is static: inline CSS, no script, no network; the images are PNG files in OUT. Bad input
 (a missing file, not JSON, another schema, a field of the wrong type) ends with one line
@@ -14,17 +15,26 @@ import argparse
 import os
 import sys
 
-import html_page
-import plot_common
-import plot_consistency
-import plot_footskate
-import plot_joint_curves
-import plot_poles
-import plot_singular_values
-import plot_stability
-import plot_stages
-import plot_stick_figure
-from results_loader import ResultsError, load_results
+if __name__ == "__main__" and not __package__:
+    # Run as a file (`/usr/bin/python3 reports/render_report.py OUT`, as `locoid suite` does):
+    # Python put reports/ itself first on the path; put the repository top there instead, so the
+    # modules import as the package `reports`, as they do under `python3 -m reports.render_report`.
+    sys.path[0] = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    __package__ = "reports"
+    import reports  # noqa: F401  (the package must be imported before its relative imports)
+
+from . import html_page
+from . import plot_common
+from . import plot_consistency
+from . import plot_footskate
+from . import plot_joint_curves
+from . import plot_poles
+from . import plot_singular_values
+from . import plot_stability
+from . import plot_stages
+from . import plot_stick_figure
+from .atomic_file import atomic_write
+from .results_loader import ResultsError, load_results
 
 # The plot families, in page order.
 PLOT_FAMILIES = (
@@ -45,7 +55,8 @@ def render(out_dir, results_path):
     colors = plot_common.ImplementationColors(results)
     sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
     index = os.path.join(out_dir, "index.html")
-    html_page.write_atomic(index, html_page.page(results, sections, colors.names))
+    with atomic_write(index) as f:
+        f.write(html_page.page(results, sections, colors.names))
     _remove_stale_images(out_dir, {s.image for s in sections if s.image})
     return index
 

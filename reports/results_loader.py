@@ -1,5 +1,5 @@
-"""Loads and validates the results.json that `locoid suite` writes (schema in cli/results_json.hpp
-and docs/results_schema.md).
+"""Loads and validates the results.json that `locoid suite` writes (schema in
+docs/results_schema.md).
 
 Every field the report reads is checked here, so the plotting and HTML modules can trust what they
 get. A violation raises ResultsError, whose text is one line in the style of locoid's own file
@@ -9,6 +9,7 @@ field that a later schema version added is optional: a run without it simply has
 sections that use it.
 """
 
+import copy
 import json
 import math
 
@@ -306,7 +307,9 @@ def _check_run_info(c, run):
 
 
 def validate(results, file):
-    """Checks a parsed results.json in place (nulls in number lists become None) and returns it."""
+    """Checks a parsed results.json and returns a checked copy (absent optional lists and objects
+    filled in, numbers as floats, points as tuples); `results` itself is left as it was."""
+    results = copy.deepcopy(results)
     c = _Checker(file)
     c.object(results, "", "results.json is one JSON object")
     schema = c.require(results, "schema", "")

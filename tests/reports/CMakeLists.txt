@@ -1,26 +1,25 @@
-# tests/reports: the report renderer (reports/render_report.py, Python with Debian's matplotlib)
-# and its page in headless Chromium (Debian's chromium). Outputs stay in this build directory:
-# report-fixture/ and report-quick/ hold index.html, the plots and screenshot.png.
+# tests/reports: the report renderer (the package reports/, Python with Debian's matplotlib) and
+# its page in headless Chromium (Debian's chromium), run as `python3 -m unittest tests.reports.X`
+# with the repository top on PYTHONPATH, so `reports` and `tests.reports` import as packages.
+# Outputs stay in this build directory: report-fixture/ and report-quick/ hold index.html, the
+# plots and screenshot.png.
 set(LOCOID_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
 
-add_test(NAME reports.loader
-         COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_results_loader.py -v)
-add_test(NAME reports.plot_sections
-         COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_sections.py -v)
-add_test(NAME reports.page_checker
-         COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_page.py -v Checker)
-add_test(NAME reports.fixture_page
-         COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_page.py -v
-                 RenderedPages.test_fixture_report RenderedPages.test_results_without_optional_sections)
-set_tests_properties(reports.loader reports.plot_sections reports.page_checker reports.fixture_page
-                     PROPERTIES
-                     TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+function(locoid_report_test name module)
+  add_test(NAME reports.${name} COMMAND ${LOCOID_PYTHON} -m unittest -v ${module} ${ARGN})
+  set_tests_properties(reports.${name} PROPERTIES
+                       TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+locoid_report_test(loader tests.reports.test_results_loader)
+locoid_report_test(plot_sections tests.reports.test_plot_sections)
+locoid_report_test(page_checker tests.reports.test_report_page.Checker)
+locoid_report_test(fixture_page tests.reports.test_report_page.RenderedPages.test_fixture_report
+                   tests.reports.test_report_page.RenderedPages.test_results_without_optional_sections)
 
 if(TARGET locoid)
-  add_test(NAME reports.quick_suite_page
-           COMMAND ${LOCOID_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_page.py -v
-                   RenderedPages.test_quick_suite_report)
-  set_tests_properties(reports.quick_suite_page PROPERTIES
-                       TIMEOUT 300 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       ENVIRONMENT "LOCOID_EXE=$<TARGET_FILE:locoid>;OPENBLAS_NUM_THREADS=1")
+  locoid_report_test(quick_suite_page tests.reports.test_report_page.RenderedPages.test_quick_suite_report)
+  set_tests_properties(reports.quick_suite_page PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_SOURCE_DIR};LOCOID_EXE=$<TARGET_FILE:locoid>;OPENBLAS_NUM_THREADS=1")
 endif()

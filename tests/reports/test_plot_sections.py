@@ -2,22 +2,22 @@
 
 import copy
 import os
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "reports"))
+from reports import (
+    plot_common,
+    plot_consistency,
+    plot_footskate,
+    plot_singular_values,
+    plot_stability,
+    plot_stick_figure,
+)
+from reports.results_loader import load_results
 
-import plot_common  # noqa: E402
-import plot_consistency  # noqa: E402
-import plot_footskate  # noqa: E402
-import plot_singular_values  # noqa: E402
-import plot_stability  # noqa: E402
-import plot_stick_figure  # noqa: E402
-from results_loader import load_results  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 FIXTURE = os.path.join(HERE, "fixtures", "results.json")
 

@@ -4,23 +4,19 @@ a screenshot is written; the checker itself fails on a page with a broken image 
 Outputs stay in the current directory (ctest runs this in the build tree) for a person to open:
 report-fixture/ and report-quick/ (index.html, plots, screenshot.png).
 
-    LOCOID_EXE=build/cli/locoid /usr/bin/python3 -m unittest test_report_page   # from tests/reports
+    LOCOID_EXE=build/cli/locoid /usr/bin/python3 -m unittest tests.reports.test_report_page  # from the top
 """
 
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPORTS = os.path.join(HERE, "..", "..", "reports")
-sys.path.insert(0, HERE)
-sys.path.insert(0, REPORTS)
+from reports import render_report
+from tests.reports import check_page
 
-import check_page  # noqa: E402
-import render_report  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 # Every plot family of the page; the fixture fills all of them.
 PLOT_FAMILIES = len(render_report.PLOT_FAMILIES)

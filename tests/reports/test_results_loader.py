@@ -10,11 +10,11 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPORTS = os.path.join(HERE, "..", "..", "reports")
-sys.path.insert(0, REPORTS)
+import reports
+from reports.results_loader import ResultsError, load_results, validate
 
-from results_loader import ResultsError, load_results, validate  # noqa: E402
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPORTS = os.path.dirname(os.path.abspath(reports.__file__))
 
 FIXTURE = os.path.join(HERE, "fixtures", "results.json")
 
@@ -50,6 +50,17 @@ class LoaderErrors(unittest.TestCase):
         results = load_results(FIXTURE)
         self.assertEqual(results["schema_version"], 2)
         self.assertEqual(len(results["cases"]), results["summary"]["cases"])
+
+    def test_validate_leaves_its_input_alone(self):
+        """The checked copy fills in what is optional; the caller's object keeps its own."""
+        results = fixture()
+        del results["cases"][0]["reported"]
+        del results["cases"][0]["implementations"][0]["runs"]
+        before = copy.deepcopy(results)
+        checked = validate(results, "r.json")
+        self.assertEqual(results, before)
+        self.assertEqual(checked["cases"][0]["reported"], [])
+        self.assertEqual(checked["cases"][0]["implementations"][0]["runs"], [])
 
     def test_committed_baselines_are_valid(self):
         """The suite's committed results.json files (reports/baseline/) are what the renderer
@@ -208,7 +219,7 @@ class LoaderErrors(unittest.TestCase):
                     for key in ("samples", "snr_db", "poles_true", "poles_estimated", "stability"):
                         run.pop(key, None)
         results["schema_version"] = 1
-        validate(copy.deepcopy(results), "r.json")
+        validate(results, "r.json")
 
 
 class RenderCommandErrors(unittest.TestCase):
