@@ -1,5 +1,5 @@
 /// @file
-/// Synthesis speed of the locomotion model (issue 5: more than 1e5 frames per second): the
+/// Synthesis speed of the locomotion model (the target: more than 1e5 frames per second): the
 /// whole cascade (zig-zag model, PS, S1..S5 at the paper's orders) along a 1 km straight path,
 /// from a model learned once from procedural trials. Counter "frames_per_second". Registered
 /// statically (BENCHMARK), so the suite's main runs it with the other groups.

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Issue 7's targets as ratios from ONE locoid_benchmarks JSON file (same run, same load).
+"""The performance targets (benchmarks/README.md) as ratios from ONE locoid_benchmarks JSON
+file (same run, same load).
 
 usage: benchmarks/ratios.py reports/bench/<host>-<date>.json
 Prints one line per target: the two measured times (or rates), their ratio, the target, and

@@ -2,7 +2,7 @@
 /// SLICOT (IB01AD + IB01BD JOB = A + IB01CD per experiment, slicot_ib01.hpp) on the same data as
 /// identify_benchmark.cpp, in the same run, so that locoid is compared by ratio: the SLICOT case
 /// on exact and 30 dB data with ALG = Q and ALG = C, and the seven-model workload. ALG = C fails
-/// on exact multi-experiment data (notes/SLICOT.md 2): that benchmark reports the error.
+/// on exact multi-experiment data (../shared/notes/SLICOT.md 2): that benchmark reports the error.
 
 #include <limits>
 #include <string>

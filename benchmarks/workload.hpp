@@ -1,8 +1,8 @@
 /// @file
-/// The paper's workload (Suleiman et al., DESIGN.md 2.6 and 7): 10 trajectories of 1000 samples
-/// and seven models, preprocessing (output-only, order 10, p = 3), PS (10, m = 3, p = 3), S1 and S2
-/// (legs, 15, m = 3, p = 12), S3 (spine, 10, m = 3, p = 18), S4 and S5 (arms, 10, m = 3, p = 12);
-/// block rows s = 2n. Data: fixed-seed random systems of those sizes, 30 dB output noise.
+/// The paper's workload (Suleiman et al., ../shared/DESIGN.md 2.6 and 7): 10 trajectories of 1000
+/// samples and seven models, preprocessing (output-only, order 10, p = 3), PS (10, m = 3, p = 3),
+/// S1 and S2 (legs, 15, m = 3, p = 12), S3 (spine, 10, m = 3, p = 18), S4 and S5 (arms, 10, m = 3,
+/// p = 12); block rows s = 2n. Data: fixed-seed random systems of those sizes, 30 dB output noise.
 #pragma once
 
 #include <Eigen/Core>

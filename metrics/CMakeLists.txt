@@ -9,5 +9,5 @@ add_library(locoid::metrics ALIAS locoid_metrics)
 target_include_directories(locoid_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(locoid_metrics PUBLIC cxx_std_20)
 target_link_libraries(locoid_metrics PUBLIC locoid::ident Eigen3::Eigen PRIVATE locoid_warnings)
-# Motion scores (issue 5) need forward kinematics and the heading split of the path model.
+# Motion scores need forward kinematics and the heading split of the path model.
 target_link_libraries(locoid_metrics PUBLIC locoid::skeleton locoid::rotation locoid::locomotion)

@@ -1,5 +1,5 @@
 /// @file
-/// Footskate of a motion (DESIGN.md section 6, issue 5 item 4): the foot-skating ratio of GMD
+/// Footskate of a motion (../shared/DESIGN.md section 6): the foot-skating ratio of GMD
 /// (Karunratanakul et al. 2023, "Guided Motion Diffusion for controllable human motion
 /// synthesis", their evaluation code's calculate_skating_ratio) and the mean horizontal foot
 /// speed during contact. Definitions and their reasons: docs/locomotion_data.md.

@@ -1,6 +1,6 @@
 /// @file
-/// Similarity-invariant scores of an identified model against ground truth and data (DESIGN.md 6).
-/// None of them compares raw matrix entries.
+/// Similarity-invariant scores of an identified model against ground truth and data
+/// (../shared/DESIGN.md 6). None of them compares raw matrix entries.
 #pragma once
 
 #include <Eigen/Core>

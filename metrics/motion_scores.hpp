@@ -1,6 +1,6 @@
 /// @file
 /// Motion scores of a synthesized (or any estimated) motion against the captured truth
-/// (DESIGN.md section 6, issue 5 item 4): the geodesic joint-angle error and the root-relative
+/// (../shared/DESIGN.md section 6): the geodesic joint-angle error and the root-relative
 /// mean joint position error. Footskate is in metrics/footskate.hpp. Definitions and their
 /// reasons: docs/locomotion_data.md.
 #pragma once

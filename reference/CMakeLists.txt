@@ -1,4 +1,4 @@
-# One library target per folder (DESIGN.md section 3).
+# One library target per folder (../shared/DESIGN.md section 3).
 add_subdirectory(rotation)
 add_subdirectory(ident)
 add_subdirectory(skeleton)

@@ -1,6 +1,7 @@
 /// @file
-/// The procedural walker (issue 5 item 1): locomotion-like trials on the canonical 23-joint
-/// skeleton with the ground truth they were made from. The model (docs/locomotion_data.md):
+/// The procedural walker (docs/locomotion_data.md): locomotion-like trials on the canonical
+/// 23-joint skeleton with the ground truth they were made from. The model
+/// (docs/locomotion_data.md):
 ///  - a gait phase that advances at 2 pi speed / (2 step length) radians per second (one gait
 ///    cycle is two steps);
 ///  - every joint's rotation from four Fourier harmonics of the phase (walker_gait.hpp): hip

@@ -171,14 +171,15 @@ SlicotResult slicot_moesp(std::span<const Experiment> experiments,
     total += e.samples();
   }
   // ALG = Q: (NS + 2) NR is SLICOT's recommendation; 130 NR more lets DGEQRF run blocked
-  // (notes/SLICOT.md 3). Far above every ALG = C minimum as well.
+  // (../shared/notes/SLICOT.md 3). Far above every ALG = C minimum as well.
   const int ns = to_int(longest) - 2 * s + 1;
   const int ldwork_a = std::max((ns + 2) * nr + 130 * nr, 6 * (m + l) * s);
   std::vector<double> dwork(static_cast<std::size_t>(ldwork_a));  // kept across all batches
   std::vector<int> iwork(static_cast<std::size_t>((m + l) * s + 3));
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(ldr, nr);
   Eigen::VectorXd sv(l * s);
-  // TOL = -1: with the order left to IB01AD it takes the largest log10 gap (notes/SLICOT.md 7).
+  // TOL = -1: with the order left to IB01AD it takes the largest log10 gap
+  // (../shared/notes/SLICOT.md 7).
   const double rcond = 0, tol = 0, tol_order = n_in == 0 ? -1.0 : 0.0;
   const char alg = algorithm == SlicotAlgorithm::kQr ? 'Q' : 'C';
   int n_estimated = 0, iwarn = 0, info = 0;

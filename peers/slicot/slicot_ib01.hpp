@@ -4,7 +4,7 @@
 /// JOBCK = N: A, B, C, D) + IB01CD (JOBX0 = X, COMUSE = U: one x0 per experiment).
 /// The benchmarks time it beside locoid; the suite's built-in `slicot` implementation
 /// (slicot_identify.hpp) scores it beside the reference. No fallback from ALG = C to ALG = Q.
-/// See /work/shared/notes/SLICOT.md for the facts behind the calling sequence and workspaces.
+/// See ../shared/notes/SLICOT.md for the facts behind the calling sequence and workspaces.
 /// Not thread safe: IB01AD 5.0 keeps its sequential state in Fortran SAVE variables.
 #pragma once
 

@@ -1,5 +1,5 @@
 /// @file
-/// Block Hankel matrices of several experiments placed side by side (DESIGN.md 2.1): each
+/// Block Hankel matrices of several experiments placed side by side (../shared/DESIGN.md 2.1): each
 /// experiment contributes its own K_j = N_j - 2s + 1 columns and no column spans two experiments.
 #pragma once
 

@@ -1,6 +1,6 @@
 /// @file
-/// H H^T of the stacked block-Hankel matrix from lagged correlations (DESIGN.md section 7):
-/// O(N (m+p) r) flops instead of the O(N r^2) of a product of the Hankel matrix with itself.
+/// H H^T of the stacked block-Hankel matrix from lagged correlations (../shared/DESIGN.md section
+/// 7): O(N (m+p) r) flops instead of the O(N r^2) of a product of the Hankel matrix with itself.
 #pragma once
 
 #include <Eigen/Core>

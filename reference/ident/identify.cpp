@@ -198,7 +198,7 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
   }
   const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
 
-  // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (DESIGN.md 2.1).
+  // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (../shared/DESIGN.md 2.1).
   const RFactor rf = r_factor(experiments, s, options.rfactor, options.threads);
   result.rfactor_used = rf.used;
   result.rfactor_note = rf.note;

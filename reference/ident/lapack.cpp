@@ -34,7 +34,7 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
   const auto rows = static_cast<lapack_int>(B.rows());
   if (rows == 0) return;
   // Block size of the compact WY update: LAPACK's nb for dtpqrt; 64 reaches ~90% of dgeqrf on
-  // this hardware (issue 7 measurements).
+  // this hardware (measured with the R-factor benchmarks, benchmarks/README.md).
   const lapack_int nb = std::max<lapack_int>(1, std::min<lapack_int>(64, n));
   Eigen::MatrixXd T(nb, n);
   const lapack_int info = LAPACKE_dtpqrt(LAPACK_COL_MAJOR,

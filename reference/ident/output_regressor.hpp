@@ -1,6 +1,6 @@
 /// @file
 /// The linear regression behind the joint B/D/x0 least squares and the whole-record x0 estimate:
-///   y_t = C A^t x0 + sum_{k<t} C A^{t-1-k} B u_k + D u_t         (DESIGN.md 2.1, 2.2)
+///   y_t = C A^t x0 + sum_{k<t} C A^{t-1-k} B u_k + D u_t         (../shared/DESIGN.md 2.1, 2.2)
 /// is linear in (x0, vec B, vec D) once A and C are known. Its rows are folded into a
 /// QrAccumulator a chunk of samples at a time, so long records need bounded memory.
 #pragma once

@@ -1,7 +1,7 @@
 /// @file
 /// The "R factor" of multi-dataset PO-MOESP: the lower-triangular L of
-/// [U_f; U_p; Y_p; Y_f] = L Q^T over all experiments' Hankel columns side by side (DESIGN.md 2.1,
-/// section 7 for the cost model). Only L is needed; Q is never formed.
+/// [U_f; U_p; Y_p; Y_f] = L Q^T over all experiments' Hankel columns side by side
+/// (../shared/DESIGN.md 2.1, section 7 for the cost model). Only L is needed; Q is never formed.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,8 +1,8 @@
 /// @file
-/// Guaranteed-stable A from the extended observability matrix (DESIGN.md 2.3, Suleiman et al.
-/// section III-D; docs/stability.md gives the exact programs). Every method works on
-/// Gamma_s (s p x n): Gamma_up = Gamma_s(1:(s-1)p, :), Gamma_down = Gamma_s(p+1:sp, :), and the
-/// unconstrained estimate solves Gamma_up A = Gamma_down in least squares.
+/// Guaranteed-stable A from the extended observability matrix (../shared/DESIGN.md 2.3, Suleiman et
+/// al. section III-D; docs/stability.md gives the exact programs). Every method works on Gamma_s (s
+/// p x n): Gamma_up = Gamma_s(1:(s-1)p, :), Gamma_down = Gamma_s(p+1:sp, :), and the unconstrained
+/// estimate solves Gamma_up A = Gamma_down in least squares.
 #pragma once
 
 #include <Eigen/Core>

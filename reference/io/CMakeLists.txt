@@ -7,6 +7,6 @@ target_compile_features(locoid_io PUBLIC cxx_std_20)
 target_link_libraries(locoid_io PUBLIC locoid::ident Eigen3::Eigen PRIVATE locoid_warnings)
 include(hdf5.cmake)
 include(bvh.cmake)
-# The walking-path JSON file (issue 5).
+# The walking-path JSON file (docs/locomotion_data.md).
 target_sources(locoid_io PRIVATE path_json.cpp)
 target_link_libraries(locoid_io PUBLIC locoid::locomotion nlohmann_json::nlohmann_json)

@@ -1,6 +1,6 @@
 /// @file
-/// BVH motion capture files: reader and writer (DESIGN.md section 3: io/ is the only place
-/// that knows file formats).
+/// BVH motion capture files: reader and writer (../shared/DESIGN.md section 3: io/ is the only
+/// place that knows file formats).
 ///
 /// Supported: one ROOT, any channel order per joint (files mix them), 0 to 6 channels per joint,
 /// End Site, "Frames:" and "Frame Time:". Channel values are kept as written (file units,

@@ -1,6 +1,6 @@
 /// @file
 /// Readers for the DaISy benchmark tables and for the octave diary files that hold SLICOT's
-/// published results (../shared/data/daisy, PROVENANCE.md).
+/// published results (../shared/data/daisy, ../shared/data/PROVENANCE.md).
 #pragma once
 
 #include <Eigen/Core>

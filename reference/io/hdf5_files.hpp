@@ -1,7 +1,8 @@
 /// @file
-/// HDF5 dataset and model files (DESIGN.md section 4). The only code that knows the HDF5 layout.
-/// Matrices are stored row-major (C order) as h5py and MATLAB users expect: a u of m x N samples in
-/// memory is the (N, m) dataset `u` on disk. Every read is validated; every write is atomic.
+/// HDF5 dataset and model files (../shared/DESIGN.md section 4). The only code that knows the HDF5
+/// layout. Matrices are stored row-major (C order) as h5py and MATLAB users expect: a u of m x N
+/// samples in memory is the (N, m) dataset `u` on disk. Every read is validated; every write is
+/// atomic.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 /// @file
-/// The HDF5 locomotion-model file (DESIGN.md section 4; docs/file_formats.md): the skeleton, the
-/// frame time, units, the seven sub-models (each a model group like a model file's /model) with
-/// their operating points, and the training signals the evaluation baselines need.
+/// The HDF5 locomotion-model file (../shared/DESIGN.md section 4; docs/file_formats.md): the
+/// skeleton, the frame time, units, the seven sub-models (each a model group like a model file's
+/// /model) with their operating points, and the training signals the evaluation baselines need.
 #pragma once
 
 #include <filesystem>

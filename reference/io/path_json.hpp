@@ -1,6 +1,6 @@
 /// @file
-/// The path file of `locoid walk --path` and `locoid synth walk --path` (issue 5): a JSON object
-/// a person can write by hand, in metres and degrees (docs/locomotion_data.md):
+/// The path file of `locoid walk --path` and `locoid synth walk --path` (docs/locomotion_data.md):
+/// a JSON object a person can write by hand, in metres and degrees (docs/locomotion_data.md):
 ///
 ///   {"start": {"position": [0, 0], "heading_deg": 0},
 ///    "segments": [{"line": {"length": 5.0}},

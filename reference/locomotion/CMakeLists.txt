@@ -1,4 +1,4 @@
-# locoid_locomotion: the locomotion model (DESIGN.md 2.6): paths, preprocessing, PS, the cascade,
+# locoid_locomotion: the locomotion model (../shared/DESIGN.md 2.6): paths, preprocessing, PS, the cascade,
 # synthesis.
 add_library(locoid_locomotion
   path.cpp

@@ -1,7 +1,7 @@
 /// @file
-/// Learning the locomotion model from motion captures (Suleiman et al., section IV; DESIGN.md
-/// 2.6): the preprocessing split and its output-only model, PS and S1..S5, each identified by
-/// multi-dataset PO-MOESP over all captures (one experiment per capture).
+/// Learning the locomotion model from motion captures (Suleiman et al., section IV;
+/// ../shared/DESIGN.md 2.6): the preprocessing split and its output-only model, PS and S1..S5, each
+/// identified by multi-dataset PO-MOESP over all captures (one experiment per capture).
 #pragma once
 
 #include <array>

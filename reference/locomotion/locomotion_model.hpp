@@ -1,6 +1,6 @@
 /// @file
-/// The learned locomotion model (Suleiman et al., sections II-C and IV; DESIGN.md 2.6): the
-/// skeleton it drives, the preprocessing output-only model of the zig-zags, PS and the five
+/// The learned locomotion model (Suleiman et al., sections II-C and IV; ../shared/DESIGN.md 2.6):
+/// the skeleton it drives, the preprocessing output-only model of the zig-zags, PS and the five
 /// chain models S1..S5, with their operating points, and what the evaluation baselines need
 /// from the training captures.
 #pragma once

@@ -1,6 +1,7 @@
 /// @file
-/// Walking paths on the ground (issue 5, DESIGN.md 2.6): a start pose and a list of segments,
-/// each a straight line, a circular arc or a cubic Bezier curve, and their arc-length sampling.
+/// Walking paths on the ground (docs/locomotion_data.md; ../shared/DESIGN.md 2.6): a start pose and
+/// a list of segments, each a straight line, a circular arc or a cubic Bezier curve, and their
+/// arc-length sampling.
 ///
 /// Coordinates: a 2-D ground point (a, b) is the world point (X = a, Z = -b) of the BVH world
 /// (+Y up, the ground is the XZ plane), so that "heading along +x, a positive angle turns left"
@@ -101,7 +102,7 @@ Eigen::Quaterniond facing_rotation(double heading_rad);
 /// rotation about +Y (the heading part) and swing free of any rotation about +Y. Undefined only
 /// when q turns +Y upside down exactly (a 180 degree tilt), where the identity twist is returned.
 Eigen::Quaterniond heading_twist(const Eigen::Quaterniond& world_q);
-/// twist^-1 * q: the rotation with its heading removed (DESIGN.md 2.6 for the pelvis).
+/// twist^-1 * q: the rotation with its heading removed (../shared/DESIGN.md 2.6 for the pelvis).
 Eigen::Quaterniond remove_heading(const Eigen::Quaterniond& world_q);
 
 }  // namespace locoid

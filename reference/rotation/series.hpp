@@ -1,7 +1,7 @@
 /// @file
 /// Rotation time series: quaternion sign continuity and exp-map unwrapping, so that a smooth
-/// rotation sequence gives a continuous exp-map signal (DESIGN.md section 2.5) for the linear
-/// models, with no sign flips and no 2 pi jumps.
+/// rotation sequence gives a continuous exp-map signal (../shared/DESIGN.md section 2.5) for the
+/// linear models, with no sign flips and no 2 pi jumps.
 #pragma once
 
 #include <Eigen/Core>

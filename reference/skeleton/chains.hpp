@@ -1,7 +1,8 @@
 /// @file
-/// The pelvis and the five chains of the locomotion model (DESIGN.md section 2.6; the paper's
-/// Fig. 1): 1 right leg, 2 left leg, 3 spine (to the head), 4 right arm, 5 left arm, found by
-/// topology, with name maps for the common skeletons, and the units estimate from the hip height.
+/// The pelvis and the five chains of the locomotion model (../shared/DESIGN.md section 2.6; the
+/// paper's Fig. 1): 1 right leg, 2 left leg, 3 spine (to the head), 4 right arm, 5 left arm, found
+/// by topology, with name maps for the common skeletons, and the units estimate from the hip
+/// height.
 #pragma once
 
 #include <array>
@@ -74,7 +75,7 @@ UnitsEstimate estimate_units(const Skeleton& skeleton,
                              const Motion& motion,
                              const ChainAssignment& chains);
 
-/// The paper's canonical 23-joint skeleton (DESIGN.md 2.6): pelvis with 6 channels
+/// The paper's canonical 23-joint skeleton (../shared/DESIGN.md 2.6): pelvis with 6 channels
 /// (Xposition Yposition Zposition Zrotation Xrotation Yrotation), 22 joints with 3 rotation
 /// channels (Zrotation Xrotation Yrotation), adult proportions in meters, Y up, facing +Z,
 /// left = +X. Joint names are the canonical roles ("pelvis", "right_hip", ...).

@@ -1,5 +1,5 @@
 // DaISy CD-player arm against SLICOT's published IB01AD/IB01BD/IB01CD results
-// (../shared/data/daisy; PROVENANCE.md). Skipped when the data folder is absent.
+// (../shared/data/daisy; ../shared/data/PROVENANCE.md). Skipped when the data folder is absent.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,7 +23,7 @@ class DaisyCdPlayer : public ::testing::Test {
                    << " (tests/CMakeLists.txt: LOCOID_DATA_DIR)";
     const Eigen::MatrixXd table = io::read_numeric_table(kData / "CD_player_arm.dat");
     ASSERT_EQ(table.cols(), 4);
-    // Columns 1-2: inputs, 3-4: outputs (PROVENANCE.md); one row per sample.
+    // Columns 1-2: inputs, 3-4: outputs (../shared/data/PROVENANCE.md); one row per sample.
     experiment_.u = table.leftCols(2).transpose();
     experiment_.y = table.rightCols(2).transpose();
   }

@@ -88,7 +88,7 @@ double output_error(const StateSpaceModel& model,
   return std::sqrt(error / energy);
 }
 
-// A marginal system, 10 dB, 200 samples: the acceptance case of issue 4.
+// A marginal system, 10 dB, 200 samples: where unconstrained PO-MOESP is usually unstable.
 std::vector<Experiment> marginal_records(std::uint64_t seed, StateSpaceModel* truth = nullptr) {
   std::mt19937_64 rng(seed);
   const StateSpaceModel s = testing::system_with_radius(rng, 4, 1, 2, 0.999, 0.999);
