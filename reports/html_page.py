@@ -53,8 +53,8 @@ def _plot_section(section):
 def page(results, plot_sections, implementation_names):
     links = ['<a href="#summary">summary</a>', '<a href="#cases">cases</a>']
     links += [f'<a href="#{s.anchor}">{escape(s.title.split(":")[0])}</a>' for s in plot_sections]
-    cases = "".join(html_tables.case_section(i, c) for i, c in enumerate(results["cases"]))
-    date = results["machine"].get("date_utc") or ""
+    cases = "".join(html_tables.case_section(i, c) for i, c in enumerate(results.cases))
+    date = results.machine.get("date_utc") or ""
     return (
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         f"<title>locoid suite report {escape(str(date))}</title><style>{CSS}</style></head><body>"

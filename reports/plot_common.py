@@ -54,10 +54,10 @@ class ImplementationColors:
 
     def __init__(self, results):
         names = []
-        for case in results["cases"]:
-            for impl in case["implementations"]:
-                if impl["implementation"] not in names:
-                    names.append(impl["implementation"])
+        for case in results.cases:
+            for impl in case.implementations:
+                if impl.implementation not in names:
+                    names.append(impl.implementation)
         cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
         self._colors = {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
         self.names = names
@@ -68,8 +68,8 @@ class ImplementationColors:
 
 def implementations(results):
     """(case, implementation result) pairs, in file order."""
-    for case in results["cases"]:
-        for impl in case["implementations"]:
+    for case in results.cases:
+        for impl in case.implementations:
             yield case, impl
 
 
@@ -77,10 +77,10 @@ def first_runs(case, wanted):
     """(implementation name, run) of each implementation's first run for which wanted(run) holds:
     the representative runs a per-case panel shows."""
     picked = []
-    for impl in case["implementations"]:
-        run = next((run for run in impl["runs"] if wanted(run)), None)
+    for impl in case.implementations:
+        run = next((run for run in impl.runs if wanted(run)), None)
         if run is not None:
-            picked.append((impl["implementation"], run))
+            picked.append((impl.implementation, run))
     return picked
 
 
@@ -175,11 +175,11 @@ def locomotion(results, key):
     """(case, implementation result, plots.locomotion) for each result whose locomotion plot data
     has `key` (joint_curves, footskate or stick_figure)."""
     return [
-        (case, impl, impl["plots"]["locomotion"])
+        (case, impl, impl.plots.locomotion)
         for case, impl in implementations(results)
-        if key in impl.get("plots", {}).get("locomotion", {})
+        if impl.plots.locomotion is not None and getattr(impl.plots.locomotion, key) is not None
     ]
 
 
 def entry_title(case, impl, limit=38):
-    return f"{short_case_name(case['name'], limit)} ({impl['implementation']})"
+    return f"{short_case_name(case.name, limit)} ({impl.implementation})"

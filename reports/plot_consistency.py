@@ -27,17 +27,17 @@ SHOWS = (
 def _sweep(impl):
     """{N: [markov_rel_error, ...]} over the runs with samples and a finite positive error."""
     by_n = defaultdict(list)
-    for run in impl["runs"]:
-        error = (run.get("scores") or {}).get("markov_rel_error")
-        if "samples" in run and isinstance(error, (int, float)) and error > 0:
-            by_n[run["samples"]].append(float(error))
+    for run in impl.runs:
+        error = (run.scores or {}).get("markov_rel_error")
+        if run.samples is not None and isinstance(error, (int, float)) and error > 0:
+            by_n[run.samples].append(float(error))
     return by_n
 
 
 def _sweeping_cases(results):
     panels = []
-    for case in results["cases"]:
-        sweeps = [(impl["implementation"], s) for impl in case["implementations"]
+    for case in results.cases:
+        sweeps = [(impl.implementation, s) for impl in case.implementations
                   if len(s := _sweep(impl)) >= 2]
         if sweeps:
             panels.append((case, sweeps))
@@ -66,7 +66,7 @@ def render(results, out_dir, colors):
         reference = [start * math.sqrt(ns[0] / n) for n in ns]
         ax.plot(ns, reference, "--", color="0.5", lw=1, label="slope -1/2")
         log_scale(ax, x=True)
-        ax.set_title(short_case_name(case["name"], 48))
+        ax.set_title(short_case_name(case.name, 48))
         ax.set_xlabel("N (samples per experiment)")
         ax.set_ylabel("Markov relative error")
         ax.legend(loc="lower left")

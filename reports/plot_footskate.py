@@ -34,24 +34,24 @@ def render(results, out_dir, colors):
         return absent(ANCHOR, TITLE, SHOWS,
                       "no implementation result has plots.locomotion.footskate")
     entries, note = bounded(entries, "locomotion results")
-    groups = [(case, impl, foot, loco["footskate"][foot])
-              for case, impl, loco in entries for foot in FEET if foot in loco["footskate"]]
+    groups = [(case, impl, foot, loco.footskate[foot])
+              for case, impl, loco in entries for foot in FEET if foot in loco.footskate]
     fig, axes = panel_grid(2, 2, max(2.6, 1.0 * len(groups)), 2.2, Margins(bottom=0.75, top=0.2))
     x = np.arange(len(groups))
     for ax, (model_key, captured_key, ylabel) in zip(axes, QUANTITIES):
         labelled = set()
         for i, (case, impl, foot, record) in enumerate(groups):
-            bars = ((-0.18, model_key, colors(impl["implementation"]), "model"),
+            bars = ((-0.18, model_key, colors(impl.implementation), "model"),
                     (0.18, captured_key, "0.6", "captured"))
             for dx, key, colour, label in bars:
-                value = record[key]
+                value = getattr(record, key)
                 if value is None:
                     ax.text(i + dx, 0, "n/a", ha="center", va="bottom", fontsize=6)
                 else:
                     ax.bar(i + dx, value, 0.34, color=colour,
                            label=None if label in labelled else label)
                     labelled.add(label)
-        ax.set_xticks(x, [f"{foot}\n{short_case_name(case['name'], 18)}\n{impl['implementation']}"
+        ax.set_xticks(x, [f"{foot}\n{short_case_name(case.name, 18)}\n{impl.implementation}"
                           for case, impl, foot, _ in groups], fontsize=6)
         ax.set_ylabel(ylabel)
         ax.legend(loc="upper right")

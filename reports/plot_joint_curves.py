@@ -14,7 +14,7 @@ MAX_ROWS, MAX_CURVES = 4, 6
 
 def render(results, out_dir, colors):
     entries = locomotion(results, "joint_curves")
-    entries = [e for e in entries if e[2]["joint_curves"]]
+    entries = [e for e in entries if e[2].joint_curves]
     if not entries:
         return absent(ANCHOR, TITLE, SHOWS,
                       "no implementation result has plots.locomotion.joint_curves")
@@ -22,25 +22,25 @@ def render(results, out_dir, colors):
     if len(entries) > MAX_ROWS:
         notes.append(f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown.")
         entries = entries[:MAX_ROWS]
-    columns = min(MAX_CURVES, max(len(loco["joint_curves"]) for _, _, loco in entries))
-    if any(len(loco["joint_curves"]) > MAX_CURVES for _, _, loco in entries):
+    columns = min(MAX_CURVES, max(len(loco.joint_curves) for _, _, loco in entries))
+    if any(len(loco.joint_curves) > MAX_CURVES for _, _, loco in entries):
         notes.append(f"At most {MAX_CURVES} curves per result are shown.")
     fig, axes = panel_grid(len(entries) * columns, columns, 2.2, 1.5)
     for row, (case, impl, loco) in enumerate(entries):
-        dt = loco.get("frame_time_s")
-        curves = loco["joint_curves"][:columns]
+        dt = loco.frame_time_s
+        curves = loco.joint_curves[:columns]
         for col in range(columns):
             ax = axes[row * columns + col]
             if col >= len(curves):
                 ax.set_visible(False)
                 continue
             curve = curves[col]
-            frames = range(len(curve["captured_deg"]))
+            frames = range(len(curve.captured_deg))
             t = [k * dt for k in frames] if dt else list(frames)
-            ax.plot(t, curve["captured_deg"], color="black", lw=1.2, label="captured")
-            ax.plot(t, curve["model_deg"], color=colors(impl["implementation"]), lw=1.2,
+            ax.plot(t, curve.captured_deg, color="black", lw=1.2, label="captured")
+            ax.plot(t, curve.model_deg, color=colors(impl.implementation), lw=1.2,
                     ls="--", label="model")
-            ax.set_title(f"{curve['joint']} {curve['component']}"
+            ax.set_title(f"{curve.joint} {curve.component}"
                          + (f"\n{entry_title(case, impl, 28)}" if col == 0 else "\n"))
             ax.set_xlabel("time (s)" if dt else "frame")
             if col == 0:

@@ -24,20 +24,20 @@ SHOWS = (
 
 
 def _has_singular_values(run):
-    return any(v is not None and v > 0 for v in run.get("singular_values", []))
+    return any(v is not None and v > 0 for v in run.singular_values or ())
 
 
 def _published(case):
     """Published singular values of a real-data case (plots.singular_values_published), if any."""
-    for impl in case["implementations"]:
-        values = impl.get("plots", {}).get("singular_values_published")
+    for impl in case.implementations:
+        values = impl.plots.singular_values_published
         if values:
             return [v if v is not None and v > 0 else math.nan for v in values]
     return None
 
 
 def render(results, out_dir, colors):
-    panels = [(case, picked) for case in results["cases"]
+    panels = [(case, picked) for case in results.cases
               if (picked := first_runs(case, _has_singular_values))]
     if not panels:
         return absent(ANCHOR, TITLE, SHOWS, "no run reports singular values")
@@ -45,19 +45,19 @@ def render(results, out_dir, colors):
     fig, axes = panel_grid(len(panels), 4, 2.6, 1.7)
     for ax, (case, picked) in zip(axes, panels):
         for name, run in picked:
-            values = [v if v is not None and v > 0 else math.nan for v in run["singular_values"]]
+            values = [v if v is not None and v > 0 else math.nan for v in run.singular_values]
             index = range(1, len(values) + 1)
             ax.plot(index, values, "o-", ms=3, lw=1, color=colors(name), label=name)
-            if run.get("order", 0) > 0:
-                ax.axvline(run["order"] + 0.5, ls="--", lw=1, color=colors(name))
+            if (run.order or 0) > 0:
+                ax.axvline(run.order + 0.5, ls="--", lw=1, color=colors(name))
         published = _published(case)
         if published:
             ax.plot(range(1, len(published) + 1), published, "k:", lw=1.2, label="published")
         log_scale(ax)
-        orders = ", ".join(f"{name} n={run.get('order', '?')}" for name, run in picked)
-        label = picked[0][1]["label"]
+        orders = ", ".join(f"{name} n={'?' if run.order is None else run.order}" for name, run in picked)
+        label = picked[0][1].label
         label = f" [{label}]" if label else ""
-        ax.set_title(f"{short_case_name(case['name'])}{label}\n{orders}")
+        ax.set_title(f"{short_case_name(case.name)}{label}\n{orders}")
         ax.set_xlabel("i")
         ax.set_ylabel("sigma_i")
         if len(picked) > 1 or published:

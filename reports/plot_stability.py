@@ -23,10 +23,10 @@ def _by_method(results):
     """{method: [(implementation, stability record), ...]} in order of first appearance."""
     methods = defaultdict(list)
     for case, impl in implementations(results):
-        records = [run["stability"] for run in impl["runs"] if "stability" in run]
-        if len({s["method"] for s in records}) >= 2:
+        records = [run.stability for run in impl.runs if run.stability is not None]
+        if len({s.method for s in records}) >= 2:
             for s in records:
-                methods[s["method"]].append((impl["implementation"], s))
+                methods[s.method].append((impl.implementation, s))
     return methods
 
 
@@ -52,16 +52,16 @@ def render(results, out_dir, colors):
             dx = offsets[name]
             label = None if name in labelled else name
             labelled.add(name)
-            if s["fit_before"] is not None and s["fit_after"] is not None:
-                loss = 100 * (s["fit_after"] - s["fit_before"])
+            if s.fit_before is not None and s.fit_after is not None:
+                loss = 100 * (s.fit_after - s.fit_before)
                 losses.append(loss)
                 loss_ax.plot(x + dx, loss, "o", color=colors(name), ms=4, alpha=0.8, label=label)
-            if s["rho_before"] is not None and s["rho_after"] is not None:
-                rho_ax.plot([x + dx - 0.08, x + dx + 0.08], [s["rho_before"], s["rho_after"]],
+            if s.rho_before is not None and s.rho_after is not None:
+                rho_ax.plot([x + dx - 0.08, x + dx + 0.08], [s.rho_before, s.rho_after],
                             "-", color=colors(name), lw=0.8, alpha=0.7)
-                rho_ax.plot(x + dx - 0.08, s["rho_before"], "o", mfc="none", mec=colors(name), ms=4)
-                failed = s["status"] == "failed"
-                rho_ax.plot(x + dx + 0.08, s["rho_after"], "X" if failed else "o",
+                rho_ax.plot(x + dx - 0.08, s.rho_before, "o", mfc="none", mec=colors(name), ms=4)
+                failed = s.status == "failed"
+                rho_ax.plot(x + dx + 0.08, s.rho_after, "X" if failed else "o",
                             color="red" if failed else colors(name), ms=6 if failed else 4)
         if losses:
             loss_ax.hlines(np.median(losses), x - 0.35, x + 0.35, color="black", lw=1.5)
@@ -87,16 +87,16 @@ def _summary(methods):
     rows = []
     for method, records in methods.items():
         stability = [s for _, s in records]
-        losses = [100 * (s["fit_after"] - s["fit_before"]) for s in stability
-                  if s["fit_before"] is not None and s["fit_after"] is not None]
-        stable = sum(1 for s in stability if s["rho_after"] is not None and s["rho_after"] < 1)
+        losses = [100 * (s.fit_after - s.fit_before) for s in stability
+                  if s.fit_before is not None and s.fit_after is not None]
+        stable = sum(1 for s in stability if s.rho_after is not None and s.rho_after < 1)
         rows.append((
             method,
             len(stability),
             float(np.median(losses)) if losses else None,
             max(losses) if losses else None,
             f"{stable} of {len(stability)}",
-            sum(1 for s in stability if s["status"] == "failed"),
-            float(np.median([s["iterations"] for s in stability])),
+            sum(1 for s in stability if s.status == "failed"),
+            float(np.median([s.iterations for s in stability])),
         ))
     return header, rows

@@ -28,13 +28,13 @@ def _bars(results):
     """[(label, {stage: seconds}, rest)] for each case and implementation with timing."""
     bars = []
     for case, impl in implementations(results):
-        timed = [run["stage_seconds"] for run in impl["runs"] if "stage_seconds" in run]
-        if not timed and "seconds" not in impl:
+        timed = [run.stage_seconds for run in impl.runs if run.stage_seconds is not None]
+        if not timed and impl.seconds is None:
             continue
         names = list(STAGES) + sorted({k for t in timed for k in t} - set(STAGES) - {"total"})
         stages = {name: sum(t.get(name, 0.0) for t in timed) for name in names}
-        rest = max(0.0, impl.get("seconds", 0.0) - sum(stages.values()))
-        label = f"{short_case_name(case['name'], 34)} | {impl['implementation']}"
+        rest = max(0.0, (impl.seconds or 0.0) - sum(stages.values()))
+        label = f"{short_case_name(case.name, 34)} | {impl.implementation}"
         bars.append((label, stages, rest))
     return bars
 

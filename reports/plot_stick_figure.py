@@ -22,8 +22,8 @@ def _strip_coordinates(sketch):
 
     'along' is the root's main horizontal direction of travel (the principal axis of its x-z
     positions), so a walk in any direction reads left to right."""
-    points = np.array(sketch["frames"], dtype=float)  # F x J x 3, Y up
-    root = sketch["parents"].index(-1) if -1 in sketch["parents"] else 0
+    points = np.array(sketch.frames, dtype=float)  # F x J x 3, Y up
+    root = sketch.parents.index(-1) if -1 in sketch.parents else 0
     path = points[:, root, :][:, [0, 2]]
     travel = path - path[0]
     direction = np.array([1.0, 0.0])
@@ -85,7 +85,7 @@ def render(results, out_dir, colors):
     if len(entries) > MAX_ROWS:
         note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
         entries = entries[:MAX_ROWS]
-    strips = [(case, impl, loco["stick_figure"], _strip_coordinates(loco["stick_figure"]))
+    strips = [(case, impl, loco.stick_figure, _strip_coordinates(loco.stick_figure))
               for case, impl, loco in entries]
     heights = [h for *_, (along, sideways, up, _) in strips
                for h in _panel_heights(along, sideways, up)]
@@ -100,8 +100,8 @@ def render(results, out_dir, colors):
                         top=1 - top / height, hspace=between / (sum(heights) / len(heights)))
     for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
         top, profile = axes[2 * row][0], axes[2 * row + 1][0]
-        _draw(top, along, sideways, sketch["parents"])
-        _draw(profile, along, up, sketch["parents"])
+        _draw(top, along, sideways, sketch.parents)
+        _draw(profile, along, up, sketch.parents)
         for ax, vertical in ((top, sideways), (profile, up)):
             ax.set_xlim(*_extent(along))
             ax.set_ylim(*_extent(vertical))

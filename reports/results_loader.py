@@ -1,17 +1,19 @@
 """Loads and validates the results.json that `locoid suite` writes (schema in
 docs/results_schema.md).
 
-Every field the report reads is checked here, so the plotting and HTML modules can trust what they
-get. A violation raises ResultsError, whose text is one line in the style of locoid's own file
-errors: the file, the field (a JSON path such as cases[3].implementations[0].runs[2].order), what
-was expected, what was found, and a hint. Fields the report does not read are left alone, and every
-field that a later schema version added is optional: a run without it simply has no data for the
-sections that use it.
+Every field the report reads is checked here and returned as a frozen dataclass record (Results,
+Case, Implementation, Run, ...), so the plotting and HTML modules can trust what they get; the
+parsed JSON given to validate() is never changed. A violation raises ResultsError, whose text is
+one line in the style of locoid's own file errors: the file, the field (a JSON path such as
+cases[3].implementations[0].runs[2].order), what was expected, what was found, and a hint. Fields
+the report does not read are not kept, and every field that a later schema version added is
+optional: a run without it simply has no data for the sections that use it (None).
 """
 
 import copy
 import json
 import math
+from dataclasses import dataclass, field
 
 SCHEMA_NAME = "locoid-suite-results"
 # Version 1 is the first suite; version 2 added samples/snr_db/poles/stability per run and
@@ -111,25 +113,166 @@ class _Checker:
         return [check(v, f"{path}[{i}]") for i, v in enumerate(value)]
 
 
+# The records the report reads. Optional fields are None when the file does not have them;
+# number lists and points are tuples of floats (None for null); score maps keep the file's values.
+
+
+@dataclass(frozen=True)
+class Threshold:
+    score: str
+    min: float | None  # an absent bound is None
+    max: float | None
+
+
+@dataclass(frozen=True)
+class StabilityRecord:
+    """A run's stability step (docs/results_schema.md, runs[].stability)."""
+
+    method: str
+    rho_before: float | None
+    rho_after: float | None
+    fit_before: float | None
+    fit_after: float | None
+    iterations: int
+    status: str
+
+
+@dataclass(frozen=True)
+class Run:
+    label: str
+    order: int | None = None
+    block_rows: int | None = None
+    status: str | None = None
+    message: str | None = None
+    singular_values: tuple | None = None
+    stage_seconds: dict | None = None
+    scores: dict | None = None
+    samples: int | None = None
+    snr_db: float | None = None  # math.inf for noise-free data (null in the file)
+    poles_true: tuple | None = None  # ((re, im), ...)
+    poles_estimated: tuple | None = None
+    stability: StabilityRecord | None = None
+
+
+@dataclass(frozen=True)
+class JointCurve:
+    joint: str
+    component: str  # "x", "y", "z" (exp-map component) or "angle"
+    captured_deg: tuple
+    model_deg: tuple
+
+
+@dataclass(frozen=True)
+class FootRecord:
+    model: float | None
+    captured: float | None
+    model_speed_cm_s: float | None
+    captured_speed_cm_s: float | None
+
+
+@dataclass(frozen=True)
+class StickFigure:
+    joint_names: tuple
+    parents: tuple  # parents[j]: index of joint j's parent, -1 for the root
+    frames: tuple  # per shown frame, per joint: (x, y, z)
+
+
+@dataclass(frozen=True)
+class Locomotion:
+    frame_time_s: float | None = None
+    joint_curves: tuple | None = None
+    footskate: dict | None = None  # {"left" | "right": FootRecord}
+    stick_figure: StickFigure | None = None
+
+
+@dataclass(frozen=True)
+class Plots:
+    singular_values_published: tuple | None = None
+    locomotion: Locomotion | None = None
+
+
+@dataclass(frozen=True)
+class Implementation:
+    implementation: str
+    passed: bool
+    message: str | None = None
+    failures: tuple = ()
+    seconds: float | None = None
+    scores: dict = field(default_factory=dict)
+    stderr: str | None = None
+    runs: tuple = ()
+    plots: Plots = Plots()
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    group: str
+    description: str
+    passed: bool
+    thresholds: tuple
+    reported: tuple
+    implementations: tuple
+
+
+@dataclass(frozen=True)
+class Regression:
+    case: str
+    implementation: str
+    score: str
+    rule: str
+    baseline: object = None  # the values as the file has them
+    current: object = None
+
+
+@dataclass(frozen=True)
+class Baseline:
+    file: str
+    compared: int
+    regressions: tuple
+    notes: tuple
+
+
+@dataclass(frozen=True)
+class Summary:
+    cases: int
+    passed: int
+    failed: int
+
+
+@dataclass(frozen=True)
+class Results:
+    schema: str
+    schema_version: int
+    generated_by: str | None
+    machine: dict  # free-form key/value fields, shown as they are
+    run: dict
+    baseline: Baseline | None
+    summary: Summary
+    cases: tuple
+
+
 def _check_points(c, value, path, dimension, what):
-    """[[x, y(, z)], ...] (`dimension` numbers each) as a list of tuples of floats."""
+    """[[x, y(, z)], ...] (`dimension` numbers each) as a tuple of tuples of floats."""
     expected = "[re, im]" if dimension == 2 else "[x, y, z]"
     points = []
     for i, point in enumerate(c.array(value, path)):
         if not isinstance(point, list) or len(point) != dimension:
             c.fail(f"{path}[{i}]", expected, point, what)
         points.append(tuple(c.number(x, f"{path}[{i}][{k}]") for k, x in enumerate(point)))
-    return points
+    return tuple(points)
 
 
 def _check_stability(c, value, path):
     c.object(value, path)
-    out = {"method": c.string(c.require(value, "method", path), f"{path}.method")}
-    for key in ("rho_before", "rho_after", "fit_before", "fit_after"):
-        out[key] = c.number_or_null(c.require(value, key, path), f"{path}.{key}")
-    out["iterations"] = c.integer(value.get("iterations", 0), f"{path}.iterations", minimum=0)
-    out["status"] = c.string(value.get("status", ""), f"{path}.status")
-    return out
+    numbers = {key: c.number_or_null(c.require(value, key, path), f"{path}.{key}")
+               for key in ("rho_before", "rho_after", "fit_before", "fit_after")}
+    return StabilityRecord(
+        method=c.string(c.require(value, "method", path), f"{path}.method"),
+        iterations=c.integer(value.get("iterations", 0), f"{path}.iterations", minimum=0),
+        status=c.string(value.get("status", ""), f"{path}.status"),
+        **numbers,
+    )
 
 
 # The run scores the page reads (the runs table, the Markov error against N).
@@ -138,38 +281,43 @@ RUN_SCORES_READ = ("markov_rel_error", "fit_percent_mean")
 
 def _check_run(c, run, path):
     c.object(run, path)
-    c.string(c.require(run, "label", path), f"{path}.label")
+    fields = {"label": c.string(c.require(run, "label", path), f"{path}.label")}
     for key in ("order", "block_rows"):
         if key in run:
-            c.integer(run[key], f"{path}.{key}", minimum=0)
+            fields[key] = c.integer(run[key], f"{path}.{key}", minimum=0)
     for key in ("status", "message"):
         if key in run:
-            c.string(run[key], f"{path}.{key}")
+            fields[key] = c.string(run[key], f"{path}.{key}")
     if "singular_values" in run:
-        run["singular_values"] = c.numbers(run["singular_values"], f"{path}.singular_values", True)
+        fields["singular_values"] = tuple(
+            c.numbers(run["singular_values"], f"{path}.singular_values", True))
     if "stage_seconds" in run:
         stages = c.object(run["stage_seconds"], f"{path}.stage_seconds")
         for stage, seconds in stages.items():
             c.number(seconds, f"{path}.stage_seconds.{stage}")
+        fields["stage_seconds"] = dict(stages)
     if run.get("scores") is not None:
         c.object(run["scores"], f"{path}.scores")
         for key in RUN_SCORES_READ:
             if key in run["scores"]:
                 c.number_or_null(run["scores"][key], f"{path}.scores.{key}")
+        fields["scores"] = dict(run["scores"])
     if "samples" in run:
-        c.integer(run["samples"], f"{path}.samples", minimum=1)
+        fields["samples"] = c.integer(run["samples"], f"{path}.samples", minimum=1)
     if "snr_db" in run:
-        run["snr_db"] = c.number_or_null(run["snr_db"], f"{path}.snr_db", "null means no noise")
+        snr = c.number_or_null(run["snr_db"], f"{path}.snr_db", "null means no noise")
+        fields["snr_db"] = math.inf if snr is None else snr
     for key in ("poles_true", "poles_estimated"):
         if key in run:
-            run[key] = _check_points(c, run[key], f"{path}.{key}", 2, "a pole is [re, im]")
+            fields[key] = _check_points(c, run[key], f"{path}.{key}", 2, "a pole is [re, im]")
     if "stability" in run:
-        run["stability"] = _check_stability(c, run["stability"], f"{path}.stability")
+        fields["stability"] = _check_stability(c, run["stability"], f"{path}.stability")
+    return Run(**fields)
 
 
 def _check_joint_curve(c, curve, path):
     c.object(curve, path)
-    c.string(c.require(curve, "joint", path), f"{path}.joint")
+    joint = c.string(c.require(curve, "joint", path), f"{path}.joint")
     component = c.string(c.require(curve, "component", path), f"{path}.component")
     if component not in ("x", "y", "z", "angle"):
         c.fail(f"{path}.component", '"x", "y", "z" or "angle"', component,
@@ -179,19 +327,22 @@ def _check_joint_curve(c, curve, path):
     if len(model) != len(captured) or not captured:
         c.fail(f"{path}.model_deg", f"{len(captured)} values (as captured_deg, at least 1)",
                model, "both curves are sampled on the same frames")
-    curve["captured_deg"], curve["model_deg"] = captured, model
+    return JointCurve(joint, component, tuple(captured), tuple(model))
 
 
 def _check_footskate(c, value, path):
     c.object(value, path)
+    feet = {}
     for foot in ("left", "right"):
         if foot not in value:
             continue
         record = c.object(value[foot], f"{path}.{foot}")
-        for key in ("model", "captured", "model_speed_cm_s", "captured_speed_cm_s"):
-            record[key] = c.number_or_null(record.get(key), f"{path}.{foot}.{key}")
-    if not any(foot in value for foot in ("left", "right")):
+        feet[foot] = FootRecord(**{
+            key: c.number_or_null(record.get(key), f"{path}.{foot}.{key}")
+            for key in ("model", "captured", "model_speed_cm_s", "captured_speed_cm_s")})
+    if not feet:
         c.fail(path, 'a "left" or "right" foot', value, "footskate is given per foot")
+    return feet
 
 
 def _check_stick_figure(c, value, path):
@@ -212,88 +363,117 @@ def _check_stick_figure(c, value, path):
     frames = c.array(c.require(value, "frames", path), f"{path}.frames")
     if not frames:
         c.fail(f"{path}.frames", "at least one frame", frames, "about 8-12 frames of the walk")
+    checked = []
     for f, frame in enumerate(frames):
         points = _check_points(c, frame, f"{path}.frames[{f}]", 3, "a joint position is [x, y, z]")
         if len(points) != len(names):
             c.fail(f"{path}.frames[{f}]", f"{len(names)} joint positions (one per joint name)",
                    frame, "each frame lists every joint, in the order of joint_names")
-        frames[f] = points
+        checked.append(points)
+    return StickFigure(tuple(names), tuple(parents), tuple(checked))
 
 
 def _check_locomotion(c, value, path):
     c.object(value, path)
+    fields = {}
     if "frame_time_s" in value:
         dt = c.number(value["frame_time_s"], f"{path}.frame_time_s")
         if dt <= 0:
             c.fail(f"{path}.frame_time_s", "a positive number", dt, "seconds per frame")
+        fields["frame_time_s"] = dt
     if "joint_curves" in value:
-        for i, curve in enumerate(c.array(value["joint_curves"], f"{path}.joint_curves")):
+        fields["joint_curves"] = tuple(
             _check_joint_curve(c, curve, f"{path}.joint_curves[{i}]")
+            for i, curve in enumerate(c.array(value["joint_curves"], f"{path}.joint_curves")))
     if "footskate" in value:
-        _check_footskate(c, value["footskate"], f"{path}.footskate")
+        fields["footskate"] = _check_footskate(c, value["footskate"], f"{path}.footskate")
     if "stick_figure" in value:
-        _check_stick_figure(c, value["stick_figure"], f"{path}.stick_figure")
+        fields["stick_figure"] = _check_stick_figure(c, value["stick_figure"],
+                                                     f"{path}.stick_figure")
+    return Locomotion(**fields)
+
+
+def _check_plots(c, value, path):
+    plots = c.object(value, path)
+    fields = {}
+    if "singular_values_published" in plots:
+        fields["singular_values_published"] = tuple(c.numbers(
+            plots["singular_values_published"], f"{path}.singular_values_published", True))
+    if "locomotion" in plots:
+        fields["locomotion"] = _check_locomotion(c, plots["locomotion"], f"{path}.locomotion")
+    return Plots(**fields)
 
 
 def _check_implementation(c, impl, path):
     c.object(impl, path)
-    c.string(c.require(impl, "implementation", path), f"{path}.implementation")
-    c.boolean(c.require(impl, "passed", path), f"{path}.passed")
+    fields = {
+        "implementation": c.string(c.require(impl, "implementation", path),
+                                   f"{path}.implementation"),
+        "passed": c.boolean(c.require(impl, "passed", path), f"{path}.passed"),
+    }
     for key in ("message", "stderr"):
         if key in impl:
-            c.string(impl[key], f"{path}.{key}")
+            fields[key] = c.string(impl[key], f"{path}.{key}")
     if "failures" in impl:
-        for i, line in enumerate(c.array(impl["failures"], f"{path}.failures")):
+        fields["failures"] = tuple(
             c.string(line, f"{path}.failures[{i}]")
+            for i, line in enumerate(c.array(impl["failures"], f"{path}.failures")))
     if "seconds" in impl:
         c.number(impl["seconds"], f"{path}.seconds")
+        fields["seconds"] = impl["seconds"]
     scores = c.object(impl.get("scores", {}), f"{path}.scores")
     for name, value in scores.items():
         c.number_or_null(value, f"{path}.scores.{name}")
-    impl.setdefault("runs", [])
-    for i, run in enumerate(c.array(impl["runs"], f"{path}.runs")):
-        _check_run(c, run, f"{path}.runs[{i}]")
-    plots = c.object(impl.setdefault("plots", {}), f"{path}.plots")
-    if "singular_values_published" in plots:
-        plots["singular_values_published"] = c.numbers(
-            plots["singular_values_published"], f"{path}.plots.singular_values_published", True)
-    if "locomotion" in plots:
-        _check_locomotion(c, plots["locomotion"], f"{path}.plots.locomotion")
+    fields["scores"] = dict(scores)
+    fields["runs"] = tuple(_check_run(c, run, f"{path}.runs[{i}]")
+                           for i, run in enumerate(c.array(impl.get("runs", []), f"{path}.runs")))
+    fields["plots"] = _check_plots(c, impl.get("plots", {}), f"{path}.plots")
+    return Implementation(**fields)
+
+
+def _check_threshold(c, t, path):
+    c.object(t, path)
+    return Threshold(
+        score=c.string(c.require(t, "score", path), f"{path}.score"),
+        **{bound: c.number_or_null(t.get(bound), f"{path}.{bound}", "an absent bound is null")
+           for bound in ("min", "max")})
 
 
 def _check_case(c, case, path):
     c.object(case, path)
-    c.string(c.require(case, "name", path), f"{path}.name")
-    c.string(case.setdefault("group", ""), f"{path}.group")
-    c.string(case.setdefault("description", ""), f"{path}.description")
-    c.boolean(c.require(case, "passed", path), f"{path}.passed")
-    for i, t in enumerate(c.array(case.setdefault("thresholds", []), f"{path}.thresholds")):
-        c.object(t, f"{path}.thresholds[{i}]")
-        c.string(c.require(t, "score", f"{path}.thresholds[{i}]"), f"{path}.thresholds[{i}].score")
-        for bound in ("min", "max"):
-            t[bound] = c.number_or_null(t.get(bound), f"{path}.thresholds[{i}].{bound}",
-                                        "an absent bound is null")
-    for i, name in enumerate(c.array(case.setdefault("reported", []), f"{path}.reported")):
-        c.string(name, f"{path}.reported[{i}]")
+    name = c.string(c.require(case, "name", path), f"{path}.name")
+    group = c.string(case.get("group", ""), f"{path}.group")
+    description = c.string(case.get("description", ""), f"{path}.description")
+    passed = c.boolean(c.require(case, "passed", path), f"{path}.passed")
+    thresholds = tuple(
+        _check_threshold(c, t, f"{path}.thresholds[{i}]")
+        for i, t in enumerate(c.array(case.get("thresholds", []), f"{path}.thresholds")))
+    reported = tuple(c.string(name, f"{path}.reported[{i}]")
+                     for i, name in enumerate(c.array(case.get("reported", []), f"{path}.reported")))
     impls = c.array(c.require(case, "implementations", path), f"{path}.implementations")
-    for i, impl in enumerate(impls):
-        _check_implementation(c, impl, f"{path}.implementations[{i}]")
+    implementations = tuple(_check_implementation(c, impl, f"{path}.implementations[{i}]")
+                            for i, impl in enumerate(impls))
+    return Case(name, group, description, passed, thresholds, reported, implementations)
 
 
 def _check_baseline(c, value):
-    """The --baseline comparison (cli/baseline.hpp, BaselineComparison::to_json), or null."""
+    """The --baseline comparison (docs/results_schema.md, baseline), or None."""
     if value is None:
-        return
+        return None
     c.object(value, "baseline")
-    c.string(c.require(value, "file", "baseline"), "baseline.file")
-    c.integer(value.setdefault("compared", 0), "baseline.compared", minimum=0)
-    for i, r in enumerate(c.array(value.setdefault("regressions", []), "baseline.regressions")):
+    regressions = []
+    for i, r in enumerate(c.array(value.get("regressions", []), "baseline.regressions")):
         path = f"baseline.regressions[{i}]"
         c.object(r, path)
-        for key in ("case", "implementation", "score", "rule"):
-            c.string(c.require(r, key, path), f"{path}.{key}")
-    for i, note in enumerate(c.array(value.setdefault("notes", []), "baseline.notes")):
-        c.string(note, f"baseline.notes[{i}]")
+        keys = {key: c.string(c.require(r, key, path), f"{path}.{key}")
+                for key in ("case", "implementation", "score", "rule")}
+        regressions.append(Regression(**keys, baseline=r.get("baseline"), current=r.get("current")))
+    return Baseline(
+        file=c.string(c.require(value, "file", "baseline"), "baseline.file"),
+        compared=c.integer(value.get("compared", 0), "baseline.compared", minimum=0),
+        regressions=tuple(regressions),
+        notes=tuple(c.string(note, f"baseline.notes[{i}]")
+                    for i, note in enumerate(c.array(value.get("notes", []), "baseline.notes"))))
 
 
 def _check_run_info(c, run):
@@ -304,12 +484,12 @@ def _check_run_info(c, run):
         c.string(c.require(impl, "name", path), f"{path}.name")
         if impl.get("command") is not None:
             c.string(impl["command"], f"run.implementations[{i}].command")
+    return copy.deepcopy(run)
 
 
 def validate(results, file):
-    """Checks a parsed results.json and returns a checked copy (absent optional lists and objects
-    filled in, numbers as floats, points as tuples); `results` itself is left as it was."""
-    results = copy.deepcopy(results)
+    """Checks a parsed results.json and returns it as a Results record; `results` itself is left
+    as it was (the records copy what they keep)."""
     c = _Checker(file)
     c.object(results, "", "results.json is one JSON object")
     schema = c.require(results, "schema", "")
@@ -321,25 +501,26 @@ def validate(results, file):
         c.fail("schema_version", " or ".join(str(v) for v in SUPPORTED_VERSIONS), version,
                "this renderer and the suite come from different versions of locoid; "
                "render with reports/render_report.py of the same checkout")
-    c.object(results.setdefault("machine", {}), "machine")
-    _check_run_info(c, results.setdefault("run", {}))
-    _check_baseline(c, results.setdefault("baseline", None))
+    machine = copy.deepcopy(c.object(results.get("machine", {}), "machine"))
+    run = _check_run_info(c, results.get("run", {}))
+    baseline = _check_baseline(c, results.get("baseline"))
     summary = c.object(c.require(results, "summary", ""), "summary")
-    for key in ("cases", "passed", "failed"):
-        c.integer(c.require(summary, key, "summary"), f"summary.{key}", minimum=0)
-    cases = c.array(c.require(results, "cases", ""), "cases")
-    for i, case in enumerate(cases):
-        _check_case(c, case, f"cases[{i}]")
+    counts = Summary(**{key: c.integer(c.require(summary, key, "summary"), f"summary.{key}",
+                                       minimum=0)
+                        for key in ("cases", "passed", "failed")})
+    cases = tuple(_check_case(c, case, f"cases[{i}]")
+                  for i, case in enumerate(c.array(c.require(results, "cases", ""), "cases")))
     # The page shows the summary beside the tables: they must tell the same story.
-    if summary["cases"] != len(cases):
-        c.fail("summary.cases", f"{len(cases)} (the length of cases)", summary["cases"],
+    if counts.cases != len(cases):
+        c.fail("summary.cases", f"{len(cases)} (the length of cases)", counts.cases,
                "the file was edited or cut short; rerun `locoid suite`")
-    passed = sum(1 for case in cases if case["passed"])
-    if (summary["passed"], summary["failed"]) != (passed, len(cases) - passed):
+    passed = sum(1 for case in cases if case.passed)
+    if (counts.passed, counts.failed) != (passed, len(cases) - passed):
         c.fail("summary.passed", f"{passed} passed and {len(cases) - passed} failed "
-               "(as the cases say)", f'{summary["passed"]} and {summary["failed"]}',
+               "(as the cases say)", f"{counts.passed} and {counts.failed}",
                "the file was edited; rerun `locoid suite`")
-    return results
+    generated_by = results.get("generated_by", "")
+    return Results(schema, version, generated_by, machine, run, baseline, counts, cases)
 
 
 class _NonJsonConstant(ValueError):
@@ -352,7 +533,8 @@ def _reject_constant(name):
 
 
 def load_results(path):
-    """Reads and validates results.json at `path`; raises ResultsError (one line) on bad input."""
+    """Reads and validates results.json at `path` into a Results record; raises ResultsError (one
+    line) on bad input."""
     try:
         with open(path, "rb") as f:
             raw = f.read()

@@ -1,9 +1,9 @@
 """Which data each plot family draws, and when it says "Not in this run" instead."""
 
-import copy
 import os
 import tempfile
 import unittest
+from dataclasses import replace
 
 import numpy as np
 
@@ -38,7 +38,26 @@ class PlotSections(unittest.TestCase):
         return section
 
     def case(self, prefix):
-        return next(c for c in self.results["cases"] if c["name"].startswith(prefix))
+        return next(c for c in self.results.cases if c.name.startswith(prefix))
+
+    def with_case(self, new_case):
+        """The results with the case of new_case's name replaced (records are immutable)."""
+        return replace(self.results, cases=tuple(
+            new_case if c.name == new_case.name else c for c in self.results.cases))
+
+    def with_first_implementation(self, prefix, change):
+        """The results with change(implementation) as the first implementation of the case."""
+        case = self.case(prefix)
+        impls = case.implementations
+        return self.with_case(replace(case, implementations=(change(impls[0]),) + impls[1:]))
+
+    def with_locomotion(self, prefix, **fields):
+        """The results with the first implementation's plots.locomotion fields replaced."""
+        return self.with_first_implementation(prefix, lambda impl: replace(
+            impl, plots=replace(impl.plots, locomotion=replace(impl.plots.locomotion, **fields))))
+
+    def locomotion(self, prefix):
+        return self.case(prefix).implementations[0].plots.locomotion
 
     def test_short_names_keep_both_ends(self):
         self.assertEqual(plot_common.short_case_name("stability/r0.98-0.999-snr10-N100-0", 30),
@@ -51,10 +70,11 @@ class PlotSections(unittest.TestCase):
 
     def test_consistency_needs_two_record_lengths(self):
         self.assertIsNotNone(self.render(plot_consistency).image)
-        for impl in self.case("consistency/")["implementations"]:
-            for run in impl["runs"]:
-                run["samples"] = 1000  # an SNR sweep at one N is not a consistency plot
-        section = self.render(plot_consistency)
+        case = self.case("consistency/")
+        one_n = replace(case, implementations=tuple(  # an SNR sweep at one N is not one
+            replace(impl, runs=tuple(replace(run, samples=1000) for run in impl.runs))
+            for impl in case.implementations))
+        section = self.render(plot_consistency, self.with_case(one_n))
         self.assertIsNone(section.image)
         self.assertTrue(section.note.startswith("Not in this run: "), section.note)
 
@@ -68,18 +88,15 @@ class PlotSections(unittest.TestCase):
         self.assertAlmostEqual(by_method["lmi"]["median loss of fit (%)"], 1.7, places=9)
         self.assertEqual(by_method["lmi"]["stable after (rho < 1)"], "1 of 1")
         self.assertEqual(by_method["none"]["stable after (rho < 1)"], "0 of 1")
-        impl = self.case("stability/")["implementations"][0]
-        impl["runs"] = impl["runs"][1:2]  # only lmi, as every identify reports
-        self.assertIsNone(self.render(plot_stability).image)
+        only_lmi = self.with_first_implementation(  # as every identify reports
+            "stability/", lambda impl: replace(impl, runs=impl.runs[1:2]))
+        self.assertIsNone(self.render(plot_stability, only_lmi).image)
 
     def test_panels_are_bounded(self):
-        many = copy.deepcopy(self.results)
         template = self.case("exactness/")
-        many["cases"] = []
-        for k in range(plot_common.MAX_PANELS + 6):
-            case = copy.deepcopy(template)
-            case["name"] = f"exactness/copy-{k}"
-            many["cases"].append(case)
+        many = replace(self.results, cases=tuple(
+            replace(template, name=f"exactness/copy-{k}")
+            for k in range(plot_common.MAX_PANELS + 6)))
         section = self.render(plot_singular_values, many)
         self.assertEqual(
             section.note,
@@ -87,39 +104,35 @@ class PlotSections(unittest.TestCase):
         )
 
     def test_footskate_with_a_null_value(self):
-        record = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"]["footskate"]
-        record["right"]["model"] = None
-        del record["left"]
-        self.assertIsNotNone(self.render(plot_footskate).image)
+        record = self.locomotion("locomotion/").footskate
+        right_only = {"right": replace(record["right"], model=None)}
+        results = self.with_locomotion("locomotion/", footskate=right_only)
+        self.assertIsNotNone(self.render(plot_footskate, results).image)
 
     def test_stick_figure_along_the_direction_of_travel(self):
-        sketch = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"][
-            "stick_figure"
-        ]
+        sketch = self.locomotion("locomotion/").stick_figure
         along, sideways, up, spaced = plot_stick_figure._strip_coordinates(sketch)
         self.assertFalse(spaced)
         # The fixture walks along +x at 1.2 m/s: the root moves forward, not sideways.
         self.assertGreater(along[-1, 0] - along[0, 0], 1.5)
         self.assertLess(np.abs(sideways[:, 0]).max(), 1e-9)
         # Rotated 90 degrees (walking along -z) it reads the same.
-        turned = copy.deepcopy(sketch)
-        turned["frames"] = [[(z, y, -x) for x, y, z in frame] for frame in sketch["frames"]]
+        turned = replace(sketch, frames=tuple(
+            tuple((z, y, -x) for x, y, z in frame) for frame in sketch.frames))
         along_turned, _, up_turned, _ = plot_stick_figure._strip_coordinates(turned)
         np.testing.assert_allclose(along_turned, along, atol=1e-9)
         np.testing.assert_allclose(up_turned, up)
 
     def test_stick_figure_in_place_is_spaced(self):
-        sketch = self.case("locomotion/")["implementations"][0]["plots"]["locomotion"][
-            "stick_figure"
-        ]
-        root = sketch["parents"].index(-1)
-        sketch["frames"] = [
-            [(x - frame[root][0], y, z) for x, y, z in frame] for frame in sketch["frames"]
-        ]
-        along, _, _, spaced = plot_stick_figure._strip_coordinates(sketch)
+        sketch = self.locomotion("locomotion/").stick_figure
+        root = sketch.parents.index(-1)
+        in_place = replace(sketch, frames=tuple(
+            tuple((x - frame[root][0], y, z) for x, y, z in frame) for frame in sketch.frames))
+        along, _, _, spaced = plot_stick_figure._strip_coordinates(in_place)
         self.assertTrue(spaced)
         self.assertTrue(np.all(np.diff(along[:, root]) > 0))
-        self.assertIsNotNone(self.render(plot_stick_figure).image)
+        results = self.with_locomotion("locomotion/", stick_figure=in_place)
+        self.assertIsNotNone(self.render(plot_stick_figure, results).image)
 
 
 if __name__ == "__main__":

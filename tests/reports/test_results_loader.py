@@ -2,6 +2,7 @@
 expected, what was found, and a hint; and render_report.py's exit code and stderr on bad input."""
 
 import copy
+import dataclasses
 import glob
 import json
 import os
@@ -11,7 +12,13 @@ import tempfile
 import unittest
 
 import reports
-from reports.results_loader import ResultsError, load_results, validate
+from reports.results_loader import (
+    Results,
+    ResultsError,
+    StabilityRecord,
+    load_results,
+    validate,
+)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPORTS = os.path.dirname(os.path.abspath(reports.__file__))
@@ -48,8 +55,15 @@ class LoaderErrors(unittest.TestCase):
 
     def test_fixture_is_valid(self):
         results = load_results(FIXTURE)
-        self.assertEqual(results["schema_version"], 2)
-        self.assertEqual(len(results["cases"]), results["summary"]["cases"])
+        self.assertIsInstance(results, Results)
+        self.assertEqual(results.schema_version, 2)
+        self.assertEqual(len(results.cases), results.summary.cases)
+        # Typed all the way down: the fixture's lmi run has its stability step as a record.
+        stability = next(run.stability for case in results.cases for impl in case.implementations
+                         for run in impl.runs
+                         if run.stability is not None and run.stability.method == "lmi")
+        self.assertIsInstance(stability, StabilityRecord)
+        self.assertGreater(stability.rho_before, 1)
 
     def test_validate_leaves_its_input_alone(self):
         """The checked copy fills in what is optional; the caller's object keeps its own."""
@@ -59,8 +73,10 @@ class LoaderErrors(unittest.TestCase):
         before = copy.deepcopy(results)
         checked = validate(results, "r.json")
         self.assertEqual(results, before)
-        self.assertEqual(checked["cases"][0]["reported"], [])
-        self.assertEqual(checked["cases"][0]["implementations"][0]["runs"], [])
+        self.assertEqual(checked.cases[0].reported, ())
+        self.assertEqual(checked.cases[0].implementations[0].runs, ())
+        with self.assertRaises(dataclasses.FrozenInstanceError):
+            checked.cases[0].passed = False
 
     def test_committed_baselines_are_valid(self):
         """The suite's committed results.json files (reports/baseline/) are what the renderer
@@ -71,7 +87,7 @@ class LoaderErrors(unittest.TestCase):
         for path in baselines:
             with self.subTest(baseline=os.path.basename(path)):
                 results = load_results(path)
-                self.assertEqual(results["summary"]["cases"], len(results["cases"]))
+                self.assertEqual(results.summary.cases, len(results.cases))
 
     def test_missing_file(self):
         with self.assertRaises(ResultsError) as caught:
