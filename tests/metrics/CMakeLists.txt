@@ -1,12 +1,14 @@
+# tests/metrics: one GoogleTest executable for metrics/. The footskate test reads two real
+# captures (skipped when LOCOID_DATA_DIR has none).
 add_executable(metrics_tests
-  model_scores_test.cpp
-  simulation_fit_test.cpp
   assignment_test.cpp
-  motion_scores_test.cpp
   footskate_test.cpp
+  model_scores_test.cpp
+  motion_scores_test.cpp
+  simulation_fit_test.cpp
 )
-target_link_libraries(metrics_tests PRIVATE locoid::metrics locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
-gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
-# The footskate test reads two real captures (skipped when LOCOID_DATA_DIR has none).
-target_link_libraries(metrics_tests PRIVATE locoid::io)
+target_link_libraries(metrics_tests PRIVATE
+  locoid::metrics locoid::synthetic locoid::io
+  GTest::gtest_main rapidcheck_gtest locoid_warnings)
 target_compile_definitions(metrics_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
+gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
