@@ -13,14 +13,15 @@
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/rotation/rotation.hpp"
 #include "synthetic/walker.hpp"
+#include "tests/reference/locomotion/walk_rates.hpp"
 
 namespace locoid {
 namespace {
 
+using test::kCutoffHz;
+using test::kFrameTime;
+using test::kStepHz;
 constexpr double kPi = std::numbers::pi;
-constexpr double kFrameTime = 1.0 / 30.0;
-constexpr double kStepHz = 1.8;
-constexpr double kCutoffHz = kCutoffPerStepFrequency * kStepHz;
 
 TEST(HeadingFrame, TurnsForwardOntoTheDirectionOfTravel) {
   for (double theta : {0.0, 0.4, kPi / 2, -2.5, 7.0}) {

@@ -14,15 +14,15 @@
 #include <vector>
 
 #include "reference/locomotion/locomotion_model.hpp"
+#include "tests/reference/locomotion/walk_rates.hpp"
 
 namespace locoid {
 namespace {
 
+using test::kCutoffHz;
+using test::kFrameTime;
+using test::kStepHz;
 constexpr double kPi = std::numbers::pi;
-constexpr double kFrameTime = 1.0 / 30.0;
-// A typical step frequency (Bandai walks: 1.7-2 Hz) and the model's cutoff, a quarter of it.
-constexpr double kStepHz = 1.8;
-constexpr double kCutoffHz = kCutoffPerStepFrequency * kStepHz;
 
 // The analytic power gain of the forward-backward filter: the bilinear transform with the
 // cutoff prewarped maps the analog Butterworth |H(j w)|^2 = 1 / (1 + (w / wc)^8) onto
