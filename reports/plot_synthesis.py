@@ -9,8 +9,8 @@ import re
 import matplotlib.pyplot as plt
 import numpy as np
 
-from plot_common import PlotSection, absent, implementations, save_figure, short_case_name
-from plot_stick_figure import IN_PLACE_M, draw_skeletons, extent, root_of, strip_coordinates
+from .plot_common import PlotSection, absent, implementations, save_figure, short_case_name
+from .plot_stick_figure import IN_PLACE_M, draw_skeletons, extent, root_of, strip_coordinates
 
 ANCHOR, TITLE = "synthesis", "Synthesized walks"
 SHOWS = (
@@ -46,7 +46,7 @@ def side_of(name):
 
 def walks(results):
     """Every walk record of plots.synthesis, in file order."""
-    return [w for _, impl in implementations(results) for w in impl["plots"].get("synthesis", [])]
+    return [w for _, impl in implementations(results) for w in impl.plots.synthesis or ()]
 
 
 def unrolled_side_view(strip, parents):

@@ -21,7 +21,7 @@ Otherwise check() returns one line per problem.
 import base64
 import os
 
-import check_page
+from . import check_page
 
 MIN_FRAMES = 5  # drawn by the probe, STEP_S of playback apart
 STEP_S = 0.1

@@ -3,8 +3,8 @@ the filmstrips and gait figures drawn from the analytic walker of synthesis_fixt
 player's files and its notes when libjs-three or a BVH is missing (SynthesisPlots); and the
 player in headless Chromium on BVHs made by `locoid synth walk` (SynthesisPage, LOCOID_EXE).
 
-    /usr/bin/python3 -m unittest test_synthesis                         # from tests/reports
-    LOCOID_EXE=build/cli/locoid /usr/bin/python3 test_synthesis.py SynthesisPage
+    /usr/bin/python3 -m unittest tests.reports.test_synthesis           # from the repository top
+    LOCOID_EXE=build/cli/locoid /usr/bin/python3 -m unittest tests.reports.test_synthesis.SynthesisPage
 
 The page of SynthesisPage stays in report-synthesis/ of the current directory (ctest runs this in
 the build tree): index.html, the plots, screenshot.png and screenshot-canvas.png (the player's
@@ -12,30 +12,22 @@ canvas as read back).
 """
 
 import copy
+import dataclasses
 import json
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 import unittest
 from unittest import mock
 
 import numpy as np
 
+from reports import plot_common, plot_stick_figure, plot_synthesis, render_report, synthesis_player
+from reports.results_loader import ResultsError, load_results, validate
+from tests.reports import check_player, synthesis_fixture
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "reports"))
-
-import check_player  # noqa: E402
-import plot_common  # noqa: E402
-import plot_stick_figure  # noqa: E402
-import plot_synthesis  # noqa: E402
-import render_report  # noqa: E402
-import synthesis_fixture  # noqa: E402
-import synthesis_player  # noqa: E402
-from results_loader import ResultsError, load_results  # noqa: E402
-
 FIXTURE = os.path.join(HERE, "fixtures", "results.json")
 # Two joints and an End Site, three frames walking 1 m along -z; the root's OFFSET (0, 0.9, 0)
 # is not added to its position channels (locoid's reading).
@@ -93,7 +85,7 @@ class SynthesisPlots(unittest.TestCase):
         return load_results(write_results(self.out.name, raw or self.raw))
 
     def walks(self, results):
-        return results["cases"][-1]["implementations"][0]["plots"]["synthesis"]
+        return results.cases[-1].implementations[0].plots.synthesis
 
     def broken(self, edit):
         raw = copy.deepcopy(self.raw)
@@ -103,7 +95,10 @@ class SynthesisPlots(unittest.TestCase):
         return str(caught.exception)
 
     def test_records_are_typed_and_the_input_is_kept(self):
-        walk = self.walks(self.load())[1]
+        before = copy.deepcopy(self.raw)
+        walks = self.walks(validate(self.raw, os.path.join(self.out.name, "results.json")))
+        self.assertEqual(self.raw, before)  # the loader built new records
+        walk = walks[1]
         self.assertEqual((walk.case, walk.implementation, walk.label),
                          ("synthesis/walks", "reference", "arc 1.0"))
         self.assertEqual(walk.frames, 91)  # 3 s at 30 fps
@@ -113,8 +108,14 @@ class SynthesisPlots(unittest.TestCase):
         self.assertEqual(walk.bvh_file, os.path.join(self.out.name, "walk.bvh"))
         self.assertEqual(len(walk.captures), 4)
         self.assertAlmostEqual(walk.gait.speed_m_s, 1.0)
-        raw = self.raw["cases"][-1]["implementations"][0]["plots"]["synthesis"]
-        self.assertIsInstance(raw[0], dict)  # the loader built new records
+        # Frozen down to the numbers, like the loader's other records.
+        self.assertIsInstance(walks, tuple)
+        with self.assertRaises(dataclasses.FrozenInstanceError):
+            walk.label = "changed"
+        with self.assertRaises(ValueError):
+            walk.filmstrip[0, 0, 0] = 1.0
+        with self.assertRaises(ValueError):
+            walk.feet["left"].stance[0] = True
 
     def test_errors_name_the_field(self):
         field = "cases[4].implementations[0].plots.synthesis[0]"

@@ -6,6 +6,7 @@ add_executable(ident_tests
   lapack_test.cpp
   order_validation_test.cpp
   output_gram_test.cpp
+  order_selection_test.cpp
   output_only_test.cpp
   r_factor_test.cpp
   stability_test.cpp
