@@ -1,10 +1,9 @@
 """What every plot family shares: the Agg backend, one colour per implementation, small-multiple
-grids with a bounded number of panels, the section record the HTML page shows, and atomic saving.
+grids with a bounded number of panels, the section record the HTML page shows, and saving.
 """
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass
 
 import matplotlib
@@ -12,6 +11,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display: files only (and no Tk import, which is slow)
 import matplotlib.pyplot as plt  # noqa: E402  (after use())
 from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullLocator  # noqa: E402
+
+from .atomic_file import atomic_write  # noqa: E402
 
 # One figure per plot family, never one per run: a family with more panels shows the first
 # MAX_PANELS and says so, which keeps a full-suite render to a few seconds.
@@ -55,10 +56,10 @@ class ImplementationColors:
 
     def __init__(self, results):
         names = []
-        for case in results["cases"]:
-            for impl in case["implementations"]:
-                if impl["implementation"] not in names:
-                    names.append(impl["implementation"])
+        for case in results.cases:
+            for impl in case.implementations:
+                if impl.implementation not in names:
+                    names.append(impl.implementation)
         cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
         self._colors = {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
         self.names = names
@@ -69,8 +70,8 @@ class ImplementationColors:
 
 def implementations(results):
     """(case, implementation result) pairs, in file order."""
-    for case in results["cases"]:
-        for impl in case["implementations"]:
+    for case in results.cases:
+        for impl in case.implementations:
             yield case, impl
 
 
@@ -78,10 +79,10 @@ def first_runs(case, wanted):
     """(implementation name, run) of each implementation's first run for which wanted(run) holds:
     the representative runs a per-case panel shows."""
     picked = []
-    for impl in case["implementations"]:
-        run = next((run for run in impl["runs"] if wanted(run)), None)
+    for impl in case.implementations:
+        run = next((run for run in impl.runs if wanted(run)), None)
         if run is not None:
-            picked.append((impl["implementation"], run))
+            picked.append((impl.implementation, run))
     return picked
 
 
@@ -153,18 +154,11 @@ IMAGE_PREFIX = "plot-"
 
 
 def save_figure(fig, out_dir, name):
-    """Writes `fig` as OUT/name (PNG; name starts with IMAGE_PREFIX) through a temporary file and
-    a rename; returns name."""
+    """Writes `fig` as OUT/name (PNG; name starts with IMAGE_PREFIX) atomically; returns name."""
     assert name.startswith(IMAGE_PREFIX) and name.endswith(".png"), name
-    fd, temp = tempfile.mkstemp(prefix=f".{name}.", suffix=".png", dir=out_dir)
     try:
-        with os.fdopen(fd, "wb") as f:
+        with atomic_write(os.path.join(out_dir, name), "wb") as f:
             fig.savefig(f, format="png", dpi=DPI)
-        os.chmod(temp, 0o644)
-        os.replace(temp, os.path.join(out_dir, name))
-    except BaseException:
-        os.unlink(temp)
-        raise
     finally:
         plt.close(fig)
     return name
@@ -183,11 +177,11 @@ def locomotion(results, key):
     """(case, implementation result, plots.locomotion) for each result whose locomotion plot data
     has `key` (joint_curves, footskate or stick_figure)."""
     return [
-        (case, impl, impl["plots"]["locomotion"])
+        (case, impl, impl.plots.locomotion)
         for case, impl in implementations(results)
-        if key in impl.get("plots", {}).get("locomotion", {})
+        if impl.plots.locomotion is not None and getattr(impl.plots.locomotion, key) is not None
     ]
 
 
 def entry_title(case, impl, limit=38):
-    return f"{short_case_name(case['name'], limit)} ({impl['implementation']})"
+    return f"{short_case_name(case.name, limit)} ({impl.implementation})"

@@ -5,7 +5,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.collections import LineCollection
 
-from plot_common import PlotSection, absent, entry_title, locomotion, save_figure
+from .plot_common import PlotSection, absent, entry_title, locomotion, save_figure
 
 ANCHOR, TITLE = "stick-figure", "Stick figures of a synthesized walk"
 SHOWS = (
@@ -100,8 +100,9 @@ def render(results, out_dir, colors):
     if len(entries) > MAX_ROWS:
         note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
         entries = entries[:MAX_ROWS]
-    strips = [(case, impl, sketch, strip_coordinates(sketch["frames"], sketch["parents"]))
-              for case, impl, sketch in ((c, i, loco["stick_figure"]) for c, i, loco in entries)]
+    strips = [(case, impl, loco.stick_figure,
+               strip_coordinates(loco.stick_figure.frames, loco.stick_figure.parents))
+              for case, impl, loco in entries]
     heights = [h for *_, (along, sideways, up, _) in strips
                for h in _panel_heights(along, sideways, up)]
     between, top, bottom, left, right = 0.6, 0.3, 0.45, 0.7, 0.2  # inches: titles, labels
@@ -115,8 +116,8 @@ def render(results, out_dir, colors):
                         top=1 - top / height, hspace=between / (sum(heights) / len(heights)))
     for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
         top, profile = axes[2 * row][0], axes[2 * row + 1][0]
-        draw_skeletons(top, along, sideways, sketch["parents"])
-        draw_skeletons(profile, along, up, sketch["parents"])
+        draw_skeletons(top, along, sideways, sketch.parents)
+        draw_skeletons(profile, along, up, sketch.parents)
         for ax, vertical in ((top, sideways), (profile, up)):
             ax.set_xlim(*extent(along))
             ax.set_ylim(*extent(vertical))

@@ -14,10 +14,10 @@ import math
 import os
 from html import escape
 
-import html_page
-from plot_common import PlotSection, absent
-from plot_stick_figure import root_of
-from plot_synthesis import side_of, walks
+from .atomic_file import atomic_write
+from .plot_common import PlotSection, absent
+from .plot_stick_figure import root_of
+from .plot_synthesis import side_of, walks
 
 ANCHOR, TITLE = "player", "3D player of the synthesized walks"
 SHOWS = (
@@ -159,7 +159,8 @@ def _walk_data(walk):
 
 
 def _write(out_dir, name, text):
-    html_page.write_atomic(os.path.join(out_dir, PLAYER_DIR, name), text)
+    with atomic_write(os.path.join(out_dir, PLAYER_DIR, name)) as f:
+        f.write(text)
 
 
 def _clear(out_dir, keep):

@@ -1,9 +1,10 @@
 """plots.synthesis of results.json (docs/results_schema.md, "plots.synthesis") as typed records.
 
-parse_synthesis() checks one implementation result's list of walk records with the loader's
-checker (results_loader._Checker: one-line errors naming the file and the JSON path) and returns
-new, frozen records; the input is not changed. Per-frame series become float arrays with NaN for
-null (a gap in the plots).
+results_loader calls parse_synthesis() for each implementation result's plots.synthesis, with
+its checker (results_loader._Checker: one-line errors naming the file and the JSON path); the
+walks become the field Plots.synthesis of that result's record. The records are new and frozen
+and the input is not changed. Per-frame series become read-only float arrays with NaN for null
+(a gap in the plots).
 """
 
 import os
@@ -24,8 +25,8 @@ class Foot:
 @dataclass(frozen=True)
 class GaitPoint:
     speed_m_s: float
-    cadence_steps_min: float  # None when not measured
-    step_length_m: float  # None when not measured
+    cadence_steps_min: float | None  # None when not measured
+    step_length_m: float | None  # None when not measured
     name: str = ""
 
 
@@ -37,9 +38,9 @@ class SynthesisWalk:
     speed_m_s: float
     frame_time_s: float
     bvh: str  # as written: relative to the folder of results.json
-    captured_bvh: str  # relative likewise, None when absent
+    captured_bvh: str | None  # relative likewise, None when absent
     bvh_file: str  # bvh resolved against the folder of the results.json read
-    captured_bvh_file: str  # likewise, None when absent
+    captured_bvh_file: str | None  # likewise, None when absent
     joint_names: tuple
     parents: tuple  # parent index per joint, -1 for the root
     filmstrip_interval_s: float
@@ -65,12 +66,18 @@ def _positive(c, value, path, what):
     return number
 
 
+def _frozen(array):
+    """`array`, read-only: the records are frozen down to their numbers."""
+    array.setflags(write=False)
+    return array
+
+
 def _series(c, value, path, frames):
     values = c.numbers(value, path, True)
     if len(values) != frames:
         c.fail(path, f"{frames} values (one per frame, as knee_flexion_deg.left)", value,
                "every per-frame series has one value per BVH frame")
-    return np.array([np.nan if v is None else v for v in values], dtype=float)
+    return _frozen(np.array([np.nan if v is None else v for v in values], dtype=float))
 
 
 def _filmstrip(c, value, path, joints):
@@ -90,7 +97,7 @@ def _filmstrip(c, value, path, joints):
             if not isinstance(point, list) or len(point) != 3:
                 c.fail(where, "[x, y, z]", point, "a joint position in metres, Y up")
             strip[f, j] = [c.number(x, f"{where}[{k}]") for k, x in enumerate(point)]
-    return interval, strip
+    return interval, _frozen(strip)
 
 
 def _gait_point(c, value, path, need_speed):
@@ -150,7 +157,7 @@ def _walk(c, value, path, case, implementation):
                                   f"{where}.toe_height_m", frames),
                           _series(c, c.require(record, "speed_m_s", where),
                                   f"{where}.speed_m_s", frames),
-                          np.array(stance, dtype=bool))
+                          _frozen(np.array(stance, dtype=bool)))
     speed = _positive(c, c.require(value, "speed_m_s", path), f"{path}.speed_m_s",
                       "the commanded path speed, m/s")
     gait = _gait_point(c, c.require(value, "gait", path), f"{path}.gait", False)
@@ -184,9 +191,10 @@ def _walk(c, value, path, case, implementation):
 
 
 def parse_synthesis(c, value, path, case, implementation):
-    """The walk records of plots.synthesis at `path` (a list), checked with checker `c`."""
-    walks = [_walk(c, w, f"{path}[{i}]", case, implementation)
-             for i, w in enumerate(c.array(value, path))]
+    """The walk records of plots.synthesis at `path` (a list), checked with checker `c`, as a
+    tuple of SynthesisWalk."""
+    walks = tuple(_walk(c, w, f"{path}[{i}]", case, implementation)
+                  for i, w in enumerate(c.array(value, path)))
     labels = [w.label for w in walks]
     for i, label in enumerate(labels):
         if label in labels[:i]:

@@ -30,6 +30,14 @@ import sys
 import tempfile
 from html.parser import HTMLParser
 
+if __name__ == "__main__" and not __package__:
+    # Run as a file (as above): put the repository top first on the path instead of
+    # tests/reports/, so that --player imports check_player as tests.reports.check_player, as
+    # the tests (python3 -m unittest tests.reports.X) do.
+    sys.path[0] = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    __package__ = "tests.reports"
+    import tests.reports  # noqa: F401  (the package must be imported before its relative imports)
+
 WINDOW = (1280, 1600)
 # Chromium needs ~4 s on an idle 2-core machine; the budget covers a loaded one.
 CHROMIUM_TIMEOUT_S = 50
@@ -228,7 +236,7 @@ def main(argv):
     args = parser.parse_args(argv)
     drawn = ""
     if args.player:
-        import check_player  # here: it imports this module
+        from . import check_player  # here: it imports this module
 
         problems, images, verdict = check_player.check(args.page, args.screenshot)
         if verdict:

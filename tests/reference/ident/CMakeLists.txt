@@ -7,6 +7,7 @@ add_executable(ident_tests
   order_validation_test.cpp
   near_minimum_test.cpp
   output_gram_test.cpp
+  order_selection_test.cpp
   output_only_test.cpp
   r_factor_test.cpp
   stability_test.cpp
