@@ -13,6 +13,10 @@
 namespace locoid::metrics {
 namespace {
 
+using synthetic::make_walk_trial;
+using synthetic::WalkerParams;
+using synthetic::WalkTrial;
+
 // What a walk must satisfy (DESIGN.md 2.7; the thresholds of issue 12's synthesis cases).
 void expect_walks(const GaitMetrics& m, const std::string& what) {
   for (const FootGait* f : {&m.right, &m.left}) {

@@ -89,10 +89,10 @@ TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
   const LocomotionModel model = learn_locomotion(captures, {});
   const Replay r = replay_capture(model, held_out);
   const double raw =
-      joint_angle_error(model.skeleton, model.chains, r.truth, walk_motion(model, r.walk))
+      metrics::joint_angle_error(model.skeleton, model.chains, r.truth, walk_motion(model, r.walk))
           .all.mean_deg;
   const double locked =
-      joint_angle_error(
+      metrics::joint_angle_error(
           model.skeleton, model.chains, r.truth, walk_motion(model, foot_lock(model, r.walk)))
           .all.mean_deg;
   EXPECT_LT(std::abs(locked - raw), 0.5) << raw << " -> " << locked;

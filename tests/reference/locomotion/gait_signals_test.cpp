@@ -155,14 +155,14 @@ TEST(PelvisMotionInputs, VelocityInTheHeadingFrameAndHeight) {
   }
 }
 
-WalkTrial procedural_trial() {
-  WalkerParams p = random_walker_params(1, 5).front();
+synthetic::WalkTrial procedural_trial() {
+  synthetic::WalkerParams p = synthetic::random_walker_params(1, 5).front();
   p.frame_time_s = kFrameTime;
-  return make_walk_trial(p);
+  return synthetic::make_walk_trial(p);
 }
 
 TEST(Chains, LowerNeckAndDrivableChecks) {
-  const WalkTrial trial = procedural_trial();
+  const synthetic::WalkTrial trial = procedural_trial();
   const ChainAssignment chains = assign_chains(trial.skeleton, &trial.motion);
   const int neck = lower_neck_position(trial.skeleton, chains);
   EXPECT_EQ(
@@ -196,7 +196,7 @@ TEST(Chains, LowerNeckAndDrivableChecks) {
 TEST(GaitSignals, ComposeMotionGivesTheCaptureBack) {
   // Signals and back: every driven joint's local rotation and the pelvis position match the
   // capture (the Euler angles may sit on another branch; the rotations may not differ).
-  const WalkTrial trial = procedural_trial();
+  const synthetic::WalkTrial trial = procedural_trial();
   const Skeleton& sk = trial.skeleton;
   const ChainAssignment chains = assign_chains(sk, &trial.motion);
   const GaitSignals g = extract_gait_signals(sk, chains, trial.motion, 1.0, kCutoffHz, "walker");
@@ -242,7 +242,7 @@ TEST(GaitSignals, ComposeMotionGivesTheCaptureBack) {
 TEST(GaitSignals, ExpMapReferenceMovesTheFirstFrameToTheNearestBranch) {
   // A reference 2 pi along the pelvis signal's first direction: the signal moves onto that shell
   // and stays continuous, the rotations unchanged.
-  const WalkTrial trial = procedural_trial();
+  const synthetic::WalkTrial trial = procedural_trial();
   const ChainAssignment chains = assign_chains(trial.skeleton, &trial.motion);
   const GaitSignals g =
       extract_gait_signals(trial.skeleton, chains, trial.motion, 1.0, kCutoffHz, "walker");
