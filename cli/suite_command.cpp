@@ -34,6 +34,15 @@ void add_suite_command(CLI::App& app) {
                   "(repeatable; docs/suite.md)");
   cmd->add_option("--impl-timeout", o->impl_timeout, "seconds per identification of an --impl")
       ->capture_default_str();
+  cmd->add_option("--judge",
+                  o->judge,
+                  "the implementations whose results set the exit status, comma list (default: "
+                  "the --impl ones, else reference); the others are comparisons")
+      ->delimiter(',');
+  cmd->add_option("--keep-failed",
+                  o->keep_failed,
+                  "keep the dataset, model and log of every failed --impl run in this directory, "
+                  "with a command that reruns it");
   cmd->add_option("--data",
                   o->data,
                   "real data folder (daisy/, mocap/); default ../shared/data beside the sources "

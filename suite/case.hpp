@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "metrics/model_scores.hpp"
@@ -18,15 +20,65 @@
 
 namespace locoid::suite {
 
+/// How one identification (a run) or one implementation's whole case ended. An implementation's
+/// case ends as its worst run (the order below), or kFailed / kInternalError when the case
+/// itself threw outside a run.
+enum class RunEnd {
+  kCompleted,  ///< a model came back (whatever its status says)
+  kFailed,     ///< no model: bad data, a failed external command, a SLICOT INFO (a user/data error)
+  kTimedOut,   ///< an external command ran past --impl-timeout and was killed
+  /// A std::logic_error that is not a std::invalid_argument: a bug in locoid, reported as
+  /// "internal error: ... (please report)"; `locoid suite` then exits with code 3.
+  kInternalError,
+};
+
+/// "completed", "failed", "timed_out", "internal_error" (results.json's `end`).
+const char* to_string(RunEnd end);
+
+/// What an implementation's `identify` throws when a command gave no model (external
+/// implementations): the message, whether the time limit ended it, and, when --keep-failed kept
+/// its files, the command that reruns it and the directory that holds its dataset and model.
+class RunError : public std::runtime_error {
+ public:
+  RunError(const std::string& what, bool killed_at_limit, std::string rerun, std::string kept)
+      : std::runtime_error(what),
+        timed_out(killed_at_limit),
+        rerun_command(std::move(rerun)),
+        kept_dir(std::move(kept)) {}
+  bool timed_out;
+  std::string rerun_command;  ///< empty unless the files were kept
+  std::string kept_dir;       ///< empty unless the files were kept
+};
+
+/// One identification as the suite sees it: the result, and what the implementation itself said
+/// about it, which the suite keeps beside its own measurements (docs/results_schema.md).
+struct Identification {
+  IdentifyResult result;
+  /// The status as the implementation spelled it: to_string(result.status) for the built-ins,
+  /// a model file's own `status` attribute verbatim (e.g. "ill-conditioned"), or "success" when
+  /// the file has none. `message` likewise (result.message, or the file's `message`).
+  std::string status = "success";
+  std::string message;
+  /// "implementation" (a built-in's own status), "model_file" (the file's `status`), "none" (the
+  /// file has no `status`: the command exited 0 with a valid model, so "success" is assumed).
+  std::string status_source = "implementation";
+  /// The implementation's own identification time: a model file's `seconds`, a built-in's
+  /// stage timer; nullopt when it gives none (the run's wall time is used then).
+  std::optional<double> seconds;
+  std::string seconds_source;          ///< "model_file" or "implementation" with `seconds`
+  std::optional<double> wall_seconds;  ///< an external command's wall time, start-up included
+};
+
 /// An identifier the suite can run: `reference` (locoid::identify), `slicot` (built in) and
 /// external commands (implementations/external.hpp). Every one is scored the same way.
 /// Implementations other than the reference honour only IdentifyOptions::order and block_rows
 /// (0: their own choice); cases that need more are marked reference_only.
-/// `identify` throws when it cannot give a model (the runner records that case as failed; a
-/// std::logic_error other than std::invalid_argument as an internal error, runner.hpp).
+/// `identify` throws when it cannot give a model (a RunError for a failed external command; a
+/// std::logic_error other than std::invalid_argument is an internal error). run_variant
+/// (cases/builders.hpp) records that run as failed and the case goes on with its other runs.
 struct Implementation {
   std::string name;
-  std::function<IdentifyResult(std::span<const Experiment>, const IdentifyOptions&)> identify;
+  std::function<Identification(std::span<const Experiment>, const IdentifyOptions&)> identify;
   std::string command;  ///< the command template of an external implementation, else empty
   /// Returns and clears what the implementation wrote on stderr since the last call (external
   /// commands); empty function for the built-ins.
@@ -37,10 +89,20 @@ struct Implementation {
 struct RunRecord {
   std::string label;  ///< e.g. "multi", "concatenated", "N=500 rep=1"
   Eigen::Index order = 0, block_rows = 0;
-  IdentifyStatus status = IdentifyStatus::kSuccess;  ///< written as to_string(status)
-  std::string message;
+  /// Identification::status and status_source; "failed", "timed_out" or "internal_error" (source
+  /// "suite") for a run that gave no model.
+  std::string status = "success";
+  std::string status_source = "implementation";
+  std::string message;  ///< the implementation's message, or why the run gave no model
+  RunEnd end = RunEnd::kCompleted;
+  std::string rerun_command, kept_dir;  ///< a failed run whose files --keep-failed kept
   Eigen::VectorXd singular_values;
   StageTimes seconds;
+  /// The identification time: Identification::seconds where the implementation gives one
+  /// (seconds_source "model_file" / "implementation"), else the wall time ("wall").
+  double identify_seconds = 0;
+  std::string seconds_source = "wall";
+  double wall_seconds = 0;      ///< an external command's wall time, else the identify call's
   metrics::ModelScores scores;  ///< the run's model against the truth and data
   bool has_fit =
       false;  ///< scores.fit was computed (the implementation gave one x0 per experiment)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -49,16 +50,50 @@ std::optional<fs::path> data_dir(const SuiteOptions& o) {
   return std::nullopt;
 }
 
-std::vector<Implementation> implementations(const SuiteOptions& o) {
+std::string join(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+std::vector<Implementation> implementations(const SuiteOptions& o, const fs::path& keep_failed) {
   std::vector<Implementation> all = {reference_implementation(), slicot_implementation()};
   for (const std::string& text : o.impls) {
     const ImplementationSpec spec = parse_implementation_spec(text);
     for (const Implementation& i : all)
       if (i.name == spec.name)
         throw std::invalid_argument("--impl " + spec.name + " is given twice");
-    all.push_back(external_implementation(spec, o.impl_timeout));
+    all.push_back(external_implementation(spec, o.impl_timeout, keep_failed));
   }
   return all;
+}
+
+/// --judge, or its default: the --impl implementations when there are any, else the reference.
+std::vector<std::string> judged_names(const SuiteOptions& o,
+                                      const std::vector<Implementation>& impls) {
+  std::vector<std::string> names = o.judge;
+  if (names.empty())
+    for (std::size_t i = 2; i < impls.size(); ++i) names.push_back(impls[i].name);  // the --impl
+  if (names.empty()) names.push_back("reference");
+  std::vector<std::string> known;
+  for (const Implementation& i : impls) known.push_back(i.name);
+  for (const std::string& name : names)
+    if (std::none_of(
+            impls.begin(), impls.end(), [&](const Implementation& i) { return i.name == name; }))
+      throw std::invalid_argument("--judge: '" + name + "' is not an implementation of this run (" +
+                                  join(known) + "; hint: an --impl NAME or a built-in)");
+  return names;
+}
+
+/// The --keep-failed directory, created and made absolute (the rerun commands hold its paths).
+fs::path keep_failed_dir(const std::string& dir) {
+  if (dir.empty()) return {};
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error)
+    throw std::runtime_error("--keep-failed " + dir +
+                             ": cannot create the directory: " + error.message());
+  return fs::absolute(dir);
 }
 
 SuiteProgress terminal_progress() {
@@ -80,7 +115,9 @@ SuiteRunResult run(const SuiteOptions& o) {
                                 std::to_string(o.impl_timeout));
   // Options and files first, so that a bad one fails at once with one line, before the cases
   // are built (which may print notes) and before the long run.
-  const std::vector<Implementation> impls = implementations(o);
+  const fs::path keep_failed = keep_failed_dir(o.keep_failed);
+  const std::vector<Implementation> impls = implementations(o, keep_failed);
+  const std::vector<std::string> judged = judged_names(o, impls);
   const nlohmann::json baseline = o.baseline.empty() ? nlohmann::json() : read_baseline(o.baseline);
   const std::optional<fs::path> data = data_dir(o);
   const Battery battery = builtin_battery(data);
@@ -98,12 +135,19 @@ SuiteRunResult run(const SuiteOptions& o) {
                              ": cannot create the output directory: " + error.message());
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<CaseResult> results = run_suite(selected, impls, terminal_progress());
+  const std::vector<CaseResult> results = run_suite(selected, impls, terminal_progress(), judged);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  SuiteRunInfo info{
-      o.quick, o.cases, seconds, impls, data ? data->string() : "", o.impl_timeout, {}};
+  SuiteRunInfo info{.quick = o.quick,
+                    .cases_pattern = o.cases,
+                    .seconds = seconds,
+                    .implementations = impls,
+                    .data_dir = data ? data->string() : "",
+                    .impl_timeout_seconds = o.impl_timeout,
+                    .judged = judged,
+                    .keep_failed = keep_failed.string(),
+                    .baseline = {}};
   nlohmann::json json = results_json(results, info);
   std::optional<BaselineComparison> comparison;
   if (!baseline.is_null()) {
@@ -114,7 +158,15 @@ SuiteRunResult run(const SuiteOptions& o) {
   cli::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())
     cli::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
-  std::cout << summary_table(results, seconds) << "results: " << results_file.string() << '\n';
+  std::cout << summary_table(results, seconds, judged);
+  for (const CaseResult& r : results)
+    for (const ImplementationResult& i : r.implementations)
+      for (const RunRecord& run : i.outcome.runs)
+        if (!run.rerun_command.empty())
+          std::cout << "kept: " << i.implementation << ", "
+                    << run_name(r.suite_case->name, run.label) << ": " << run.kept_dir
+                    << "; rerun: " << run.rerun_command << '\n';
+  std::cout << "results: " << results_file.string() << '\n';
   if (comparison) {
     for (const Regression& r : comparison->regressions)
       std::cout << "regression: " << comparison->regression_line(r) << '\n';
@@ -146,7 +198,8 @@ SuiteRunResult run(const SuiteOptions& o) {
   if (failed > 0)
     return {SuiteVerdict::kFailed,
             std::to_string(failed) + " of " + std::to_string(results.size()) +
-                " cases missed a threshold (details in " + results_file.string() + ")"};
+                " cases failed for " + join(judged) + " (judged; details in " +
+                results_file.string() + ")"};
   return {};
 }
 

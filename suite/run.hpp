@@ -22,14 +22,22 @@ struct SuiteOptions {
   std::string baseline = {};       ///< a results.json to compare every score with; empty: none
   std::string save_baseline = {};  ///< also write this run as a baseline there; empty: not
   double impl_timeout = 60;        ///< seconds per identification of an external implementation
-  bool quick = false;              ///< only the cases marked quick
-  bool list = false;               ///< print the selected cases and stop
+  /// The implementations whose verdicts set the exit status (--judge, comma list); empty: the
+  /// `impls` when there are any, else "reference". The others are comparisons, reported only.
+  std::vector<std::string> judge = {};
+  /// Keep the dataset, model and log of every external run that failed here, with the command
+  /// that reruns it (--keep-failed); empty: removed.
+  std::string keep_failed = {};
+  bool quick = false;  ///< only the cases marked quick
+  bool list = false;   ///< print the selected cases and stop
 };
 
 /// How a run ended; `locoid suite` exits with 0, 1 and 3 for them.
 enum class SuiteVerdict {
-  kPassed,         ///< with a baseline: no regression; without: every case passed (or --list)
-  kFailed,         ///< a regression against the baseline, or without one a missed threshold
+  kPassed,  ///< with a baseline: no regression; without: every judged result passed (or --list)
+  /// A regression of any implementation against the baseline, or without one a judged
+  /// implementation that missed a threshold or failed a run.
+  kFailed,
   kInternalError,  ///< a run hit a bug in locoid (runner.hpp, RunEnd::kInternalError)
 };
 
@@ -41,7 +49,8 @@ struct SuiteRunResult {
 /// Runs the suite. Options and files are checked first, so that a bad one fails at once, before
 /// the long run: throws std::invalid_argument (bad option values, an --impl given twice, no case
 /// matching `cases`) or std::runtime_error (a missing --data folder, an unreadable baseline, an
-/// output directory that cannot be created). A case that fails is a verdict, not an exception.
+/// output directory that cannot be created, a --judge name that is not an implementation of the
+/// run). A case that fails is a verdict, not an exception.
 SuiteRunResult run(const SuiteOptions& options);
 
 }  // namespace locoid::suite

@@ -2,6 +2,7 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -26,7 +27,7 @@ std::string format_number(double value) {
 
 const RunRecord* find_run(const CaseOutcome& outcome, const std::string& label) {
   for (const RunRecord& run : outcome.runs)
-    if (run.label == label) return &run;
+    if (run.label == label && run.end == RunEnd::kCompleted) return &run;
   return nullptr;
 }
 
@@ -55,6 +56,24 @@ void add_reference_agreement(const SuiteCase& c, std::vector<ImplementationResul
 }
 
 }  // namespace
+
+const char* to_string(RunEnd end) {
+  switch (end) {
+    case RunEnd::kCompleted:
+      return "completed";
+    case RunEnd::kFailed:
+      return "failed";
+    case RunEnd::kTimedOut:
+      return "timed_out";
+    case RunEnd::kInternalError:
+      return "internal_error";
+  }
+  return "unknown";
+}
+
+std::string run_name(const std::string& case_name, const std::string& label) {
+  return "run '" + (label.empty() ? std::string("default") : label) + "' of " + case_name;
+}
 
 bool is_internal_error(const std::exception& e) {
   return dynamic_cast<const std::logic_error*>(&e) != nullptr &&
@@ -113,8 +132,12 @@ std::vector<std::string> check_thresholds(std::span<const Threshold> thresholds,
 
 std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
-                                  const SuiteProgress& progress) {
+                                  const SuiteProgress& progress,
+                                  std::span<const std::string> judged) {
   const auto suite_start = std::chrono::steady_clock::now();
+  auto is_judged = [judged](const std::string& name) {
+    return judged.empty() || std::find(judged.begin(), judged.end(), name) != judged.end();
+  };
   std::vector<CaseResult> results;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const SuiteCase& c = *cases[i];
@@ -127,31 +150,45 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
         progress(i + 1, cases.size(), c, implementation.name, seconds_since(suite_start));
       ImplementationResult r;
       r.implementation = implementation.name;
+      r.judged = is_judged(implementation.name);
       const auto start = std::chrono::steady_clock::now();
       try {
         r.outcome = c.run(implementation);
       } catch (const std::exception& e) {
         const bool internal = is_internal_error(e);
         r.end = internal ? RunEnd::kInternalError : RunEnd::kFailed;
-        r.failures = {internal ? std::string("internal error: ") + e.what() + " (please report)"
-                               : std::string("the run failed: ") + e.what()};
+        r.errors = {internal ? std::string("internal error: ") + e.what() + " (please report)"
+                             : std::string("the run failed: ") + e.what()};
       }
+      // The runs that gave no model, worst first in `end`, each named with its case and label.
+      for (const RunRecord& run : r.outcome.runs) {
+        if (run.end == RunEnd::kCompleted) continue;
+        r.end = std::max(r.end, run.end);
+        const std::string what = run.end == RunEnd::kInternalError
+                                     ? "internal error: " + run.message + " (please report)"
+                                     : run.message;
+        r.errors.push_back(run_name(c.name, run.label) +
+                           (run.end == RunEnd::kTimedOut ? " timed out: " : " failed: ") + what);
+      }
+      r.failures = r.errors;
       r.seconds = seconds_since(start);
       if (implementation.take_stderr) r.stderr_text = trim_log(implementation.take_stderr());
       result.implementations.push_back(std::move(r));
     }
     add_reference_agreement(c, result.implementations);
-    result.passed = true;
+    result.passed = result.all_passed = true;
     for (ImplementationResult& r : result.implementations) {
-      // A run that threw produced nothing: its one failure says why, without a "was not
-      // computed" line per threshold.
-      if (r.end == RunEnd::kCompleted) {
+      // A case that threw produced nothing: its one failure says why, without a "was not
+      // computed" line per threshold. After a failed run the misses are listed too: the
+      // finished runs were scored.
+      if (r.outcome.runs.size() > 0 || r.errors.empty()) {
         const std::vector<std::string> missed = check_thresholds(c.thresholds, r.outcome.scores);
         r.failures.insert(r.failures.end(), missed.begin(), missed.end());
       }
       r.passed = r.failures.empty();
       for (const std::string& f : r.failures) r.message += (r.message.empty() ? "" : "; ") + f;
-      result.passed = result.passed && r.passed;
+      result.all_passed = result.all_passed && r.passed;
+      if (r.judged) result.passed = result.passed && r.passed;
     }
     results.push_back(std::move(result));
   }

@@ -14,32 +14,30 @@
 
 namespace locoid::suite {
 
-/// How the run of a case ended, before its thresholds were judged.
-enum class RunEnd {
-  kCompleted,  ///< the case returned its outcome
-  kFailed,     ///< it threw: bad data, a failed external command, no model (a user/data error)
-  /// It threw a std::logic_error that is not a std::invalid_argument: a bug in locoid, reported
-  /// as "internal error: ... (please report)"; `locoid suite` then exits with code 3.
-  kInternalError,
-};
-
 /// What one implementation made of one case.
 struct ImplementationResult {
   std::string implementation;
+  /// kCompleted when every run gave a model; else the worst run's end, or how the case itself
+  /// ended when it threw outside a run.
   RunEnd end = RunEnd::kCompleted;
-  CaseOutcome outcome;
+  CaseOutcome outcome;  ///< the runs that finished stay even when another one failed
   double seconds = 0;
   bool passed = false;
-  std::vector<std::string> failures;  ///< one line per missed threshold
-  std::string message;                ///< the failures joined, or the exception that ended the run
-  std::string stderr_text;            ///< an external command's output during the case, trimmed
+  bool judged = true;  ///< its verdict counts (--judge); false: a comparison, reported only
+  /// One line per error (a run that gave no model, naming the case, the run and, for a
+  /// timeout, the limit), then one per missed threshold.
+  std::vector<std::string> failures;
+  std::vector<std::string> errors;  ///< the error lines of `failures`
+  std::string message;              ///< the failures joined
+  std::string stderr_text;          ///< an external command's output during the case, trimmed
 };
 
 struct CaseResult {
   const SuiteCase* suite_case = nullptr;  ///< owned by the caller's case list
   std::vector<std::string> applies_to;    ///< the implementations that ran it
   std::vector<ImplementationResult> implementations;
-  bool passed = false;  ///< every implementation that ran it passed
+  bool passed = false;      ///< every judged implementation that ran it passed
+  bool all_passed = false;  ///< every implementation that ran it passed, comparisons included
 };
 
 /// The cases marked quick (when `quick`) whose names match the glob `pattern` (fnmatch; empty
@@ -69,12 +67,18 @@ using SuiteProgress =
 /// saying how much was cut in between.
 std::string trim_log(const std::string& text, std::size_t limit = 4096);
 
-/// Runs every case for every implementation that applies. An exception inside a case fails
-/// that case for that implementation only (RunEnd says which kind of failure it was). After all
-/// implementations ran a case, the compared_runs scores (markov_rel_diff_to_reference) are added,
-/// then the thresholds judged.
+/// Runs every case for every implementation that applies. A run that gives no model fails that
+/// run only (run_variant, cases/builders.hpp): the case's other runs stay. An exception that
+/// escapes a case fails that case for that implementation only. RunEnd says which kind of
+/// failure it was. After all implementations ran a case, the compared_runs scores
+/// (markov_rel_diff_to_reference) are added, then the thresholds judged. `judged` names the
+/// implementations whose verdicts make CaseResult::passed (empty: all of them).
 std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
-                                  const SuiteProgress& progress);
+                                  const SuiteProgress& progress,
+                                  std::span<const std::string> judged = {});
+
+/// "run 'LABEL' of CASE" ("run 'default'" for an unlabelled run): how messages name a run.
+std::string run_name(const std::string& case_name, const std::string& label);
 
 }  // namespace locoid::suite

@@ -1,6 +1,7 @@
 #include "suite/cases/builders.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <utility>
@@ -8,6 +9,7 @@
 #include "cli/option_values.hpp"
 #include "metrics/model_scores.hpp"
 #include "suite/results/score_json.hpp"
+#include "suite/runner.hpp"
 
 namespace locoid::suite {
 namespace {
@@ -28,6 +30,10 @@ Experiment concatenate(std::span<const Experiment> experiments) {
   return all;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 Eigen::VectorXcd poles(const Eigen::MatrixXd& A) {
   if (A.size() == 0) return {};
   return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
@@ -38,6 +44,39 @@ std::optional<Eigen::Index> common_length(std::span<const Experiment> experiment
   for (const Experiment& e : experiments)
     if (e.samples() != experiments.front().samples()) return std::nullopt;
   return experiments.front().samples();
+}
+
+/// The scores of one run, prefixed "label.". A run that gave no model (`result` null) adds each
+/// as NaN, so that what a case derives from them (ratios, slopes, gains) comes out NaN, not
+/// computed from a missing entry's 0.
+void add_run_scores(std::map<std::string, double>& scores,
+                    const std::string& label,
+                    const std::optional<StateSpaceModel>& truth,
+                    const IdentifyResult* result,
+                    const metrics::ModelScores* s,
+                    bool has_fit) {
+  const std::string prefix = label.empty() ? "" : label + ".";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto put = [&](const std::string& key, auto value) {
+    scores[prefix + key] = result == nullptr ? nan : static_cast<double>(value());
+  };
+  if (truth) {
+    put("markov_rel_error", [&] { return s->markov_rel_error.value_or(nan); });
+    put("hinf_rel_error", [&] { return s->hinf_rel_error.value_or(nan); });
+    put("eig_match_error", [&] { return s->eig_match_error.value_or(nan); });
+    put("max_principal_angle_deg", [&] { return s->max_principal_angle_deg.value_or(nan); });
+    put("order_error",
+        [&] { return std::abs(static_cast<double>(result->order - truth->states())); });
+  }
+  put("spectral_radius", [&] { return s->spectral_radius; });
+  if (has_fit) {
+    put("fit_percent_mean", [&] { return s->fit.fit_percent_mean; });
+    put("fit_percent_min", [&] { return s->fit.fit_percent_min; });
+    put("vaf_percent_mean", [&] { return s->fit.vaf_percent_mean; });
+  }
+  put("order", [&] { return static_cast<double>(result->order); });
+  put("d_max_abs",
+      [&] { return result->model.D.size() == 0 ? 0.0 : result->model.D.cwiseAbs().maxCoeff(); });
 }
 
 }  // namespace
@@ -73,7 +112,35 @@ RunRecord run_variant(const Implementation& implementation,
                       std::span<const Experiment> experiments,
                       const Variant& variant,
                       std::map<std::string, double>& scores) {
-  const IdentifyResult result = implementation.identify(experiments, variant.options);
+  RunRecord record;
+  record.label = variant.label;
+  const auto start = std::chrono::steady_clock::now();
+  Identification identification;
+  try {
+    identification = implementation.identify(experiments, variant.options);
+  } catch (const std::exception& e) {
+    // This run gave no model; the case keeps its other runs (its scores stay absent, so the
+    // thresholds that need them miss; the runner reports the run as the error it was).
+    const auto* run_error = dynamic_cast<const RunError*>(&e);
+    record.end = is_internal_error(e)                           ? RunEnd::kInternalError
+                 : run_error != nullptr && run_error->timed_out ? RunEnd::kTimedOut
+                                                                : RunEnd::kFailed;
+    record.status = to_string(record.end);
+    record.status_source = "suite";
+    record.message = e.what();
+    if (run_error != nullptr) {
+      record.rerun_command = run_error->rerun_command;
+      record.kept_dir = run_error->kept_dir;
+    }
+    record.order = variant.options.order;
+    record.block_rows = variant.options.block_rows;
+    record.wall_seconds = record.identify_seconds = seconds_since(start);
+    record.samples = common_length(experiments);
+    add_run_scores(scores, variant.label, truth, nullptr, nullptr, true);
+    return record;
+  }
+  const double wall = seconds_since(start);
+  const IdentifyResult& result = identification.result;
 
   // Without one x0 per experiment (an implementation may give none) there is no fit to score.
   const bool has_fit = result.x0.size() == experiments.size();
@@ -84,31 +151,16 @@ RunRecord run_variant(const Implementation& implementation,
   const metrics::ModelScores s =
       metrics::score_model(truth, result.model, experiments, x0, result.operating_point);
 
-  const std::string prefix = variant.label.empty() ? "" : variant.label + ".";
-  auto put = [&](const std::string& key, double value) { scores[prefix + key] = value; };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (truth) {
-    put("markov_rel_error", s.markov_rel_error.value_or(nan));
-    put("hinf_rel_error", s.hinf_rel_error.value_or(nan));
-    put("eig_match_error", s.eig_match_error.value_or(nan));
-    put("max_principal_angle_deg", s.max_principal_angle_deg.value_or(nan));
-    put("order_error", std::abs(static_cast<double>(result.order - truth->states())));
-  }
-  put("spectral_radius", s.spectral_radius);
-  if (has_fit) {
-    put("fit_percent_mean", s.fit.fit_percent_mean);
-    put("fit_percent_min", s.fit.fit_percent_min);
-    put("vaf_percent_mean", s.fit.vaf_percent_mean);
-  }
-  put("order", static_cast<double>(result.order));
-  put("d_max_abs", result.model.D.size() == 0 ? 0.0 : result.model.D.cwiseAbs().maxCoeff());
+  add_run_scores(scores, variant.label, truth, &result, &s, has_fit);
 
-  RunRecord record;
-  record.label = variant.label;
   record.order = result.order;
   record.block_rows = result.block_rows;
-  record.status = result.status;
-  record.message = result.message;
+  record.status = identification.status;
+  record.status_source = identification.status_source;
+  record.message = identification.message;
+  record.wall_seconds = identification.wall_seconds.value_or(wall);
+  record.identify_seconds = identification.seconds.value_or(record.wall_seconds);
+  record.seconds_source = identification.seconds ? identification.seconds_source : "wall";
   record.singular_values = result.singular_values;
   record.seconds = result.seconds;
   record.scores = s;

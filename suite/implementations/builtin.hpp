@@ -7,6 +7,10 @@
 
 namespace locoid::suite {
 
+/// An identification as a built-in gives it: the result's own status and message, its stage
+/// timer's total as the identification time (source "implementation").
+Identification builtin_identification(IdentifyResult result);
+
 Implementation reference_implementation();
 
 /// SLICOT with ALG = Q: options.order (0: IB01AD's largest-gap estimate) and options.block_rows

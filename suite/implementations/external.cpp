@@ -6,8 +6,11 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "reference/io/hdf5_files.hpp"
@@ -18,28 +21,45 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh private directory under the system's temp dir, removed with everything in it.
-class TempDir {
+/// A fresh private directory for one identification: under the system's temp dir, removed with
+/// everything in it; or, with --keep-failed, under that directory, where keep() leaves it.
+class RunDir {
  public:
-  explicit TempDir(const std::string& name) {
-    std::string pattern =
-        (fs::temp_directory_path() / ("locoid-suite-" + name + "-XXXXXX")).string();
+  RunDir(const fs::path& parent, const std::string& name) {
+    std::string pattern = (parent / ("locoid-suite-" + name + "-XXXXXX")).string();
     if (::mkdtemp(pattern.data()) == nullptr)
       throw std::runtime_error(pattern +
-                               ": cannot create a temporary directory: " + std::strerror(errno));
+                               ": cannot create a directory for the run: " + std::strerror(errno));
     path_ = pattern;
   }
-  ~TempDir() {
+  ~RunDir() {
+    if (kept_) return;
     std::error_code ignored;
     fs::remove_all(path_, ignored);
   }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
+  RunDir(const RunDir&) = delete;
+  RunDir& operator=(const RunDir&) = delete;
   const fs::path& path() const { return path_; }
+  void keep() { kept_ = true; }
 
  private:
   fs::path path_;
+  bool kept_ = false;
 };
+
+/// A model file's own `status` or `message` (/model attribute, docs/file_formats.md) as text.
+std::optional<std::string> text_attribute(const io::Attributes& attributes, const char* name) {
+  const auto found = attributes.find(name);
+  if (found == attributes.end()) return std::nullopt;
+  return std::visit(
+      [](const auto& value) -> std::string {
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string>)
+          return value;
+        else
+          return std::to_string(value);
+      },
+      found->second);
+}
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -137,17 +157,19 @@ ImplementationSpec parse_implementation_spec(const std::string& text) {
   return spec;
 }
 
-Implementation external_implementation(const ImplementationSpec& spec, double timeout_seconds) {
+Implementation external_implementation(const ImplementationSpec& spec,
+                                       double timeout_seconds,
+                                       const std::filesystem::path& keep_failed) {
   auto log = std::make_shared<std::string>();
   Implementation i;
   i.name = spec.name;
   i.command = spec.command;
-  i.identify = [spec, timeout_seconds, log](std::span<const Experiment> experiments,
-                                            const IdentifyOptions& options) {
+  i.identify = [spec, timeout_seconds, keep_failed, log](std::span<const Experiment> experiments,
+                                                         const IdentifyOptions& options) {
     if (experiments.empty()) throw std::invalid_argument(spec.name + ": no experiments");
     const Eigen::Index s = options.block_rows > 0 ? options.block_rows
                                                   : block_rows_default(experiments, options.order);
-    TempDir dir(spec.name);
+    RunDir dir(keep_failed.empty() ? fs::temp_directory_path() : keep_failed, spec.name);
     const fs::path dataset = dir.path() / "dataset.h5", model = dir.path() / "model.h5";
     io::DatasetFile data;
     data.experiments.assign(experiments.begin(), experiments.end());
@@ -161,31 +183,58 @@ Implementation external_implementation(const ImplementationSpec& spec, double ti
     constexpr std::size_t kKeep = 64 * 1024;  // the tail is what explains a failure
     if (log->size() > kKeep) log->erase(0, log->size() - kKeep);
 
+    // Every way the command can fail ends here: with --keep-failed its directory stays, and the
+    // message says how to rerun it; without, that the files are gone.
+    auto fail = [&](const std::string& what) -> RunError {
+      if (keep_failed.empty())
+        return RunError(what + " (its files are removed; --keep-failed DIR keeps them)",
+                        outcome.timed_out,
+                        "",
+                        "");
+      dir.keep();
+      return RunError(what + " (kept in " + dir.path().string() + ")",
+                      outcome.timed_out,
+                      command,
+                      dir.path().string());
+    };
     const std::string who = spec.name + " (" + command + ")";
     if (!outcome.succeeded()) {
       const std::string line = last_line(output);
-      throw std::runtime_error(who + " " + describe(outcome, timeout_seconds) +
-                               (line.empty() ? "" : ": " + line));
+      throw fail(who + " " + describe(outcome, timeout_seconds) +
+                 (outcome.timed_out ? ", the limit of --impl-timeout" : "") +
+                 (line.empty() ? "" : ": " + line));
     }
     if (!fs::exists(model))
-      throw std::runtime_error(who + " exited with status 0 but wrote no model file at {model}");
+      throw fail(who + " exited with status 0 but wrote no model file at {model}");
     io::ModelFile file;
     try {
       file = io::read_model(model);
     } catch (const std::exception& e) {
-      throw std::runtime_error(spec.name + ": invalid model file: " + e.what());
+      throw fail(spec.name + ": invalid model file: " + e.what());
     }
-    check_model(file, experiments, options.order, spec.name + ": model file");
+    try {
+      check_model(file, experiments, options.order, spec.name + ": model file");
+    } catch (const std::exception& e) {
+      throw fail(e.what());
+    }
 
-    IdentifyResult result;
+    Identification out;
+    IdentifyResult& result = out.result;
     result.model = file.model;
     result.x0 = file.x0;
     result.singular_values = file.singular_values;
     result.operating_point = file.operating_point;
     result.order = file.model.states();
     result.block_rows = s;
-    result.seconds.total = outcome.seconds;  // wall time of the command, start-up included
-    return result;
+    const std::optional<std::string> status = text_attribute(file.attributes, "status");
+    out.status = status.value_or("success");
+    out.status_source = status ? "model_file" : "none";
+    out.message = text_attribute(file.attributes, "message").value_or("");
+    out.seconds = file.seconds;  // the format requires it: the implementation's own time
+    out.seconds_source = "model_file";
+    out.wall_seconds = outcome.seconds;  // the whole command, interpreter start-up included
+    result.seconds.total = file.seconds;
+    return out;
   };
   i.take_stderr = [log] {
     std::string text;

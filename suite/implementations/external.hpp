@@ -5,6 +5,7 @@
 /// /truth), runs the command under a time limit, and reads and validates the model file it wrote.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "suite/case.hpp"
@@ -29,10 +30,17 @@ struct ImplementationSpec {
 };
 ImplementationSpec parse_implementation_spec(const std::string& text);
 
-/// The external implementation. `identify` throws std::runtime_error, naming the implementation
-/// and the command, when the command fails (non-zero exit, signal, timeout) or its model file is
-/// missing, unreadable or does not fit the data (shapes, order, x0 count). take_stderr returns
-/// the commands' stdout and stderr since the last call.
-Implementation external_implementation(const ImplementationSpec& spec, double timeout_seconds);
+/// The external implementation. `identify` throws a RunError (case.hpp), naming the
+/// implementation and the command, when the command fails (non-zero exit, signal, timeout: then
+/// also the limit) or its model file is missing, unreadable or does not fit the data (shapes,
+/// order, x0 count). A model it accepts keeps the file's own /model attributes `status` and
+/// `message` and its `seconds`, beside the command's wall time (Identification). Each run gets
+/// its own directory (dataset.h5, model.h5, log): under the system's temp dir, removed after
+/// the run; or, when `keep_failed` is not empty, under that (existing) directory, where the
+/// directory of a failed run stays and the RunError carries it and the command that reruns it.
+/// take_stderr returns the commands' stdout and stderr since the last call.
+Implementation external_implementation(const ImplementationSpec& spec,
+                                       double timeout_seconds,
+                                       const std::filesystem::path& keep_failed = {});
 
 }  // namespace locoid::suite

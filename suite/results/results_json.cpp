@@ -46,14 +46,25 @@ nlohmann::json stability_json(const StabilityReport& r) {
 }
 
 nlohmann::json run_json(const RunRecord& run) {
-  nlohmann::json out = {{"label", run.label},
-                        {"order", run.order},
-                        {"block_rows", run.block_rows},
-                        {"status", to_string(run.status)},
-                        {"message", run.message},
-                        {"singular_values", vector_json(run.singular_values)},
-                        {"stage_seconds", stage_json(run.seconds)},
-                        {"scores", scores_json(run.scores, run.has_fit)}};
+  const bool completed = run.end == RunEnd::kCompleted;
+  nlohmann::json out = {
+      {"label", run.label},
+      {"order", run.order},
+      {"block_rows", run.block_rows},
+      {"status", run.status},
+      {"status_source", run.status_source},
+      {"message", run.message},
+      {"end", to_string(run.end)},
+      {"seconds", run.identify_seconds},
+      {"seconds_source", run.seconds_source},
+      {"wall_seconds", run.wall_seconds},
+      {"singular_values", vector_json(run.singular_values)},
+      {"stage_seconds", stage_json(run.seconds)},
+      {"scores", completed ? scores_json(run.scores, run.has_fit) : nlohmann::json(nullptr)}};
+  if (!run.kept_dir.empty()) {
+    out["kept_dir"] = run.kept_dir;
+    out["rerun_command"] = run.rerun_command;
+  }
   if (run.samples) out["samples"] = *run.samples;
   if (run.snr_db) out["snr_db"] = number_or_null(*run.snr_db);  // null: noise-free
   if (run.poles_true.size() > 0) out["poles_true"] = poles_json(run.poles_true);
@@ -70,8 +81,11 @@ nlohmann::json implementation_json(const ImplementationResult& r) {
   for (const RunRecord& run : r.outcome.runs) runs.push_back(run_json(run));
   nlohmann::json out = {{"implementation", r.implementation},
                         {"passed", r.passed},
+                        {"judged", r.judged},
+                        {"end", to_string(r.end)},
                         {"message", r.message},
                         {"failures", r.failures},
+                        {"errors", r.errors},
                         {"seconds", r.seconds},
                         {"scores", scores},
                         {"runs", runs},
@@ -99,6 +113,7 @@ nlohmann::json case_json(const CaseResult& result) {
           {"reference_only", c.reference_only},
           {"applies_to", result.applies_to},
           {"passed", result.passed},
+          {"all_passed", result.all_passed},
           {"implementations", implementations}};
 }
 
@@ -123,31 +138,44 @@ nlohmann::json machine_json() {
 nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteRunInfo& info) {
   nlohmann::json cases = nlohmann::json::array();
   std::size_t passed = 0;
+  // Per comparison implementation, the cases it failed: reported, not judged.
+  nlohmann::json comparison_failures = nlohmann::json::object();
   for (const CaseResult& r : results) {
     cases.push_back(case_json(r));
     passed += r.passed ? 1 : 0;
+    for (const ImplementationResult& i : r.implementations)
+      if (!i.judged && !i.passed)
+        comparison_failures[i.implementation].push_back(r.suite_case->name);
   }
   nlohmann::json implementations = nlohmann::json::array();
   for (const Implementation& i : info.implementations)
     implementations.push_back(
         {{"name", i.name},
          {"command", i.command.empty() ? nlohmann::json(nullptr) : nlohmann::json(i.command)}});
-  return {{"schema", "locoid-suite-results"},
-          {"schema_version", kResultsSchemaVersion},
-          {"generated_by", "locoid suite"},
-          {"machine", machine_json()},
-          {"run",
-           {{"quick", info.quick},
-            {"cases_pattern", info.cases_pattern},
-            {"seconds", info.seconds},
-            {"implementations", implementations},
-            {"data_dir",
-             info.data_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.data_dir)},
-            {"impl_timeout_seconds", info.impl_timeout_seconds}}},
-          {"baseline", info.baseline},
-          {"summary",
-           {{"cases", results.size()}, {"passed", passed}, {"failed", results.size() - passed}}},
-          {"cases", cases}};
+  return {
+      {"schema", "locoid-suite-results"},
+      {"schema_version", kResultsSchemaVersion},
+      {"generated_by", "locoid suite"},
+      {"machine", machine_json()},
+      {"run",
+       {{"quick", info.quick},
+        {"cases_pattern", info.cases_pattern},
+        {"seconds", info.seconds},
+        {"implementations", implementations},
+        {"data_dir",
+         info.data_dir.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.data_dir)},
+        {"impl_timeout_seconds", info.impl_timeout_seconds},
+        {"judged", info.judged},
+        {"keep_failed",
+         info.keep_failed.empty() ? nlohmann::json(nullptr) : nlohmann::json(info.keep_failed)}}},
+      {"baseline", info.baseline},
+      {"summary",
+       {{"cases", results.size()},
+        {"passed", passed},
+        {"failed", results.size() - passed},
+        {"judged", info.judged},
+        {"comparison_failures", comparison_failures}}},
+      {"cases", cases}};
 }
 
 }  // namespace locoid::suite

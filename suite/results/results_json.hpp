@@ -11,16 +11,18 @@
 
 namespace locoid::suite {
 
-inline constexpr int kResultsSchemaVersion = 2;
+inline constexpr int kResultsSchemaVersion = 3;
 
 struct SuiteRunInfo {
   bool quick = false;
-  std::string cases_pattern;
+  std::string cases_pattern = {};
   double seconds = 0;
-  std::vector<Implementation> implementations;  ///< name and command of each
-  std::string data_dir;                         ///< empty: no real-data cases
+  std::vector<Implementation> implementations = {};  ///< name and command of each
+  std::string data_dir = {};                         ///< empty: no real-data cases
   double impl_timeout_seconds = 0;
-  nlohmann::json baseline;  ///< the baseline comparison (baseline.hpp), or null
+  std::vector<std::string> judged = {};  ///< the implementations whose verdicts set the exit status
+  std::string keep_failed = {};          ///< the --keep-failed directory; empty: none
+  nlohmann::json baseline = {};          ///< the baseline comparison (baseline.hpp), or null
 };
 
 /// hostname, nproc, OPENBLAS_NUM_THREADS (null when unset), the current UTC date, the compiler.

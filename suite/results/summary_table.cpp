@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace locoid::suite {
@@ -33,9 +34,18 @@ std::string judged_scores(const SuiteCase& c, const ImplementationResult& r) {
   return text;
 }
 
+std::string result_text(const ImplementationResult& r) {
+  if (r.passed) return "pass";
+  const bool error = r.end != RunEnd::kCompleted;
+  if (r.judged) return error ? "ERROR" : "FAIL";
+  return error ? "error" : "miss";
+}
+
 }  // namespace
 
-std::string summary_table(const std::vector<CaseResult>& results, double seconds) {
+std::string summary_table(const std::vector<CaseResult>& results,
+                          double seconds,
+                          const std::vector<std::string>& judged) {
   std::size_t width = 4;
   for (const CaseResult& r : results) width = std::max(width, r.suite_case->name.size());
   std::ostringstream out;
@@ -60,15 +70,36 @@ std::string summary_table(const std::vector<CaseResult>& results, double seconds
                     static_cast<int>(width),
                     c.suite_case->name.c_str(),
                     r.implementation.c_str(),
-                    r.passed ? "pass" : "FAIL",
+                    result_text(r).c_str(),
                     r.seconds);
       out << line << judged_scores(*c.suite_case, r) << '\n';
       if (!r.passed) out << std::string(width + 2, ' ') << "-> " << r.message << '\n';
     }
   }
-  std::snprintf(
-      line, sizeof line, "%zu of %zu cases passed in %.2f s\n", passed, results.size(), seconds);
+  std::string judged_text, comparisons;
+  for (const std::string& name : judged) judged_text += (judged_text.empty() ? "" : ", ") + name;
+  std::map<std::string, std::size_t> comparison_failed;  // in the order of first appearance
+  std::vector<std::string> comparison_names;
+  for (const CaseResult& c : results)
+    for (const ImplementationResult& r : c.implementations)
+      if (!r.judged) {
+        if (!comparison_failed.count(r.implementation))
+          comparison_names.push_back(r.implementation);
+        comparison_failed[r.implementation] += r.passed ? 0 : 1;
+      }
+  for (const std::string& name : comparison_names)
+    comparisons += (comparisons.empty() ? "" : ", ") + name + " failed " +
+                   std::to_string(comparison_failed[name]);
+  std::snprintf(line,
+                sizeof line,
+                "%zu of %zu cases passed for %s (judged) in %.2f s",
+                passed,
+                results.size(),
+                judged_text.c_str(),
+                seconds);
   out << line;
+  if (!comparisons.empty()) out << "; comparisons (not judged): " << comparisons;
+  out << '\n';
   return out.str();
 }
 

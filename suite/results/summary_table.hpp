@@ -9,8 +9,13 @@
 
 namespace locoid::suite {
 
-/// One row per case and implementation: name, implementation, pass/FAIL, seconds, and each
-/// judged score with its bound; failures are explained on the row below. Ends with a total line.
-std::string summary_table(const std::vector<CaseResult>& results, double seconds);
+/// One row per case and implementation: name, implementation, result, seconds, and each
+/// judged score with its bound; failures are explained on the row below. The result of a judged
+/// implementation is pass, FAIL (a missed threshold) or ERROR (a run or the case gave no model);
+/// of a comparison pass, miss or error. Ends with a total line that names the judged
+/// implementations and the comparisons' failed cases.
+std::string summary_table(const std::vector<CaseResult>& results,
+                          double seconds,
+                          const std::vector<std::string>& judged);
 
 }  // namespace locoid::suite

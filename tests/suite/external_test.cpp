@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "reference/io/hdf5_files.hpp"
 #include "suite/implementations/subprocess.hpp"
 
 namespace locoid::suite {
@@ -50,6 +55,97 @@ TEST(RunShellCommand, ReportsExitStatusSignalsAndTimeouts) {
   EXPECT_NE(
       describe(run_shell_command("no-such-program-xyz", 10, "/dev/null"), 10).find("not found"),
       std::string::npos);
+}
+
+namespace fs = std::filesystem;
+
+/// A fresh directory under the system's temp dir for one test.
+fs::path fresh_dir(const std::string& name) {
+  std::string pattern = (fs::temp_directory_path() / ("locoid-external-test-" + name + "-XXXXXX"));
+  if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
+  return pattern;
+}
+
+std::vector<Experiment> one_experiment() {
+  Experiment e;
+  e.u = Eigen::MatrixXd::Random(1, 40);
+  e.y = Eigen::MatrixXd::Random(1, 40);
+  return {e};
+}
+
+IdentifyOptions block_rows(Eigen::Index s) {
+  IdentifyOptions o;
+  o.block_rows = s;
+  return o;
+}
+
+// A model file's own status, message and seconds are what the suite keeps; the command's wall
+// time is recorded beside them.
+TEST(ExternalImplementation, KeepsTheModelFilesStatusMessageAndSeconds) {
+  const fs::path dir = fresh_dir("status");
+  io::ModelFile file;
+  file.model.A = Eigen::MatrixXd::Constant(1, 1, 0.5);
+  file.model.B = Eigen::MatrixXd::Ones(1, 1);
+  file.model.C = Eigen::MatrixXd::Ones(1, 1);
+  file.model.D = Eigen::MatrixXd::Zero(1, 1);
+  file.implementation = "peer";
+  file.seconds = 0.25;
+  file.attributes = {{"status", std::string("ill-conditioned")},
+                     {"message", std::string("peer: cond 3e13")}};
+  io::write_model(dir / "given.h5", file);
+  const Implementation peer = external_implementation(
+      {"peer", "cp " + shell_quote((dir / "given.h5").string()) + " {model} # {dataset}"}, 60);
+  const Identification out = peer.identify(one_experiment(), block_rows(2));
+  EXPECT_EQ(out.status, "ill-conditioned");
+  EXPECT_EQ(out.status_source, "model_file");
+  EXPECT_EQ(out.message, "peer: cond 3e13");
+  EXPECT_EQ(out.seconds, 0.25);
+  EXPECT_EQ(out.seconds_source, "model_file");
+  ASSERT_TRUE(out.wall_seconds.has_value());
+  EXPECT_GE(*out.wall_seconds, 0);
+
+  // Without a status attribute the command's success is all there is: "success", source "none".
+  file.attributes.clear();
+  io::write_model(dir / "given.h5", file);
+  const Identification plain = peer.identify(one_experiment(), block_rows(2));
+  EXPECT_EQ(plain.status, "success");
+  EXPECT_EQ(plain.status_source, "none");
+  fs::remove_all(dir);
+}
+
+// --keep-failed: a failed run's directory stays with its dataset and log, and the error carries
+// the command that reruns it; without it, the message says that the files are gone.
+TEST(ExternalImplementation, KeepsAFailedRunsFilesAndTheCommandThatRerunsIt) {
+  const fs::path keep = fresh_dir("keep");
+  const Implementation failing = external_implementation(
+      {"failing", "echo giving up >&2; exit 4 # {dataset} {model}"}, 60, keep);
+  try {
+    failing.identify(one_experiment(), block_rows(2));
+    FAIL() << "expected a RunError";
+  } catch (const RunError& e) {
+    EXPECT_FALSE(e.timed_out);
+    ASSERT_FALSE(e.kept_dir.empty());
+    EXPECT_EQ(fs::path(e.kept_dir).parent_path(), keep);
+    EXPECT_TRUE(fs::exists(fs::path(e.kept_dir) / "dataset.h5"));
+    EXPECT_TRUE(fs::exists(fs::path(e.kept_dir) / "log"));
+    EXPECT_NE(e.rerun_command.find(shell_quote((fs::path(e.kept_dir) / "dataset.h5").string())),
+              std::string::npos)
+        << e.rerun_command;
+    EXPECT_EQ(run_shell_command(e.rerun_command, 60, "/dev/null").exit_code, 4);  // reruns it
+    EXPECT_NE(std::string(e.what()).find("exited with status 4: giving up"), std::string::npos)
+        << e.what();
+  }
+  const Implementation forgetting =
+      external_implementation({"forgetting", "exit 4 # {dataset} {model}"}, 60);
+  try {
+    forgetting.identify(one_experiment(), block_rows(2));
+    FAIL() << "expected a RunError";
+  } catch (const RunError& e) {
+    EXPECT_TRUE(e.kept_dir.empty());
+    EXPECT_TRUE(e.rerun_command.empty());
+    EXPECT_NE(std::string(e.what()).find("--keep-failed DIR keeps them"), std::string::npos);
+  }
+  fs::remove_all(keep);
 }
 
 }  // namespace

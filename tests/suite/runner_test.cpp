@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "suite/cases/battery.hpp"
 #include "suite/implementations/builtin.hpp"
@@ -78,7 +79,7 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
   };
   Implementation broken;
   broken.name = "broken";
-  broken.identify = [](std::span<const Experiment>, const IdentifyOptions&) -> IdentifyResult {
+  broken.identify = [](std::span<const Experiment>, const IdentifyOptions&) -> Identification {
     throw std::invalid_argument("no data");
   };
   const SuiteCase* selected[] = {&c};
@@ -96,7 +97,7 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
   EXPECT_NE(results[0].implementations[0].message.find("the run failed: no data"),
             std::string::npos);
 
-  const nlohmann::json j = results_json(results, {false, "", 0.0, {}, "", 60, nullptr});
+  const nlohmann::json j = results_json(results, {.impl_timeout_seconds = 60});
   EXPECT_EQ(j["schema_version"], kResultsSchemaVersion);
   EXPECT_EQ(j["summary"]["failed"], 1);
   EXPECT_EQ(j["cases"][0]["implementations"][0]["implementation"], "broken");
@@ -151,7 +152,7 @@ TEST(RunSuite, SkipsReferenceOnlyCasesAndScoresAgreementWithTheReference) {
   off.identify = [](std::span<const Experiment> experiments, const IdentifyOptions& options) {
     IdentifyResult r = identify(experiments, options);
     r.model.D.array() += 1e-3;
-    return r;
+    return builtin_identification(r);
   };
   const Implementation implementations[] = {reference_implementation(), off};
   const SuiteCase* selected[] = {exact[0], eq11[0]};
@@ -165,13 +166,106 @@ TEST(RunSuite, SkipsReferenceOnlyCasesAndScoresAgreementWithTheReference) {
   EXPECT_EQ(results[1].applies_to, std::vector<std::string>{"reference"});
   ASSERT_EQ(results[1].implementations.size(), 1u);
 
-  const nlohmann::json j = results_json(results, {false, "", 0.0, {}, "", 60, nullptr});
+  const nlohmann::json j = results_json(results, {.impl_timeout_seconds = 60});
   EXPECT_EQ(j["cases"][1]["applies_to"], nlohmann::json::array({"reference"}));
   const nlohmann::json& run = j["cases"][0]["implementations"][0]["runs"][0];
   EXPECT_EQ(run["poles_true"].size(), 4u);
   EXPECT_EQ(run["poles_estimated"].size(), 4u);
   EXPECT_EQ(run["poles_true"][0].size(), 2u);  // [re, im]
-  EXPECT_EQ(run["status"], "success");         // RunRecord::status, an IdentifyStatus, by to_string
+  EXPECT_EQ(run["status"], "success");         // the reference's to_string(IdentifyStatus)
+  EXPECT_EQ(run["status_source"], "implementation");
+  EXPECT_EQ(run["seconds_source"], "implementation");
+  EXPECT_EQ(run["end"], "completed");
+}
+
+/// The reference, except that the concatenated run of multi-dataset/vs-concatenation (its only
+/// one-experiment dataset) ends as `end` says, and every model says `status`.
+Implementation reference_except_concatenated(const std::string& name, bool timed_out) {
+  Implementation i = reference_implementation();
+  i.name = name;
+  i.identify = [timed_out](std::span<const Experiment> experiments, const IdentifyOptions& o) {
+    if (experiments.size() == 1)
+      throw RunError(timed_out ? "cmd timed out after 2 s (killed)" : "cmd exited with status 4",
+                     timed_out,
+                     "",
+                     "");
+    Identification out = builtin_identification(identify(experiments, o));
+    out.status = "ill-conditioned";
+    out.status_source = "model_file";
+    out.message = "peer: cond 3.2e13";
+    out.seconds = 0.125;
+    out.seconds_source = "model_file";
+    out.wall_seconds = 1.5;
+    return out;
+  };
+  return i;
+}
+
+// A run that times out fails that run only: the case's finished runs stay, scored, and the
+// error names the case, the run and what the implementation said (the limit).
+TEST(RunSuite, ATimedOutRunFailsThatRunOnlyAndKeepsTheFinishedOnes) {
+  const std::vector<SuiteCase> cases = builtin_battery().cases;
+  const std::vector<const SuiteCase*> selected =
+      select_cases(cases, false, "multi-dataset/vs-concatenation");
+  const Implementation implementations[] = {reference_except_concatenated("slow", true)};
+  const std::vector<CaseResult> results = run_suite(selected, implementations, {});
+  const ImplementationResult& r = results.at(0).implementations.at(0);
+  EXPECT_EQ(r.end, RunEnd::kTimedOut);
+  EXPECT_FALSE(r.passed);
+  ASSERT_EQ(r.outcome.runs.size(), 2u);
+  EXPECT_EQ(r.outcome.runs[0].end, RunEnd::kCompleted);
+  EXPECT_LT(r.outcome.scores.at("multi.markov_rel_error"), 1e-9);  // the finished run, scored
+  EXPECT_EQ(r.outcome.runs[1].end, RunEnd::kTimedOut);
+  EXPECT_EQ(r.outcome.runs[1].status, "timed_out");
+  EXPECT_TRUE(std::isnan(r.outcome.scores.at("concatenated.markov_rel_error")));
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0],
+            "run 'concatenated' of multi-dataset/vs-concatenation timed out: cmd timed out after "
+            "2 s (killed)");
+  // The run's own status and message are kept; the identification time is the model file's,
+  // the wall time beside it.
+  const nlohmann::json j = results_json(results, {.impl_timeout_seconds = 2});
+  const nlohmann::json& impl = j["cases"][0]["implementations"][0];
+  EXPECT_EQ(impl["end"], "timed_out");
+  EXPECT_EQ(impl["errors"].size(), 1u);
+  const nlohmann::json& multi = impl["runs"][0];
+  EXPECT_EQ(multi["status"], "ill-conditioned");
+  EXPECT_EQ(multi["status_source"], "model_file");
+  EXPECT_EQ(multi["message"], "peer: cond 3.2e13");
+  EXPECT_EQ(multi["seconds"], 0.125);
+  EXPECT_EQ(multi["seconds_source"], "model_file");
+  EXPECT_EQ(multi["wall_seconds"], 1.5);
+  EXPECT_EQ(impl["runs"][1]["end"], "timed_out");
+  EXPECT_TRUE(impl["runs"][1]["scores"].is_null());
+}
+
+// Only the judged implementations decide a case's verdict; a comparison's failure is reported
+// (its own passed, the case's all_passed, summary.comparison_failures) but does not fail it.
+TEST(RunSuite, AComparisonsFailureDoesNotFailTheCase) {
+  const std::vector<SuiteCase> cases = builtin_battery().cases;
+  const std::vector<const SuiteCase*> selected =
+      select_cases(cases, false, "multi-dataset/vs-concatenation");
+  const Implementation implementations[] = {reference_implementation(),
+                                            reference_except_concatenated("weak", false)};
+  const std::vector<std::string> judged = {"reference"};
+  const std::vector<CaseResult> results = run_suite(selected, implementations, {}, judged);
+  const CaseResult& c = results.at(0);
+  EXPECT_TRUE(c.passed);
+  EXPECT_FALSE(c.all_passed);
+  EXPECT_TRUE(c.implementations.at(0).judged);
+  EXPECT_FALSE(c.implementations.at(1).judged);
+  EXPECT_EQ(c.implementations.at(1).end, RunEnd::kFailed);
+  EXPECT_FALSE(c.implementations.at(1).passed);
+  const nlohmann::json j = results_json(results, {.judged = judged});
+  EXPECT_EQ(j["summary"]["failed"], 0);
+  EXPECT_EQ(j["summary"]["judged"], nlohmann::json::array({"reference"}));
+  EXPECT_EQ(j["summary"]["comparison_failures"]["weak"],
+            nlohmann::json::array({"multi-dataset/vs-concatenation"}));
+  EXPECT_EQ(j["cases"][0]["all_passed"], false);
+
+  // Judged, the same weak implementation fails the case.
+  const std::vector<std::string> weak = {"weak"};
+  EXPECT_FALSE(run_suite(selected, implementations, {}, weak).at(0).passed);
 }
 
 TEST(TrimLog, KeepsBothEndsAndSaysHowMuchWasCut) {
