@@ -5,7 +5,8 @@ add_executable(cli_tests option_values_test.cpp)
 target_link_libraries(cli_tests PRIVATE locoid_cli_common GTest::gtest_main locoid_warnings)
 gtest_discover_tests(cli_tests)
 
-foreach(script acceptance malformed_inputs h5py_roundtrip external_impl locomotion_cli suite_baseline)
+foreach(script acceptance malformed_inputs h5py_roundtrip external_impl locomotion_cli suite_baseline
+               suite_judge)
   add_test(NAME cli.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1)

@@ -51,10 +51,11 @@ for mode in exit crash hang nomodel garbage wrongshape; do
   args+=(--impl "$mode=$PY $IMPLS/broken_impl.py $mode {dataset} {model} {order} {block_rows}")
 done
 rc=0
-"$LOCOID" suite --no-data --cases 'exactness/n1-*' --impl-timeout 2 "${args[@]}" -o bad \
+# The limit is far above a Python start-up on a loaded machine, far below the hang's hour.
+"$LOCOID" suite --no-data --cases 'exactness/n1-*' --impl-timeout 20 "${args[@]}" -o bad \
   >bad.txt 2>bad.err || rc=$?
 [[ $rc -eq 1 ]] || fail "suite with broken implementations exited $rc, expected 1"
-grep -q '^locoid: error: 1 of 1 cases missed a threshold' bad.err ||
+grep -q '^locoid: error: 1 of 1 cases failed for exit, crash, hang, nomodel, garbage, wrongshape (judged' bad.err ||
   fail "unexpected stderr: $(cat bad.err)"
 "$PY" - bad/results.json <<'PY'
 import json, sys
@@ -64,7 +65,7 @@ assert impls["reference"]["passed"] and impls["slicot"]["passed"]
 expected = {
     "exit": "exited with status 3: broken_impl: giving up on purpose",
     "crash": "killed by signal 11",
-    "hang": "timed out after 2 s",
+    "hang": "timed out after 20 s",
     "nomodel": "wrote no model file",
     "garbage": "invalid model file",
     "wrongshape": "C is 2 x 1, expected 1 x 1",
