@@ -48,6 +48,18 @@ def verdict(passed):
     return '<span class="pass">PASS</span>' if passed else '<span class="fail">FAIL</span>'
 
 
+def impl_verdict(impl):
+    """PASS, FAIL (a missed threshold) or ERROR (a run or the case gave no model: impl["end"]),
+    marked as a comparison when the implementation was not judged (--judge)."""
+    if impl["passed"]:
+        text = '<span class="pass">PASS</span>'
+    elif impl["end"] != "completed":
+        text = f'<span class="fail">ERROR</span> <small>{escape(impl["end"])}</small>'
+    else:
+        text = '<span class="fail">FAIL</span> <small>missed</small>'
+    return text if impl["judged"] else f"{text} <small>(comparison)</small>"
+
+
 def case_anchor(index):
     return f"case-{index}"
 
@@ -128,7 +140,7 @@ def overview(results, implementation_names):
     for i, case in enumerate(results["cases"]):
         by_name = {impl["implementation"]: impl for impl in case["implementations"]}
         cells = "".join(
-            f"<td>{verdict(by_name[n]['passed']) if n in by_name else '&ndash;'}</td>"
+            f"<td>{impl_verdict(by_name[n]) if n in by_name else '&ndash;'}</td>"
             for n in implementation_names
         )
         rows.append(
@@ -151,7 +163,7 @@ def _implementation_rows(case, impl):
     reported = "".join(f"<td>{number(scores.get(name))}</td>" for name in case["reported"])
     seconds = number(impl["seconds"]) if "seconds" in impl else "&ndash;"
     row = (
-        f"<tr><td>{escape(impl['implementation'])}</td><td>{verdict(impl['passed'])}</td>"
+        f"<tr><td>{escape(impl['implementation'])}</td><td>{impl_verdict(impl)}</td>"
         f"<td>{seconds}</td>{''.join(judged)}{reported}</tr>"
     )
     details = []
@@ -170,14 +182,18 @@ def _implementation_rows(case, impl):
     return row
 
 
-RUN_COLUMNS = ("label", "samples", "snr_db", "order", "block_rows", "status")
+RUN_COLUMNS = ("label", "samples", "snr_db", "order", "block_rows", "end", "status",
+               "status_source", "seconds_source", "wall_seconds")
 
 
 def _runs_table(impl):
     rows = []
     for run in impl["runs"]:
         scores = run.get("scores") or {}
-        total = run.get("stage_seconds", {}).get("total")
+        # The identification time (version 3: `seconds`, its source beside it), else the stages'.
+        total = run.get("seconds", run.get("stage_seconds", {}).get("total"))
+        rerun = run.get("rerun_command")
+        message = run.get("message", "") + (f" (rerun: {rerun})" if rerun else "")
         cells = "".join(
             f"<td>{escape(str(run[c])) if isinstance(run.get(c), str) else number(run.get(c))}</td>"
             if c in run else "<td>&ndash;</td>"
@@ -186,7 +202,7 @@ def _runs_table(impl):
         rows.append(
             f"<tr>{cells}<td>{number(total)}</td><td>{number(scores.get('markov_rel_error'))}</td>"
             f"<td>{number(scores.get('fit_percent_mean'))}</td>"
-            f"<td>{escape(run.get('message', ''))}</td></tr>"
+            f"<td>{escape(message)}</td></tr>"
         )
     head = "".join(f"<th>{c}</th>" for c in RUN_COLUMNS)
     return (

@@ -83,6 +83,17 @@ def first_runs(case, wanted):
     return picked
 
 
+def mark_errored(ax, case, colors):
+    """A legend entry "NAME: failed (END)" for each implementation whose case ended in an error
+    (results.json `end`), so that a panel shows it as failed instead of leaving it out. Returns
+    whether there was one (the panel then needs its legend)."""
+    errored = [impl for impl in case["implementations"] if impl["end"] != "completed"]
+    for impl in errored:
+        ax.plot([], [], "x", color=colors(impl["implementation"]),
+                label=f"{impl['implementation']}: failed ({impl['end']})")
+    return bool(errored)
+
+
 def bounded(items, what):
     """The first MAX_PANELS items and a note when some were left out."""
     if len(items) <= MAX_PANELS:

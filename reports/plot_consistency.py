@@ -11,6 +11,7 @@ from plot_common import (
     absent,
     bounded,
     log_scale,
+    mark_errored,
     panel_grid,
     save_figure,
     short_case_name,
@@ -65,6 +66,7 @@ def render(results, out_dir, colors):
         ns, start = anchor
         reference = [start * math.sqrt(ns[0] / n) for n in ns]
         ax.plot(ns, reference, "--", color="0.5", lw=1, label="slope -1/2")
+        mark_errored(ax, case, colors)
         log_scale(ax, x=True)
         ax.set_title(short_case_name(case["name"], 48))
         ax.set_xlabel("N (samples per experiment)")

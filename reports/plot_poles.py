@@ -8,6 +8,7 @@ from plot_common import (
     absent,
     bounded,
     first_runs,
+    mark_errored,
     panel_grid,
     save_figure,
     short_case_name,
@@ -43,6 +44,8 @@ def render(results, out_dir, colors):
             estimated = np.array(run["poles_estimated"])
             ax.plot(estimated[:, 0], estimated[:, 1], "x", color=colors(name), ms=5, label=name)
             extent = max(extent, 1.05 * float(np.max(np.hypot(estimated[:, 0], estimated[:, 1]))))
+        if mark_errored(ax, case, colors) and ax is not axes[0]:
+            ax.legend(loc="lower left")
         ax.set_xlim(-extent, extent)
         ax.set_ylim(-extent, extent)
         ax.set_aspect("equal")

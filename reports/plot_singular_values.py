@@ -9,6 +9,7 @@ from plot_common import (
     bounded,
     first_runs,
     log_scale,
+    mark_errored,
     panel_grid,
     save_figure,
     short_case_name,
@@ -53,6 +54,7 @@ def render(results, out_dir, colors):
         published = _published(case)
         if published:
             ax.plot(range(1, len(published) + 1), published, "k:", lw=1.2, label="published")
+        errored = mark_errored(ax, case, colors)
         log_scale(ax)
         orders = ", ".join(f"{name} n={run.get('order', '?')}" for name, run in picked)
         label = picked[0][1]["label"]
@@ -60,7 +62,7 @@ def render(results, out_dir, colors):
         ax.set_title(f"{short_case_name(case['name'])}{label}\n{orders}")
         ax.set_xlabel("i")
         ax.set_ylabel("sigma_i")
-        if len(picked) > 1 or published:
+        if len(picked) > 1 or published or errored:
             ax.legend(loc="upper right")
     image = save_figure(fig, out_dir, "plot-singular-values.png")
     return PlotSection(ANCHOR, TITLE, SHOWS, image, note)

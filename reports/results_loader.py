@@ -15,7 +15,10 @@ import math
 SCHEMA_NAME = "locoid-suite-results"
 # Version 1 is the first suite; version 2 added samples/snr_db/poles/stability per run and
 # plots/stderr per implementation, all optional, so both are read by the same code.
-SUPPORTED_VERSIONS = (1, 2)
+# Version 3 added, all optional: per run end, status_source, seconds, seconds_source,
+# wall_seconds, kept_dir, rerun_command; per implementation judged, end, errors.
+SUPPORTED_VERSIONS = (1, 2, 3)
+RUN_ENDS = ("completed", "failed", "timed_out", "internal_error")
 
 
 class ResultsError(Exception):
@@ -141,9 +144,14 @@ def _check_run(c, run, path):
     for key in ("order", "block_rows"):
         if key in run:
             c.integer(run[key], f"{path}.{key}", minimum=0)
-    for key in ("status", "message"):
+    for key in ("status", "message", "status_source", "seconds_source", "kept_dir",
+                "rerun_command"):
         if key in run:
             c.string(run[key], f"{path}.{key}")
+    for key in ("seconds", "wall_seconds"):
+        if key in run:
+            c.number(run[key], f"{path}.{key}")
+    _check_end(c, run, path)
     if "singular_values" in run:
         run["singular_values"] = c.numbers(run["singular_values"], f"{path}.singular_values", True)
     if "stage_seconds" in run:
@@ -234,10 +242,22 @@ def _check_locomotion(c, value, path):
         _check_stick_figure(c, value["stick_figure"], f"{path}.stick_figure")
 
 
+def _check_end(c, obj, path):
+    """`end` (version 3): how a run or an implementation's case ended; "completed" when absent."""
+    end = c.string(obj.setdefault("end", "completed"), f"{path}.end")
+    if end not in RUN_ENDS:
+        c.fail(f"{path}.end", " or ".join(f'"{e}"' for e in RUN_ENDS), end,
+               "how the run ended (docs/results_schema.md)")
+
+
 def _check_implementation(c, impl, path):
     c.object(impl, path)
     c.string(c.require(impl, "implementation", path), f"{path}.implementation")
     c.boolean(c.require(impl, "passed", path), f"{path}.passed")
+    c.boolean(impl.setdefault("judged", True), f"{path}.judged")
+    _check_end(c, impl, path)
+    for i, line in enumerate(c.array(impl.setdefault("errors", []), f"{path}.errors")):
+        c.string(line, f"{path}.errors[{i}]")
     for key in ("message", "stderr"):
         if key in impl:
             c.string(impl[key], f"{path}.{key}")
