@@ -109,13 +109,13 @@ class LoaderErrors(unittest.TestCase):
         results = fixture()
         results["schema_version"] = 99
         message = self.error_of(results)
-        self.assertIn("schema_version: expected 1 or 2, found 99", message)
+        self.assertIn("schema_version: expected 1 or 2 or 3, found 99", message)
         self.assertIn("same checkout", message)
 
     def test_version_as_string(self):
         results = fixture()
         results["schema_version"] = "2"
-        self.assertIn('schema_version: expected 1 or 2, found "2"', self.error_of(results))
+        self.assertIn('schema_version: expected 1 or 2 or 3, found "2"', self.error_of(results))
 
     def test_missing_required_field(self):
         results = fixture()
@@ -209,6 +209,42 @@ class LoaderErrors(unittest.TestCase):
                         run.pop(key, None)
         results["schema_version"] = 1
         validate(copy.deepcopy(results), "r.json")
+
+
+class Version3Fields(unittest.TestCase):
+    """The fields schema 3 added: how a run and an implementation ended, and who was judged."""
+
+    def test_an_error_is_told_from_a_miss_and_a_comparison_is_marked(self):
+        import html_tables  # noqa: E402  (reports/ is on the path)
+
+        results = fixture()
+        results["schema_version"] = 3
+        impl = results["cases"][0]["implementations"][0]
+        impl.update(passed=False, end="timed_out", judged=False,
+                    errors=["run 'default' of x timed out: cmd timed out after 20 s"])
+        impl["runs"][0].update(end="timed_out", status="timed_out", status_source="suite",
+                               scores=None, seconds=20.5, seconds_source="wall",
+                               wall_seconds=20.5, kept_dir="/k", rerun_command="cmd /k/d.h5")
+        results["cases"][0]["passed"] = True  # the comparison does not fail the case
+        results["summary"]["passed"] = sum(1 for c in results["cases"] if c["passed"])
+        results["summary"]["failed"] = len(results["cases"]) - results["summary"]["passed"]
+        checked = validate(results, "r.json")
+        impl = checked["cases"][0]["implementations"][0]
+        self.assertIn("ERROR", html_tables.impl_verdict(impl))
+        self.assertIn("timed_out", html_tables.impl_verdict(impl))
+        self.assertIn("(comparison)", html_tables.impl_verdict(impl))
+        impl.update(end="completed", judged=True)
+        self.assertIn("FAIL", html_tables.impl_verdict(impl))
+        self.assertNotIn("ERROR", html_tables.impl_verdict(impl))
+        section = html_tables.case_section(0, checked["cases"][0])
+        self.assertIn("rerun: cmd /k/d.h5", section)
+
+    def test_an_unknown_end_is_rejected(self):
+        results = fixture()
+        results["cases"][0]["implementations"][0]["end"] = "exploded"
+        with self.assertRaises(ResultsError) as caught:
+            validate(results, "r.json")
+        self.assertIn("implementations[0].end: expected \"completed\" or", str(caught.exception))
 
 
 class RenderCommandErrors(unittest.TestCase):
