@@ -84,13 +84,14 @@ def first_runs(case, wanted):
 
 
 def mark_errored(ax, case, colors):
-    """A legend entry "NAME: failed (END)" for each implementation whose case ended in an error
+    """A legend entry "NAME: failed" ("NAME: failed (timed out)", ...) for each implementation whose case ended in an error
     (results.json `end`), so that a panel shows it as failed instead of leaving it out. Returns
     whether there was one (the panel then needs its legend)."""
     errored = [impl for impl in case["implementations"] if impl["end"] != "completed"]
     for impl in errored:
+        how = "" if impl["end"] == "failed" else f" ({impl['end'].replace('_', ' ')})"
         ax.plot([], [], "x", color=colors(impl["implementation"]),
-                label=f"{impl['implementation']}: failed ({impl['end']})")
+                label=f"{impl['implementation']}: failed{how}")
     return bool(errored)
 
 
