@@ -58,6 +58,18 @@ def verdict(passed):
     return '<span class="pass">PASS</span>' if passed else '<span class="fail">FAIL</span>'
 
 
+def impl_verdict(impl):
+    """PASS, FAIL (a missed threshold) or ERROR (a run or the case gave no model: impl.end),
+    marked as a comparison when the implementation was not judged (--judge)."""
+    if impl.passed:
+        text = '<span class="pass">PASS</span>'
+    elif impl.end != "completed":
+        text = f'<span class="fail">ERROR</span> <small>{escape(impl.end)}</small>'
+    else:
+        text = '<span class="fail">FAIL</span> <small>missed</small>'
+    return text if impl.judged else f"{text} <small>(comparison)</small>"
+
+
 def case_anchor(index):
     return f"case-{index}"
 
@@ -138,7 +150,7 @@ def overview(results, implementation_names):
     for i, case in enumerate(results.cases):
         by_name = {impl.implementation: impl for impl in case.implementations}
         cells = "".join(
-            f"<td>{verdict(by_name[n].passed) if n in by_name else '&ndash;'}</td>"
+            f"<td>{impl_verdict(by_name[n]) if n in by_name else '&ndash;'}</td>"
             for n in implementation_names
         )
         rows.append(
@@ -162,7 +174,7 @@ def _implementation_rows(case, impl):
     reported = "".join(f"<td>{number(scores.get(name))}</td>" for name in case.reported)
     seconds = number(impl.seconds) if impl.seconds is not None else "&ndash;"
     row = (
-        f"<tr><td>{escape(impl.implementation)}</td><td>{verdict(impl.passed)}</td>"
+        f"<tr><td>{escape(impl.implementation)}</td><td>{impl_verdict(impl)}</td>"
         f"<td>{seconds}</td>{''.join(judged)}{reported}</tr>"
     )
     details = []
@@ -181,7 +193,8 @@ def _implementation_rows(case, impl):
     return row
 
 
-RUN_COLUMNS = ("label", "samples", "snr_db", "order", "block_rows", "status")
+RUN_COLUMNS = ("label", "samples", "snr_db", "order", "block_rows", "end", "status",
+               "status_source", "seconds_source", "wall_seconds")
 
 
 def _run_cell(run, column):
@@ -199,12 +212,14 @@ def _runs_table(impl):
     rows = []
     for run in impl.runs:
         scores = run.scores or {}
-        total = (run.stage_seconds or {}).get("total")
+        # The identification time (version 3: `seconds`, its source beside it), else the stages'.
+        total = run.seconds if run.seconds is not None else (run.stage_seconds or {}).get("total")
+        rerun = f" (rerun: {run.rerun_command})" if run.rerun_command else ""
         cells = "".join(_run_cell(run, c) for c in RUN_COLUMNS)
         rows.append(
             f"<tr>{cells}<td>{number(total)}</td><td>{number(scores.get('markov_rel_error'))}</td>"
             f"<td>{number(scores.get('fit_percent_mean'))}</td>"
-            f"<td>{escape(run.message or '')}</td></tr>"
+            f"<td>{escape((run.message or '') + rerun)}</td></tr>"
         )
     head = "".join(f"<th>{c}</th>" for c in RUN_COLUMNS)
     return (

@@ -20,7 +20,10 @@ from .synthesis_records import parse_synthesis
 SCHEMA_NAME = "locoid-suite-results"
 # Version 1 is the first suite; version 2 added samples/snr_db/poles/stability per run and
 # plots/stderr per implementation, all optional, so both are read by the same code.
-SUPPORTED_VERSIONS = (1, 2)
+# Version 3 added, all optional: per run end, status_source, seconds, seconds_source,
+# wall_seconds, kept_dir, rerun_command; per implementation judged, end, errors.
+SUPPORTED_VERSIONS = (1, 2, 3)
+RUN_ENDS = ("completed", "failed", "timed_out", "internal_error")
 
 
 class ResultsError(Exception):
@@ -172,6 +175,14 @@ class Run:
     poles_true: tuple | None = None  # ((re, im), ...)
     poles_estimated: tuple | None = None
     stability: StabilityRecord | None = None
+    # Version 3: how the run ended, where status and time came from, a failed run's files.
+    end: str = "completed"
+    status_source: str | None = None
+    seconds: float | None = None
+    seconds_source: str | None = None
+    wall_seconds: float | None = None
+    kept_dir: str | None = None
+    rerun_command: str | None = None
 
 
 @dataclass(frozen=True)
@@ -223,6 +234,9 @@ class Implementation:
     stderr: str | None = None
     runs: tuple = ()
     plots: Plots = Plots()
+    judged: bool = True  # version 3: False for a comparison implementation
+    end: str = "completed"
+    errors: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -306,9 +320,14 @@ def _check_run(c, run, path):
     for key in ("order", "block_rows"):
         if key in run:
             fields[key] = c.integer(run[key], f"{path}.{key}", minimum=0)
-    for key in ("status", "message"):
+    for key in ("status", "message", "status_source", "seconds_source", "kept_dir",
+                "rerun_command"):
         if key in run:
             fields[key] = c.string(run[key], f"{path}.{key}")
+    for key in ("seconds", "wall_seconds"):
+        if key in run:
+            fields[key] = c.number(run[key], f"{path}.{key}")
+    fields["end"] = _check_end(c, run, path)
     if "singular_values" in run:
         fields["singular_values"] = tuple(
             c.numbers(run["singular_values"], f"{path}.singular_values", True))
@@ -402,6 +421,15 @@ def _check_locomotion(c, value, path):
     return Locomotion(**fields)
 
 
+def _check_end(c, obj, path):
+    """`end` (version 3): how a run or an implementation's case ended; "completed" when absent."""
+    end = c.string(obj.get("end", "completed"), f"{path}.end")
+    if end not in RUN_ENDS:
+        c.fail(f"{path}.end", " or ".join(f'"{e}"' for e in RUN_ENDS), end,
+               "how the run ended (docs/results_schema.md)")
+    return end
+
+
 def _check_plots(c, value, path, case, implementation):
     """The plots object at path; `case` and `implementation` are the names of the result it
     belongs to, which every walk record of plots.synthesis must repeat."""
@@ -424,6 +452,10 @@ def _check_implementation(c, impl, path, case):
         "implementation": c.string(c.require(impl, "implementation", path),
                                    f"{path}.implementation"),
         "passed": c.boolean(c.require(impl, "passed", path), f"{path}.passed"),
+        "judged": c.boolean(impl.get("judged", True), f"{path}.judged"),
+        "end": _check_end(c, impl, path),
+        "errors": tuple(c.string(line, f"{path}.errors[{i}]")
+                        for i, line in enumerate(c.array(impl.get("errors", []), f"{path}.errors"))),
     }
     for key in ("message", "stderr"):
         if key in impl:
