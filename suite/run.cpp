@@ -74,7 +74,8 @@ std::vector<std::string> judged_names(const SuiteOptions& o,
                                       const std::vector<Implementation>& impls) {
   std::vector<std::string> names = o.judge;
   if (names.empty())
-    for (std::size_t i = 2; i < impls.size(); ++i) names.push_back(impls[i].name);  // the --impl
+    for (std::size_t i = impls.size() - o.impls.size(); i < impls.size(); ++i)
+      names.push_back(impls[i].name);  // the --impl ones come after the built-ins
   if (names.empty()) names.push_back("reference");
   std::vector<std::string> known;
   for (const Implementation& i : impls) known.push_back(i.name);

@@ -86,7 +86,7 @@ rc=0
   --impl status="$(peer own-status)" --impl failing="$(peer fail-always)" \
   -o judged >judged.txt 2>judged.err || rc=$?
 [[ $rc -eq 0 ]] || fail "--judge reference,status exited $rc: $(cat judged.err)"
-grep -q '1 of 1 cases passed for reference, status (judged).*comparisons (not judged): slicot failed 0, failing failed 1' judged.txt ||
+grep -q '1 of 1 cases passed for reference, status (judged).*comparisons (not judged): slicot failed 0, slicot-moesp failed 0, slicot-n4sid failed 0, failing failed 1' judged.txt ||
   fail "summary: $(tail -1 judged.txt)"
 "$PY" - judged/results.json <<'PY'
 import json, sys

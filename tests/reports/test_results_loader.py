@@ -242,7 +242,7 @@ class Version3Fields(unittest.TestCase):
     """The fields schema 3 added: how a run and an implementation ended, and who was judged."""
 
     def test_an_error_is_told_from_a_miss_and_a_comparison_is_marked(self):
-        import html_tables  # noqa: E402  (reports/ is on the path)
+        from reports import html_tables
 
         results = fixture()
         results["schema_version"] = 3
@@ -256,14 +256,15 @@ class Version3Fields(unittest.TestCase):
         results["summary"]["passed"] = sum(1 for c in results["cases"] if c["passed"])
         results["summary"]["failed"] = len(results["cases"]) - results["summary"]["passed"]
         checked = validate(results, "r.json")
-        impl = checked["cases"][0]["implementations"][0]
+        impl = checked.cases[0].implementations[0]
+        self.assertEqual(impl.runs[0].rerun_command, "cmd /k/d.h5")
         self.assertIn("ERROR", html_tables.impl_verdict(impl))
         self.assertIn("timed_out", html_tables.impl_verdict(impl))
         self.assertIn("(comparison)", html_tables.impl_verdict(impl))
-        impl.update(end="completed", judged=True)
+        impl = dataclasses.replace(impl, end="completed", judged=True)
         self.assertIn("FAIL", html_tables.impl_verdict(impl))
         self.assertNotIn("ERROR", html_tables.impl_verdict(impl))
-        section = html_tables.case_section(0, checked["cases"][0])
+        section = html_tables.case_section(0, checked.cases[0])
         self.assertIn("rerun: cmd /k/d.h5", section)
 
     def test_an_unknown_end_is_rejected(self):

@@ -66,7 +66,7 @@ TEST(CheckWalk, RefusesWhatDiverges) {
   fails(off, "from the path");
   Walk wild = good;
   wild.chains[0](3, 30) += 3.0;
-  fails(wild, "right leg exp-map component 3, frame 30");
+  fails(wild, "right_leg exp-map component 3, frame 30");
 }
 
 TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
