@@ -19,9 +19,10 @@ Eigen::Index parse_block_rows(const std::string& value, const std::string& optio
 
 /// The option parsers: the spellings of each enum's table (reference/enum_names.hpp), whose
 /// to_string is their inverse; anything else throws "<option>: expected one of ..., got '...'".
-BdMethod parse_bd_method(const std::string& value);         ///< --bd: "ls" or "eq11"
-X0Method parse_x0_method(const std::string& value);         ///< --x0: "ls" or "eq16"
-OrderRule parse_order_rule(const std::string& value);       ///< "noise-floor", "largest-gap" or "validation"
+BdMethod parse_bd_method(const std::string& value);  ///< --bd: "ls" or "eq11"
+X0Method parse_x0_method(const std::string& value);  ///< --x0: "ls" or "eq16"
+OrderRule parse_order_rule(
+    const std::string& value);  ///< "noise-floor", "largest-gap" or "validation"
 RFactorStrategy parse_rfactor(const std::string& value);    ///< "qr", "stream", "gram", "auto"
 StabilityMethod parse_stability(const std::string& value);  ///< "auto", "none", "lmi", "cg", "pad"
 synthetic::InputKind parse_input_kind(const std::string& value);  ///< "white", "prbs", ...

@@ -79,9 +79,9 @@ Eigen::Matrix3d to_matrix(const EulerAngles& e);
 /// At gimbal lock (cos beta = 0 for Tait-Bryan, sin beta = 0 for proper; detected when the
 /// entries that carry it are at rounding level, |cos beta| or |sin beta| <= 4 eps) only
 /// alpha + gamma or alpha - gamma is defined: gamma = 0 is chosen. Above 4 eps the angles are
-/// still determined (to ~eps / cos beta), so they are returned as computed rather than snapped. to_matrix of the result
-/// reproduces R to machine precision in every case.
-/// Precondition: R is a rotation (not checked here; see is_rotation).
+/// still determined (to ~eps / cos beta), so they are returned as computed rather than snapped.
+/// to_matrix of the result reproduces R to machine precision in every case. Precondition: R is a
+/// rotation (not checked here; see is_rotation).
 EulerAngles to_euler(const Eigen::Matrix3d& R, EulerOrder order);
 
 /// Of all angle triples of `order` that give R (the two branches, each angle shifted by 2 pi k),
