@@ -5,6 +5,7 @@ locoid_add_library(metrics
   SOURCES
     model_scores.cpp
     simulation_fit.cpp
+    slope.cpp
     assignment.cpp
     motion_scores.cpp
     footskate.cpp

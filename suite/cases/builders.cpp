@@ -7,27 +7,12 @@
 #include <utility>
 
 #include "metrics/model_scores.hpp"
+#include "reference/ident/concatenate.hpp"
 #include "suite/results/score_json.hpp"
 #include "suite/runner.hpp"
 
 namespace locoid::suite {
 namespace {
-
-/// All experiments laid end to end as one record (what a single-dataset method would be fed).
-Experiment concatenate(std::span<const Experiment> experiments) {
-  Eigen::Index total = 0;
-  for (const Experiment& e : experiments) total += e.samples();
-  Experiment all;
-  all.u.resize(experiments.front().u.rows(), total);
-  all.y.resize(experiments.front().y.rows(), total);
-  Eigen::Index at = 0;
-  for (const Experiment& e : experiments) {
-    all.u.middleCols(at, e.samples()) = e.u;
-    all.y.middleCols(at, e.samples()) = e.y;
-    at += e.samples();
-  }
-  return all;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -280,11 +265,5 @@ synthetic::ExperimentSpec experiment_spec(Eigen::Index k,
 
 Threshold at_most(std::string score, double max) { return {std::move(score), std::nullopt, max}; }
 Threshold at_least(std::string score, double min) { return {std::move(score), min, std::nullopt}; }
-
-double fitted_slope(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
-  const Eigen::VectorXd dx = x.array() - x.mean();
-  const Eigen::VectorXd dy = y.array() - y.mean();
-  return dx.dot(dy) / dx.squaredNorm();
-}
 
 }  // namespace locoid::suite

@@ -107,7 +107,4 @@ synthetic::ExperimentSpec experiment_spec(Eigen::Index k,
 Threshold at_most(std::string score, double max);
 Threshold at_least(std::string score, double min);
 
-/// The least-squares slope of y against x (both the same length >= 2).
-double fitted_slope(const Eigen::VectorXd& x, const Eigen::VectorXd& y);
-
 }  // namespace locoid::suite

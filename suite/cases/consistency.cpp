@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/slope.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
 
@@ -51,7 +52,7 @@ Notes add_consistency_cases(Battery& battery) {
       outcome.scores["markov_rel_error_N" + std::to_string(N)] =
           std::pow(10.0, log_error(static_cast<Eigen::Index>(i)));
     }
-    outcome.scores["markov_slope"] = fitted_slope(log_n, log_error);
+    outcome.scores["markov_slope"] = metrics::least_squares_slope(log_n, log_error);
     return outcome;
   };
   battery.cases.push_back(std::move(c));

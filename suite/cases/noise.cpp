@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/slope.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
 
@@ -59,7 +60,7 @@ SuiteCase snr_sweep_case(std::string name,
       outcome.scores["markov_rel_error_snr" + std::to_string(static_cast<int>(snrs[i]))] =
           std::pow(10.0, log_error(k));
     }
-    outcome.scores["markov_slope_per_db"] = fitted_slope(snr, log_error);
+    outcome.scores["markov_slope_per_db"] = metrics::least_squares_slope(snr, log_error);
     return outcome;
   };
   c.reported = {"markov_rel_error_snr40", "markov_rel_error_snr10"};

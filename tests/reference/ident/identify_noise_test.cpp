@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 
 #include "metrics/model_scores.hpp"
+#include "metrics/slope.hpp"
+#include "reference/ident/concatenate.hpp"
 #include "reference/ident/identify.hpp"
 #include "tests/reference/ident/test_systems.hpp"
 
@@ -20,20 +21,6 @@ IdentifyOptions fixed(Eigen::Index n, Eigen::Index s) {
   options.order = n;
   options.block_rows = s;
   return options;
-}
-
-Experiment concatenate(const std::vector<Experiment>& experiments) {
-  Eigen::Index N = 0;
-  for (const Experiment& e : experiments) N += e.samples();
-  Experiment all{Eigen::MatrixXd(experiments.front().u.rows(), N),
-                 Eigen::MatrixXd(experiments.front().y.rows(), N)};
-  Eigen::Index t = 0;
-  for (const Experiment& e : experiments) {
-    all.u.middleCols(t, e.samples()) = e.u;
-    all.y.middleCols(t, e.samples()) = e.y;
-    t += e.samples();
-  }
-  return all;
 }
 
 TEST(IdentifyMultiDataset, IsExactWhereConcatenationIsNot) {
@@ -106,14 +93,10 @@ TEST(IdentifyConsistency, MarkovErrorFallsLikeInverseSquareRootOfN) {
     log_n.push_back(std::log(static_cast<double>(N)));
     log_error.push_back(sum / kSeeds);
   }
-  const double mean_x = std::accumulate(log_n.begin(), log_n.end(), 0.0) / log_n.size();
-  const double mean_y = std::accumulate(log_error.begin(), log_error.end(), 0.0) / log_error.size();
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < log_n.size(); ++i) {
-    sxy += (log_n[i] - mean_x) * (log_error[i] - mean_y);
-    sxx += (log_n[i] - mean_x) * (log_n[i] - mean_x);
-  }
-  const double slope = sxy / sxx;
+  const double slope = metrics::least_squares_slope(
+      Eigen::Map<const Eigen::VectorXd>(log_n.data(), static_cast<Eigen::Index>(log_n.size())),
+      Eigen::Map<const Eigen::VectorXd>(log_error.data(),
+                                        static_cast<Eigen::Index>(log_error.size())));
   EXPECT_GT(slope, -0.8);
   EXPECT_LT(slope, -0.3);
 }

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# `locoid learn` on one short procedural trial at 30, 60 and 120 fps (near the minimum record
+# length of the seven identifications; 120 fps once aborted with "double free or corruption" in
+# dbdsvdx), then `walk` along a line: the only outcomes are a model and a walk, or one clear
+# `locoid: error:` line with exit code 1. Never a crash, an internal error or a partial file.
+source "$(dirname "$0")/lib.sh" "$1"
+
+printf '{"segments": [{"line": {"length": 10.0}}]}\n' >line.json
+for fps in 30 60 120; do
+  for seed in 1 2; do
+    rc=0
+    "$LOCOID" synth walk --fps "$fps" --seed "$seed" -o "w$fps-$seed.bvh" || fail "synth walk at $fps fps"
+    "$LOCOID" learn "w$fps-$seed.bvh" -o "m$fps-$seed.h5" >learn.out 2>learn.err || rc=$?
+    if [[ $rc -eq 0 ]]; then
+      [[ -s "m$fps-$seed.h5" ]] || fail "learn at $fps fps (seed $seed) exited 0 without a model"
+      rc=0
+      "$LOCOID" walk "m$fps-$seed.h5" --path line.json -o "walk$fps-$seed.bvh" 2>walk.err || rc=$?
+      if [[ $rc -ne 0 ]]; then
+        [[ $rc -eq 1 && $(wc -l <walk.err) -eq 1 ]] && grep -q '^locoid: error: ' walk.err ||
+          fail "walk at $fps fps (seed $seed): exit $rc, $(cat walk.err)"
+        [[ ! -e "walk$fps-$seed.bvh" ]] || fail "walk at $fps fps left a partial BVH"
+      fi
+      echo "ok: $fps fps, seed $seed: learned; walk exit $rc"
+    else
+      [[ $rc -eq 1 ]] || fail "learn at $fps fps (seed $seed) exited $rc: $(tail -3 learn.err)"
+      grep -q 'internal error' learn.err && fail "learn at $fps fps: $(cat learn.err)"
+      grep -q '^locoid: error: ' learn.err || fail "learn at $fps fps: no error line: $(cat learn.err)"
+      [[ ! -e "m$fps-$seed.h5" ]] || fail "learn at $fps fps left a partial model"
+      echo "ok: $fps fps, seed $seed: a data error: $(grep '^locoid: error' learn.err)"
+    fi
+  done
+done
+finish
