@@ -5,6 +5,7 @@
 #include <string>
 
 #include "metrics/model_scores.hpp"
+#include "reference/ident/experiment_checks.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -25,52 +26,48 @@ FitScores simulation_fit(const StateSpaceModel& model,
                          const OperatingPoint& operating_point) {
   const std::string who = "simulation_fit";
   validate_model(model, who + ": model");
+  check_experiments(experiments, who, EmptyInputs::kZeroByNOrEmpty);
   const Eigen::Index n = model.states(), m = model.inputs(), p = model.outputs();
-  if (experiments.empty())
-    throw std::invalid_argument(who + ": expected at least one experiment, got none");
+  const Eigen::Index data_m = experiments.front().u.rows(), data_p = experiments.front().y.rows();
+  if (data_m != m || data_p != p)
+    fail_shape(who,
+               "experiments",
+               "the model's " + std::to_string(m) + " inputs and " + std::to_string(p) + " outputs",
+               std::to_string(data_m) + " and " + std::to_string(data_p),
+               "score a model against the data it was identified on");
   if (x0.size() != experiments.size())
-    throw std::invalid_argument(who + ": expected one x0 per experiment (" +
-                                std::to_string(experiments.size()) + "), got " +
-                                std::to_string(x0.size()) +
-                                " (hint: use a zero vector of size n when x0 is unknown)");
+    fail_shape(who,
+               "x0",
+               "one per experiment (" + std::to_string(experiments.size()) + ")",
+               std::to_string(x0.size()),
+               "use a zero vector of size n when x0 is unknown");
   const Eigen::VectorXd& u_mean = operating_point.u_mean;
   const Eigen::VectorXd& y_mean = operating_point.y_mean;
   if (u_mean.size() != 0 && u_mean.size() != m)
-    throw std::invalid_argument(who + ": operating_point.u_mean: expected 0 or " +
-                                std::to_string(m) + " entries, got " +
-                                std::to_string(u_mean.size()));
+    fail_shape(who,
+               "operating_point.u_mean",
+               "0 or " + std::to_string(m) + " entries",
+               std::to_string(u_mean.size()));
   if (y_mean.size() != 0 && y_mean.size() != p)
-    throw std::invalid_argument(who + ": operating_point.y_mean: expected 0 or " +
-                                std::to_string(p) + " entries, got " +
-                                std::to_string(y_mean.size()));
-  // Pass 1: shapes and the per-channel means over all samples. Pass 2: the sums of squares.
+    fail_shape(who,
+               "operating_point.y_mean",
+               "0 or " + std::to_string(p) + " entries",
+               std::to_string(y_mean.size()));
+  // Pass 1: x0 and the per-channel means over all samples. Pass 2: the sums of squares.
   Eigen::Index total = 0;
   Eigen::VectorXd sum_y = Eigen::VectorXd::Zero(p);
   for (std::size_t j = 0; j < experiments.size(); ++j) {
-    const Experiment& e = experiments[j];
-    const Eigen::Index N = e.y.cols();
-    if (e.y.rows() != p)
-      throw std::invalid_argument(who + ": " + index_name(j) + ": y: expected " +
-                                  std::to_string(p) + " rows, got " + std::to_string(e.y.rows()) +
-                                  " (hint: y is p x N)");
-    const bool output_only_u = m == 0 && e.u.size() == 0;  // 0 x N or 0 x 0 both mean "no input"
-    if (!output_only_u && (e.u.rows() != m || e.u.cols() != N))
-      throw std::invalid_argument(who + ": " + index_name(j) + ": u: expected " +
-                                  std::to_string(m) + " x " + std::to_string(N) + ", got " +
-                                  std::to_string(e.u.rows()) + " x " + std::to_string(e.u.cols()) +
-                                  " (hint: u is m x N, with the same N as y)");
     if (x0[j].size() != n)
-      throw std::invalid_argument(who + ": " + index_name(j) + ": x0: expected " +
-                                  std::to_string(n) + " entries, got " +
-                                  std::to_string(x0[j].size()));
-    if (!e.y.allFinite() || !e.u.allFinite() || !x0[j].allFinite())
-      throw std::invalid_argument(who + ": " + index_name(j) + " contains NaN or Inf");
-    sum_y += e.y.rowwise().sum();
-    total += N;
+      fail_shape(who,
+                 index_name(j) + ": x0",
+                 std::to_string(n) + " entries",
+                 std::to_string(x0[j].size()));
+    if (!x0[j].allFinite())
+      throw std::invalid_argument(who + ": " + index_name(j) + ": x0 contains NaN or Inf");
+    sum_y += experiments[j].y.rowwise().sum();
+    total += experiments[j].y.cols();
   }
-  if (total == 0)
-    throw std::invalid_argument(who +
-                                ": expected at least one sample, got experiments of length 0");
+  if (total == 0) fail_shape(who, "experiments", "at least one sample", "experiments of length 0");
   const Eigen::VectorXd mean_y = sum_y / static_cast<double>(total);
   Eigen::VectorXd err_sq = Eigen::VectorXd::Zero(p), dev_sq = Eigen::VectorXd::Zero(p);
   // The error's mean and sum of squared deviations, merged across experiments (Chan, Golub and

@@ -27,7 +27,9 @@ void check_shape(const std::string& who,
     fail_shape(who, what, shape_text(rows, cols), shape_text(M.rows(), M.cols()), hint);
 }
 
-void check_experiments(std::span<const Experiment> experiments, const std::string& who) {
+void check_experiments(std::span<const Experiment> experiments,
+                       const std::string& who,
+                       EmptyInputs empty_inputs) {
   if (experiments.empty())
     throw std::invalid_argument(who + ": no experiments given (hint: pass at least one record)");
   const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
@@ -46,7 +48,8 @@ void check_experiments(std::span<const Experiment> experiments, const std::strin
                  std::to_string(m) + " inputs (as experiment 0)",
                  std::to_string(e.u.rows()),
                  "u is m x N, one column per sample");
-    if (e.u.cols() != e.y.cols())
+    const bool empty_u_allowed = empty_inputs == EmptyInputs::kZeroByNOrEmpty && e.u.size() == 0;
+    if (e.u.cols() != e.y.cols() && !(m == 0 && empty_u_allowed))
       fail_shape(who,
                  which,
                  "as many u samples as y samples (" + std::to_string(e.y.cols()) + ")",

@@ -30,9 +30,15 @@ void check_shape(const std::string& who,
                  Eigen::Index cols,
                  const std::string& hint = {});
 
+/// Whether an output-only experiment (m = 0) may leave u as 0 x 0 instead of 0 x N. Scoring
+/// accepts both (nothing is read from u); identification wants 0 x N, whose columns it slices.
+enum class EmptyInputs { kZeroByN, kZeroByNOrEmpty };
+
 /// Throws std::invalid_argument (prefixed by `who`) unless the experiments are non-empty, agree
 /// with experiment 0 in m and p, have one u column per y column, p >= 1 (m = 0 is allowed:
 /// output-only) and only finite values.
-void check_experiments(std::span<const Experiment> experiments, const std::string& who);
+void check_experiments(std::span<const Experiment> experiments,
+                       const std::string& who,
+                       EmptyInputs empty_inputs = EmptyInputs::kZeroByN);
 
 }  // namespace locoid
