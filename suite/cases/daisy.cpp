@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "metrics/model_scores.hpp"
@@ -130,6 +131,45 @@ SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
   return c;
 }
 
+/// The B/D methods on the CD player (n = 8, s = 15 as in SLICOT's deck), reference only: the
+/// paper's eq. (11) with its three column blocks against the joint least squares. Bounds: the
+/// independent re-implementation of the full eq. (11) fits 67 %, the joint least squares 75.5 %
+/// (measured here: 66.8 % and 75.5 %, tests/reference/ident/daisy_cd_player_test.cpp); 60 % for
+/// eq. (11) and 70 % for the least squares leave about 6 points of margin and still reject the
+/// U_f-block-only solve that `--bd eq11` once was (-38 000 %).
+SuiteCase bd_methods_case(const DaisyRecord& r, const fs::path& table) {
+  IdentifyOptions options = with_order(r.order);
+  options.block_rows = r.block_rows;
+  options.stability = StabilityMethod::kNone;
+  std::vector<Variant> variants;
+  for (const auto& [label, bd] :
+       {std::pair{"eq11", BdMethod::kEq11}, std::pair{"ls", BdMethod::kJointLeastSquares}}) {
+    Variant v{.label = label, .options = options};
+    v.options.bd = bd;
+    variants.push_back(v);
+  }
+  SuiteCase c;
+  c.name = "daisy/" + r.name + "-bd";
+  c.group = "daisy";
+  c.description = "DaISy " + r.table + " (real data), s = " + std::to_string(r.block_rows) +
+                  ", n = " + std::to_string(r.order) +
+                  ": B and D by the paper's eq. (11) and by joint least squares, simulation fit";
+  c.quick = r.quick;
+  c.reference_only = true;
+  c.parameters = {{"file", table.string()}, {"inputs", r.inputs}, {"outputs", r.outputs}};
+  for (const Variant& v : variants) c.parameters["variants"][v.label] = options_json(v.options);
+  c.thresholds = {at_least("eq11.fit_percent_mean", 60.0), at_least("ls.fit_percent_mean", 70.0)};
+  c.reported = {"eq11.spectral_radius", "ls.spectral_radius"};
+  c.run = [r, table, variants](const Implementation& implementation) {
+    const std::vector<Experiment> data{read_record(table, r)};
+    CaseOutcome outcome;
+    for (const Variant& v : variants)
+      outcome.runs.push_back(run_variant(implementation, std::nullopt, data, v, outcome.scores));
+    return outcome;
+  };
+  return c;
+}
+
 }  // namespace
 
 Notes add_daisy_cases(Battery& battery) {
@@ -146,6 +186,8 @@ Notes add_daisy_cases(Battery& battery) {
       {"powerplant", "powerplant.dat", "powerplant_dat", 1, 5, 6, 3, 10, 8, 1e-9, false}};
   for (const DaisyRecord& r : records)
     if (fs::exists(daisy / r.table)) battery.cases.push_back(daisy_case(r, daisy));
+  if (fs::exists(daisy / records[0].table))
+    battery.cases.push_back(bd_methods_case(records[0], daisy / records[0].table));
   return {};
 }
 
