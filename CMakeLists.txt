@@ -12,6 +12,16 @@ endif()
 option(LOCOID_SANITIZE "Build with ASan+UBSan" OFF)
 option(LOCOID_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(LOCOID_BENCHMARKS "Build the Google Benchmark suite" ON)
+# Precompiled headers cut a clean build's compile time (Eigen, GoogleTest and rapidcheck are parsed
+# once per target instead of once per file; measured in README.md, "Benchmarks, CI"). Off under a
+# compiler launcher: ccache does not cache a PCH build without extra sloppiness settings.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(locoid_pch_default OFF)
+else()
+  set(locoid_pch_default ON)
+endif()
+option(LOCOID_PRECOMPILED_HEADERS "Precompile Eigen, the STL and the test frameworks per target"
+       ${locoid_pch_default})
 
 # Every dependency is a Debian package; nothing is downloaded (scripts/bootstrap.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # Eigen3::Eigen
@@ -38,6 +48,13 @@ if(LOCOID_SANITIZE)
   target_compile_options(locoid_warnings INTERFACE -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(locoid_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Every target links locoid_warnings, so the headers nearly every file includes are precompiled here.
+if(LOCOID_PRECOMPILED_HEADERS)
+  target_link_libraries(locoid_warnings INTERFACE Eigen3::Eigen)
+  target_precompile_headers(locoid_warnings INTERFACE <Eigen/Dense> <algorithm> <cmath> <cstddef>
+                            <functional> <map> <memory> <optional> <stdexcept> <string> <vector>)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -11,10 +12,8 @@
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
 #include "reference/io/path_json.hpp"
-#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
-#include "reference/locomotion/path_walk.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 
 namespace locoid::cli {
@@ -45,40 +44,20 @@ void run_walk(const WalkArgs& a) {
   if (!a.pelvis_from.empty() && a.speed > 0)
     throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
   const LocomotionModel model = io::read_locomotion_model(a.model);
-  // Default initial states: zero (the operating point) for PS and S1..S5; the zig-zag
-  // oscillator of the preprocessing model starts from the training trial nearest in speed
-  // (from zero it would stay at zero).
-  InitialStates x0 = zero_initial_states(model);
-  if (!a.start_pose.empty())
-    x0 = start_pose_initial_states(model, model_signals(model, read_capture(a.start_pose)));
-  // Zero states are warmed up on one stride of the reflected start; eq. (16) states are for frame
-  // 0.
-  const Eigen::Index warmup = a.start_pose.empty() ? stride_frames(model) : 0;
-  Walk walk;
-  if (!a.path.empty()) {
-    const Path path = io::read_path_json(a.path);
-    const double speed = a.speed > 0 ? a.speed : model.mean_speed_m_s;
-    const SmoothPath smooth =
-        sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
-    const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
-    if (a.start_pose.empty()) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
-    walk = walk_along_smooth_path(model, smooth.points, smooth.heading_rad, x0, warmup);
-    check_walk(model, walk, &smooth.points);
-  } else {
-    const GaitSignals g = model_signals(model, read_capture(a.pelvis_from));
-    walk = walk_from_pelvis(model, g.pelvis_position, g.path.heading_rad, x0, warmup);
-    check_walk(model, walk, nullptr);
-  }
+  std::optional<GaitSignals> start_pose;
+  if (!a.start_pose.empty()) start_pose = model_signals(model, read_capture(a.start_pose));
+  const SynthesisOptions options{.speed_m_s = a.speed,
+                                 .start_pose = start_pose ? &*start_pose : nullptr,
+                                 .foot_lock = !a.no_foot_lock};
+  Motion motion = a.path.empty()
+                      ? synthesize_from_pelvis(
+                            model, model_signals(model, read_capture(a.pelvis_from)), options)
+                      : synthesize_along_path(model, io::read_path_json(a.path), options);
   // --pelvis-from uses no zig-zag model.
   const std::string initial =
       !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
       : a.path.empty()      ? "zero, warmed up on one stride"
                             : "zero, warmed up on one stride (zig-zag: nearest training trial)";
-  if (!a.no_foot_lock) {
-    walk = foot_lock(model, walk);
-    check_walk(model, walk, nullptr);
-  }
-  Motion motion = walk_motion(model, walk);
   if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
   io::write_bvh_file(a.out, model.skeleton, motion);
   std::cerr << "locoid: wrote " << a.out << " (" << motion.frames() << " frames at "

@@ -240,8 +240,17 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
   const std::size_t n = tr.pelvis.size();
   GaitMetrics m;
   m.duration_s = dt * static_cast<double>(n - 1);
-  for (std::size_t k = 0; k < 2; ++k)
-    (k == 0 ? m.right : m.left) = foot_gait(tr.toe[k], horizontal_speed(tr.toe[k], dt), params);
+  for (std::size_t k = 0; k < 2; ++k) {
+    FootSeries& series = k == 0 ? m.right_series : m.left_series;
+    series.speed_m_s = horizontal_speed(tr.toe[k], dt);
+    const FootGait foot = foot_gait(tr.toe[k], series.speed_m_s, params);
+    for (const Eigen::Vector3d& toe : tr.toe[k]) {
+      series.toe_height_m.push_back(toe.y() - foot.floor_m);
+      series.stance.push_back(series.toe_height_m.back() < params.contact_height_m);
+    }
+    series.knee_deg = tr.knee_deg[k];
+    (k == 0 ? m.right : m.left) = foot;
+  }
 
   // The direction of travel: the tangent of the low-passed pelvis path.
   Eigen::MatrixXd pelvis(3, static_cast<Eigen::Index>(n));

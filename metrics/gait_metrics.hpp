@@ -45,8 +45,18 @@ struct EdgePose {
   double toe_height_max_cm = 0;
 };
 
+/// The per-frame series the metrics are computed from, one value per frame (the report's foot and
+/// knee plots, docs/results_schema.md "plots.synthesis").
+struct FootSeries {
+  std::vector<double> toe_height_m;  ///< toe joint above FootGait::floor_m
+  std::vector<double> speed_m_s;     ///< toe joint's horizontal speed
+  std::vector<bool> stance;          ///< toe_height_m < GaitParams::contact_height_m
+  std::vector<double> knee_deg;      ///< that leg's knee flexion (0: straight)
+};
+
 struct GaitMetrics {
   FootGait right, left;
+  FootSeries right_series, left_series;
   double duration_s = 0;
   double speed_m_s = 0;          ///< mean horizontal speed of the low-passed pelvis path
   int steps = 0;                 ///< fore-aft extrema of the feet's separation

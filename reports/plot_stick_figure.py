@@ -19,8 +19,20 @@ IN_PLACE_M = 0.2  # a root travelling less than this is a walk in place: frames 
 
 
 def root_of(parents):
+    """The root the figure is placed by: the first joint without a parent that has children."""
     parents = list(parents)
-    return parents.index(-1) if -1 in parents else 0
+    roots = [j for j, p in enumerate(parents) if p == -1]
+    with_children = [j for j in roots if j in parents]
+    return (with_children or roots or [0])[0]
+
+
+def drawn_parents(frames, parents):
+    """parents, except that a moving joint below a joint that never moves (Bandai's joint_Root
+    stays at the origin while the hips walk away: a translation, not a bone) becomes a root, so
+    no line is drawn from the origin to the walker and the figure is placed by the hips."""
+    points = np.asarray(frames, dtype=float)  # F x J x 3
+    moving = np.ptp(points, axis=0).max(axis=1) > 1e-9
+    return [-1 if p >= 0 and not moving[p] and moving[j] else p for j, p in enumerate(parents)]
 
 
 def strip_coordinates(frames, parents):
@@ -100,8 +112,9 @@ def render(results, out_dir, colors):
     if len(entries) > MAX_ROWS:
         note = f"The first {MAX_ROWS} of {len(entries)} locomotion results are shown."
         entries = entries[:MAX_ROWS]
-    strips = [(case, impl, loco.stick_figure,
-               strip_coordinates(loco.stick_figure.frames, loco.stick_figure.parents))
+    strips = [(case, impl, drawn_parents(loco.stick_figure.frames, loco.stick_figure.parents),
+               strip_coordinates(loco.stick_figure.frames,
+                                 drawn_parents(loco.stick_figure.frames, loco.stick_figure.parents)))
               for case, impl, loco in entries]
     heights = [h for *_, (along, sideways, up, _) in strips
                for h in _panel_heights(along, sideways, up)]
@@ -114,10 +127,10 @@ def render(results, out_dir, colors):
     )
     fig.subplots_adjust(left=left / width, right=1 - right / width, bottom=bottom / height,
                         top=1 - top / height, hspace=between / (sum(heights) / len(heights)))
-    for row, (case, impl, sketch, (along, sideways, up, spaced)) in enumerate(strips):
+    for row, (case, impl, parents, (along, sideways, up, spaced)) in enumerate(strips):
         top, profile = axes[2 * row][0], axes[2 * row + 1][0]
-        draw_skeletons(top, along, sideways, sketch.parents)
-        draw_skeletons(profile, along, up, sketch.parents)
+        draw_skeletons(top, along, sideways, parents)
+        draw_skeletons(profile, along, up, parents)
         for ax, vertical in ((top, sideways), (profile, up)):
             ax.set_xlim(*extent(along))
             ax.set_ylim(*extent(vertical))

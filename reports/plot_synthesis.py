@@ -10,7 +10,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .plot_common import PlotSection, absent, implementations, save_figure, short_case_name
-from .plot_stick_figure import IN_PLACE_M, draw_skeletons, extent, root_of, strip_coordinates
+from .plot_stick_figure import (IN_PLACE_M, draw_skeletons, drawn_parents, extent, root_of,
+                                strip_coordinates)
 
 ANCHOR, TITLE = "synthesis", "Synthesized walks"
 SHOWS = (
@@ -147,7 +148,8 @@ def _filmstrip_axes(strip, parents, joint_names):
 
 
 def _walk_figure(walk, out_dir, number):
-    rows, cut, colours = _filmstrip_axes(walk.filmstrip, walk.parents, walk.joint_names)
+    parents = drawn_parents(walk.filmstrip, walk.parents)
+    rows, cut, colours = _filmstrip_axes(walk.filmstrip, parents, walk.joint_names)
     scale = STRIP_WIDTH_IN / ROW_M  # inches per metre, the same in every strip
     heights = [max(0.6, np.ptp(extent(ys)) * scale)
                for _, top_y, _, side_y, _ in rows for ys in (top_y, side_y)]
@@ -170,7 +172,7 @@ def _walk_figure(walk, out_dir, number):
                 (top_x, top_y, "from above", "to the left (m)", "along the walk (m)"),
                 (side_x, side_y, "from the side", "height (m)", "distance walked (m)"))):
             ax = fig.add_subplot(film[2 * i + k, 0])
-            draw_skeletons(ax, xs, ys, walk.parents, colours)
+            draw_skeletons(ax, xs, ys, parents, colours)
             low, high = extent(xs)
             ax.set_xlim(low, max(high, low + ROW_M))
             ax.set_ylim(*extent(ys))

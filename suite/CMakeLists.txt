@@ -23,6 +23,7 @@ add_library(locoid_suite STATIC
   cases/output_only.cpp
   cases/daisy.cpp
   cases/locomotion.cpp
+  cases/synthesis.cpp
   results/baseline.cpp
   results/results_json.cpp
   results/score_json.cpp

@@ -118,6 +118,9 @@ struct CaseOutcome {
   std::map<std::string, double> scores;
   std::vector<RunRecord> runs;
   nlohmann::json plots;  ///< free-form data for the report (docs/results_schema.md), or null
+  /// Files for suite::run to write beside results.json: path relative to its folder -> contents
+  /// (e.g. the synthesized BVH that plots.synthesis points at).
+  std::map<std::string, std::string> files;
 };
 
 /// score must lie in [min, max]; an absent bound is not checked. A missing or NaN score fails.

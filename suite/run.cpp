@@ -109,6 +109,21 @@ SuiteProgress terminal_progress() {
   };
 }
 
+/// Every case's CaseOutcome::files under `dir`, each written atomically. A name that would leave
+/// `dir` is a bug of the case that made it.
+void write_case_files(const fs::path& dir, const std::vector<CaseResult>& results) {
+  for (const CaseResult& r : results)
+    for (const ImplementationResult& i : r.implementations)
+      for (const auto& [name, contents] : i.outcome.files) {
+        const fs::path relative = fs::path(name).lexically_normal();
+        if (relative.empty() || relative.is_absolute() || *relative.begin() == "..")
+          throw std::logic_error(r.suite_case->name + ": file '" + name +
+                                 "' is not inside the output folder");
+        fs::create_directories((dir / relative).parent_path());
+        io::write_text_atomic(dir / relative, contents);
+      }
+}
+
 }  // namespace
 
 SuiteRunResult run(const SuiteOptions& o) {
@@ -156,6 +171,7 @@ SuiteRunResult run(const SuiteOptions& o) {
     comparison = compare_with_baseline(baseline, json, o.baseline);
     json["baseline"] = comparison->to_json();
   }
+  write_case_files(dir, results);
   const fs::path results_file = dir / "results.json";
   io::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())

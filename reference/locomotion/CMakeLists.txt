@@ -11,5 +11,6 @@ locoid_add_library(locomotion
     path_walk.cpp
     gait_oscillator.cpp
     foot_lock.cpp
+    synthesize.cpp
     baselines.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation Eigen3::Eigen)

@@ -17,7 +17,8 @@ Battery builtin_battery(const std::optional<std::filesystem::path>& data_dir) {
                                             add_stability_cases,
                                             add_output_only_cases,
                                             add_daisy_cases,
-                                            add_locomotion_cases};
+                                            add_locomotion_cases,
+                                            add_synthesis_cases};
   Battery battery;
   battery.data_dir = data_dir;
   for (const auto add : kGroups) {

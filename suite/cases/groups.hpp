@@ -50,4 +50,11 @@ Notes add_daisy_cases(Battery& battery);
 /// Each fills CaseOutcome::plots["locomotion"] (docs/results_schema.md).
 Notes add_locomotion_cases(Battery& battery);
 
+/// Learn the locomotion model and walk it along artificial paths (lines at three speeds, a 60 s
+/// line, arcs, an S-curve, a short path) as `locoid walk` does; judge the walks with the gait
+/// metrics (synthesis.cpp). "synthesis/procedural" learns from procedural trials,
+/// "synthesis/bandai" from the Bandai walks (left out, with a note, without them). Each fills
+/// CaseOutcome::plots["synthesis"] and writes its walks' BVH files (CaseOutcome::files).
+Notes add_synthesis_cases(Battery& battery);
+
 }  // namespace locoid::suite

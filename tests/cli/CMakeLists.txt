@@ -2,7 +2,7 @@
 # `locoid` executable (shell scripts; h5py via Debian's /usr/bin/python3). The suite engine's
 # unit tests are in tests/suite.
 add_executable(cli_tests option_values_test.cpp)
-target_link_libraries(cli_tests PRIVATE locoid_cli GTest::gtest_main locoid_warnings)
+target_link_libraries(cli_tests PRIVATE locoid_cli locoid_test_support)
 gtest_discover_tests(cli_tests)
 
 foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli

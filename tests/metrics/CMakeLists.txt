@@ -10,7 +10,7 @@ add_executable(metrics_tests
 )
 target_link_libraries(metrics_tests PRIVATE
   locoid::metrics locoid::synthetic locoid::io
-  GTest::gtest_main rapidcheck_gtest locoid_warnings)
+  locoid_test_support)
 target_compile_definitions(metrics_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
 gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")
 

@@ -1,5 +1,5 @@
 # tests/suite: unit tests of the suite engine (suite/): thresholds, case selection, the runner,
 # one whole run's option checks, baselines, external implementations and the subprocess runner.
 add_executable(suite_tests runner_test.cpp run_test.cpp baseline_test.cpp external_test.cpp)
-target_link_libraries(suite_tests PRIVATE locoid_suite GTest::gtest_main locoid_warnings)
+target_link_libraries(suite_tests PRIVATE locoid_suite locoid_test_support)
 gtest_discover_tests(suite_tests)

@@ -54,9 +54,11 @@ TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
   for (const SuiteCase& c : battery.cases) {
     EXPECT_NE(c.group, "daisy") << c.name;
     EXPECT_NE(c.name, "locomotion/bandai");
+    EXPECT_NE(c.name, "synthesis/bandai");
   }
-  ASSERT_EQ(battery.notes.size(), 1u);
+  ASSERT_EQ(battery.notes.size(), 2u);
   EXPECT_EQ(battery.notes[0].rfind("locomotion/bandai left out", 0), 0u) << battery.notes[0];
+  EXPECT_EQ(battery.notes[1].rfind("synthesis/bandai left out", 0), 0u) << battery.notes[1];
 }
 
 TEST(SelectCases, FiltersByQuickAndGlob) {

@@ -4,5 +4,5 @@ add_executable(synthetic_tests
   experiments_test.cpp
   walker_test.cpp
 )
-target_link_libraries(synthetic_tests PRIVATE locoid::synthetic GTest::gtest_main rapidcheck_gtest locoid_warnings)
+target_link_libraries(synthetic_tests PRIVATE locoid::synthetic locoid_test_support)
 gtest_discover_tests(synthetic_tests TEST_PREFIX "synthetic." PROPERTIES ENVIRONMENT "RC_PARAMS=seed=12345")

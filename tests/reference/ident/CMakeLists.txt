@@ -14,7 +14,7 @@ add_executable(ident_tests
 )
 target_link_libraries(ident_tests PRIVATE
   locoid::ident locoid::io locoid::synthetic locoid::metrics
-  GTest::gtest_main rapidcheck_gtest locoid_warnings)
+  locoid_test_support)
 target_compile_definitions(ident_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
 # Fixed rapidcheck seed: a failure prints this seed and the shrunk case and reproduces exactly.
 gtest_discover_tests(ident_tests PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261213 max_success=60")

@@ -16,7 +16,7 @@ add_executable(io_tests
 # hdf5::hdf5 for the malformed files; locomotion and synthetic for the model file's test model.
 target_link_libraries(io_tests PRIVATE
   locoid::io locoid::locomotion locoid::synthetic hdf5::hdf5
-  GTest::gtest_main rapidcheck_gtest locoid_warnings)
+  locoid_test_support)
 target_compile_definitions(io_tests PRIVATE
   LOCOID_DATA_DIR="${LOCOID_DATA_DIR}"
   LOCOID_BVH_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/bvh_regressions")

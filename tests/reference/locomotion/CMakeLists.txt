@@ -13,7 +13,7 @@ add_executable(locomotion_tests
 )
 target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics
-  GTest::gtest_main rapidcheck_gtest locoid_warnings)
+  locoid_test_support)
 target_compile_definitions(locomotion_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
 gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
                      PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20241213")

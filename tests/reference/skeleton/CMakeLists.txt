@@ -1,4 +1,3 @@
 add_executable(skeleton_tests skeleton_test.cpp chains_test.cpp motion_ops_test.cpp)
-target_link_libraries(skeleton_tests PRIVATE locoid::skeleton GTest::gtest_main rapidcheck_gtest
-                                             locoid_warnings)
+target_link_libraries(skeleton_tests PRIVATE locoid::skeleton locoid_test_support)
 gtest_discover_tests(skeleton_tests PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20240603")

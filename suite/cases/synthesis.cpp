@@ -1,0 +1,325 @@
+// The suite's synthesis cases (groups.hpp): learn a locomotion model, walk it along artificial
+// paths as `locoid walk` does (reference/locomotion/synthesize.hpp) and judge whether the result
+// walks, with the gait metrics of metrics/gait_metrics.hpp (docs/locomotion_data.md defines each).
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "metrics/gait_metrics.hpp"
+#include "reference/io/bvh.hpp"
+#include "reference/locomotion/foot_lock.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/synthesize.hpp"
+#include "suite/cases/builders.hpp"
+#include "suite/cases/groups.hpp"
+#include "suite/results/score_json.hpp"
+#include "synthetic/walker.hpp"
+
+namespace locoid::suite {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kFilmstripIntervalS = 0.3;  // docs/results_schema.md, plots.synthesis
+
+/// One walk of a case: a path at a speed (0: the model's mean training speed).
+struct PathWalk {
+  std::string label;
+  Path path;
+  double speed_m_s;
+};
+
+Path line(double length_m) { return {{}, {LineSegment{length_m}}}; }
+
+Path arc(double radius_m, double angle_deg) {
+  // 2 m of straight walking before and after, so that the turn is walked in a stride.
+  return {{},
+          {LineSegment{2.0},
+           ArcSegment{radius_m, angle_deg * std::numbers::pi / 180.0},
+           LineSegment{2.0}}};
+}
+
+/// Two cubic Beziers, a left and then a right bend of about 60 degrees each over 8 m.
+Path s_curve() {
+  const BezierSegment left{
+      {Eigen::Vector2d(1.5, 0), Eigen::Vector2d(2.5, 1.5), Eigen::Vector2d(4, 2)}};
+  const BezierSegment right{
+      {Eigen::Vector2d(1.5, 0), Eigen::Vector2d(2.5, -1.5), Eigen::Vector2d(4, -2)}};
+  return {{}, {left, right}};
+}
+
+/// The walks of DESIGN.md 2.7's synthesis check; `mean_speed` sets the 60 s line's length.
+std::vector<PathWalk> walks(double mean_speed) {
+  return {{"line-60s", line(60 * mean_speed), 0},
+          {"line-10m-0.8", line(10), 0.8},
+          {"line-10m-1.1", line(10), 1.1},
+          {"line-10m-1.6", line(10), 1.6},
+          {"arc-90-r2", arc(2, 90), 0},
+          {"arc-180-r1", arc(1, 180), 0},
+          {"s-curve", s_curve(), 0},
+          {"short-2m", line(2), 0}};
+}
+
+/// Frames whose channel values equal the previous frame's to the last bit.
+int frozen_frames(const Motion& motion) {
+  int frozen = 0;
+  for (int f = 1; f < motion.frames(); ++f)
+    frozen += motion.values.row(f) == motion.values.row(f - 1) ? 1 : 0;
+  return frozen;
+}
+
+json series_json(const metrics::FootSeries& s) {
+  json stance = json::array();
+  for (bool b : s.stance) stance.push_back(b);
+  json heights = json::array(), speeds = json::array();
+  for (double h : s.toe_height_m) heights.push_back(number_or_null(h));
+  for (double v : s.speed_m_s) speeds.push_back(number_or_null(v));
+  return {{"toe_height_m", heights}, {"speed_m_s", speeds}, {"stance", stance}};
+}
+
+json knee_json(const std::vector<double>& knee) {
+  json out = json::array();
+  for (double k : knee) out.push_back(number_or_null(k));
+  return out;
+}
+
+json skeleton_json(const Skeleton& skeleton) {
+  json names = json::array(), parents = json::array();
+  for (const Joint& j : skeleton.joints()) {
+    names.push_back(j.name);
+    parents.push_back(j.parent);
+  }
+  return {{"joint_names", names}, {"parents", parents}};
+}
+
+/// World positions (metres, the floor at y = 0) of every joint every kFilmstripIntervalS.
+json filmstrip_json(const Skeleton& skeleton, const Motion& motion, double mpu, double floor_m) {
+  json frames = json::array();
+  const double duration = motion.frame_time_s * (motion.frames() - 1);
+  for (double t = 0; t <= duration + 1e-9; t += kFilmstripIntervalS) {
+    const int f =
+        std::min(motion.frames() - 1, static_cast<int>(std::lround(t / motion.frame_time_s)));
+    const Pose pose = forward_kinematics(skeleton, motion, f);
+    json points = json::array();
+    for (const Eigen::Vector3d& p : pose.world_p)
+      points.push_back({mpu * p.x(), mpu * p.y() - floor_m, mpu * p.z()});
+    frames.push_back(points);
+  }
+  return {{"interval_s", kFilmstripIntervalS}, {"frames", frames}};
+}
+
+/// What the case says about one walk: its scores (prefixed "<label>."), its plots.synthesis
+/// record and its BVH.
+struct WalkResult {
+  metrics::GaitMetrics gait;
+  int frozen_frames = 0;
+  json record;
+  std::string bvh;
+};
+
+WalkResult walk_and_measure(const LocomotionModel& model,
+                            const PathWalk& w,
+                            const std::string& case_name,
+                            const json& captures) {
+  const Motion motion =
+      synthesize_along_path(model, w.path, {.speed_m_s = w.speed_m_s, .start_pose = nullptr});
+  metrics::GaitParams params;
+  params.floor_m = training_floor_m(model);
+  WalkResult r;
+  r.gait =
+      metrics::gait_metrics(model.skeleton, model.chains, motion, model.meters_per_unit, params);
+  r.bvh = io::to_bvh_string(model.skeleton, motion);
+  const double speed = w.speed_m_s > 0 ? w.speed_m_s : model.mean_speed_m_s;
+  const std::string file =
+      "synthesis/" + case_name.substr(case_name.find('/') + 1) + "/" + w.label + ".bvh";
+  r.record = {
+      {"case", case_name},
+      {"implementation", "reference"},
+      {"label", w.label},
+      {"speed_m_s", speed},
+      {"frame_time_s", motion.frame_time_s},
+      {"bvh", file},
+      {"skeleton", skeleton_json(model.skeleton)},
+      {"filmstrip", filmstrip_json(model.skeleton, motion, model.meters_per_unit, params.floor_m)},
+      {"feet",
+       {{"left", series_json(r.gait.left_series)}, {"right", series_json(r.gait.right_series)}}},
+      {"knee_flexion_deg",
+       {{"left", knee_json(r.gait.left_series.knee_deg)},
+        {"right", knee_json(r.gait.right_series.knee_deg)}}},
+      {"gait",
+       {{"cadence_steps_min", number_or_null(r.gait.cadence_steps_min)},
+        {"step_length_m", number_or_null(r.gait.step_length_m)}}},
+      {"captures", captures}};
+  r.frozen_frames = frozen_frames(motion);
+  return r;
+}
+
+/// The cadence and step length of each training capture, as the report plots them.
+json capture_points(const std::vector<Capture>& captures) {
+  json points = json::array();
+  for (const Capture& c : captures) {
+    const ChainAssignment chains = assign_chains(c.skeleton, &c.motion);
+    const double mpu = estimate_units(c.skeleton, c.motion, chains).meters_per_unit;
+    const metrics::GaitMetrics g = metrics::gait_metrics(c.skeleton, chains, c.motion, mpu);
+    points.push_back({{"name", c.name},
+                      {"speed_m_s", g.speed_m_s},
+                      {"cadence_steps_min", number_or_null(g.cadence_steps_min)},
+                      {"step_length_m", number_or_null(g.step_length_m)}});
+  }
+  return points;
+}
+
+/// The scores of one walk, "<label>.<score>": the worse foot for the stance figures.
+void add_scores(const std::string& label,
+                const metrics::GaitMetrics& g,
+                int frozen,
+                std::map<std::string, double>& scores) {
+  const auto score = [&](const std::string& name, double value) {
+    scores[label + "." + name] = value;
+  };
+  score("stance_speed_median_cm_s",
+        std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s));
+  score("still_fraction", std::min(g.right.still_fraction, g.left.still_fraction));
+  score("penetration_cm", std::max(g.right.penetration_cm, g.left.penetration_cm));
+  score("cadence_steps_min", g.cadence_steps_min);
+  score("step_length_m", g.step_length_m);
+  score("step_speed_ratio", g.step_speed_ratio);
+  score("knee_range_deg", g.knee_range_deg);
+  score("knee_trend", g.knee_trend);
+  score("start_knee_max_deg", g.start.knee_max_deg);
+  score("start_toe_height_max_cm", g.start.toe_height_max_cm);
+  score("end_knee_max_deg", g.end.knee_max_deg);
+  score("end_toe_height_max_cm", g.end.toe_height_max_cm);
+  score("pelvis_into_turn_deg", g.pelvis_into_turn_deg);
+  score("trunk_lean_deg", g.trunk_lean_deg);
+  score("frozen_frames", frozen);
+}
+
+/// The bounds (issue-style figures from the captures, docs/locomotion_data.md):
+/// - the gait is sustained: the knee range of the last 10 s at least 0.85 of the first 10 s;
+/// - planted feet: the stance toe's median speed at most 10 cm/s (captures: 2-4) and each foot
+///   still at least 25 % of the frames (captures: 41-46 %);
+/// - cadence follows speed: at 1.6 m/s at least 1.15 x the cadence at 0.8 m/s (the walking
+///   relation docs/locomotion.md cites gives 1.49);
+/// - steps carry the body: step length x cadence within 15 % of the speed on the lines;
+/// - clean starts and ends: the largest knee flexion and toe height of the first and last second
+///   within the training captures' (Bandai: knee 22-75 deg, toe 12-15 cm; bounds 80 deg, 20 cm);
+/// - turns: the pelvis at least 1.5 deg into the 2 m arc, the trunk leaning at least 0.75 deg
+///   (captured turns: 3-7 deg and 1.5-2.7 deg);
+/// - no frozen frames (a diverging or stuck cascade; NaN is refused by synthesize_along_path).
+std::vector<Threshold> synthesis_thresholds(const std::vector<PathWalk>& ws) {
+  std::vector<Threshold> t = {at_least("line-60s.knee_trend", 0.85),
+                              at_least("cadence_ratio_1.6_over_0.8", 1.15),
+                              at_least("arc-90-r2.pelvis_into_turn_deg", 1.5),
+                              at_least("arc-90-r2.trunk_lean_deg", 0.75)};
+  for (const PathWalk& w : ws) {
+    t.push_back(at_most(w.label + ".stance_speed_median_cm_s", 10.0));
+    t.push_back(at_least(w.label + ".still_fraction", 0.25));
+    t.push_back(at_most(w.label + ".start_knee_max_deg", 80.0));
+    t.push_back(at_most(w.label + ".start_toe_height_max_cm", 20.0));
+    t.push_back(at_most(w.label + ".end_knee_max_deg", 80.0));
+    t.push_back(at_most(w.label + ".end_toe_height_max_cm", 20.0));
+    t.push_back(at_most(w.label + ".frozen_frames", 0.0));
+    if (w.label.starts_with("line-"))
+      t.push_back({.score = w.label + ".step_speed_ratio", .min = 0.85, .max = 1.15});
+  }
+  return t;
+}
+
+CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capture>& training) {
+  const LocomotionModel model = learn_locomotion(training, {});
+  const json captures = capture_points(training);
+  CaseOutcome outcome;
+  outcome.plots["synthesis"] = json::array();
+  for (const PathWalk& w : walks(model.mean_speed_m_s)) {
+    // A walk the synthesis refuses (diverging) has no scores: its thresholds fail as missing
+    // and plots.synthesis_errors says why; the other walks are still judged.
+    WalkResult r;
+    try {
+      r = walk_and_measure(model, w, case_name, captures);
+    } catch (const std::runtime_error& e) {
+      outcome.plots["synthesis_errors"][w.label] = e.what();
+      continue;
+    }
+    add_scores(w.label, r.gait, r.frozen_frames, outcome.scores);
+    outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
+    outcome.plots["synthesis"].push_back(std::move(r.record));
+  }
+  outcome.scores["cadence_ratio_1.6_over_0.8"] = outcome.scores["line-10m-1.6.cadence_steps_min"] /
+                                                 outcome.scores["line-10m-0.8.cadence_steps_min"];
+  return outcome;
+}
+
+SuiteCase synthesis_case(const std::string& name, const std::string& description) {
+  SuiteCase c;
+  c.name = name;
+  c.group = "synthesis";
+  c.description = description;
+  c.reference_only = true;
+  const std::vector<PathWalk> ws = walks(1.0);
+  c.thresholds = synthesis_thresholds(ws);
+  for (const PathWalk& w : ws)
+    for (const char* s : {"cadence_steps_min", "step_length_m", "knee_range_deg", "penetration_cm"})
+      c.reported.push_back(w.label + "." + s);
+  for (const PathWalk& w : ws)
+    if (w.label.starts_with("arc") || w.label == "s-curve") {
+      c.reported.push_back(w.label + ".pelvis_into_turn_deg");
+      c.reported.push_back(w.label + ".trunk_lean_deg");
+    }
+  return c;
+}
+
+}  // namespace
+
+Notes add_synthesis_cases(Battery& battery) {
+  SuiteCase procedural = synthesis_case(
+      "synthesis/procedural",
+      "learn from 8 procedural walks (30 fps), walk 60 s on a line, 10 m at 0.8 / 1.1 / 1.6 m/s, "
+      "arcs of 90 deg (r = 2 m) and 180 deg (r = 1 m), an S-curve and 2 m: a sustained gait, "
+      "planted feet, cadence that follows speed, clean starts and ends, turns");
+  procedural.quick = true;
+  procedural.parameters = {{"trials", 8}, {"seed", 11}, {"fps", 30}};
+  procedural.run = [name = procedural.name](const Implementation&) {
+    std::vector<Capture> trials;
+    for (synthetic::WalkerParams p : synthetic::random_walker_params(8, 11)) {
+      p.frame_time_s = 1.0 / 30.0;
+      synthetic::WalkTrial t = synthetic::make_walk_trial(p);
+      trials.push_back({"procedural " + std::to_string(trials.size()), t.skeleton, t.motion});
+    }
+    return synthesize_case(name, trials);
+  };
+  battery.cases.push_back(std::move(procedural));
+
+  const std::optional<fs::path>& data = battery.data_dir;
+  const fs::path dir = data ? *data / "mocap" / "bandai_namco_dataset2" : fs::path();
+  std::vector<fs::path> files;
+  if (data && fs::is_directory(dir))
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".bvh") files.push_back(e.path());
+  if (files.empty())
+    return {"synthesis/bandai left out: no Bandai walks under " +
+            (data ? dir.string() : std::string("(no --data folder)"))};
+  std::sort(files.begin(), files.end());
+  SuiteCase bandai =
+      synthesis_case("synthesis/bandai",
+                     "learn from the " + std::to_string(files.size()) +
+                         " Bandai walks, walk the paths of synthesis/procedural: the same bounds");
+  bandai.parameters = {{"data", dir.string()}, {"captures", files.size()}};
+  bandai.run = [name = bandai.name, files](const Implementation&) {
+    std::vector<Capture> captures;
+    for (const fs::path& f : files) {
+      io::BvhFile b = io::read_bvh(f);
+      captures.push_back({f.filename().string(), std::move(b.skeleton), std::move(b.motion)});
+    }
+    return synthesize_case(name, captures);
+  };
+  battery.cases.push_back(std::move(bandai));
+  return {};
+}
+
+}  // namespace locoid::suite
