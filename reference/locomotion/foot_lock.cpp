@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -106,24 +107,34 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
     // Toe joint track (metres), contacts, their lock points.
     std::vector<Eigen::Vector3d> toe(static_cast<std::size_t>(N));
     for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[at(t)].world_p[at(foot)];
-    std::vector<bool> contact(static_cast<std::size_t>(N));
+    std::vector<bool> contact(static_cast<std::size_t>(N)), on_floor(contact);
     for (Eigen::Index t = 0; t < N; ++t) {
       const std::size_t a = at(std::max<Eigen::Index>(t - 1, 0));
       const std::size_t b = at(std::min<Eigen::Index>(t + 1, N - 1));
       const Eigen::Vector3d d = toe[b] - toe[a];
       const double v = std::hypot(d.x(), d.z()) / (dt * static_cast<double>(b - a));
-      contact[at(t)] =
-          toe[at(t)].y() - floor_m < o.contact_height_m && v < o.contact_speed_fraction * speed;
+      const double h = toe[at(t)].y() - floor_m;
+      contact[at(t)] = h < o.contact_height_m && v < o.contact_speed_fraction * speed;
+      on_floor[at(t)] = h < o.floor_contact_height_m && v < o.floor_contact_speed_fraction * speed;
     }
     const auto frames = [dt](double s) { return static_cast<Eigen::Index>(std::lround(s / dt)); };
-    const auto runs = contact_runs(contact, frames(o.min_contact_s), frames(o.max_gap_s));
+    const auto core = contact_runs(contact, frames(o.min_contact_s), frames(o.max_gap_s));
+    // Each contact lasts on while its toe stays on the floor (FootLockOptions), up to the next
+    // one; its lock point is the mean over the core frames only.
+    std::vector<std::pair<Eigen::Index, Eigen::Index>> runs = core;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const Eigen::Index limit = std::min(r + 1 < runs.size() ? runs[r + 1].first : N,
+                                          runs[r].second + frames(o.max_floor_extension_s));
+      while (runs[r].second < limit && on_floor[at(runs[r].second)]) ++runs[r].second;
+    }
     // Target per frame: raw toe, blended towards the nearest run's lock point.
     std::vector<Eigen::Vector3d> target(toe);
     const double blend = std::max(1.0, static_cast<double>(frames(o.blend_s)));
-    for (const auto& [s, e] : runs) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const auto [s, e] = runs[r];
       Eigen::Vector3d lock = Eigen::Vector3d::Zero();
-      for (Eigen::Index t = s; t < e; ++t) lock += toe[at(t)];
-      lock /= static_cast<double>(e - s);
+      for (Eigen::Index t = core[r].first; t < core[r].second; ++t) lock += toe[at(t)];
+      lock /= static_cast<double>(core[r].second - core[r].first);
       lock.y() = std::max(lock.y(), floor_m);
       const Eigen::Index from = std::max<Eigen::Index>(0, s - static_cast<Eigen::Index>(blend));
       const Eigen::Index to = std::min<Eigen::Index>(N, e + static_cast<Eigen::Index>(blend));
@@ -133,6 +144,19 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
                                   : 1.0;
         Eigen::Vector3d& g = target[at(t)];
         g = (1 - w) * g + w * lock;
+      }
+    }
+    // Swings between two contacts: lift the toe to the clearance (FootLockOptions).
+    for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+      const Eigen::Index s = runs[r].second, e = runs[r + 1].first;
+      double peak = -std::numeric_limits<double>::infinity();
+      for (Eigen::Index t = s; t < e; ++t) peak = std::max(peak, toe[at(t)].y() - floor_m);
+      const double lift = o.swing_clearance_m - peak;
+      if (!(lift > 0) || e - s < 2) continue;
+      for (Eigen::Index t = s; t < e; ++t) {
+        const double phase =
+            std::numbers::pi * static_cast<double>(t - s + 1) / static_cast<double>(e - s + 1);
+        target[at(t)].y() += lift * std::sin(phase) * std::sin(phase);
       }
     }
     Eigen::MatrixXd& chain = out.chains[static_cast<std::size_t>(legs[k])];

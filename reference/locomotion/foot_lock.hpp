@@ -20,9 +20,27 @@ struct FootLockOptions {
   /// slide at 0.3-0.5 of it on Bandai). 0.8 locked more frames but moved a replayed capture's
   /// joint-angle error by 0.62 degrees (0.6: 0.45).
   double contact_speed_fraction = 0.6;
+  /// A toe joint on the floor (within floor_contact_height_m) stays in contact after the
+  /// contact proper ends, up to a faster speed (floor_contact_speed_fraction of the walking
+  /// speed) and for at most max_floor_extension_s: the slow model's stance toe slides forward on
+  /// the floor at 0.8-1.1 x the walking speed before it lifts (Bandai model at 0.8 m/s), which
+  /// contact_speed_fraction does not catch; a swinging toe moves at 2-3 x the walking speed.
+  /// Longer or faster extensions moved a replayed capture's joint-angle error by more than the
+  /// 0.5 degrees the cleanup may cost (0.1 s: 0.51-0.53; 0.2 s: 0.62) and made the IK twist the
+  /// hip out of the training range on the 180 deg arc of radius 1 m.
+  double floor_contact_height_m = 0.01;
+  double floor_contact_speed_fraction = 1.0;
+  double max_floor_extension_s = 0.07;
   double min_contact_s = 0.15;  ///< shorter contacts are dropped (a swing foot passing low)
   double max_gap_s = 0.1;       ///< shorter gaps inside a contact are filled
   double blend_s = 0.12;        ///< the foot eases into / out of its lock over this time
+  /// Between two contacts the toe joint is lifted (a sin^2 bump over the swing, added to the
+  /// raw height) until its highest point is at least this far above the floor: a swing toe that
+  /// stays within contact_height drags along the floor at swing speed (Bandai model at 0.8 m/s:
+  /// 3-5 cm, and a median toe speed of 67 cm/s near the floor). The Bandai captures' swing toe
+  /// joint peaks at 12-15 cm; 0.08 m is well below that, so a walk that lifts its feet is
+  /// left alone.
+  double swing_clearance_m = 0.08;
 };
 
 /// The floor the model's toe joints stand on (Y, metres): the training trials composed at the
