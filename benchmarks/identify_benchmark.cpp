@@ -4,6 +4,9 @@
 /// paper's seven-model workload (workload.hpp). Counters: the mean seconds of each stage as
 /// identify() measures them (StageTimes), so the suite's report can show the breakdown.
 
+#include <cstdlib>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "benchmarks/bench_util.hpp"
@@ -31,6 +34,17 @@ const std::vector<WorkloadModel>& paper_workload() {
 }
 
 namespace {
+
+// The performance gate's deliberately slowed stage (benchmarks/gate.py --force-rfactor):
+// LOCOID_BENCH_FORCE_RFACTOR=qr|stream|gram replaces the benchmark's strategy, so the gate can be
+// shown to fail without a code edit. Unset (every normal run): the registered strategy.
+RFactorStrategy forced_rfactor(RFactorStrategy registered) {
+  const char* forced = std::getenv("LOCOID_BENCH_FORCE_RFACTOR");
+  if (forced == nullptr) return registered;
+  if (const std::optional<RFactorStrategy> s = find_enum<RFactorStrategy>(forced)) return *s;
+  throw std::invalid_argument(std::string("LOCOID_BENCH_FORCE_RFACTOR: expected ") +
+                              enum_choices<RFactorStrategy>() + ", got '" + forced + "'");
+}
 
 void add_stage_counters(benchmark::State& state, const StageTimes& sum) {
   const double n = static_cast<double>(state.iterations());
@@ -66,7 +80,7 @@ void BM_identify(benchmark::State& state,
   IdentifyOptions options;
   options.order = 10;
   options.block_rows = s;
-  options.rfactor = strategy;
+  options.rfactor = forced_rfactor(strategy);
   options.threads = threads;
   StageTimes sum;
   IdentifyResult result;
@@ -82,7 +96,8 @@ void BM_identify(benchmark::State& state,
   state.counters["used_gram"] = result.rfactor_used == RFactorStrategy::kGram ? 1 : 0;
   state.counters["status_ok"] = result.status == IdentifyStatus::kSuccess ? 1 : 0;
   if (result.rfactor_used != strategy)
-    state.SetLabel(std::string("rfactor used: ") + to_string(result.rfactor_used));
+    state.SetLabel(std::string("rfactor used: ") + to_string(result.rfactor_used) +
+                   (options.rfactor != strategy ? " (forced by LOCOID_BENCH_FORCE_RFACTOR)" : ""));
   state.SetItemsProcessed(state.iterations() * N * 10);  // samples per second
   finish(state, 0);
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/option_values.hpp"
+#include "reference/io/dataset_reader.hpp"
 #include "reference/io/model_file_attributes.hpp"
 
 namespace locoid::cli {
@@ -19,6 +20,7 @@ struct IdentifyCommandOptions {
   std::string stability = "auto";
   double stability_margin = 1e-3;
   int threads = 1;
+  Eigen::Index chunk_samples = kDefaultChunkSamples;
   bool no_feedthrough = false, remove_mean = false;
 };
 
@@ -43,6 +45,11 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
     throw std::invalid_argument("--threads: expected an integer in [1, 256], got " +
                                 std::to_string(o.threads) + " (hint: one per core)");
   options.threads = o.threads;
+  if (o.chunk_samples < 1)
+    throw std::invalid_argument("--chunk-samples: expected a positive integer, got " +
+                                std::to_string(o.chunk_samples) + " (hint: the default " +
+                                std::to_string(kDefaultChunkSamples) + " suits most data)");
+  options.chunk_samples = o.chunk_samples;
   options.feedthrough = !o.no_feedthrough;
   options.remove_operating_point = o.remove_mean;
   return options;
@@ -50,9 +57,10 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
 
 void run_identify(const IdentifyCommandOptions& o) {
   const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
-  const io::DatasetFile dataset = io::read_dataset(o.dataset);
+  // The samples are read chunk by chunk while identifying: memory does not grow with N.
+  const io::DatasetReader dataset(o.dataset);
   const auto start = std::chrono::steady_clock::now();
-  const IdentifyResult result = identify(dataset.experiments, options);
+  const IdentifyResult result = identify(dataset, options);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   io::ModelFile model = io::make_model_file(result, options, wall);
@@ -92,6 +100,10 @@ void add_identify_command(CLI::App& app) {
                   o->threads,
                   "worker threads for the R factor and the B/D Gram matrices (BLAS threads: "
                   "OPENBLAS_NUM_THREADS)")
+      ->capture_default_str();
+  cmd->add_option("--chunk-samples",
+                  o->chunk_samples,
+                  "samples read and held at a time by every stage (memory independent of N)")
       ->capture_default_str();
   cmd->callback([o] { run_identify(*o); });
 }

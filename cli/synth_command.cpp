@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli/option_values.hpp"
+#include "reference/ident/sample_source.hpp"
 #include "reference/io/atomic_file.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/hdf5_files.hpp"
@@ -79,9 +80,6 @@ void run_synth_lti(const SynthLtiOptions& o) {
   std::mt19937_64 rng(o.seed);
   io::DatasetFile file;
   file.truth = synthetic::random_system(rng, system);
-  synthetic::SyntheticData data = synthetic::simulate_experiments(*file.truth, rng, spec);
-  file.experiments = std::move(data.experiments);
-  for (auto& x0 : data.x0) file.x0.emplace_back(std::move(x0));
   file.truth_attributes = {
       {"generator", std::string("locoid synth lti")},
       {"seed", static_cast<std::int64_t>(o.seed)},
@@ -98,7 +96,20 @@ void run_synth_lti(const SynthLtiOptions& o) {
       {"input", std::string(to_string(spec.input))},
       {"x0_scale", spec.x0_scale},
   };
-  io::write_dataset(o.output, file);
+  // One experiment at a time, drawn from the same generator in the same order as
+  // simulate_experiments draws them all (N_j, x0, input, noise per experiment in turn), so the
+  // file is the same while only one experiment is ever in memory; chunked for DatasetReader.
+  synthetic::ExperimentSpec one = spec;
+  one.experiments = 1;
+  io::write_dataset_by_experiment(
+      o.output,
+      file,
+      static_cast<std::size_t>(o.experiments),
+      [&](std::size_t) {
+        synthetic::SyntheticData data = synthetic::simulate_experiments(*file.truth, rng, one);
+        return io::ExperimentRecord{std::move(data.experiments[0]), std::move(data.x0[0])};
+      },
+      kDefaultChunkSamples);
 }
 
 struct SynthWalkOptions {

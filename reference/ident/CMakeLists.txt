@@ -21,6 +21,7 @@ locoid_add_library(ident
     output_gram.cpp
     output_regressor.cpp
     r_factor.cpp
+    sample_source.cpp
     sdp_solver.cpp
     stability.cpp
     state_space.cpp

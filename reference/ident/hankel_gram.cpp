@@ -1,5 +1,6 @@
 #include "reference/ident/detail/hankel_gram.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "reference/ident/detail/huge_pages.hpp"
@@ -35,36 +36,57 @@ void scatter(const RowLayout& at,
   G.block(y1, y2, p, p) += B.bottomRightCorner(p, p);
 }
 
-// C_d = sum_k z(k) z(k + d)^T over one experiment's first K windows, added into lags(:, d q ..):
-// one BLAS product per lag (time-major signals, so the lagged operand is a plain submatrix).
-void add_window_correlations(const Experiment& e,
+// C_d += sum_k z(k) z(k + d)^T over the first `windows` windows of a piece of one experiment
+// (windows + 2s - 1 samples), added into lags(:, d q ..): one BLAS product per lag (time-major
+// signals, so the lagged operand is a plain submatrix).
+void add_window_correlations(const Experiment& piece,
                              Eigen::Index s,
+                             Eigen::Index windows,
                              Eigen::MatrixXd& zt,
                              Eigen::MatrixXd& lags) {
-  const Eigen::Index m = e.u.rows(), q = m + e.y.rows(), K = hankel_columns(e.samples(), s);
-  zt.resize(e.samples(), q);
-  zt.leftCols(m) = e.u.transpose();
-  zt.rightCols(q - m) = e.y.transpose();
+  const Eigen::Index m = piece.u.rows(), q = m + piece.y.rows();
+  zt.resize(piece.samples(), q);
+  zt.leftCols(m) = piece.u.transpose();
+  zt.rightCols(q - m) = piece.y.transpose();
   for (Eigen::Index d = 0; d < 2 * s; ++d)
     detail::add_product(detail::Op::kTransposed,
-                        zt.middleRows(0, K),
+                        zt.middleRows(0, windows),
                         detail::Op::kPlain,
-                        zt.middleRows(d, K),
+                        zt.middleRows(d, windows),
                         lags.middleCols(d * q, q));
 }
 
 }  // namespace
 
-Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
-  const RowLayout at{s, experiments.front().u.rows(), experiments.front().y.rows()};
-  const Eigen::Index q = at.m + at.p, r = 2 * s * q, offsets = 2 * s;
-  const auto J = static_cast<Eigen::Index>(experiments.size());
+std::vector<WindowBlock> window_blocks(const SampleSource& source,
+                                       Eigen::Index s,
+                                       Eigen::Index windows_per_block) {
+  std::vector<WindowBlock> out;
+  for (std::size_t j = 0; j < source.experiments(); ++j)
+    for (Eigen::Index k = 0, K = hankel_columns(source.samples(j), s); k < K;
+         k += windows_per_block)
+      out.push_back({j, k, std::min(windows_per_block, K - k)});
+  return out;
+}
 
-  // The window sums C_d of all experiments; each worker sums its own, added in worker order.
-  const std::size_t workers = detail::worker_count(experiments.size(), threads);
+Eigen::MatrixXd hankel_gram(const SampleSource& source,
+                            Eigen::Index s,
+                            int threads,
+                            Eigen::Index chunk_samples) {
+  const RowLayout at{s, source.inputs(), source.outputs()};
+  const Eigen::Index q = at.m + at.p, r = 2 * s * q, offsets = 2 * s;
+  const auto J = static_cast<Eigen::Index>(source.experiments());
+
+  // The window sums C_d of all experiments, a block of windows (its samples plus the 2s - 1 that
+  // follow) at a time; each worker sums its own blocks, added in worker order.
+  const std::vector<WindowBlock> blocks = window_blocks(source, s, chunk_samples);
+  const std::size_t workers = detail::worker_count(blocks.size(), threads);
   std::vector<Eigen::MatrixXd> lags(workers, Eigen::MatrixXd::Zero(q, r)), zt(workers);
-  detail::parallel_for(experiments.size(), threads, [&](std::size_t j, std::size_t worker) {
-    add_window_correlations(experiments[j], s, zt[worker], lags[worker]);
+  std::vector<Experiment> piece(workers);
+  detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
+    const WindowBlock& b = blocks[i];
+    source.read(b.experiment, b.first, b.windows + offsets - 1, piece[worker]);
+    add_window_correlations(piece[worker], s, b.windows, zt[worker], lags[worker]);
   });
   for (std::size_t w = 1; w < workers; ++w) lags.front() += lags[w];
 
@@ -72,16 +94,18 @@ Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Inde
   // that left at each record's head plus those that entered at its tail,
   //   E(k, d) = sum_j z_j(K_j + k) z_j(K_j + k + d)^T - z_j(k) z_j(k + d)^T,   k < o1,
   // one q x J by J x q product per (k, d) over the boundary samples of all experiments at once.
+  // Only the first and the last 2s - 1 samples of each record are read for them.
   std::vector<Eigen::MatrixXd> head(static_cast<std::size_t>(offsets - 1), Eigen::MatrixXd(q, J));
   std::vector<Eigen::MatrixXd> tail(head);
+  Experiment first, last;
   for (Eigen::Index j = 0; j < J; ++j) {
-    const Experiment& e = experiments[static_cast<std::size_t>(j)];
-    const Eigen::Index K = hankel_columns(e.samples(), s);
+    const auto jj = static_cast<std::size_t>(j);
+    const Eigen::Index K = hankel_columns(source.samples(jj), s);
+    source.read(jj, 0, offsets - 1, first);
+    source.read(jj, K, offsets - 1, last);
     for (Eigen::Index k = 0; k + 1 < offsets; ++k) {
-      auto& h = head[static_cast<std::size_t>(k)];
-      auto& t = tail[static_cast<std::size_t>(k)];
-      h.col(j) << e.u.col(k), e.y.col(k);
-      t.col(j) << e.u.col(K + k), e.y.col(K + k);
+      head[static_cast<std::size_t>(k)].col(j) << first.u.col(k), first.y.col(k);
+      tail[static_cast<std::size_t>(k)].col(j) << last.u.col(k), last.y.col(k);
     }
   }
   Eigen::MatrixXd G = detail::huge_page_matrix(r, r), block(q, q);
@@ -99,6 +123,10 @@ Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Inde
     }
   }
   return G;
+}
+
+Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
+  return hankel_gram(MemorySource(experiments), s, threads, kDefaultChunkSamples);
 }
 
 }  // namespace locoid::detail

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "reference/ident/detail/identify_checks.hpp"
@@ -27,41 +28,52 @@ constexpr double kExcitationTolerance = 1e-10;
 // A least-squares step with a worse 2-norm condition number loses more than 4 of 16 digits.
 constexpr double kConditionLimit = 1e12;
 
-Eigen::Index largest_block_rows(std::span<const Experiment> experiments) {
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+Eigen::Index largest_block_rows(const SampleSource& source) {
+  const Eigen::Index m = source.inputs(), p = source.outputs();
   for (Eigen::Index s = kMaxDefaultBlockRows; s >= 2; --s) {
     Eigen::Index K = 0;
     bool long_enough = true;
-    for (const Experiment& e : experiments) {
-      long_enough = long_enough && e.samples() >= 2 * s;
-      K += std::max<Eigen::Index>(e.samples() - 2 * s + 1, 0);
+    for (std::size_t j = 0; j < source.experiments(); ++j) {
+      long_enough = long_enough && source.samples(j) >= 2 * s;
+      K += std::max<Eigen::Index>(source.samples(j) - 2 * s + 1, 0);
     }
     if (long_enough && K >= 2 * s * (m + p)) return s;
   }
   return 2;
 }
 
-struct Centered {
-  std::vector<Experiment> experiments;
-  OperatingPoint operating_point;
-};
-
-// Per-channel means over all samples of all experiments, removed from a copy of the data.
-Centered remove_means(std::span<const Experiment> experiments) {
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
-  Eigen::VectorXd u_sum = Eigen::VectorXd::Zero(m), y_sum = Eigen::VectorXd::Zero(p);
-  double samples = 0;
-  for (const Experiment& e : experiments) {
-    u_sum += e.u.rowwise().sum();
-    y_sum += e.y.rowwise().sum();
-    samples += static_cast<double>(e.samples());
+// The data with per-channel means over all samples of all experiments removed, chunk by chunk
+// as it is read (one extra pass over the data for the means).
+class CenteredSource final : public SampleSource {
+ public:
+  CenteredSource(const SampleSource& data, Eigen::Index chunk_samples) : data_(data) {
+    Eigen::VectorXd u_sum = Eigen::VectorXd::Zero(data.inputs());
+    Eigen::VectorXd y_sum = Eigen::VectorXd::Zero(data.outputs());
+    double samples = 0;
+    for (std::size_t j = 0; j < data.experiments(); ++j)
+      for_each_chunk(data, j, 0, data.samples(j), chunk_samples, [&](const Experiment& e, auto) {
+        u_sum += e.u.rowwise().sum();
+        y_sum += e.y.rowwise().sum();
+      });
+    for (std::size_t j = 0; j < data.experiments(); ++j)
+      samples += static_cast<double>(data.samples(j));
+    means_ = {u_sum / samples, y_sum / samples};
   }
-  Centered out{{}, {u_sum / samples, y_sum / samples}};
-  for (const Experiment& e : experiments)
-    out.experiments.push_back(
-        {e.u.colwise() - out.operating_point.u_mean, e.y.colwise() - out.operating_point.y_mean});
-  return out;
-}
+  std::size_t experiments() const override { return data_.experiments(); }
+  Eigen::Index inputs() const override { return data_.inputs(); }
+  Eigen::Index outputs() const override { return data_.outputs(); }
+  Eigen::Index samples(std::size_t j) const override { return data_.samples(j); }
+  void read(std::size_t j, Eigen::Index first, Eigen::Index count, Experiment& out) const override {
+    data_.read(j, first, count, out);
+    out.u.colwise() -= means_.u_mean;
+    out.y.colwise() -= means_.y_mean;
+  }
+  const OperatingPoint& operating_point() const { return means_; }
+
+ private:
+  const SampleSource& data_;
+  OperatingPoint means_;
+};
 
 // Numerical rank of the input block [U_f; U_p]: its R factor is L's leading 2sm x 2sm corner.
 Eigen::Index input_rank(const Eigen::MatrixXd& L, Eigen::Index input_rows) {
@@ -82,12 +94,12 @@ struct InputsAndStates {
 // no B or D: only each record's z0 is estimated (eq. 20).
 InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
                                 const Eigen::MatrixXd& C,
-                                std::span<const Experiment> experiments,
+                                const SampleSource& source,
                                 const Eigen::MatrixXd& L,
                                 Eigen::Index s,
                                 const IdentifyOptions& options) {
   detail::Stopwatch clock;
-  const Eigen::Index n = A.rows(), m = experiments.front().u.rows(), p = C.rows();
+  const Eigen::Index n = A.rows(), m = source.inputs(), p = C.rows();
   InputsAndStates out;
   const bool joint = m > 0 && options.bd == BdMethod::kJointLeastSquares;
   if (m == 0) {
@@ -96,7 +108,8 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
   } else {
     InputMatrices bd;
     if (joint) {
-      bd = input_matrices_joint(A, C, experiments, options.feedthrough, options.threads);
+      bd = input_matrices_joint(
+          A, C, source, options.feedthrough, options.threads, options.chunk_samples);
     } else {
       bd = input_matrices_eq11(A, C, L, s, options.feedthrough);
     }
@@ -112,9 +125,11 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
   // The joint method already has every x0 unless eq. (16) is asked.
   if (!(joint && options.x0 == X0Method::kLeastSquares)) {
     const StateSpaceModel model{A, out.B, C, out.D};
-    for (const Experiment& e : experiments) {
-      const InitialState x0 = options.x0 == X0Method::kEq16 ? initial_state_eq16(model, e, s)
-                                                            : initial_state_least_squares(model, e);
+    for (std::size_t j = 0; j < source.experiments(); ++j) {
+      const InitialState x0 =
+          options.x0 == X0Method::kEq16
+              ? initial_state_eq16(model, source, j, s)
+              : initial_state_least_squares(model, source, j, options.chunk_samples);
       out.x0.push_back(x0.x0);
       out.condition_x0 = std::max(out.condition_x0, x0.condition);
     }
@@ -128,17 +143,20 @@ StateSpaceModel with_inputs(const StateSpaceModel& model, const InputsAndStates&
 }
 
 // Relative output error over all records: ||y - y_sim||_F / ||y||_F with y_sim simulated from
-// each record's estimated x0 (a non-finite simulation counts as +inf).
+// each record's estimated x0 (a non-finite simulation counts as +inf), a chunk at a time.
 double fit_error(const StateSpaceModel& model,
                  const std::vector<Eigen::VectorXd>& x0,
-                 std::span<const Experiment> experiments) {
+                 const SampleSource& source,
+                 Eigen::Index chunk_samples) {
   double error = 0, energy = 0;
-  for (std::size_t j = 0; j < experiments.size(); ++j) {
-    const Experiment& e = experiments[j];
+  for (std::size_t j = 0; j < source.experiments(); ++j) {
     if (!x0[j].allFinite() || !model.B.allFinite() || !model.D.allFinite())
       return std::numeric_limits<double>::infinity();
-    error += (e.y - simulate(model, e.u, x0[j])).squaredNorm();
-    energy += e.y.squaredNorm();
+    Eigen::VectorXd x = x0[j];
+    for_each_chunk(source, j, 0, source.samples(j), chunk_samples, [&](const Experiment& e, auto) {
+      error += (e.y - simulate_continue(model, e.u, x)).squaredNorm();
+      energy += e.y.squaredNorm();
+    });
   }
   if (!std::isfinite(error)) return std::numeric_limits<double>::infinity();
   return energy > 0 ? std::sqrt(error / energy) : std::sqrt(error);
@@ -163,7 +181,11 @@ void flag(IdentifyResult& r, IdentifyStatus status, const std::string& message) 
 }  // namespace
 
 Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order) {
-  const Eigen::Index allowed = largest_block_rows(experiments);
+  return block_rows_default(MemorySource(experiments), order);
+}
+
+Eigen::Index block_rows_default(const SampleSource& source, Eigen::Index order) {
+  const Eigen::Index allowed = largest_block_rows(source);
   if (order > 0)
     return std::min(std::max<Eigen::Index>(2 * order, 2), std::max(allowed, order + 1));
   return allowed;
@@ -172,22 +194,22 @@ Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::
 namespace {
 
 // Stages 1-6 on checked data with s block rows.
-IdentifyResult identify_checked(std::span<const Experiment> experiments,
+IdentifyResult identify_checked(const SampleSource& data,
                                 const IdentifyOptions& options,
                                 Eigen::Index s) {
   detail::Stopwatch total, clock;
   IdentifyResult result;
   result.block_rows = s;
-  Centered centered;
+  std::optional<CenteredSource> centered;
   if (options.remove_operating_point) {
-    centered = remove_means(experiments);
-    experiments = centered.experiments;
-    result.operating_point = centered.operating_point;
+    centered.emplace(data, options.chunk_samples);
+    result.operating_point = centered->operating_point();
   }
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+  const SampleSource& source = centered ? *centered : data;
+  const Eigen::Index m = source.inputs(), p = source.outputs();
 
   // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (../shared/DESIGN.md 2.1).
-  const RFactor rf = r_factor(experiments, s, options.rfactor, options.threads);
+  const RFactor rf = r_factor(source, s, options.rfactor, options.threads, options.chunk_samples);
   result.rfactor_used = rf.used;
   result.rfactor_note = rf.note;
   result.seconds.hankel = rf.hankel_seconds;
@@ -224,8 +246,7 @@ IdentifyResult identify_checked(std::span<const Experiment> experiments,
   result.seconds.ac = clock.lap();
 
   // Stages 4-5: B, D and every x0 for the least-squares A.
-  InputsAndStates inputs =
-      estimate_inputs(result.model.A, result.model.C, experiments, L, s, options);
+  InputsAndStates inputs = estimate_inputs(result.model.A, result.model.C, source, L, s, options);
   result.seconds.bd = inputs.bd_seconds;
   result.seconds.x0 = inputs.x0_seconds;
   clock.lap();  // stages 4-5 timed themselves; the stability stage starts here
@@ -237,12 +258,13 @@ IdentifyResult identify_checked(std::span<const Experiment> experiments,
   StableA stable = enforce_stability(Gamma, p, result.model.A, method, options.stability_margin);
   result.stability = stable.report;
   result.stability.fit_before =
-      fit_error(with_inputs(result.model, inputs), inputs.x0, experiments);
+      fit_error(with_inputs(result.model, inputs), inputs.x0, source, options.chunk_samples);
   if (result.stability.changed) {
-    InputsAndStates again = estimate_inputs(stable.A, result.model.C, experiments, L, s, options);
+    InputsAndStates again = estimate_inputs(stable.A, result.model.C, source, L, s, options);
     StateSpaceModel enforced = result.model;
     enforced.A = stable.A;
-    result.stability.fit_after = fit_error(with_inputs(enforced, again), again.x0, experiments);
+    result.stability.fit_after =
+        fit_error(with_inputs(enforced, again), again.x0, source, options.chunk_samples);
     result.model.A = stable.A;
     inputs = std::move(again);
   } else {
@@ -310,25 +332,33 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
     result.seconds.total = total.lap();
     return result;
   }
+  return identify(MemorySource(experiments), options);
+}
+
+IdentifyResult identify(const SampleSource& source, const IdentifyOptions& options) {
+  detail::check_source(source);
+  if (options.order == 0 && options.order_rule == OrderRule::kValidation)
+    // The held-out folds are whole experiments: this rule reads the data into memory.
+    return identify(read_all(source), options);
   const Eigen::Index s =
-      options.block_rows > 0 ? options.block_rows : block_rows_default(experiments, options.order);
+      options.block_rows > 0 ? options.block_rows : block_rows_default(source, options.order);
   if (options.block_rows < 0)
     throw std::invalid_argument("identify: expected block rows s >= 2 (or 0 = automatic), got " +
                                 std::to_string(options.block_rows));
-  detail::check_dimensions(experiments, s, options.order);
-  detail::check_options(experiments, options);
+  detail::check_dimensions(source, s, options.order);
+  detail::check_options(source, options);
   try {
-    return identify_checked(experiments, options, s);
+    return identify_checked(source, options, s);
   } catch (const detail::NumericalError& e) {
     // No model to hand out: an empty one (n = 0) of the data's m and p, with the reason.
-    const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+    const Eigen::Index m = source.inputs(), p = source.outputs();
     IdentifyResult failed;
     failed.block_rows = s;
     failed.model = {Eigen::MatrixXd(0, 0),
                     Eigen::MatrixXd(0, m),
                     Eigen::MatrixXd(p, 0),
                     Eigen::MatrixXd::Zero(p, m)};
-    failed.x0.assign(experiments.size(), Eigen::VectorXd(0));
+    failed.x0.assign(source.experiments(), Eigen::VectorXd(0));
     failed.status = IdentifyStatus::kNumericalFailure;
     failed.message = e.what();
     return failed;

@@ -67,6 +67,10 @@ struct IdentifyOptions {
   /// stream) and the experiments' B/D Gram matrices. BLAS threads are separate
   /// (OPENBLAS_NUM_THREADS). Results agree to rounding for any thread count.
   int threads = 1;
+  /// Samples read (and held) at a time by every stage that touches the data (docs/scale.md):
+  /// memory is O(r^2 + r chunk_samples + model) whatever N is. Results agree to rounding for
+  /// any chunk length.
+  Eigen::Index chunk_samples = kDefaultChunkSamples;
 };
 
 /// Outcome of an identification. Numerical trouble is reported in IdentifyResult::status and
@@ -129,9 +133,16 @@ struct IdentifyResult {
 /// the stability margin is outside [0, 1).
 IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options);
 
+/// The same, reading the data from `source` options.chunk_samples at a time, so that a file far
+/// larger than memory can be identified (io::DatasetReader). The source promises consistent m, p
+/// and finite values (it throws from read() otherwise). OrderRule::kValidation with order 0 reads
+/// the whole data into memory (its folds are whole experiments); every other option does not.
+IdentifyResult identify(const SampleSource& source, const IdentifyOptions& options);
+
 /// The block rows used when options.block_rows == 0: s = 2n for a fixed order, otherwise the
 /// largest s <= 20 that the data allows (each N_j >= 2s and K >= 2s(m+p)).
 Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order);
+Eigen::Index block_rows_default(const SampleSource& source, Eigen::Index order);
 
 inline const char* to_string(IdentifyStatus status) { return enum_name(status); }
 inline const char* to_string(OrderRule rule) { return enum_name(rule); }

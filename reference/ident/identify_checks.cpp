@@ -22,8 +22,16 @@ void check_experiments(std::span<const Experiment> experiments) {
   locoid::check_experiments(experiments, "identify");
 }
 
-void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options) {
-  if (experiments.front().u.rows() == 0 && options.bd == BdMethod::kEq11)
+void check_source(const SampleSource& source) {
+  if (source.experiments() == 0)
+    fail("expected at least one experiment, got none (hint: a dataset needs /experiments/000)");
+  if (source.outputs() < 1)
+    fail("expected at least one output (p >= 1), got p = " + str(source.outputs()) +
+         " (hint: y is p x N)");
+}
+
+void check_options(const SampleSource& source, const IdentifyOptions& options) {
+  if (source.inputs() == 0 && options.bd == BdMethod::kEq11)
     fail(
         "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
         "the default --bd ls)");
@@ -33,18 +41,21 @@ void check_options(std::span<const Experiment> experiments, const IdentifyOption
   if (options.threads < 1 || options.threads > 256)
     fail("expected threads in [1, 256], got " + std::to_string(options.threads) +
          " (hint: at most one per core pays off)");
+  if (options.chunk_samples < 1)
+    fail("expected chunk samples >= 1, got " + str(options.chunk_samples) + " (hint: the default " +
+         str(kDefaultChunkSamples) + " suits most data)");
 }
 
-void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order) {
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+void check_dimensions(const SampleSource& source, Eigen::Index s, Eigen::Index order) {
+  const Eigen::Index m = source.inputs(), p = source.outputs();
   if (s < 2) fail("expected block rows s >= 2, got " + str(s));
   if (order < 0) fail("expected order n >= 0 (0 = automatic), got " + str(order));
   if (order >= s)
     fail("order n = " + str(order) + " needs n < s, got block rows s = " + str(s) +
          " (hint: use at least " + str(order + 1) + " block rows)");
   Eigen::Index K = 0;
-  for (std::size_t j = 0; j < experiments.size(); ++j) {
-    const Eigen::Index N = experiments[j].samples();
+  for (std::size_t j = 0; j < source.experiments(); ++j) {
+    const Eigen::Index N = source.samples(j);
     if (N < 2 * s)
       fail("experiment " + std::to_string(j) + ": expected at least 2s = " + str(2 * s) +
            " samples, got " + str(N) + " (hint: fewer block rows, or drop the short record)");

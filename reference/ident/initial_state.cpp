@@ -6,11 +6,16 @@
 namespace locoid {
 namespace {
 
-// Least squares of the free response C A^t x0 against y minus the forced response.
-InitialState fit_free_response(const StateSpaceModel& model, const Experiment& experiment) {
+// Least squares of the free response C A^t x0 against y minus the forced response, over the
+// whole of one experiment of `source`, read chunk_samples at a time.
+InitialState fit_free_response(const StateSpaceModel& model,
+                               const SampleSource& source,
+                               std::size_t experiment,
+                               Eigen::Index chunk_samples) {
   const Eigen::Index n = model.states();
   detail::QrAccumulator acc(n + 1);
-  detail::fold_output_regression(model, experiment, detail::RegressorUnknowns::kX0, acc);
+  detail::fold_output_regression(
+      model, source, experiment, detail::RegressorUnknowns::kX0, acc, chunk_samples);
   const detail::LeastSquares ls = detail::solve_triangular_least_squares(
       acc.r().topLeftCorner(n, n), acc.r().topRightCorner(n, 1));
   return {ls.solution.col(0), ls.condition};
@@ -22,12 +27,28 @@ InitialState initial_state_eq16(const StateSpaceModel& model,
                                 const Experiment& experiment,
                                 Eigen::Index s) {
   const Experiment first_samples{experiment.u.leftCols(s), experiment.y.leftCols(s)};
-  return fit_free_response(model, first_samples);
+  return fit_free_response(model, MemorySource({&first_samples, 1}), 0, s);
+}
+
+InitialState initial_state_eq16(const StateSpaceModel& model,
+                                const SampleSource& source,
+                                std::size_t experiment,
+                                Eigen::Index s) {
+  Experiment first_samples;
+  source.read(experiment, 0, s, first_samples);
+  return initial_state_eq16(model, first_samples, s);
 }
 
 InitialState initial_state_least_squares(const StateSpaceModel& model,
                                          const Experiment& experiment) {
-  return fit_free_response(model, experiment);
+  return fit_free_response(model, MemorySource({&experiment, 1}), 0, kDefaultChunkSamples);
+}
+
+InitialState initial_state_least_squares(const StateSpaceModel& model,
+                                         const SampleSource& source,
+                                         std::size_t experiment,
+                                         Eigen::Index chunk_samples) {
+  return fit_free_response(model, source, experiment, chunk_samples);
 }
 
 }  // namespace locoid

@@ -68,14 +68,15 @@ double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
 //   x0_j = G_oo^{-1} (g_o - G_ob theta).
 // Empty when the conditioning makes the squared problem unsafe.
 std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
-                                                       std::span<const Experiment> experiments,
-                                                       int threads) {
+                                                       const SampleSource& source,
+                                                       int threads,
+                                                       Eigen::Index chunk_samples) {
   const Eigen::Index n = jp.n, nb = jp.nb, y = jp.q - 1;
   Eigen::MatrixXd N = Eigen::MatrixXd::Zero(nb, nb);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nb);
-  std::vector<Eigen::MatrixXd> grams(experiments.size());
-  detail::parallel_for(experiments.size(), threads, [&](std::size_t j, std::size_t) {
-    grams[j] = detail::output_regression_gram(jp.known_ac, experiments[j], jp.unknowns);
+  std::vector<Eigen::MatrixXd> grams(source.experiments());
+  detail::parallel_for(grams.size(), threads, [&](std::size_t j, std::size_t) {
+    grams[j] = detail::output_regression_gram(jp.known_ac, source, j, jp.unknowns, chunk_samples);
   });
   InputMatrices out;
   for (const Eigen::MatrixXd& G : grams) {
@@ -105,13 +106,15 @@ std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
 // The same least squares by QR: per experiment [O_j | Phi_j | y_j] = Q_j [R_oo R_ob r_o;
 // 0 R_bb r_b; 0 0 r_e], the [R_bb r_b] rows of all experiments stacked and solved, then
 // R_oo x0_j = r_o - R_ob theta. Accurate for any conditioning, ~30x the flops.
-InputMatrices joint_by_qr(const JointProblem& jp, std::span<const Experiment> experiments) {
+InputMatrices joint_by_qr(const JointProblem& jp,
+                          const SampleSource& source,
+                          Eigen::Index chunk_samples) {
   const Eigen::Index n = jp.n, q = jp.q, nb = jp.nb;
   std::vector<Eigen::MatrixXd> top_rows;  // [R_oo R_ob r_o] of each experiment
   detail::QrAccumulator shared(nb + 1);   // the stacked [R_bb r_b] rows of all experiments
-  for (const Experiment& e : experiments) {
+  for (std::size_t j = 0; j < source.experiments(); ++j) {
     detail::QrAccumulator acc(q);
-    detail::fold_output_regression(jp.known_ac, e, jp.unknowns, acc);
+    detail::fold_output_regression(jp.known_ac, source, j, jp.unknowns, acc, chunk_samples);
     top_rows.push_back(acc.r().topRows(n));
     shared.add_rows(acc.r().bottomRightCorner(q - n, nb + 1));
   }
@@ -137,10 +140,21 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    std::span<const Experiment> experiments,
                                    bool feedthrough,
                                    int threads) {
-  const JointProblem jp = joint_problem(A, C, experiments.front().u.rows(), feedthrough);
-  if (std::optional<InputMatrices> fast = joint_by_normal_equations(jp, experiments, threads))
+  return input_matrices_joint(
+      A, C, MemorySource(experiments), feedthrough, threads, kDefaultChunkSamples);
+}
+
+InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                   const SampleSource& source,
+                                   bool feedthrough,
+                                   int threads,
+                                   Eigen::Index chunk_samples) {
+  const JointProblem jp = joint_problem(A, C, source.inputs(), feedthrough);
+  if (std::optional<InputMatrices> fast =
+          joint_by_normal_equations(jp, source, threads, chunk_samples))
     return *fast;
-  return joint_by_qr(jp, experiments);
+  return joint_by_qr(jp, source, chunk_samples);
 }
 
 InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,

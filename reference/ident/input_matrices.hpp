@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {
@@ -28,6 +29,14 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    std::span<const Experiment> experiments,
                                    bool feedthrough,
                                    int threads = 1);
+/// The same, reading the experiments from `source` chunk_samples at a time: memory O(q^2 per
+/// experiment + (m+p) chunk) whatever the records' lengths (q = n + nm + pm + 1).
+InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& C,
+                                   const SampleSource& source,
+                                   bool feedthrough,
+                                   int threads,
+                                   Eigen::Index chunk_samples);
 
 /// The paper's eq. (11) (Suleiman et al., after Verhaegen's PO-MOESP): with L the R factor (row
 /// and column blocks U_f, U_p, Y_p, Y_f of sizes sm, sm, sp, sp; L_ij block i, j) and U2 an

@@ -59,13 +59,15 @@ ChunkOperators chunk_operators(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
 }  // namespace
 
 Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
-                                       const Experiment& experiment,
-                                       RegressorUnknowns unknowns) {
+                                       const SampleSource& source,
+                                       std::size_t experiment,
+                                       RegressorUnknowns unknowns,
+                                       Eigen::Index chunk_samples) {
   if (unknowns == RegressorUnknowns::kX0)
     throw std::logic_error("output_regression_gram: B must be unknown (bug in locoid)");
   const Eigen::MatrixXd& A = model.A;
-  const Eigen::Index n = A.rows(), p = model.C.rows(), m = experiment.u.rows();
-  const Eigen::Index N = experiment.samples();
+  const Eigen::Index n = A.rows(), p = model.C.rows(), m = source.inputs();
+  const Eigen::Index N = source.samples(experiment);
   const Eigen::Index w = n + n * m;  // columns of W_t: x0, then vec B
   const bool with_d = unknowns == RegressorUnknowns::kX0BD;
   const Eigen::Index q = regressor_columns(n, m, p, unknowns);
@@ -74,52 +76,62 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
 
   // Within a chunk, W_{t0+k} = A^k W_{t0} + Z_k with Z_k = [0 | sum_{i<k} u_b(t0+i) A^{k-1-i}]_b,
   // so F W_{t0+k} = (F A^k) W_{t0} + F Z_k: one GEMM for the first term, one per input for the
-  // convolution, one dsyrk for the chunk's Gram.
+  // convolution, one dsyrk for the chunk's Gram. W_t carries over from one piece of the record
+  // (chunk_samples, read from the source) to the next, so the pieces' sums are the record's.
   const ChunkOperators full = chunk_operators(A, f.F, std::min(kChunk, N));
-  const Eigen::MatrixXd h = f.Qt * experiment.y;  // rc x N: Q^T y_t
-  Eigen::MatrixXd W(n, w), next(n, w), V, convolution, h_chunk, Z(n * n, m);
+  Eigen::MatrixXd W(n, w), next(n, w), V, convolution, h, h_chunk, Z(n * n, m);
   W.leftCols(n).setIdentity();                            // A^0
   W.rightCols(n * m).setZero();                           // x_0 does not depend on B
   Eigen::MatrixXd WtMW = Eigen::MatrixXd::Zero(w, w);     // upper triangle only until the end
   Eigen::MatrixXd uV = Eigen::MatrixXd::Zero(m, rc * w);  // row b: sum_t u_b(t) vec(F W_t)
   Eigen::VectorXd Wty = Eigen::VectorXd::Zero(w);         // sum_t W_t^T C^T y_t
-  for (Eigen::Index t0 = 0; t0 < N; t0 += kChunk) {
-    const Eigen::Index T = std::min(kChunk, N - t0);
-    const ChunkOperators tail = T == full.T ? ChunkOperators{} : chunk_operators(A, f.F, T);
-    const ChunkOperators& ops = T == full.T ? full : tail;
-    const auto inputs = experiment.u.middleCols(t0, T);
-    V.setZero(T * rc, w);
-    detail::add_product(Op::kPlain, ops.gamma, Op::kPlain, W, V);
-    const Eigen::Map<const Eigen::MatrixXd> gamma_view(ops.gamma.data(), T, rc * n);
-    for (Eigen::Index b = 0; b < m; ++b) {
-      convolution.setZero(T, T);  // (k, l): u_b(t0 + k - 1 - l) for l < k
-      for (Eigen::Index k = 1; k < T; ++k)
-        for (Eigen::Index l = 0; l < k; ++l) convolution(k, l) = inputs(b, k - 1 - l);
-      Eigen::Map<Eigen::MatrixXd> block(V.col(n + b * n).data(), T, rc * n);
-      detail::add_product(Op::kPlain, convolution, Op::kPlain, gamma_view, block);
-    }
-    add_gram_upper(V, WtMW);
-    h_chunk = h.middleCols(t0, T).transpose();  // T x rc: entry i T + k is h_i(t0 + k)
-    Wty.noalias() +=
-        V.transpose() * Eigen::Map<const Eigen::VectorXd>(h_chunk.data(), h_chunk.size());
-    const Eigen::Map<const Eigen::MatrixXd> V_view(V.data(), T, rc * w);
-    detail::add_product(Op::kPlain, inputs, Op::kPlain, V_view, uV);
-    // W_{t0+T} = A^T W_{t0} + Z_T, vec Z_T's block b = [A^{T-1} .. A^0] u_b(t0 .. t0+T-1).
-    next.noalias() = ops.advance * W;
-    Z.setZero();
-    detail::add_product(Op::kPlain, ops.powers, Op::kTransposed, inputs, Z);
-    for (Eigen::Index b = 0; b < m; ++b)
-      next.middleCols(n + b * n, n) += Eigen::Map<const Eigen::MatrixXd>(Z.col(b).data(), n, n);
-    W.swap(next);
-  }
+  Eigen::MatrixXd uu = Eigen::MatrixXd::Zero(m, m), yu = Eigen::MatrixXd::Zero(p, m);
+  double yy = 0;
+  for_each_chunk(
+      source, experiment, 0, N, chunk_samples, [&](const Experiment& piece, Eigen::Index) {
+        h.noalias() = f.Qt * piece.y;  // rc x T: Q^T y_t
+        for (Eigen::Index t0 = 0; t0 < piece.samples(); t0 += kChunk) {
+          const Eigen::Index T = std::min(kChunk, piece.samples() - t0);
+          const ChunkOperators tail = T == full.T ? ChunkOperators{} : chunk_operators(A, f.F, T);
+          const ChunkOperators& ops = T == full.T ? full : tail;
+          const auto inputs = piece.u.middleCols(t0, T);
+          V.setZero(T * rc, w);
+          detail::add_product(Op::kPlain, ops.gamma, Op::kPlain, W, V);
+          const Eigen::Map<const Eigen::MatrixXd> gamma_view(ops.gamma.data(), T, rc * n);
+          for (Eigen::Index b = 0; b < m; ++b) {
+            convolution.setZero(T, T);  // (k, l): u_b(t0 + k - 1 - l) for l < k
+            for (Eigen::Index k = 1; k < T; ++k)
+              for (Eigen::Index l = 0; l < k; ++l) convolution(k, l) = inputs(b, k - 1 - l);
+            Eigen::Map<Eigen::MatrixXd> block(V.col(n + b * n).data(), T, rc * n);
+            detail::add_product(Op::kPlain, convolution, Op::kPlain, gamma_view, block);
+          }
+          add_gram_upper(V, WtMW);
+          h_chunk = h.middleCols(t0, T).transpose();  // T x rc: entry i T + k is h_i(t0 + k)
+          Wty.noalias() +=
+              V.transpose() * Eigen::Map<const Eigen::VectorXd>(h_chunk.data(), h_chunk.size());
+          const Eigen::Map<const Eigen::MatrixXd> V_view(V.data(), T, rc * w);
+          detail::add_product(Op::kPlain, inputs, Op::kPlain, V_view, uV);
+          // W_{t0+T} = A^T W_{t0} + Z_T, vec Z_T's block b = [A^{T-1} .. A^0] u_b(t0 .. t0+T-1).
+          next.noalias() = ops.advance * W;
+          Z.setZero();
+          detail::add_product(Op::kPlain, ops.powers, Op::kTransposed, inputs, Z);
+          for (Eigen::Index b = 0; b < m; ++b)
+            next.middleCols(n + b * n, n) +=
+                Eigen::Map<const Eigen::MatrixXd>(Z.col(b).data(), n, n);
+          W.swap(next);
+        }
+        if (with_d) {
+          uu.noalias() += piece.u * piece.u.transpose();
+          yu.noalias() += piece.y * piece.u.transpose();
+        }
+        yy += piece.y.squaredNorm();
+      });
   WtMW.triangularView<Eigen::StrictlyLower>() = WtMW.transpose();
 
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(q, q);
   G.topLeftCorner(w, w) = WtMW;
   const Eigen::Index d0 = w, y = q - 1;
   if (with_d) {
-    const Eigen::MatrixXd uu = experiment.u * experiment.u.transpose();
-    const Eigen::MatrixXd yu = experiment.y * experiment.u.transpose();
     for (Eigen::Index b = 0; b < m; ++b) {
       // (C W)^T kron(u^T, I_p) column block b is sum_t u_b W^T C^T = (sum_t u_b (F W)^T) Q^T.
       const Eigen::VectorXd uFW = uV.row(b).transpose();  // vec of rc x w
@@ -133,8 +145,15 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
   }
   G.block(0, y, w, 1) = Wty;
   G.row(y).head(y) = G.col(y).head(y).transpose();
-  G(y, y) = experiment.y.squaredNorm();
+  G(y, y) = yy;
   return G;
+}
+
+Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
+                                       const Experiment& experiment,
+                                       RegressorUnknowns unknowns) {
+  const MemorySource one({&experiment, 1});
+  return output_regression_gram(model, one, 0, unknowns, kDefaultChunkSamples);
 }
 
 }  // namespace locoid::detail

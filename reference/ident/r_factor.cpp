@@ -31,31 +31,26 @@ void normalize_signs(Eigen::MatrixXd& L) {
     if (L(j, j) < 0) L.col(j) = -L.col(j);
 }
 
-struct Chunk {
-  const Experiment* experiment;
-  Eigen::Index first, count;
-};
-
-std::vector<Chunk> chunks(std::span<const Experiment> experiments, Eigen::Index s) {
-  std::vector<Chunk> out;
-  for (const Experiment& e : experiments)
-    for (Eigen::Index k = 0, K = hankel_columns(e.samples(), s); k < K; k += kChunkRows)
-      out.push_back({&e, k, std::min(kChunkRows, K - k)});
-  return out;
-}
-
-Eigen::MatrixXd stream_upper(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
-  const Eigen::Index r = 2 * s * (experiments.front().u.rows() + experiments.front().y.rows());
-  const std::vector<Chunk> all = chunks(experiments, s);
-  // Each worker folds its chunks (R_w^T R_w = sum of B^T B over them) into its own factor.
-  std::vector<Eigen::MatrixXd> partial(detail::worker_count(all.size(), threads),
-                                       Eigen::MatrixXd::Zero(r, r));
-  std::vector<Eigen::MatrixXd> rows(partial.size());
-  detail::parallel_for(all.size(), threads, [&](std::size_t i, std::size_t worker) {
+Eigen::MatrixXd stream_upper(const SampleSource& source,
+                             Eigen::Index s,
+                             int threads,
+                             Eigen::Index chunk_samples) {
+  const Eigen::Index r = 2 * s * (source.inputs() + source.outputs());
+  const std::vector<detail::WindowBlock> blocks = detail::window_blocks(source, s, chunk_samples);
+  // Each worker reads its blocks (the windows' samples plus the 2s - 1 that follow) and folds
+  // them, kChunkRows windows at a time, into its own factor (R_w^T R_w = sum of B^T B).
+  const std::size_t workers = detail::worker_count(blocks.size(), threads);
+  std::vector<Eigen::MatrixXd> partial(workers, Eigen::MatrixXd::Zero(r, r)), rows(workers);
+  std::vector<Experiment> piece(workers);
+  detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
+    const detail::WindowBlock& b = blocks[i];
+    source.read(b.experiment, b.first, b.windows + 2 * s - 1, piece[worker]);
     Eigen::MatrixXd& B = rows[worker];
-    B.resize(all[i].count, r);
-    hankel_rows_transposed(*all[i].experiment, s, all[i].first, B);
-    detail::fold_rows(partial[worker], B);
+    for (Eigen::Index k = 0; k < b.windows; k += kChunkRows) {
+      B.resize(std::min(kChunkRows, b.windows - k), r);
+      hankel_rows_transposed(piece[worker], s, k, B);
+      detail::fold_rows(partial[worker], B);
+    }
   });
   // Merge: QR of [R_0; R_w] with R_w upper triangular (dtpqrt with l = r).
   for (std::size_t w = 1; w < partial.size(); ++w) detail::fold_rows(partial[0], partial[w], r);
@@ -68,10 +63,18 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  Eigen::Index s,
                  RFactorStrategy strategy,
                  int threads) {
+  return r_factor(MemorySource(experiments), s, strategy, threads, kDefaultChunkSamples);
+}
+
+RFactor r_factor(const SampleSource& source,
+                 Eigen::Index s,
+                 RFactorStrategy strategy,
+                 int threads,
+                 Eigen::Index chunk_samples) {
   RFactor out;
   detail::Stopwatch clock;
   if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
-    Eigen::MatrixXd G = detail::hankel_gram(experiments, s, threads);
+    Eigen::MatrixXd G = detail::hankel_gram(source, s, threads, chunk_samples);
     out.hankel_seconds = clock.lap();
     double rcond = 0;
     const bool positive = detail::cholesky_lower(G, rcond);
@@ -89,14 +92,15 @@ RFactor r_factor(std::span<const Experiment> experiments,
   }
   switch (strategy) {
     case RFactorStrategy::kDenseQr: {
-      Eigen::MatrixXd Ht = stacked_hankel_transposed(experiments, s);
+      // The one strategy that holds the data: H^T is K x r (O(K r) memory by design).
+      Eigen::MatrixXd Ht = stacked_hankel_transposed(read_all(source), s);
       out.hankel_seconds += clock.lap();
       // H = L Q^T  <=>  H^T = Q R with L = R^T (dgeqrf on the tall K x r form).
       out.L = detail::qr_r(Ht).transpose();
       break;
     }
     case RFactorStrategy::kStream:
-      out.L = stream_upper(experiments, s, threads).transpose();
+      out.L = stream_upper(source, s, threads, chunk_samples).transpose();
       break;
     case RFactorStrategy::kGram:
     case RFactorStrategy::kAuto:

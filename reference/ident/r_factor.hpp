@@ -10,6 +10,7 @@
 #include <string>
 
 #include "reference/enum_names.hpp"
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid {
@@ -48,6 +49,13 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  Eigen::Index s,
                  RFactorStrategy strategy,
                  int threads = 1);
+/// The same, reading the data from `source` in blocks of `chunk_samples` windows: kGram and
+/// kStream hold O(r^2 + r chunk) at a time whatever N is; kDenseQr reads everything (O(K r)).
+RFactor r_factor(const SampleSource& source,
+                 Eigen::Index s,
+                 RFactorStrategy strategy,
+                 int threads,
+                 Eigen::Index chunk_samples);
 
 inline const char* to_string(RFactorStrategy strategy) { return enum_name(strategy); }
 

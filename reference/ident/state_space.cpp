@@ -38,8 +38,20 @@ Eigen::MatrixXd simulate(const StateSpaceModel& model,
   if (x0.size() != model.states())
     throw std::invalid_argument("simulate: expected x0 of size " + std::to_string(model.states()) +
                                 ", got " + std::to_string(x0.size()));
+  Eigen::VectorXd x = x0;
+  return simulate_continue(model, u, x);
+}
+
+Eigen::MatrixXd simulate_continue(const StateSpaceModel& model,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& u,
+                                  Eigen::VectorXd& x) {
+  if (u.rows() != model.inputs() || x.size() != model.states())
+    throw std::invalid_argument(
+        "simulate_continue: expected u with " + std::to_string(model.inputs()) +
+        " rows and a state of size " + std::to_string(model.states()) + ", got " +
+        std::to_string(u.rows()) + " rows and " + std::to_string(x.size()) + " (hint: u is m x N)");
   Eigen::MatrixXd y(model.outputs(), u.cols());
-  Eigen::VectorXd x = x0, next(model.states());
+  Eigen::VectorXd next(model.states());
   for (Eigen::Index t = 0; t < u.cols(); ++t) {
     y.col(t).noalias() = model.C * x;
     y.col(t).noalias() += model.D * u.col(t);

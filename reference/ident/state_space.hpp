@@ -45,6 +45,12 @@ Eigen::MatrixXd simulate(const StateSpaceModel& model,
                          const Eigen::Ref<const Eigen::MatrixXd>& u,
                          const Eigen::Ref<const Eigen::VectorXd>& x0);
 
+/// simulate() over one chunk of a longer record: starts from x (the state at the chunk's first
+/// sample) and leaves x at the state after its last, so consecutive chunks give the record's y.
+Eigen::MatrixXd simulate_continue(const StateSpaceModel& model,
+                                  const Eigen::Ref<const Eigen::MatrixXd>& u,
+                                  Eigen::VectorXd& x);
+
 /// Free response only: the p x N output C A^t x0, t = 0..N-1 (for output-only models).
 Eigen::MatrixXd simulate_free(const StateSpaceModel& model,
                               const Eigen::Ref<const Eigen::VectorXd>& x0,

@@ -5,6 +5,8 @@ locoid_add_library(io
     atomic_file.cpp
     daisy.cpp
     hdf5_detail.cpp
+    dataset_checks.cpp
+    dataset_reader.cpp
     hdf5_files.cpp
     locomotion_model_file.cpp
     model_file_attributes.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <limits>
+#include <stdexcept>
 #include <system_error>
 
 #include "reference/io/atomic_file.hpp"
@@ -459,6 +460,117 @@ Eigen::MatrixXd read_samples(const Hdf5Node& parent,
   Eigen::MatrixXd samples(to_index(dims[1]), to_index(dims[0]));
   read_doubles(parent, name, dataset, samples.data(), samples.size());
   return samples;
+}
+
+SampleArray open_samples(const Hdf5Node& parent,
+                         const std::string& name,
+                         const std::string& shape_name) {
+  SampleArray array;
+  const std::vector<hsize_t> dims = open_float_dataset(parent, name, 2, shape_name, array.dataset);
+  array.samples = to_index(dims[0]);
+  array.channels = to_index(dims[1]);
+  return array;
+}
+
+namespace {
+
+// The rows first .. first + count - 1 of an (N, channels) array: the file-side selection and the
+// matching memory space of a hyperslab transfer.
+struct RowSelection {
+  Hdf5Handle file_space, memory_space;
+};
+
+RowSelection select_rows(const Hdf5Node& parent,
+                         const std::string& name,
+                         const SampleArray& array,
+                         Eigen::Index first,
+                         Eigen::Index count) {
+  const std::string where = parent.child_path(name);
+  if (first < 0 || count < 0 || first + count > array.samples)
+    throw std::logic_error(where + ": rows " + std::to_string(first) + " + " +
+                           std::to_string(count) + " outside (" + std::to_string(array.samples) +
+                           ", ...) (bug in locoid)");
+  RowSelection out{dataspace_handle(H5Dget_space(array.dataset.get())), {}};
+  const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
+  const hsize_t size[2] = {static_cast<hsize_t>(count), static_cast<hsize_t>(array.channels)};
+  out.memory_space = dataspace_handle(H5Screate_simple(2, size, nullptr));
+  if (!out.file_space || !out.memory_space ||
+      H5Sselect_hyperslab(out.file_space.get(), H5S_SELECT_SET, start, nullptr, size, nullptr) < 0)
+    fail(parent, where, "could not select rows for a chunked transfer" + hdf5_message());
+  return out;
+}
+
+}  // namespace
+
+void read_sample_rows(const Hdf5Node& parent,
+                      const std::string& name,
+                      const SampleArray& array,
+                      Eigen::Index first,
+                      Eigen::MatrixXd& out) {
+  if (out.size() == 0) return;  // nothing to read (m = 0 has no columns); HDF5 needs no buffer
+  const RowSelection rows = select_rows(parent, name, array, first, out.cols());
+  // A C-order (count, channels) block is the memory of a column-major channels x count matrix.
+  if (H5Dread(array.dataset.get(),
+              H5T_NATIVE_DOUBLE,
+              rows.memory_space.get(),
+              rows.file_space.get(),
+              H5P_DEFAULT,
+              out.data()) < 0)
+    fail(parent,
+         parent.child_path(name),
+         "could not read rows " + std::to_string(first) + ".." +
+             std::to_string(first + out.cols() - 1) + hdf5_message(),
+         "the dataset may use a filter this HDF5 library lacks (h5py's lzf): use gzip or none");
+}
+
+SampleArray create_samples(const Hdf5Node& parent,
+                           const std::string& name,
+                           Eigen::Index samples,
+                           Eigen::Index channels,
+                           Eigen::Index chunk_rows) {
+  const std::string where = parent.child_path(name);
+  const hsize_t dims[2] = {static_cast<hsize_t>(samples), static_cast<hsize_t>(channels)};
+  const Hdf5Handle space = dataspace_handle(H5Screate_simple(2, dims, nullptr));
+  const Hdf5Handle dcpl = creation_plist(H5P_DATASET_CREATE);
+  if (!space || !dcpl) fail(parent, where, "could not prepare the dataset" + hdf5_message());
+  // HDF5 chunks must not be empty: an (N, 0) array (no inputs) stays contiguous.
+  if (samples > 0 && channels > 0) {
+    const hsize_t chunk[2] = {
+        static_cast<hsize_t>(std::clamp<Eigen::Index>(chunk_rows, 1, samples)),
+        static_cast<hsize_t>(channels)};
+    if (H5Pset_chunk(dcpl.get(), 2, chunk) < 0)
+      fail(parent, where, "could not set the chunk shape" + hdf5_message());
+  }
+  SampleArray array{dataset_handle(H5Dcreate2(parent.handle.get(),
+                                              name.c_str(),
+                                              H5T_IEEE_F64LE,
+                                              space.get(),
+                                              H5P_DEFAULT,
+                                              dcpl.get(),
+                                              H5P_DEFAULT)),
+                    samples,
+                    channels};
+  if (!array.dataset) fail(parent, where, "could not create the dataset" + hdf5_message());
+  return array;
+}
+
+void write_sample_rows(const Hdf5Node& parent,
+                       const std::string& name,
+                       const SampleArray& array,
+                       Eigen::Index first,
+                       const Eigen::MatrixXd& rows) {
+  if (rows.size() == 0) return;
+  const RowSelection selection = select_rows(parent, name, array, first, rows.cols());
+  if (H5Dwrite(array.dataset.get(),
+               H5T_NATIVE_DOUBLE,
+               selection.memory_space.get(),
+               selection.file_space.get(),
+               H5P_DEFAULT,
+               rows.data()) < 0)
+    fail(parent,
+         parent.child_path(name),
+         "could not write the values" + hdf5_message(),
+         "is the disk full?");
 }
 
 Eigen::MatrixXd read_matrix(const Hdf5Node& parent,

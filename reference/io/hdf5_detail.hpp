@@ -83,6 +83,24 @@ std::vector<std::string> indexed_members(const Hdf5Node& group, const std::strin
 Eigen::MatrixXd read_samples(const Hdf5Node& parent,
                              const std::string& name,
                              const std::string& shape_name);
+/// An open (N, channels) float dataset, for reading or writing a range of rows at a time.
+struct SampleArray {
+  Hdf5Handle dataset;
+  Eigen::Index samples = 0, channels = 0;  ///< N and the channels
+};
+/// Opens the 2-D float dataset parent/name of shape (N, channels) without reading it.
+SampleArray open_samples(const Hdf5Node& parent,
+                         const std::string& name,
+                         const std::string& shape_name);
+/// Rows first .. first + out.cols() - 1 of `array` (parent/name) into the channels x count
+/// matrix out (sized by the caller), by one hyperslab read: works on contiguous and chunked (and
+/// compressed) layouts.
+void read_sample_rows(const Hdf5Node& parent,
+                      const std::string& name,
+                      const SampleArray& array,
+                      Eigen::Index first,
+                      Eigen::MatrixXd& out);
+
 /// Reads the 2-D dataset parent/name of shape (rows, cols) into a rows x cols matrix.
 Eigen::MatrixXd read_matrix(const Hdf5Node& parent,
                             const std::string& name,
@@ -124,6 +142,19 @@ Hdf5Node create_group(const Hdf5Node& parent, const std::string& name);
 
 /// Writes a channels x N matrix as the float64 dataset (N, channels) parent/name.
 void write_samples(const Hdf5Node& parent, const std::string& name, const Eigen::MatrixXd& samples);
+/// Creates the float64 dataset parent/name of shape (samples, channels), HDF5-chunked by
+/// chunk_rows rows (clamped to [1, samples]), to be filled by write_sample_rows.
+SampleArray create_samples(const Hdf5Node& parent,
+                           const std::string& name,
+                           Eigen::Index samples,
+                           Eigen::Index channels,
+                           Eigen::Index chunk_rows);
+/// Writes the channels x count matrix rows as rows first .. first + count - 1 of `array`.
+void write_sample_rows(const Hdf5Node& parent,
+                       const std::string& name,
+                       const SampleArray& array,
+                       Eigen::Index first,
+                       const Eigen::MatrixXd& rows);
 /// Writes a rows x cols matrix as the float64 dataset (rows, cols) parent/name, C order.
 void write_matrix(const Hdf5Node& parent, const std::string& name, const Eigen::MatrixXd& matrix);
 /// Writes a vector as the 1-D float64 dataset parent/name.

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
+#include "reference/io/dataset_checks.hpp"
 #include "reference/io/file_error.hpp"
 #include "reference/io/hdf5_detail.hpp"
 
@@ -13,7 +15,7 @@ namespace fs = std::filesystem;
 using detail::Hdf5Node;
 using detail::index_name;
 
-constexpr const char* kDatasetFormat = "locoid-dataset";
+using detail::kDatasetFormat;
 constexpr const char* kModelFormat = "locoid-model";
 constexpr std::int64_t kVersion = 1;
 
@@ -36,30 +38,11 @@ std::string pair_text(Eigen::Index first, Eigen::Index second) {
   text += ")";
   return text;
 }
-std::string samples_shape(const Eigen::MatrixXd& samples) {
-  return pair_text(samples.cols(), samples.rows());
-}
 std::string matrix_shape(const Eigen::MatrixXd& matrix) {
   return pair_text(matrix.rows(), matrix.cols());
 }
 
 std::string non_finite_text(double value) { return std::isnan(value) ? "NaN" : "Inf"; }
-
-const char* const kFiniteHint = "remove or interpolate missing samples before writing";
-
-// samples: channels x N in memory, (N, channels) on disk: entry [t, k] is sample t, channel k.
-void check_finite_samples(const fs::path& file,
-                          const std::string& where,
-                          const Eigen::MatrixXd& samples) {
-  for (Eigen::Index t = 0; t < samples.cols(); ++t)
-    for (Eigen::Index k = 0; k < samples.rows(); ++k)
-      if (!std::isfinite(samples(k, t)))
-        fail(file,
-             where,
-             "expected finite values, found " + non_finite_text(samples(k, t)) + " at [" + str(t) +
-                 ", " + str(k) + "] (sample " + str(t) + ", channel " + str(k) + ")",
-             kFiniteHint);
-}
 
 void check_finite_matrix(const fs::path& file,
                          const std::string& where,
@@ -149,36 +132,9 @@ void validate_dataset(const fs::path& file, const DatasetFile& dataset) {
   for (std::size_t j = 0; j < count; ++j) {
     const Experiment& e = dataset.experiments[j];
     const std::string where = "/experiments/" + index_name(j);
-    if (e.y.rows() == 0)
-      fail(file,
-           where + "/y",
-           "expected at least one output column, found shape " + samples_shape(e.y),
-           "y is (N, p) with p >= 1");
-    if (e.y.cols() == 0)
-      fail(file,
-           where + "/y",
-           "expected at least one sample (row), found shape " + samples_shape(e.y),
-           "y is (N, p): one row per sample");
-    if (e.u.cols() != e.y.cols())
-      fail(file,
-           where + "/u",
-           "expected " + str(e.y.cols()) + " rows (N, one per sample, as in " + where +
-               "/y), found shape " + samples_shape(e.u),
-           "u is (N, m) and y is (N, p) with the same N; without inputs u has shape (N, 0)");
-    if (e.u.rows() != m)
-      fail(file,
-           where + "/u",
-           "expected " + str(m) + " columns (m, as in /experiments/000/u), found shape " +
-               samples_shape(e.u),
-           "every experiment has the same inputs");
-    if (e.y.rows() != p)
-      fail(file,
-           where + "/y",
-           "expected " + str(p) + " columns (p, as in /experiments/000/y), found shape " +
-               samples_shape(e.y),
-           "every experiment has the same outputs");
-    check_finite_samples(file, where + "/u", e.u);
-    check_finite_samples(file, where + "/y", e.y);
+    detail::check_experiment_shapes(file, j, e.u.cols(), e.u.rows(), e.y.cols(), e.y.rows(), m, p);
+    detail::check_finite_samples(file, where + "/u", e.u);
+    detail::check_finite_samples(file, where + "/y", e.y);
   }
   Eigen::Index n = -1;
   std::string n_from;
@@ -330,6 +286,51 @@ void write_dataset(const fs::path& file, const DatasetFile& dataset) {
       const Hdf5Node truth = detail::create_group(root, "truth");
       write_state_space(truth, *dataset.truth);
       detail::write_attributes(truth, dataset.truth_attributes);
+    }
+  });
+}
+
+void write_dataset_by_experiment(const fs::path& file,
+                                 const DatasetFile& header,
+                                 std::size_t count,
+                                 const std::function<ExperimentRecord(std::size_t)>& make,
+                                 Eigen::Index chunk_rows) {
+  if (count == 0)
+    fail(file,
+         "/experiments",
+         "expected at least one experiment (/experiments/000), found none",
+         "each experiment is a group holding u (N, m) and y (N, p)");
+  detail::write_atomically(file, [&](const Hdf5Node& root) {
+    write_header(root, kDatasetFormat);
+    if (header.dt) detail::write_attribute(root, "dt", *header.dt);
+    const Hdf5Node experiments = detail::create_group(root, "experiments");
+    Eigen::Index m = 0, p = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      ExperimentRecord record = make(j);
+      const Experiment& e = record.experiment;
+      if (j == 0) {
+        m = e.u.rows();
+        p = e.y.rows();
+      }
+      detail::check_experiment_shapes(
+          file, j, e.u.cols(), e.u.rows(), e.y.cols(), e.y.rows(), m, p);
+      // The contract's other checks (finite values, x0 and truth shapes) on this experiment.
+      DatasetFile one{{}, {std::move(record.x0)}, header.dt, header.truth, header.truth_attributes};
+      one.experiments.push_back(std::move(record.experiment));
+      validate_dataset(file, one);
+      const Hdf5Node group = detail::create_group(experiments, index_name(j));
+      for (const auto& [name, samples] :
+           {std::pair{"u", &one.experiments[0].u}, std::pair{"y", &one.experiments[0].y}}) {
+        const detail::SampleArray array =
+            detail::create_samples(group, name, samples->cols(), samples->rows(), chunk_rows);
+        detail::write_sample_rows(group, name, array, 0, *samples);
+      }
+      if (one.x0[0]) detail::write_vector(group, "x0", *one.x0[0]);
+    }
+    if (header.truth) {
+      const Hdf5Node truth = detail::create_group(root, "truth");
+      write_state_space(truth, *header.truth);
+      detail::write_attributes(truth, header.truth_attributes);
     }
   });
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -59,6 +60,23 @@ struct ModelFile {
 /// atomically: a temporary file in the same directory, renamed over `file` only on success.
 DatasetFile read_dataset(const std::filesystem::path& file);
 void write_dataset(const std::filesystem::path& file, const DatasetFile& dataset);
+
+/// One experiment of a dataset written by write_dataset_by_experiment.
+struct ExperimentRecord {
+  Experiment experiment;
+  std::optional<Eigen::VectorXd> x0;
+};
+
+/// Writes a dataset file holding `count` experiments, asking make(j) for each in turn, so that
+/// only one experiment is in memory at a time; `header` gives dt, truth and its attributes (its
+/// experiments and x0 are ignored). u and y are HDF5-chunked by chunk_rows samples, so that
+/// DatasetReader's hyperslabs touch only the chunks they need. The same checks as write_dataset
+/// (each experiment against the first's m and p, and against the truth), the same atomic write.
+void write_dataset_by_experiment(const std::filesystem::path& file,
+                                 const DatasetFile& header,
+                                 std::size_t count,
+                                 const std::function<ExperimentRecord(std::size_t)>& make,
+                                 Eigen::Index chunk_rows);
 
 ModelFile read_model(const std::filesystem::path& file);
 void write_model(const std::filesystem::path& file, const ModelFile& model);

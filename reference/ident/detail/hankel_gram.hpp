@@ -4,8 +4,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <span>
+#include <vector>
 
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {
@@ -20,8 +23,25 @@ namespace locoid::detail {
 /// windows, so no window straddles two. Precondition: as stacked_hankel_transposed.
 /// `threads` > 1 splits the experiments between threads (detail::parallel_for), each summing its
 /// own S, added in worker order.
+/// The data is read from `source` in blocks of `chunk_samples` windows (each block's samples plus
+/// the 2s - 1 that follow), so memory is O(r (m+p) + (m+p) chunk) besides G.
+Eigen::MatrixXd hankel_gram(const SampleSource& source,
+                            Eigen::Index s,
+                            int threads,
+                            Eigen::Index chunk_samples);
+/// The same on experiments in memory, with the default chunk.
 Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments,
                             Eigen::Index s,
                             int threads = 1);
+
+/// Windows first .. first + windows - 1 of one experiment: a unit of chunked, parallel work.
+struct WindowBlock {
+  std::size_t experiment;
+  Eigen::Index first, windows;
+};
+/// All windows of all experiments in blocks of at most windows_per_block, in experiment order.
+std::vector<WindowBlock> window_blocks(const SampleSource& source,
+                                       Eigen::Index s,
+                                       Eigen::Index windows_per_block);
 
 }  // namespace locoid::detail

@@ -11,10 +11,14 @@ namespace locoid::detail {
 /// locoid::check_experiments (experiment_checks.hpp) with who = "identify".
 void check_experiments(std::span<const Experiment> experiments);
 
-/// Throws on options that do not fit the data: eq. (11) with m = 0, a margin outside [0, 1).
-void check_options(std::span<const Experiment> experiments, const IdentifyOptions& options);
+/// Throws unless the source has at least one experiment and p >= 1.
+void check_source(const SampleSource& source);
+
+/// Throws on options that do not fit the data: eq. (11) with m = 0, a margin outside [0, 1),
+/// threads outside [1, 256], chunk_samples < 1.
+void check_options(const SampleSource& source, const IdentifyOptions& options);
 
 /// Throws unless s >= 2, n < s (when n is fixed), every N_j >= 2s and K >= 2s(m+p).
-void check_dimensions(std::span<const Experiment> experiments, Eigen::Index s, Eigen::Index order);
+void check_dimensions(const SampleSource& source, Eigen::Index s, Eigen::Index order);
 
 }  // namespace locoid::detail

@@ -12,8 +12,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "reference/ident/detail/output_regressor.hpp"
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {
@@ -23,5 +25,12 @@ namespace locoid::detail {
 Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
                                        const Experiment& experiment,
                                        RegressorUnknowns unknowns);
+/// The same for experiment `experiment` of `source`, read chunk_samples at a time: memory
+/// O(q^2 + (m+p) chunk) whatever the record's length.
+Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
+                                       const SampleSource& source,
+                                       std::size_t experiment,
+                                       RegressorUnknowns unknowns,
+                                       Eigen::Index chunk_samples);
 
 }  // namespace locoid::detail

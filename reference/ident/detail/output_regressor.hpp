@@ -6,8 +6,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "reference/ident/detail/least_squares.hpp"
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {
@@ -31,5 +33,12 @@ void fold_output_regression(const StateSpaceModel& model,
                             const Experiment& experiment,
                             RegressorUnknowns unknowns,
                             QrAccumulator& acc);
+/// The same for experiment `experiment` of `source`, read chunk_samples at a time.
+void fold_output_regression(const StateSpaceModel& model,
+                            const SampleSource& source,
+                            std::size_t experiment,
+                            RegressorUnknowns unknowns,
+                            QrAccumulator& acc,
+                            Eigen::Index chunk_samples);
 
 }  // namespace locoid::detail

@@ -1,4 +1,5 @@
 add_executable(ident_tests
+  chunked_identify_test.cpp
   daisy_cd_player_test.cpp
   identify_checks_test.cpp
   identify_exact_test.cpp

@@ -6,6 +6,7 @@
 add_executable(io_tests
   bvh_data_test.cpp
   bvh_test.cpp
+  dataset_reader_test.cpp
   daisy_test.cpp
   hdf5_round_trip_test.cpp
   hdf5_test_support.hpp

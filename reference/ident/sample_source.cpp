@@ -1,0 +1,22 @@
+#include "reference/ident/sample_source.hpp"
+
+#include <vector>
+
+namespace locoid {
+
+void MemorySource::read(std::size_t experiment,
+                        Eigen::Index first,
+                        Eigen::Index count,
+                        Experiment& out) const {
+  const Experiment& e = experiments_[experiment];
+  out.u = e.u.middleCols(first, count);
+  out.y = e.y.middleCols(first, count);
+}
+
+std::vector<Experiment> read_all(const SampleSource& source) {
+  std::vector<Experiment> out(source.experiments());
+  for (std::size_t j = 0; j < out.size(); ++j) source.read(j, 0, source.samples(j), out[j]);
+  return out;
+}
+
+}  // namespace locoid

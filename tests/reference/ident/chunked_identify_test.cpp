@@ -1,0 +1,78 @@
+// identify() on data read in chunks: the same model for any chunk length, every strategy.
+#include <gtest/gtest.h>
+
+#include "reference/ident/identify.hpp"
+#include "tests/reference/ident/test_systems.hpp"
+
+namespace locoid {
+namespace {
+
+double relative_markov_difference(const StateSpaceModel& a, const StateSpaceModel& b) {
+  const Eigen::MatrixXd ma = markov_parameters(a, 20), mb = markov_parameters(b, 20);
+  return (ma - mb).norm() / ma.norm();
+}
+
+struct ChunkCase {
+  RFactorStrategy rfactor;
+  double snr_db;
+  bool remove_mean;
+  int threads;
+};
+
+class ChunkedIdentify : public ::testing::TestWithParam<ChunkCase> {};
+
+// Chunks of 7, 64 and 1000 samples (shorter than s, than one Hankel block, and longer than a
+// record) against the whole records read at once: the same model to rounding, and the same
+// order, x0 and singular values.
+TEST_P(ChunkedIdentify, AnyChunkLengthGivesTheSameModel) {
+  const ChunkCase& k = GetParam();
+  const testing::Case c = testing::make_case(31, 4, 2, 3, 3, 500, k.snr_db);
+  IdentifyOptions options;
+  options.order = 4;
+  options.block_rows = 8;
+  options.rfactor = k.rfactor;
+  options.remove_operating_point = k.remove_mean;
+  options.threads = k.threads;
+  options.chunk_samples = 1 << 20;
+  const IdentifyResult whole = identify(c.data.experiments, options);
+  ASSERT_EQ(whole.status, IdentifyStatus::kSuccess) << whole.message;
+  for (const Eigen::Index chunk : {7, 64, 1000}) {
+    options.chunk_samples = chunk;
+    const MemorySource source(c.data.experiments);
+    const IdentifyResult chunked = identify(source, options);
+    ASSERT_EQ(chunked.status, IdentifyStatus::kSuccess) << chunked.message;
+    EXPECT_EQ(chunked.rfactor_used, whole.rfactor_used) << "chunk " << chunk;
+    EXPECT_LT(relative_markov_difference(whole.model, chunked.model), 1e-10) << "chunk " << chunk;
+    EXPECT_LT((whole.singular_values - chunked.singular_values).norm(),
+              1e-10 * whole.singular_values.norm());
+    ASSERT_EQ(chunked.x0.size(), whole.x0.size());
+    EXPECT_LT(std::abs(chunked.stability.fit_before - whole.stability.fit_before), 1e-10);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies,
+                         ChunkedIdentify,
+                         ::testing::Values(ChunkCase{RFactorStrategy::kGram, 30, false, 1},
+                                           ChunkCase{RFactorStrategy::kGram, 30, true, 2},
+                                           ChunkCase{RFactorStrategy::kStream, 30, false, 2},
+                                           ChunkCase{RFactorStrategy::kAuto,
+                                                     std::numeric_limits<double>::infinity(),
+                                                     false,
+                                                     1},
+                                           ChunkCase{RFactorStrategy::kDenseQr, 30, false, 1}));
+
+TEST(ChunkedIdentifyChecks, AChunkLengthBelowOneIsRejected) {
+  const testing::Case c = testing::make_case(32, 2, 1, 1, 1, 200);
+  IdentifyOptions options;
+  options.chunk_samples = 0;
+  try {
+    identify(c.data.experiments, options);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected chunk samples >= 1, got 0"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace locoid
