@@ -6,7 +6,7 @@ depend on the machine's speed, and compares them with a committed baseline under
 tolerances. Absolute times are printed beside the figures and never judged.
 
 Figures (each from ONE run, so a loaded or slower machine moves both sides of every ratio):
-  speedup_vs_slicot_Q, speedup_vs_slicot_C  SLICOT IB01AD/BD/CD time / identify() time
+  speedup_vs_slicot_Q, speedup_vs_slicot_C  SLICOT IB01AD/BD/CD CPU time / identify()'s
                                             (SLICOT case, 30 dB, 1 BLAS thread); higher is better
   correlations_frac_dgemm                   the lagged correlations' rate, 2 K (m+p) r flops over
                                             identify()'s hankel_s, / BM_dgemm's rate in the run
@@ -16,6 +16,7 @@ Figures (each from ONE run, so a loaded or slower machine moves both sides of ev
 usage: benchmarks/gate.py --exe build/benchmarks/locoid_benchmarks
                           [--baseline reports/bench/gate_baseline.json] [--update]
                           [--force-rfactor qr]   # a deliberately slowed stage (must fail)
+                          [--json-out run.json]  # keep the benchmark JSON
 Exit status: 0 all figures within tolerance, 1 a regression (each named: benchmark, figure,
 baseline and measured values, the bound), 2 a benchmark missing or failed.
 """
@@ -29,7 +30,7 @@ import tempfile
 IDENTIFY = "BM_identify/slicot_case/30dB/rfactor:auto/threads:1"
 SLICOT = {"Q": "BM_slicot/slicot_case/30dB/alg:Q", "C": "BM_slicot/slicot_case/30dB/alg:C"}
 DGEMM = "BM_dgemm/n:2000"
-FILTER = "^(%s|%s|%s|%s)$" % (IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM)
+FILTER = "^(%s|%s|%s|%s)/real_time$" % (IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM)
 # The SLICOT case: K = 10 experiments of N = 1000, s = 20, m = 3, p = 24.
 K, Q_CHANNELS, R_ROWS = 10 * (1000 - 2 * 20 + 1), 27, 2 * 20 * 27
 STAGES = ["hankel", "rfactor", "svd", "ac", "bd", "stability"]
@@ -44,12 +45,15 @@ MEMORY_RISE = 1.5     # peak memory: fail above baseline * 1.5 + 8 MiB
 MEMORY_SLACK_MIB = 8.0
 
 
-def run(exe, force_rfactor, repetitions):
+def run(exe, force_rfactor, repetitions, keep):
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1")
     if force_rfactor:
         env["LOCOID_BENCH_FORCE_RFACTOR"] = force_rfactor
-    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as f:
-        out = f.name
+    if keep:
+        out = keep
+    else:
+        with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as f:
+            out = f.name
     cmd = [exe, "--benchmark_filter=" + FILTER, "--benchmark_out=" + out,
            "--benchmark_out_format=json", "--benchmark_repetitions=%d" % repetitions,
            "--benchmark_report_aggregates_only=true"]
@@ -57,7 +61,8 @@ def run(exe, force_rfactor, repetitions):
     subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL)
     with open(out) as f:
         doc = json.load(f)
-    os.unlink(out)
+    if not keep:
+        os.unlink(out)
     return doc
 
 
@@ -69,8 +74,8 @@ def medians(doc):
     return runs
 
 
-def seconds(b):
-    return b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+def seconds(b, clock="real_time"):
+    return b[clock] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
 
 
 def figures(runs):
@@ -81,16 +86,23 @@ def figures(runs):
     if ident.get("status_ok", 1) != 1:
         sys.exit("gate: %s: identify() did not succeed" % IDENTIFY)
     out = {}
+    # CPU time, not wall time: every benchmark here runs on one thread (one BLAS thread, identify
+    # threads = 1), so CPU time is its work, while wall time also counts the other jobs on a
+    # shared machine (compare.py on two runs at load 5-6: SLICOT C wall 2173 vs 3454 ms, CPU 482
+    # vs 484 ms).
     for alg, name in SLICOT.items():
-        out["speedup_vs_slicot_" + alg] = seconds(runs[name]) / seconds(ident)
+        out["speedup_vs_slicot_" + alg] = seconds(runs[name], "cpu_time") / seconds(ident, "cpu_time")
     dgemm_rate = runs[DGEMM]["GFLOP/s"]
     out["correlations_frac_dgemm"] = 2.0 * K * Q_CHANNELS * R_ROWS / ident["hankel_s"] / 1e9 / dgemm_rate
     for stage in STAGES:
         out["share_" + stage] = ident[stage + "_s"] / ident["total_s"]
     out["peak_extra_MiB"] = ident["peak_extra_MiB"]
-    times = {"identify_ms": 1e3 * seconds(ident), "dgemm_GFLOP/s": dgemm_rate}
+    times = {"identify_ms": 1e3 * seconds(ident), "identify_cpu_ms": 1e3 * seconds(ident, "cpu_time"),
+             "dgemm_GFLOP/s": dgemm_rate,
+             "load1": ident.get("load1", -1)}
     for alg, name in SLICOT.items():
         times["slicot_%s_ms" % alg] = 1e3 * seconds(runs[name])
+        times["slicot_%s_cpu_ms" % alg] = 1e3 * seconds(runs[name], "cpu_time")
     for stage in STAGES:
         times[stage + "_ms"] = 1e3 * ident[stage + "_s"]
     return out, times
@@ -113,12 +125,15 @@ def main():
     ap.add_argument("--force-rfactor", choices=["qr", "stream", "gram"],
                     help="run identify() with this R factor (a deliberately slowed stage)")
     ap.add_argument("--repetitions", type=int, default=3)
+    ap.add_argument("--json-out", help="keep the Google Benchmark JSON of the run here "
+                    "(for compare.py or a CI artifact)")
     a = ap.parse_args()
-    doc = run(a.exe, a.force_rfactor, a.repetitions)
+    doc = run(a.exe, a.force_rfactor, a.repetitions, a.json_out)
     now, times = figures(medians(doc))
     ctx = doc.get("context", {})
-    print("gate: host %s, %s CPUs, load1 %s -> %s (absolute times, shown, never judged):"
-          % (ctx.get("host_name"), ctx.get("num_cpus"), ctx.get("load1_at_start"), ctx.get("load1_at_end")))
+    print("gate: host %s, %s CPUs, load1 %s at the start, %.2f after identify (absolute times, "
+          "shown, never judged):" % (ctx.get("host_name"), ctx.get("num_cpus"),
+                                     ctx.get("load1_at_start"), times.pop("load1")))
     print("      " + ", ".join("%s %.1f" % kv for kv in times.items()))
     if a.update:
         with open(a.baseline, "w") as f:
