@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Chunked reading end to end (docs/scale.md): the same samples stored contiguous and HDF5-chunked
+# with gzip (written by h5py) identify to the same model with any --chunk-samples, `synth lti`
+# writes chunked files, and a bad chunk length is one clear error.
+source "$(dirname "$0")/lib.sh" "$1"
+
+"$PY" - <<'PY'
+import h5py, numpy as np
+rng = np.random.default_rng(11)
+A = np.diag([0.9, 0.6, -0.5])
+B = rng.standard_normal((3, 2)); C = rng.standard_normal((3, 3)); D = rng.standard_normal((3, 2))
+data = []
+for N in [700, 950]:
+    u = rng.standard_normal((N, 2)); x = rng.standard_normal(3); y = np.empty((N, 3))
+    for t in range(N):
+        y[t] = C @ x + D @ u[t]
+        x = A @ x + B @ u[t]
+    data.append((u, y + 0.05 * rng.standard_normal(y.shape)))
+for name, opts in [("contiguous.h5", {}), ("chunked.h5", {"chunks": (50, 3), "compression": "gzip"})]:
+    with h5py.File(name, "w") as f:
+        f.attrs["format"] = "locoid-dataset"; f.attrs["version"] = 1
+        for j, (u, y) in enumerate(data):
+            g = f.create_group(f"experiments/{j:03d}")
+            g.create_dataset("u", data=u, **({"chunks": (50, 2), "compression": "gzip"} if opts else {}))
+            g.create_dataset("y", data=y, **opts)
+PY
+
+"$LOCOID" identify contiguous.h5 -o whole.h5 --order 3 --block-rows 6
+"$LOCOID" identify chunked.h5 -o chunked37.h5 --order 3 --block-rows 6 --chunk-samples 37
+"$LOCOID" identify contiguous.h5 -o stream37.h5 --order 3 --block-rows 6 --chunk-samples 37 \
+    --rfactor stream
+"$LOCOID" synth lti --states 2 --inputs 1 --outputs 2 --experiments 2 --samples 300 --seed 3 \
+    -o synth.h5
+
+"$PY" - <<'PY'
+import h5py, numpy as np
+def markov(path, count=15):
+    with h5py.File(path) as f:
+        A, B, C, D = (f["model/" + k][()] for k in "ABCD")
+    out, P = [D], np.eye(A.shape[0])
+    for _ in range(count):
+        out.append(C @ P @ B); P = A @ P
+    return np.vstack(out)
+whole = markov("whole.h5")
+for other in ["chunked37.h5", "stream37.h5"]:
+    d = np.linalg.norm(markov(other) - whole) / np.linalg.norm(whole)
+    assert d < 1e-10, (other, d)
+    print(other, "relative Markov difference", d)
+with h5py.File("synth.h5") as f:
+    for name in ["u", "y"]:
+        assert f["experiments/000/" + name].chunks is not None, name
+    print("synth lti chunks", f["experiments/000/y"].chunks)
+PY
+
+expect_error 1 bad.h5 -- identify contiguous.h5 -o bad.h5 --chunk-samples 0
+finish
