@@ -35,10 +35,12 @@ FILTER = "^(%s|%s|%s|%s)/real_time$" % (IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEM
 K, Q_CHANNELS, R_ROWS = 10 * (1000 - 2 * 20 + 1), 27, 2 * 20 * 27
 STAGES = ["hankel", "rfactor", "svd", "ac", "bd", "stability"]
 
-# Tolerances. Ratios of two timings in one run on a shared 2-core machine scatter by about
-# +-15 % between runs (measured: 5 runs while two other builds ran); a real regression of the
-# kind the gate is for (a stage falling back to dense QR, a lost BLAS-3 kernel) moves them by 2x
-# or more. Shares move less than ratios (both sides are identify()'s own stages).
+# Tolerances. Ratios of two timings of one run scattered, over 5 runs in one session on a shared
+# 2-core machine at load 5-11: speed-up against ALG = Q 12.9-16.8, against ALG = C 1.8-3.9 as wall
+# times but 3.0-3.1 as CPU times (hence CPU times below), correlations / DGEMM 0.33-0.75 (wall
+# clock on both sides). A real regression of the kind the gate is for (a stage falling back to
+# dense QR, a lost BLAS-3 kernel) moves them by 2x or more. Shares move less than ratios (both
+# sides are identify()'s own stages).
 RELATIVE_DROP = 0.35  # higher-is-better ratios: fail below baseline * (1 - 0.35)
 SHARE_RISE = 0.15     # a stage's share of identify(): fail above baseline + 0.15
 MEMORY_RISE = 1.5     # peak memory: fail above baseline * 1.5 + 8 MiB
