@@ -17,11 +17,20 @@ namespace {
 
 using nlohmann::json;
 
-struct EvalArgs {
-  std::string model;
-  std::vector<std::string> captures;
-  metrics::FootskateParams params;
-};
+void check_params(const metrics::FootskateParams& params) {
+  require(params.contact_height_m > 0,
+          "--contact-height",
+          "a height > 0 m",
+          std::to_string(params.contact_height_m));
+  require(params.skate_speed_m_s > 0,
+          "--skate-speed",
+          "a speed > 0 m/s",
+          std::to_string(params.skate_speed_m_s));
+  require(params.moving_average_frames >= 1,
+          "--average-frames",
+          "an integer >= 1",
+          std::to_string(params.moving_average_frames));
+}
 
 // NaN (no contact frames) becomes null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -67,27 +76,28 @@ json evaluation_json(const metrics::CaptureEvaluation& e) {
   return r;
 }
 
-void run_eval(const EvalArgs& a) {
-  require(a.params.contact_height_m > 0,
-          "--contact-height",
-          "a height > 0 m",
-          std::to_string(a.params.contact_height_m));
-  require(a.params.skate_speed_m_s > 0,
-          "--skate-speed",
-          "a speed > 0 m/s",
-          std::to_string(a.params.skate_speed_m_s));
-  require(a.params.moving_average_frames >= 1,
-          "--average-frames",
-          "an integer >= 1",
-          std::to_string(a.params.moving_average_frames));
-  const LocomotionModel model = io::read_locomotion_model(a.model);
+}  // namespace
+
+json evaluate_captures_json(const LocomotionModel& model,
+                            const std::vector<std::string>& captures,
+                            const metrics::FootskateParams& params) {
+  check_params(params);
   json out = json::array();
-  for (const std::string& file : a.captures) {
+  for (const std::string& file : captures) {
     io::BvhFile f = io::read_bvh(file);
     out.push_back(evaluation_json(metrics::evaluate_capture(
-        model, {file, std::move(f.skeleton), std::move(f.motion)}, a.params)));
+        model, {file, std::move(f.skeleton), std::move(f.motion)}, params)));
   }
-  std::cout << (out.size() == 1 ? out[0] : out).dump(2) << "\n";
+  return out.size() == 1 ? out[0] : out;
+}
+
+namespace {
+
+void run_eval(const EvalArgs& a) {
+  check_params(a.params);  // before reading anything
+  std::cout
+      << evaluate_captures_json(io::read_locomotion_model(a.model), a.captures, a.params).dump(2)
+      << "\n";
 }
 
 }  // namespace

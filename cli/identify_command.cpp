@@ -10,17 +10,6 @@
 #include "reference/io/model_file_attributes.hpp"
 
 namespace locoid::cli {
-namespace {
-
-struct IdentifyCommandOptions {
-  std::string dataset, output;
-  std::string order = "auto", block_rows = "auto";
-  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "auto";
-  std::string stability = "auto";
-  double stability_margin = 1e-3;
-  int threads = 1;
-  bool no_feedthrough = false, remove_mean = false;
-};
 
 IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
   IdentifyOptions options;
@@ -47,6 +36,8 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
   options.remove_operating_point = o.remove_mean;
   return options;
 }
+
+namespace {
 
 void run_identify(const IdentifyCommandOptions& o) {
   const IdentifyOptions options = to_identify_options(o);  // validate before reading anything

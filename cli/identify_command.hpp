@@ -10,8 +10,28 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+
+#include "reference/ident/identify.hpp"
 
 namespace locoid::cli {
+
+/// The options of `locoid identify` as given on the command line (strings where the flag takes a
+/// spelling or "auto"). The Python package (python/) fills the same struct from keyword arguments,
+/// so both check and spell them alike.
+struct IdentifyCommandOptions {
+  std::string dataset, output;
+  std::string order = "auto", block_rows = "auto";
+  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "auto";
+  std::string stability = "auto";
+  double stability_margin = 1e-3;
+  int threads = 1;
+  bool no_feedthrough = false, remove_mean = false;
+};
+
+/// The identify options those flags ask for. Throws std::invalid_argument naming the flag, what
+/// was expected and what was given.
+IdentifyOptions to_identify_options(const IdentifyCommandOptions& o);
 
 /// Registers `identify` on `app`.
 void add_identify_command(CLI::App& app);

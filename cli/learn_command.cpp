@@ -18,15 +18,6 @@
 namespace locoid::cli {
 namespace {
 
-struct LearnArgs {
-  std::vector<std::string> captures;
-  std::string out;
-  std::string orders = "10,10,15,15,10,10,10";
-  std::string block_rows = "0";
-  double fps = 0;
-  double state_memory_s = 0.15;
-};
-
 // "a,b,c,...": kSubModelCount integers >= min_value, or one that applies to all.
 std::array<Eigen::Index, kSubModelCount> parse_list(const std::string& text,
                                                     const std::string& option,
@@ -56,7 +47,9 @@ std::array<Eigen::Index, kSubModelCount> parse_list(const std::string& text,
   return out;
 }
 
-void run_learn(const LearnArgs& a) {
+}  // namespace
+
+LocomotionModel learn_from_files(const LearnArgs& a) {
   LearnOptions options;
   options.orders = parse_list(a.orders, "--orders", 1);
   options.block_rows = parse_list(a.block_rows, "--block-rows", 0);
@@ -72,9 +65,15 @@ void run_learn(const LearnArgs& a) {
     io::BvhFile f = io::read_bvh(file);
     captures.push_back({file, std::move(f.skeleton), std::move(f.motion)});
   }
-  const LocomotionModel model = learn_locomotion(captures, options);
+  return learn_locomotion(captures, options);
+}
+
+namespace {
+
+void run_learn(const LearnArgs& a) {
+  const LocomotionModel model = learn_from_files(a);
   io::write_locomotion_model(a.out, model);
-  std::cerr << "locoid: wrote " << a.out << " (" << captures.size() << " captures, "
+  std::cerr << "locoid: wrote " << a.out << " (" << a.captures.size() << " captures, "
             << 1.0 / model.frame_time_s << " fps, unit " << model.unit << ", step "
             << std::setprecision(3) << model.step_frequency_hz << " Hz, cutoff " << model.cutoff_hz
             << " Hz, mean speed " << model.mean_speed_m_s << " m/s)\n";

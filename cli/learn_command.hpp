@@ -5,8 +5,26 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid::cli {
+
+/// The options of `locoid learn`, one field per flag (also filled by the Python package).
+struct LearnArgs {
+  std::vector<std::string> captures;
+  std::string out;
+  std::string orders = "10,10,15,15,10,10,10";
+  std::string block_rows = "0";
+  double fps = 0;
+  double state_memory_s = 0.15;
+};
+
+/// The locomotion model `locoid learn` writes, from the captures' files. Throws
+/// std::invalid_argument naming the flag for a bad value, io::FileError for a bad capture.
+LocomotionModel learn_from_files(const LearnArgs& a);
 
 /// Registers `learn` on `app`.
 void add_learn_command(CLI::App& app);

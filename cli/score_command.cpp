@@ -43,8 +43,18 @@ void check_shapes(const io::DatasetFile& d, const io::ModelFile& f, const ScoreO
 }
 
 void run_score(const ScoreOptions& o) {
-  const io::DatasetFile dataset = io::read_dataset(o.dataset);
+  const io::DatasetFile dataset = io::read_dataset(o.dataset);  // first: its errors come first
   const io::ModelFile model = io::read_model(o.model);
+  std::cout << score_json(dataset, model, o.dataset, o.model).dump(2) << '\n';
+}
+
+}  // namespace
+
+nlohmann::json score_json(const io::DatasetFile& dataset,
+                          const io::ModelFile& model,
+                          const std::string& dataset_name,
+                          const std::string& model_name) {
+  const ScoreOptions o{dataset_name, model_name};
   if (dataset.experiments.empty())
     throw std::invalid_argument(o.dataset + ": no experiments to score against");
   check_shapes(dataset, model, o);
@@ -63,10 +73,8 @@ void run_score(const ScoreOptions& o) {
   out["order"] = model.model.states();
   out["true_order"] = dataset.truth ? nlohmann::json(dataset.truth->states()) : nlohmann::json();
   out["experiments"] = dataset.experiments.size();
-  std::cout << out.dump(2) << '\n';
+  return out;
 }
-
-}  // namespace
 
 void add_score_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("score", "Score a model file against a dataset file (JSON)");

@@ -8,8 +8,20 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "reference/io/hdf5_files.hpp"
 
 namespace locoid::cli {
+
+/// The object `locoid score` prints; `dataset_name` and `model_name` name the two in messages and
+/// in its `dataset` and `model` keys (the file names, or what the Python package calls them).
+/// Throws std::invalid_argument when the model does not fit the dataset (m, p, x0 count, x0 size).
+nlohmann::json score_json(const io::DatasetFile& dataset,
+                          const io::ModelFile& model,
+                          const std::string& dataset_name,
+                          const std::string& model_name);
 
 /// Registers `score` on `app`.
 void add_score_command(CLI::App& app);

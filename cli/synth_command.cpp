@@ -24,24 +24,15 @@
 namespace locoid::cli {
 namespace {
 
-struct SynthLtiOptions {
-  Eigen::Index states = 4, inputs = 2, outputs = 3, experiments = 3;
-  Eigen::Index samples = 400, samples_max = 0;  // 0: same as samples
-  double pole_radius = 0.95, min_pole_radius = 0.3;
-  double snr_db = std::numeric_limits<double>::infinity();
-  bool no_feedthrough = false;
-  std::uint64_t seed = 1;
-  std::string input = "white";
-  std::string output;
-};
-
 std::string format_value(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
 }
 
-void run_synth_lti(const SynthLtiOptions& o) {
+}  // namespace
+
+io::DatasetFile synth_lti_dataset(const SynthLtiOptions& o) {
   require(o.states >= 1, "--states", "a positive integer", std::to_string(o.states));
   require(o.inputs >= 0, "--inputs", "a non-negative integer", std::to_string(o.inputs));
   require(o.outputs >= 1, "--outputs", "a positive integer", std::to_string(o.outputs));
@@ -98,8 +89,12 @@ void run_synth_lti(const SynthLtiOptions& o) {
       {"input", std::string(to_string(spec.input))},
       {"x0_scale", spec.x0_scale},
   };
-  io::write_dataset(o.output, file);
+  return file;
 }
+
+namespace {
+
+void run_synth_lti(const SynthLtiOptions& o) { io::write_dataset(o.output, synth_lti_dataset(o)); }
 
 struct SynthWalkOptions {
   std::string path;  // empty: a 5 m line, then a 90 degree left arc of radius 2 m

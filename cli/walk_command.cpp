@@ -4,8 +4,10 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "cli/option_values.hpp"
 #include "reference/io/bvh.hpp"
@@ -20,23 +22,17 @@
 namespace locoid::cli {
 namespace {
 
-struct WalkArgs {
-  std::string model, path, pelvis_from, start_pose, out;
-  double speed = 0;  // 0: the model's mean training speed
-  double fps = 0;    // 0: the model's frame rate
-  bool no_foot_lock = false;
-};
-
 Capture read_capture(const std::string& file) {
   io::BvhFile f = io::read_bvh(file);
   return {file, std::move(f.skeleton), std::move(f.motion)};
 }
 
-void run_walk(const WalkArgs& a) {
-  if (a.path.empty() == a.pelvis_from.empty())
+/// The checks of the flags, before anything is read.
+void check_walk_args(const WalkArgs& a, bool along_path) {
+  if (along_path == !a.pelvis_from.empty())
     throw std::invalid_argument(
         "walk: expected exactly one of --path PATH.json and --pelvis-from CAPTURE.bvh, got " +
-        std::string(a.path.empty() ? "neither" : "both"));
+        std::string(along_path ? "both" : "neither"));
   require(std::isfinite(a.speed) && a.speed >= 0,
           "--speed",
           "a speed > 0 m/s",
@@ -44,7 +40,15 @@ void run_walk(const WalkArgs& a) {
   require(std::isfinite(a.fps) && a.fps >= 0, "--fps", "a frame rate > 0", std::to_string(a.fps));
   if (!a.pelvis_from.empty() && a.speed > 0)
     throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
-  const LocomotionModel model = io::read_locomotion_model(a.model);
+}
+
+}  // namespace
+
+WalkResult synthesize_walk(const LocomotionModel& model,
+                           const WalkArgs& a,
+                           const std::optional<Path>& given_path) {
+  const bool along_path = given_path || !a.path.empty();
+  check_walk_args(a, along_path);
   // Default initial states: zero (the operating point) for PS and S1..S5; the zig-zag
   // oscillator of the preprocessing model starts from the training trial nearest in speed
   // (from zero it would stay at zero).
@@ -55,8 +59,8 @@ void run_walk(const WalkArgs& a) {
   // 0.
   const Eigen::Index warmup = a.start_pose.empty() ? stride_frames(model) : 0;
   Walk walk;
-  if (!a.path.empty()) {
-    const Path path = io::read_path_json(a.path);
+  if (along_path) {
+    const Path path = given_path ? *given_path : io::read_path_json(a.path);
     const double speed = a.speed > 0 ? a.speed : model.mean_speed_m_s;
     const SmoothPath smooth =
         sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
@@ -72,7 +76,7 @@ void run_walk(const WalkArgs& a) {
   // --pelvis-from uses no zig-zag model.
   const std::string initial =
       !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
-      : a.path.empty()      ? "zero, warmed up on one stride"
+      : !along_path         ? "zero, warmed up on one stride"
                             : "zero, warmed up on one stride (zig-zag: nearest training trial)";
   if (!a.no_foot_lock) {
     walk = foot_lock(model, walk);
@@ -80,10 +84,20 @@ void run_walk(const WalkArgs& a) {
   }
   Motion motion = walk_motion(model, walk);
   if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
+  return {std::move(motion), initial};
+}
+
+namespace {
+
+void run_walk(const WalkArgs& a) {
+  check_walk_args(a, !a.path.empty());  // before reading anything
+  const LocomotionModel model = io::read_locomotion_model(a.model);
+  const WalkResult result = synthesize_walk(model, a);
+  const Motion& motion = result.motion;
   io::write_bvh_file(a.out, model.skeleton, motion);
   std::cerr << "locoid: wrote " << a.out << " (" << motion.frames() << " frames at "
             << std::setprecision(4) << 1.0 / motion.frame_time_s << " fps, initial states "
-            << initial << ")\n";
+            << result.initial << ")\n";
 }
 
 }  // namespace
