@@ -8,6 +8,8 @@ add_library(locoid_suite STATIC
   report_renderer.cpp
   implementations/builtin.cpp
   implementations/external.cpp
+  implementations/foreign_model.cpp
+  implementations/in_process.cpp
   implementations/subprocess.cpp
   cases/battery.cpp
   cases/builders.cpp

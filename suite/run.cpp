@@ -56,15 +56,23 @@ std::string join(const std::vector<std::string>& names) {
   return text;
 }
 
+void check_new_name(const std::vector<Implementation>& all, const std::string& name) {
+  for (const Implementation& i : all)
+    if (i.name == name) throw std::invalid_argument("--impl " + name + " is given twice");
+}
+
 std::vector<Implementation> implementations(const SuiteOptions& o, const fs::path& keep_failed) {
   std::vector<Implementation> all = {reference_implementation()};
   for (Implementation& i : slicot_implementations()) all.push_back(std::move(i));
   for (const std::string& text : o.impls) {
     const ImplementationSpec spec = parse_implementation_spec(text);
-    for (const Implementation& i : all)
-      if (i.name == spec.name)
-        throw std::invalid_argument("--impl " + spec.name + " is given twice");
+    check_new_name(all, spec.name);
     all.push_back(external_implementation(spec, o.impl_timeout, keep_failed));
+  }
+  for (const Implementation& i : o.in_process) {
+    check_implementation_name(i.name);
+    check_new_name(all, i.name);
+    all.push_back(i);
   }
   return all;
 }
@@ -74,8 +82,8 @@ std::vector<std::string> judged_names(const SuiteOptions& o,
                                       const std::vector<Implementation>& impls) {
   std::vector<std::string> names = o.judge;
   if (names.empty())
-    for (std::size_t i = impls.size() - o.impls.size(); i < impls.size(); ++i)
-      names.push_back(impls[i].name);  // the --impl ones come after the built-ins
+    for (std::size_t i = impls.size() - o.impls.size() - o.in_process.size(); i < impls.size(); ++i)
+      names.push_back(impls[i].name);  // the --impl and in-process ones come after the built-ins
   if (names.empty()) names.push_back("reference");
   std::vector<std::string> known;
   for (const Implementation& i : impls) known.push_back(i.name);

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "suite/case.hpp"
+
 namespace locoid::suite {
 
 /// The suite's settings, one field per flag of `locoid suite` (every field has a default, so that
@@ -17,13 +19,17 @@ struct SuiteOptions {
   std::string output = "reports/out";   ///< the directory for results.json and index.html
   std::string cases = {};               ///< glob on the case names; empty: every case
   std::vector<std::string> impls = {};  ///< external implementations, NAME=COMMAND each
+  /// Implementations given as objects (in_process.hpp: the Python package's functions), run
+  /// after the --impl ones and, like them, judged by default.
+  std::vector<Implementation> in_process = {};
   std::string data = {};  ///< real data folder; empty: ../shared/data beside the sources, if there
   bool no_data = false;   ///< no real-data cases, whatever `data` says
   std::string baseline = {};       ///< a results.json to compare every score with; empty: none
   std::string save_baseline = {};  ///< also write this run as a baseline there; empty: not
   double impl_timeout = 60;        ///< seconds per identification of an external implementation
   /// The implementations whose verdicts set the exit status (--judge, comma list); empty: the
-  /// `impls` when there are any, else "reference". The others are comparisons, reported only.
+  /// `impls` and `in_process` ones when there are any, else "reference". The others are
+  /// comparisons, reported only.
   std::vector<std::string> judge = {};
   /// Keep the dataset, model and log of every external run that failed here, with the command
   /// that reruns it (--keep-failed); empty: removed.

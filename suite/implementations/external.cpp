@@ -6,14 +6,12 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
-#include <variant>
 #include <vector>
 
 #include "reference/io/hdf5_files.hpp"
+#include "suite/implementations/foreign_model.hpp"
 #include "suite/implementations/subprocess.hpp"
 
 namespace locoid::suite {
@@ -47,20 +45,6 @@ class RunDir {
   bool kept_ = false;
 };
 
-/// A model file's own `status` or `message` (/model attribute, docs/file_formats.md) as text.
-std::optional<std::string> text_attribute(const io::Attributes& attributes, const char* name) {
-  const auto found = attributes.find(name);
-  if (found == attributes.end()) return std::nullopt;
-  return std::visit(
-      [](const auto& value) -> std::string {
-        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string>)
-          return value;
-        else
-          return std::to_string(value);
-      },
-      found->second);
-}
-
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
@@ -75,37 +59,6 @@ std::string last_line(const std::string& text) {
   const std::size_t begin = text.rfind('\n', end);
   return text.substr(begin == std::string::npos ? 0 : begin + 1,
                      end - (begin == std::string::npos ? 0 : begin + 1) + 1);
-}
-
-std::string shape(const Eigen::MatrixXd& m) {
-  return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
-}
-
-/// The model file against the data it was made from and the order asked for.
-void check_model(const io::ModelFile& file,
-                 std::span<const Experiment> experiments,
-                 Eigen::Index order,
-                 const std::string& who) {
-  const StateSpaceModel& model = file.model;
-  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
-  const Eigen::Index n = model.states();
-  auto fail = [&](const std::string& what) {
-    throw std::runtime_error(who + ": " + what +
-                             " (hint: /model/A is n x n, B n x m, C p x n, D p x m, row-major, "
-                             "as docs/file_formats.md says)");
-  };
-  if (model.B.rows() != n || model.B.cols() != m)
-    fail("B is " + shape(model.B) + ", expected " + std::to_string(n) + " x " + std::to_string(m));
-  if (model.C.rows() != p || model.C.cols() != n)
-    fail("C is " + shape(model.C) + ", expected " + std::to_string(p) + " x " + std::to_string(n));
-  if (model.D.rows() != p || model.D.cols() != m)
-    fail("D is " + shape(model.D) + ", expected " + std::to_string(p) + " x " + std::to_string(m));
-  if (order > 0 && n != order)
-    fail("the model has order " + std::to_string(n) +
-         ", the suite asked for {order} = " + std::to_string(order));
-  if (!file.x0.empty() && file.x0.size() != experiments.size())
-    fail("/model/x0 holds " + std::to_string(file.x0.size()) + " initial states, the dataset has " +
-         std::to_string(experiments.size()) + " experiments");
 }
 
 }  // namespace
@@ -135,6 +88,17 @@ std::string expand_command(const std::string& command_template,
   return out;
 }
 
+void check_implementation_name(const std::string& name, const std::string& form) {
+  if (name.empty()) throw std::invalid_argument("--impl: an implementation needs a name" + form);
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      throw std::invalid_argument("--impl: name '" + name +
+                                  "' may hold only letters, digits, '_', '-' and '.'" + form);
+  if (name == "reference" || name == "slicot" || name == "slicot-moesp" || name == "slicot-n4sid")
+    throw std::invalid_argument("--impl: '" + name +
+                                "' is a built-in implementation; choose another name" + form);
+}
+
 ImplementationSpec parse_implementation_spec(const std::string& text) {
   const std::string form =
       " (expected NAME=COMMAND, e.g. mine='python3 mine.py {dataset} {model} {order} "
@@ -143,14 +107,7 @@ ImplementationSpec parse_implementation_spec(const std::string& text) {
   if (equals == std::string::npos || equals == 0)
     throw std::invalid_argument("--impl '" + text + "': no NAME= in front of the command" + form);
   ImplementationSpec spec{text.substr(0, equals), text.substr(equals + 1)};
-  for (char c : spec.name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      throw std::invalid_argument("--impl: name '" + spec.name +
-                                  "' may hold only letters, digits, '_', '-' and '.'" + form);
-  if (spec.name == "reference" || spec.name == "slicot" || spec.name == "slicot-moesp" ||
-      spec.name == "slicot-n4sid")
-    throw std::invalid_argument("--impl: '" + spec.name +
-                                "' is a built-in implementation; choose another name" + form);
+  check_implementation_name(spec.name, form);
   for (const char* needed : {"{dataset}", "{model}"})
     if (spec.command.find(needed) == std::string::npos)
       throw std::invalid_argument("--impl " + spec.name + ": the command has no " + needed +
@@ -213,24 +170,13 @@ Implementation external_implementation(const ImplementationSpec& spec,
     } catch (const std::exception& e) {
       throw fail(spec.name + ": invalid model file: " + e.what());
     }
+    Identification out;
     try {
-      check_model(file, experiments, options.order, spec.name + ": model file");
+      out = foreign_identification(file, experiments, options.order, s, spec.name + ": model file");
     } catch (const std::exception& e) {
       throw fail(e.what());
     }
-
-    Identification out;
     IdentifyResult& result = out.result;
-    result.model = file.model;
-    result.x0 = file.x0;
-    result.singular_values = file.singular_values;
-    result.operating_point = file.operating_point;
-    result.order = file.model.states();
-    result.block_rows = s;
-    const std::optional<std::string> status = text_attribute(file.attributes, "status");
-    out.status = status.value_or("success");
-    out.status_source = status ? "model_file" : "none";
-    out.message = text_attribute(file.attributes, "message").value_or("");
     out.seconds = file.seconds;  // the format requires it: the implementation's own time
     out.seconds_source = "model_file";
     out.wall_seconds = outcome.seconds;  // the whole command, interpreter start-up included

@@ -22,6 +22,10 @@ std::string expand_command(const std::string& command_template,
                            long order,
                            long block_rows);
 
+/// Throws std::invalid_argument("--impl: name '...' may hold only ...<form>") unless `name` holds
+/// only letters, digits, '_', '-' and '.' and is not a built-in's (any implementation's name).
+void check_implementation_name(const std::string& name, const std::string& form = {});
+
 /// Parses NAME=TEMPLATE. NAME: letters, digits, '_', '-' or '.', not "reference" or "slicot";
 /// the template must contain {dataset} and {model}. Throws std::invalid_argument saying what is
 /// wrong and showing the expected form.
