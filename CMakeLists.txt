@@ -42,6 +42,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LocoidLibrary)
+include(LocoidPython)  # LOCOID_PYTHON: the Python package needs -fPIC libraries
 
 enable_testing()
 include(GoogleTest)
@@ -52,6 +53,7 @@ add_subdirectory(metrics)
 add_subdirectory(peers)
 add_subdirectory(suite)
 add_subdirectory(cli)
+add_subdirectory(python)  # the Python package, option LOCOID_PYTHON (python/CMakeLists.txt)
 if(LOCOID_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -11,6 +11,7 @@ packages=(
   libsdp-dev libslicot-dev
   python3 python3-numpy python3-h5py python3-matplotlib
   clang libclang-rt-14-dev clang-format chromium libjs-three
+  pybind11-dev python3-pybind11 python3-pytest python3-dev
 )
 
 missing=()

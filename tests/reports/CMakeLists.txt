@@ -3,10 +3,10 @@
 # with the repository top on PYTHONPATH, so `reports` and `tests.reports` import as packages.
 # Outputs stay in this build directory: report-fixture/, report-quick/ and report-synthesis/ hold
 # index.html, the plots and screenshot.png.
-set(LOCOID_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
+set(LOCOID_REPORTS_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py and matplotlib")
 
 function(locoid_report_test name module)
-  add_test(NAME reports.${name} COMMAND ${LOCOID_PYTHON} -m unittest -v ${module} ${ARGN})
+  add_test(NAME reports.${name} COMMAND ${LOCOID_REPORTS_PYTHON} -m unittest -v ${module} ${ARGN})
   set_tests_properties(reports.${name} PROPERTIES
                        TIMEOUT 120 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}")

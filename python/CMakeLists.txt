@@ -1,0 +1,38 @@
+# The `locoid` Python package (docs/python.md): the extension locoid._locoid and the pure-Python
+# modules of python/locoid/, both into build/python/locoid/, so that
+# `PYTHONPATH=build/python /usr/bin/python3 -c "import locoid"` works from the build tree.
+# LOCOID_PYTHON, the interpreter and pybind11 are found by cmake/LocoidPython.cmake.
+if(NOT LOCOID_PYTHON)
+  return()
+endif()
+
+pybind11_add_module(locoid_python MODULE NO_EXTRAS  # no LTO (a slow link on 2 cores), no strip
+  module.cpp
+  errors.cpp
+  arrays.cpp
+  model_bindings.cpp
+  data_bindings.cpp
+  suite_bindings.cpp
+  motion_bindings.cpp
+)
+# The pybind11 headers are SYSTEM includes (pybind11_add_module marks them so): -Wall -Wextra
+# -Wpedantic apply to our sources only.
+target_link_libraries(locoid_python PRIVATE locoid_cli locoid_warnings)
+target_include_directories(locoid_python PRIVATE ${PROJECT_SOURCE_DIR})
+# The static libraries are -fPIC (cmake/LocoidPython.cmake); the version script exports only
+# PyInit__locoid, so that the libraries' symbols (Eigen, nlohmann, our own) never clash with or
+# are preempted by another extension's.
+target_link_options(locoid_python PRIVATE
+                    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+set_target_properties(locoid_python PROPERTIES
+  OUTPUT_NAME _locoid
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/locoid
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+
+# The pure-Python modules and the stubs, copied beside the extension (re-copied when they change).
+file(GLOB _locoid_py_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/locoid
+     ${CMAKE_CURRENT_SOURCE_DIR}/locoid/*.py ${CMAKE_CURRENT_SOURCE_DIR}/locoid/*.pyi
+     ${CMAKE_CURRENT_SOURCE_DIR}/locoid/py.typed)
+foreach(_file ${_locoid_py_files})
+  configure_file(locoid/${_file} ${PROJECT_BINARY_DIR}/python/locoid/${_file} COPYONLY)
+endforeach()
