@@ -42,7 +42,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LocoidLibrary)
-include(LocoidPython)  # LOCOID_PYTHON: the Python package needs -fPIC libraries
+include(LocoidPython)  # LOCOID_PYTHON, the interpreter and pybind11 for python/
 
 enable_testing()
 include(GoogleTest)

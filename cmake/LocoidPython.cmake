@@ -1,6 +1,5 @@
 # LOCOID_PYTHON: whether to build the Python package (python/CMakeLists.txt, docs/python.md), by
 # default when pybind11 (Debian's pybind11-dev) and the Python headers (python3-dev) are found.
-# Included before the libraries are defined, because the package needs them -fPIC.
 # Debian's /usr/bin/python3 is the interpreter: it has numpy, h5py and pytest (an interpreter
 # earlier on PATH, e.g. pyenv's, usually has not). -DPython_EXECUTABLE=... chooses another.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -27,12 +26,6 @@ if(LOCOID_PYTHON AND NOT pybind11_FOUND)
                       "(Debian: pybind11-dev python3-dev; scripts/bootstrap.sh installs them)")
 endif()
 if(LOCOID_PYTHON)
-  # The package links the static libraries into a shared module: every object must be -fPIC
-  # (thread-local variables in PIE objects cannot be relocated in a shared object). GCC's -fPIC
-  # also allows interposing any global function, which blocks inlining and IPA across them;
-  # -fno-semantic-interposition keeps the code the PIE build has.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-  add_compile_options(-fno-semantic-interposition)
   message(STATUS "locoid Python package: on (${Python_EXECUTABLE}, pybind11 ${pybind11_VERSION})")
 else()
   message(STATUS "locoid Python package: off (pybind11 found: ${pybind11_FOUND}, "

@@ -18,6 +18,37 @@ pybind11_add_module(locoid_python MODULE NO_EXTRAS  # no LTO (a slow link on 2 c
 # The pybind11 headers are SYSTEM includes (pybind11_add_module marks them so): -Wall -Wextra
 # -Wpedantic apply to our sources only.
 target_link_libraries(locoid_python PRIVATE locoid_cli locoid_warnings)
+
+# The module links the project's static libraries into a shared object, so they are compiled
+# -fPIC (PIE objects cannot be: thread-local variables, preemptible symbols), and, because GCC's
+# -fPIC lets any global function be interposed, which blocks inlining and IPA across them, with
+# -fno-semantic-interposition: the code stays what the PIE build makes. Only those libraries
+# (the module's link closure): the executables and their objects are built as without Python.
+function(locoid_python_pic target)
+  get_target_property(type ${target} TYPE)
+  get_target_property(imported ${target} IMPORTED)
+  if(imported OR NOT type MATCHES "STATIC_LIBRARY|MODULE_LIBRARY")
+    return()
+  endif()
+  get_property(done GLOBAL PROPERTY _locoid_python_pic_${target})
+  if(done)
+    return()
+  endif()
+  set_property(GLOBAL PROPERTY _locoid_python_pic_${target} TRUE)
+  set_property(TARGET ${target} PROPERTY POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  get_target_property(deps ${target} LINK_LIBRARIES)
+  foreach(dep ${deps})
+    if(TARGET ${dep})
+      get_target_property(aliased ${dep} ALIASED_TARGET)
+      if(aliased)
+        set(dep ${aliased})
+      endif()
+      locoid_python_pic(${dep})
+    endif()
+  endforeach()
+endfunction()
+locoid_python_pic(locoid_python)
 target_include_directories(locoid_python PRIVATE ${PROJECT_SOURCE_DIR})
 # The static libraries are -fPIC (cmake/LocoidPython.cmake); the version script exports only
 # PyInit__locoid, so that the libraries' symbols (Eigen, nlohmann, our own) never clash with or

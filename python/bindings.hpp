@@ -7,6 +7,14 @@
 
 namespace locoid::python {
 
+/// `function()` with the GIL released: file reads and writes and the long computations, so that
+/// other Python threads run meanwhile.
+template <class F>
+auto without_gil(F&& function) {
+  pybind11::gil_scoped_release release;
+  return function();
+}
+
 void bind_errors(pybind11::module_& m);  ///< errors.cpp: C++ exceptions -> locoid.errors
 void bind_models(pybind11::module_& m);  ///< model_bindings.cpp: Model, identify, load_model, score
 void bind_data(pybind11::module_& m);    ///< data_bindings.cpp: Dataset, files, synth_lti

@@ -108,17 +108,13 @@ void bind_data(py::module_& m) {
   m.def(
       "read_dataset",
       [](const std::string& path) {
-        Dataset out;
-        py::gil_scoped_release release;
-        out.file = io::read_dataset(path);
-        return out;
+        return Dataset{without_gil([&] { return io::read_dataset(path); })};
       },
       py::arg("path"));
   m.def(
       "write_dataset",
       [](const std::string& path, const Dataset& dataset) {
-        py::gil_scoped_release release;
-        io::write_dataset(path, dataset.file);
+        without_gil([&] { io::write_dataset(path, dataset.file); });
       },
       py::arg("path"),
       py::arg("dataset"));

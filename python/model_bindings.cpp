@@ -240,8 +240,7 @@ void bind_models(py::module_& m) {
       .def(
           "save",
           [](const Model& self, const std::filesystem::path& path) {
-            py::gil_scoped_release release;
-            io::write_model(path, self.file);
+            without_gil([&] { io::write_model(path, self.file); });
           },
           py::arg("path"),
           "Writes the model file (atomically)")
@@ -254,10 +253,7 @@ void bind_models(py::module_& m) {
   m.def(
       "load_model",
       [](const std::string& path) {
-        Model out;
-        py::gil_scoped_release release;
-        out.file = io::read_model(path);
-        return out;
+        return Model{without_gil([&] { return io::read_model(path); })};
       },
       py::arg("path"));
   m.def(

@@ -176,8 +176,7 @@ void bind_motion(py::module_& m) {
       .def(
           "save",
           [](const WalkModel& self, const std::filesystem::path& path) {
-            py::gil_scoped_release release;
-            io::write_locomotion_model(path, self.model);
+            without_gil([&] { io::write_locomotion_model(path, self.model); });
           },
           py::arg("path"))
       .def_property_readonly("frame_time_s",
@@ -190,10 +189,7 @@ void bind_motion(py::module_& m) {
   m.def(
       "load_walk_model",
       [](const std::string& path) {
-        WalkModel out;
-        py::gil_scoped_release release;
-        out.model = io::read_locomotion_model(path);
-        return out;
+        return WalkModel{without_gil([&] { return io::read_locomotion_model(path); })};
       },
       py::arg("path"));
   m.def("evaluate", &evaluate, py::arg("model"), py::arg("captures"));
