@@ -31,7 +31,13 @@ Dataset make_dataset(py::handle experiments, py::handle truth, py::handle x0, py
                                  : std::optional<Eigen::VectorXd>(vector_from_numpy(v, who)));
     }
   }
-  if (!dt.is_none()) d.dt = dt.cast<double>();
+  if (!dt.is_none()) {
+    if (py::isinstance<py::bool_>(dt) ||
+        !py::isinstance(dt, py::module_::import("numbers").attr("Real")))
+      throw py::type_error("Dataset(): dt: expected a number of seconds, got " +
+                           std::string(py::str(py::type::of(dt).attr("__name__"))));
+    d.dt = dt.cast<double>();
+  }
   return out;
 }
 

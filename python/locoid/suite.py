@@ -75,5 +75,7 @@ def run(implementations=None, cases="", quick=False, out=None, judge=None, basel
             os.fspath(keep_failed) if keep_failed else "")
         with open(os.path.join(directory, "results.json"), encoding="utf-8") as f:
             results = json.load(f)
+    if out is None and message:
+        message += " (out=None: that directory is removed; pass out=DIR to keep it)"
     results["verdict"] = {"status": verdict, "message": message}
     return results

@@ -111,5 +111,7 @@ def test_named_errors():
         y = np.random.default_rng(1).standard_normal((100, 1))
         y[5] = np.nan
         locoid.identify([(None, y)])
+    with pytest.raises(TypeError, match="dt: expected a number of seconds, got str"):
+        locoid.Dataset([(None, np.ones((10, 1)))], dt="0.1")
     with pytest.raises(locoid.FileError, match="no-such.h5"):
         locoid.load_model("no-such.h5")
