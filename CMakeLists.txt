@@ -59,6 +59,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LocoidLibrary)
+include(LocoidPython)  # LOCOID_PYTHON, the interpreter and pybind11 for python/
 
 enable_testing()
 include(GoogleTest)
@@ -69,6 +70,7 @@ add_subdirectory(metrics)
 add_subdirectory(peers)
 add_subdirectory(suite)
 add_subdirectory(cli)
+add_subdirectory(python)  # the Python package, option LOCOID_PYTHON (python/CMakeLists.txt)
 if(LOCOID_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -25,24 +25,28 @@
 namespace locoid::cli {
 namespace {
 
-struct SynthLtiOptions {
-  Eigen::Index states = 4, inputs = 2, outputs = 3, experiments = 3;
-  Eigen::Index samples = 400, samples_max = 0;  // 0: same as samples
-  double pole_radius = 0.95, min_pole_radius = 0.3;
-  double snr_db = std::numeric_limits<double>::infinity();
-  bool no_feedthrough = false;
-  std::uint64_t seed = 1;
-  std::string input = "white";
-  std::string output;
-};
-
 std::string format_value(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
 }
 
-void run_synth_lti(const SynthLtiOptions& o) {
+/// The truth and the experiments' generator of `synth lti`: experiments are drawn one at a time
+/// from the same generator in the same order as simulate_experiments draws them all (N_j, x0,
+/// input, noise per experiment in turn), so the data are the same whether they are kept in
+/// memory or written as they come.
+struct SynthLti {
+  io::DatasetFile header;  ///< truth and its attributes, no experiments
+  synthetic::ExperimentSpec one;
+  std::mt19937_64 rng;
+
+  io::ExperimentRecord next() {
+    synthetic::SyntheticData data = synthetic::simulate_experiments(*header.truth, rng, one);
+    return {std::move(data.experiments[0]), std::move(data.x0[0])};
+  }
+};
+
+SynthLti synth_lti(const SynthLtiOptions& o) {
   require(o.states >= 1, "--states", "a positive integer", std::to_string(o.states));
   require(o.inputs >= 0, "--inputs", "a non-negative integer", std::to_string(o.inputs));
   require(o.outputs >= 1, "--outputs", "a positive integer", std::to_string(o.outputs));
@@ -96,19 +100,34 @@ void run_synth_lti(const SynthLtiOptions& o) {
       {"input", std::string(to_string(spec.input))},
       {"x0_scale", spec.x0_scale},
   };
-  // One experiment at a time, drawn from the same generator in the same order as
-  // simulate_experiments draws them all (N_j, x0, input, noise per experiment in turn), so the
-  // file is the same while only one experiment is ever in memory; chunked for DatasetReader.
   synthetic::ExperimentSpec one = spec;
   one.experiments = 1;
+  return {std::move(file), one, rng};
+}
+
+}  // namespace
+
+io::DatasetFile synth_lti_dataset(const SynthLtiOptions& o) {
+  SynthLti generator = synth_lti(o);
+  io::DatasetFile file = generator.header;
+  for (Eigen::Index j = 0; j < o.experiments; ++j) {
+    io::ExperimentRecord r = generator.next();
+    file.experiments.push_back(std::move(r.experiment));
+    file.x0.push_back(std::move(r.x0));
+  }
+  return file;
+}
+
+namespace {
+
+// Only one experiment is ever in memory; the file is chunked for DatasetReader.
+void run_synth_lti(const SynthLtiOptions& o) {
+  SynthLti generator = synth_lti(o);
   io::write_dataset_by_experiment(
       o.output,
-      file,
+      generator.header,
       static_cast<std::size_t>(o.experiments),
-      [&](std::size_t) {
-        synthetic::SyntheticData data = synthetic::simulate_experiments(*file.truth, rng, one);
-        return io::ExperimentRecord{std::move(data.experiments[0]), std::move(data.x0[0])};
-      },
+      [&generator](std::size_t) { return generator.next(); },
       kDefaultChunkSamples);
 }
 
