@@ -1,6 +1,5 @@
 #include "metrics/model_scores.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <string>
 
 #include "metrics/detail/assignment.hpp"
+#include "reference/ident/eigenvalues.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -62,11 +62,6 @@ double sigma_max(const Eigen::MatrixXcd& G) {
   if (G.size() == 0) return 0.0;
   if (!G.allFinite()) return kInf;
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(G).singularValues()(0);
-}
-
-Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& A) {
-  if (A.rows() == 0) return Eigen::VectorXcd(0);
-  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
 }
 
 /// Orthonormal basis of the column space (numerical rank with tolerance max(rows, cols) eps s_1).

@@ -25,6 +25,7 @@ locoid_add_library(ident
     sdp_solver.cpp
     stability.cpp
     state_space.cpp
+    eigenvalues.cpp
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK Threads::Threads)
 target_include_directories(locoid_ident SYSTEM PRIVATE ${CSDP_INCLUDE_DIR})

@@ -1,9 +1,9 @@
 #include "reference/ident/state_space.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/eigenvalues.hpp"
 #include "reference/ident/experiment_checks.hpp"
 
 namespace locoid {
@@ -93,7 +93,7 @@ Eigen::MatrixXd observability_matrix(const StateSpaceModel& model, Eigen::Index 
 
 double spectral_radius(const Eigen::Ref<const Eigen::MatrixXd>& A) {
   if (A.rows() == 0) return 0.0;
-  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+  return eigenvalues(A).cwiseAbs().maxCoeff();
 }
 
 }  // namespace locoid

@@ -1,6 +1,5 @@
 #include "suite/cases/builders.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -8,6 +7,7 @@
 
 #include "metrics/model_scores.hpp"
 #include "reference/ident/concatenate.hpp"
+#include "reference/ident/eigenvalues.hpp"
 #include "suite/results/score_json.hpp"
 #include "suite/runner.hpp"
 
@@ -20,7 +20,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 Eigen::VectorXcd poles(const Eigen::MatrixXd& A) {
   if (A.size() == 0) return {};
-  return Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+  return eigenvalues(A);
 }
 
 /// The samples per experiment when all experiments have the same length.

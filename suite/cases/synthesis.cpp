@@ -250,8 +250,12 @@ CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capt
     outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
     outcome.plots["synthesis"].push_back(std::move(r.record));
   }
-  outcome.scores["cadence_ratio_1.6_over_0.8"] = outcome.scores["line-10m-1.6.cadence_steps_min"] /
-                                                 outcome.scores["line-10m-0.8.cadence_steps_min"];
+  // Only when both walks were synthesized (a refused walk has no scores, and the ratio then
+  // fails as missing rather than as 0 / x).
+  const auto fast = outcome.scores.find("line-10m-1.6.cadence_steps_min");
+  const auto slow = outcome.scores.find("line-10m-0.8.cadence_steps_min");
+  if (fast != outcome.scores.end() && slow != outcome.scores.end())
+    outcome.scores["cadence_ratio_1.6_over_0.8"] = fast->second / slow->second;
   return outcome;
 }
 

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -9,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "reference/ident/eigenvalues.hpp"
 #include "synthetic/random_system.hpp"
 
 namespace locoid::synthetic {
@@ -171,7 +171,7 @@ TEST(SinusoidExperiments, MatchesTheFormulaAndTheRealization) {
   for (int k = 0; k < 6; ++k, CAk = CAk * truth.A) O.middleRows(2 * k, 2) = CAk;
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(O).singularValues();
   EXPECT_GT(sv(5) / sv(0), 1e-8);
-  const Eigen::VectorXcd eig = Eigen::EigenSolver<Eigen::MatrixXd>(truth.A, false).eigenvalues();
+  const Eigen::VectorXcd eig = eigenvalues(truth.A);
   for (std::size_t k = 0; k < 4; ++k) {
     double best = 1;
     for (const auto& z : eig) best = std::min(best, std::abs(z - std::polar(r[k], w[k])));

@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "reference/ident/eigenvalues.hpp"
 #include "synthetic/detail/random.hpp"
 
 namespace locoid::synthetic {
@@ -19,9 +20,7 @@ namespace {
 // cond(T) <= 100 that is far below this.
 constexpr double kPoleTol = 1e-10;
 
-Eigen::VectorXcd poles_of(const StateSpaceModel& model) {
-  return Eigen::EigenSolver<Eigen::MatrixXd>(model.A, false).eigenvalues();
-}
+Eigen::VectorXcd poles_of(const StateSpaceModel& model) { return eigenvalues(model.A); }
 
 Eigen::Index complex_count(const Eigen::VectorXcd& poles) {
   Eigen::Index count = 0;

@@ -2,7 +2,6 @@
 // several records with one z0 each, never stabilized.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <numbers>
 #include <random>
 
+#include "reference/ident/eigenvalues.hpp"
 #include "reference/ident/identify.hpp"
 #include "reference/io/daisy.hpp"
 
@@ -48,7 +48,7 @@ std::vector<Experiment> sinusoids(std::mt19937_64& rng,
 
 // The positive frequencies arg(lambda) of A's eigenvalues (one per conjugate pair), sorted.
 std::vector<double> frequencies(const Eigen::MatrixXd& A) {
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+  const Eigen::VectorXcd e = eigenvalues(A);
   std::vector<double> out;
   for (Eigen::Index i = 0; i < e.size(); ++i)
     if (e(i).imag() > 0) out.push_back(std::arg(e(i)));
@@ -91,7 +91,7 @@ TEST_P(OutputOnlyExact, RecoversFrequenciesAndFreeResponse) {
   ASSERT_EQ(found.size(), truth.size());
   for (std::size_t i = 0; i < truth.size(); ++i)
     EXPECT_NEAR(found[i], truth[i], 1e-6 * truth[i]) << "frequency " << i;
-  const Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(r.model.A).eigenvalues();
+  const Eigen::VectorXcd e = eigenvalues(r.model.A);
   for (Eigen::Index i = 0; i < e.size(); ++i) {
     const double w = std::abs(std::arg(e(i)));
     const auto k = std::min_element(c.w.begin(), c.w.end(), [&](double a, double b) {

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <string>
 
 #include "reference/ident/detail/sdp_solver.hpp"
+#include "reference/ident/eigenvalues.hpp"
 #include "reference/ident/identify.hpp"
 #include "stability_systems.hpp"
 
@@ -27,7 +27,7 @@ IdentifyOptions options_for(StabilityMethod method, Eigen::Index order = 0) {
 
 // Eigenvalues sorted by (real, imag), for comparing two estimates of the same A up to similarity.
 Eigen::VectorXcd sorted_poles(const Eigen::MatrixXd& A) {
-  Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
+  Eigen::VectorXcd e = eigenvalues(A);
   std::sort(e.data(), e.data() + e.size(), [](auto a, auto b) {
     return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
   });
