@@ -1,7 +1,6 @@
 #include "metrics/model_scores.hpp"
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -12,6 +11,7 @@
 
 #include "metrics/detail/assignment.hpp"
 #include "reference/ident/eigenvalues.hpp"
+#include "reference/ident/singular_values.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -61,19 +61,7 @@ Eigen::MatrixXcd frequency_response(const StateSpaceModel& model, std::complex<d
 double sigma_max(const Eigen::MatrixXcd& G) {
   if (G.size() == 0) return 0.0;
   if (!G.allFinite()) return kInf;
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(G).singularValues()(0);
-}
-
-/// Orthonormal basis of the column space (numerical rank with tolerance max(rows, cols) eps s_1).
-Eigen::MatrixXd range_basis(const Eigen::MatrixXd& M) {
-  if (M.cols() == 0 || M.rows() == 0) return Eigen::MatrixXd(M.rows(), 0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU);
-  const Eigen::VectorXd& sv = svd.singularValues();
-  const double tol = static_cast<double>(std::max(M.rows(), M.cols())) *
-                     std::numeric_limits<double>::epsilon() * sv(0);
-  Eigen::Index rank = 0;
-  while (rank < sv.size() && sv(rank) > tol) ++rank;
-  return svd.matrixU().leftCols(rank);
+  return singular_values(G)(0);
 }
 
 }  // namespace
@@ -134,8 +122,8 @@ double max_principal_angle_deg(const StateSpaceModel& truth,
     throw std::invalid_argument("max_principal_angle_deg: block_rows: expected >= 1, got " +
                                 std::to_string(block_rows) +
                                 " (hint: use s >= n so that the subspace has dimension n)");
-  Eigen::MatrixXd Q1 = range_basis(observability_matrix(truth, block_rows));
-  Eigen::MatrixXd Q2 = range_basis(observability_matrix(estimate, block_rows));
+  Eigen::MatrixXd Q1 = column_space_basis(observability_matrix(truth, block_rows));
+  Eigen::MatrixXd Q2 = column_space_basis(observability_matrix(estimate, block_rows));
   if (Q1.cols() > Q2.cols()) Q1.swap(Q2);
   if (Q1.cols() == 0) return Q2.cols() == 0 ? 0.0 : 90.0;
   // Largest angle theta of span Q1 from span Q2: sin = ||(I - Q2 Q2^T) Q1||_2, cos = the smallest
@@ -143,8 +131,8 @@ double max_principal_angle_deg(const StateSpaceModel& truth,
   // accurate near 0 (where acos of the cosine alone loses half the digits) and near 90 degrees.
   const Eigen::MatrixXd cosines = Q2.transpose() * Q1;
   const Eigen::MatrixXd residual = Q1 - Q2 * cosines;
-  const double sin_max = Eigen::JacobiSVD<Eigen::MatrixXd>(residual).singularValues()(0);
-  const Eigen::VectorXd cos_sv = Eigen::JacobiSVD<Eigen::MatrixXd>(cosines).singularValues();
+  const double sin_max = singular_values(residual)(0);
+  const Eigen::VectorXd cos_sv = singular_values(cosines);
   const double cos_min = cos_sv(cos_sv.size() - 1);
   return std::atan2(sin_max, cos_min) * 180.0 / std::numbers::pi;
 }

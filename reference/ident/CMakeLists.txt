@@ -26,6 +26,7 @@ locoid_add_library(ident
     stability.cpp
     state_space.cpp
     eigenvalues.cpp
+    singular_values.cpp
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK Threads::Threads)
 target_include_directories(locoid_ident SYSTEM PRIVATE ${CSDP_INCLUDE_DIR})

@@ -84,7 +84,9 @@ Eigen::MatrixXd markov_parameters(const StateSpaceModel& model, Eigen::Index cou
 Eigen::MatrixXd observability_matrix(const StateSpaceModel& model, Eigen::Index blocks) {
   const Eigen::Index p = model.outputs();
   Eigen::MatrixXd O(blocks * p, model.states());
-  if (blocks == 0) return O;
+  // An order-0 model has no columns and Eigen no storage: a block at a row offset would add that
+  // offset to a null pointer (UB clang's -fsanitize=pointer-overflow reports).
+  if (blocks == 0 || model.states() == 0) return O;
   O.topRows(p) = model.C;
   for (Eigen::Index k = 1; k < blocks; ++k)
     O.middleRows(k * p, p).noalias() = O.middleRows((k - 1) * p, p) * model.A;

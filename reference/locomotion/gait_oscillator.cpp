@@ -1,6 +1,5 @@
 #include "reference/locomotion/gait_oscillator.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "reference/ident/eigenvalues.hpp"
 
 namespace locoid {
 
@@ -27,15 +28,15 @@ StateSpaceModel sustained_oscillator(const StateSpaceModel& model, double stride
         std::to_string(r) + " and " + std::to_string(stride_rad));
   StateSpaceModel out = model;
   if (model.states() == 0) return out;
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(model.A);
-  if (es.info() != Eigen::Success)
+  const EigenDecomposition es = eigen_decomposition(model.A);
+  if (!es.converged)
     throw std::invalid_argument("sustained_oscillator: the eigen-decomposition of A failed");
-  const Eigen::MatrixXcd V = es.eigenvectors();
+  const Eigen::MatrixXcd& V = es.vectors;
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(V);
   if (!(std::abs(lu.determinant()) > 1e-12))
     throw std::invalid_argument(
         "sustained_oscillator: A is not diagonalizable (its eigenvectors are singular)");
-  Eigen::VectorXcd lambda = es.eigenvalues();
+  Eigen::VectorXcd lambda = es.values;
   // Below this |imaginary part| an eigenvalue is real (Eigen returns exact conjugate pairs).
   constexpr double kRealTolerance = 1e-12;
   for (Eigen::Index k = 0; k < lambda.size(); ++k) {

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -9,6 +8,7 @@
 #include <stdexcept>
 
 #include "reference/ident/eigenvalues.hpp"
+#include "reference/ident/singular_values.hpp"
 #include "synthetic/random_system.hpp"
 
 namespace locoid::synthetic {
@@ -169,7 +169,7 @@ TEST(SinusoidExperiments, MatchesTheFormulaAndTheRealization) {
   Eigen::MatrixXd O(12, 6);
   Eigen::MatrixXd CAk = truth.C;
   for (int k = 0; k < 6; ++k, CAk = CAk * truth.A) O.middleRows(2 * k, 2) = CAk;
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(O).singularValues();
+  const Eigen::VectorXd sv = singular_values(O);
   EXPECT_GT(sv(5) / sv(0), 1e-8);
   const Eigen::VectorXcd eig = eigenvalues(truth.A);
   for (std::size_t k = 0; k < 4; ++k) {

@@ -3,14 +3,13 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 
 #include "reference/ident/eigenvalues.hpp"
+#include "reference/ident/singular_values.hpp"
 #include "synthetic/detail/random.hpp"
 
 namespace locoid::synthetic {
@@ -29,7 +28,7 @@ Eigen::Index complex_count(const Eigen::VectorXcd& poles) {
 }
 
 double min_singular_value(const Eigen::MatrixXd& M) {
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues();
+  const Eigen::VectorXd sv = singular_values(M);
   return sv(sv.size() - 1) / sv(0);
 }
 
@@ -151,17 +150,17 @@ TEST(RandomSystem, StateBasisConditionReachesA) {
   spec.n = 6;
   spec.complex_fraction = 0.0;
   spec.state_basis_condition = 1.0;
-  const Eigen::EigenSolver<Eigen::MatrixXd> well(random_system(rng, spec).A);
+  const EigenDecomposition well = eigen_decomposition(random_system(rng, spec).A);
   spec.state_basis_condition = 1e4;
-  const Eigen::EigenSolver<Eigen::MatrixXd> ill(random_system(rng, spec).A);
+  const EigenDecomposition ill = eigen_decomposition(random_system(rng, spec).A);
   auto cond = [](const Eigen::MatrixXcd& V) {
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXcd>(V).singularValues();
+    const Eigen::VectorXd sv = singular_values(V);
     return sv(0) / sv(sv.size() - 1);
   };
-  EXPECT_NEAR(cond(well.eigenvectors()), 1.0, 1e-9);  // A is symmetric when T is orthogonal
-  EXPECT_GT(cond(ill.eigenvectors()), 10.0);
+  EXPECT_NEAR(cond(well.vectors), 1.0, 1e-9);  // A is symmetric when T is orthogonal
+  EXPECT_GT(cond(ill.vectors), 10.0);
   // Van der Sluis: equilibrating the columns costs at most a factor sqrt(n).
-  EXPECT_LE(cond(ill.eigenvectors()), std::sqrt(6.0) * 1e4);
+  EXPECT_LE(cond(ill.vectors), std::sqrt(6.0) * 1e4);
 }
 
 TEST(RandomSystem, RandomOrthogonalIsOrthogonal) {

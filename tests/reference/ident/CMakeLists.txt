@@ -1,6 +1,7 @@
 add_executable(ident_tests
   chunked_identify_test.cpp
   daisy_cd_player_test.cpp
+  decompositions_test.cpp
   identify_checks_test.cpp
   identify_exact_test.cpp
   identify_noise_test.cpp

@@ -49,9 +49,10 @@ TEST(CheckWalk, RefusesWhatDiverges) {
   const auto [p, good] = test::walk_line(model, 6, 1.3);
   EXPECT_NO_THROW(check_walk(model, good, &p.points));
   EXPECT_NO_THROW(check_walk(model, foot_lock(model, good), &p.points));
+  const auto* path = &p.points;  // a structured binding cannot be captured before clang 16
   const auto fails = [&](Walk w, const std::string& what) {
     try {
-      check_walk(model, w, &p.points);
+      check_walk(model, w, path);
       ADD_FAILURE() << "accepted " << what;
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();

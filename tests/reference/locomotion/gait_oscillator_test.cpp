@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
 #include <numbers>
 
 #include "metrics/gait_metrics.hpp"
+#include "reference/ident/eigenvalues.hpp"
 #include "reference/locomotion/path_walk.hpp"
 #include "reference/locomotion/synthesis.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
@@ -40,10 +40,10 @@ TEST(GaitOscillator, ModesGoOntoTheUnitCircleAtExactHarmonicsWithTheirShape) {
   m.C = Eigen::MatrixXd::Ones(2, 7);
   const double r = 1.2;
   const StateSpaceModel s = sustained_oscillator(m, stride, r);
-  const Eigen::EigenSolver<Eigen::MatrixXd> before(m.A);
+  const EigenDecomposition before = eigen_decomposition(m.A);
   for (Eigen::Index k = 0; k < 7; ++k) {
-    const std::complex<double> l = before.eigenvalues()(k);
-    const Eigen::VectorXcd v = before.eigenvectors().col(k);
+    const std::complex<double> l = before.values(k);
+    const Eigen::VectorXcd v = before.vectors.col(k);
     const double h = std::round(std::abs(std::arg(l)) / stride);
     const std::complex<double> expected =
         std::abs(l.imag()) < 1e-12 || h == 0
