@@ -69,6 +69,7 @@ json evaluation_json(const metrics::CaptureEvaluation& e) {
   r["frames"] = e.frames;
   r["speed_m_s"] = e.speed_m_s;
   r["model"] = motion_json(e.model);
+  r["model_foot_locked"] = motion_json(e.model_foot_locked);
   r["baseline_mean_pose"] = motion_json(e.baseline_mean_pose);
   r["baseline_nearest_trial"] = motion_json(e.baseline_nearest_trial);
   r["baseline_nearest_trial"]["trial"] = e.nearest_trial;

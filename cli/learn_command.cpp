@@ -103,7 +103,10 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--block-rows",
                   args->block_rows,
                   "block rows per sub-model (7 values or one; 0 = identify's default)");
-  cmd->add_option("--fps", args->fps, "resample every capture to this frame rate first");
+  cmd->add_option("--fps",
+                  args->fps,
+                  "the models' frame rate: every capture is resampled to it first (default 30; 0 "
+                  "keeps the captures' own, which must then agree)");
   cmd->add_option("--state-memory",
                   args->state_memory_s,
                   "PS and S1..S5 get rho(A) <= exp(-frame time / this) (seconds)");

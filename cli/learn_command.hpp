@@ -18,7 +18,7 @@ struct LearnArgs {
   std::string out;
   std::string orders = "10,10,15,15,10,10,10";
   std::string block_rows = "0";
-  double fps = 0;
+  double fps = 30;  // 1 / kModelFrameTimeS; 0 keeps the captures' own rate
   double state_memory_s = 0.15;
 };
 

@@ -52,18 +52,21 @@ WalkResult synthesize_walk(const LocomotionModel& model,
   const SynthesisOptions options{.speed_m_s = a.speed,
                                  .start_pose = start_pose ? &*start_pose : nullptr,
                                  .foot_lock = !a.no_foot_lock};
-  Motion motion = along_path
-                      ? synthesize_along_path(
-                            model, given_path ? *given_path : io::read_path_json(a.path), options)
-                      : synthesize_from_pelvis(
-                            model, model_signals(model, read_capture(a.pelvis_from)), options);
+  WalkResult out;
+  if (along_path) {
+    out.motion = synthesize_along_path(
+        model, given_path ? *given_path : io::read_path_json(a.path), options);
+  } else {
+    const PelvisDrive drive = pelvis_drive(model, read_capture(a.pelvis_from));
+    out.motion = synthesize_from_pelvis(model, drive, options);
+    out.pelvis_scale = drive.scale;
+  }
   // --pelvis-from uses no zig-zag model.
-  const std::string initial =
-      !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
-      : !along_path         ? "zero, warmed up on one stride"
-                            : "zero, warmed up on one stride (zig-zag: nearest training trial)";
-  if (a.fps > 0) motion = resample(model.skeleton, motion, 1.0 / a.fps);
-  return {std::move(motion), initial};
+  out.initial = !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
+                : !along_path         ? "zero, warmed up on one stride"
+                              : "zero, warmed up on one stride (zig-zag: nearest training trial)";
+  if (a.fps > 0) out.motion = resample(model.skeleton, out.motion, 1.0 / a.fps);
+  return out;
 }
 
 namespace {
@@ -76,7 +79,10 @@ void run_walk(const WalkArgs& a) {
   io::write_bvh_file(a.out, model.skeleton, motion);
   std::cerr << "locoid: wrote " << a.out << " (" << motion.frames() << " frames at "
             << std::setprecision(4) << 1.0 / motion.frame_time_s << " fps, initial states "
-            << result.initial << ")\n";
+            << result.initial;
+  if (!a.pelvis_from.empty())
+    std::cerr << ", " << a.pelvis_from << "'s pelvis trajectory scaled by " << result.pelvis_scale;
+  std::cerr << ")\n";
 }
 
 }  // namespace
@@ -89,7 +95,8 @@ void add_walk_command(CLI::App& app) {
   cmd->add_option("--path", args->path, "path JSON: lines, arcs, Beziers (see README)");
   cmd->add_option("--pelvis-from",
                   args->pelvis_from,
-                  "BVH capture whose pelvis trajectory drives the model (no preprocessing)");
+                  "BVH capture (any skeleton) whose pelvis trajectory drives the model, scaled to "
+                  "the training's pelvis height");
   cmd->add_option("--start-pose",
                   args->start_pose,
                   "BVH clip on the learned skeleton: initial states by eq. (16) from its first "

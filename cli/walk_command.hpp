@@ -22,11 +22,13 @@ struct WalkArgs {
   bool no_foot_lock = false;
 };
 
-/// The motion `locoid walk` writes, on the model's skeleton, and how its initial states were
-/// chosen (the command's message).
+/// The motion `locoid walk` writes, on the model's skeleton, how its initial states were
+/// chosen and, with --pelvis-from, the scale the capture's pelvis trajectory was given (the
+/// command's message).
 struct WalkResult {
   Motion motion;
   std::string initial;
+  double pelvis_scale = 1;
 };
 
 /// `locoid walk` without the files: along `path` when given (then a.path is not read), else

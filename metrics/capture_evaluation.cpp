@@ -1,6 +1,7 @@
 #include "metrics/capture_evaluation.hpp"
 
 #include "reference/locomotion/baselines.hpp"
+#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/synthesis.hpp"
 
 namespace locoid::metrics {
@@ -38,6 +39,8 @@ CaptureEvaluation evaluate_capture(const LocomotionModel& model,
                                           &r.nearest_trial);
   const Walk mean = mean_pose_walk(model, g.pelvis_position, g.path.heading_rad);
   r.model = evaluate_motion(model, truth, walk_motion(model, replay.walk), params);
+  r.model_foot_locked =
+      evaluate_motion(model, truth, walk_motion(model, foot_lock(model, replay.walk)), params);
   r.baseline_mean_pose = evaluate_motion(model, truth, walk_motion(model, mean), params);
   r.baseline_nearest_trial = evaluate_motion(model, truth, walk_motion(model, nearest), params);
   r.captured_footskate =

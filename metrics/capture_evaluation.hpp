@@ -24,7 +24,8 @@ struct CaptureEvaluation {
   std::string capture;                      ///< Capture::name
   int frames = 0;                           ///< of the capture
   double speed_m_s = 0;                     ///< mean horizontal speed of its smoothed pelvis path
-  MotionEvaluation model;                   ///< the locomotion model driven by the pelvis
+  MotionEvaluation model;                   ///< the locomotion model driven by the pelvis (raw)
+  MotionEvaluation model_foot_locked;       ///< the same after the foot-contact cleanup
   MotionEvaluation baseline_mean_pose;      ///< the training set's mean pose along the path
   MotionEvaluation baseline_nearest_trial;  ///< the training trial nearest in speed, in phase
   std::string nearest_trial;                ///< that trial's name
@@ -33,8 +34,10 @@ struct CaptureEvaluation {
 
 /// Evaluates `model` on `capture`. The model starts from the default initial states (the
 /// training trial nearest the capture's speed): no frame of the capture's joint angles is given
-/// to the model or to the baselines. Throws std::invalid_argument when the capture does not fit
-/// the model's skeleton (the checks of replay_capture and joint_angle_error).
+/// to the model or to the baselines. The model's walk is scored raw (the cascade's output, the
+/// paper's) and after foot_lock (what `locoid walk` writes by default). Throws
+/// std::invalid_argument when the capture does not fit the model's skeleton (the checks of
+/// replay_capture and joint_angle_error).
 CaptureEvaluation evaluate_capture(const LocomotionModel& model,
                                    const Capture& capture,
                                    const FootskateParams& params);

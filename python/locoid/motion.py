@@ -24,7 +24,8 @@ def read_bvh(path):
 def learn(paths, **options):
     """The locomotion model from BVH captures on one skeleton, as `locoid learn`. Options as its
     flags: orders (7 ints: preprocessing, ps, s1..s5, or one for all), block_rows (likewise, 0 =
-    identify's default), fps (resample first), state_memory (seconds)."""
+    identify's default), fps (the models' rate, every capture resampled to it; default 30,
+    0 keeps the captures' own), state_memory (seconds)."""
     return _locoid.learn(_paths(paths), **options)
 
 

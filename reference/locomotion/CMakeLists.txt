@@ -12,5 +12,6 @@ locoid_add_library(locomotion
     gait_oscillator.cpp
     foot_lock.cpp
     synthesize.cpp
+    pelvis_drive.cpp
     baselines.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation Eigen3::Eigen)

@@ -20,6 +20,14 @@ struct Capture {
   Motion motion;
 };
 
+/// The frame rate the locomotion models run at unless asked otherwise: 30 fps. Why one rate:
+/// the block rows (s = 2n), the rho bound of the state memory and the warm-up stride are counted
+/// in frames and were chosen at 30 fps (the Bandai walks' rate, the paper's); at 120 fps s = 20
+/// spans 0.17 s of a 1.1 s gait cycle instead of 0.67 s, and the procedural 120 fps walks gave a
+/// zig-zag model with rho 1.05 and stance feet sliding at 15 cm/s (docs/locomotion.md, "Frame
+/// rate"). Captures at other rates are resampled to it; `walk --fps` resamples the output.
+inline constexpr double kModelFrameTimeS = 1.0 / 30.0;
+
 struct LearnOptions {
   /// preprocessing, PS, S1..S5 (the paper's orders by default).
   std::array<Eigen::Index, kSubModelCount> orders = kPaperOrders;
@@ -27,7 +35,7 @@ struct LearnOptions {
   std::array<Eigen::Index, kSubModelCount> block_rows = {0, 0, 0, 0, 0, 0, 0};
   /// Resample every capture to this frame time first (0 keeps the captures' own, which must
   /// then agree).
-  double frame_time_s = 0;
+  double frame_time_s = kModelFrameTimeS;
   /// PS and S1..S5 are identified with rho(A) <= exp(-frame time / state_memory_s): their free
   /// response decays by e within this time (0.15 s: rho <= 0.80 at 30 fps). Why: with the
   /// stability step's usual margin (rho up to 0.999) the marginally stable modes replay each

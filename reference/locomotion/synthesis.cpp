@@ -211,8 +211,14 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
 
 void check_walk(const LocomotionModel& model,
                 const Walk& walk,
-                const Eigen::Matrix3Xd* smooth_path) {
-  const auto fail = [](const std::string& what) {
+                const Eigen::Matrix3Xd* smooth_path,
+                WalkDriver driver) {
+  const auto fail = [driver](const std::string& what) {
+    if (driver == WalkDriver::kCapturedPelvis)
+      throw std::runtime_error(
+          "walk: the capture's pelvis drives the model outside what it learned: " + what +
+          " (hint: the model walks like its training captures; a crouch, a run or a jump in the "
+          "capture is not in it: cut the capture to its walking)");
     throw std::runtime_error("walk: the synthesized walk diverges: " + what +
                              " (hint: the model may be unstable, e.g. learned from few or short "
                              "captures; try learn --fps 30 or more captures)");

@@ -106,14 +106,21 @@ inline constexpr double kPelvisPathToleranceM = 0.5;
 /// max(half the range, 20 degrees). A walk off by more is not a walk the model learned.
 inline constexpr double kTrainingRangeMarginRad = 0.35;
 
-/// Throws std::runtime_error with one line ("walk: the synthesized walk diverges: ...": what,
-/// where, the value, the bound, a hint) unless every value of the walk is finite, the pelvis
-/// stays within kPelvisPathToleranceM of `smooth_path` (horizontally; skipped when null) and
-/// every exp-map component of the pelvis rotation and the chains stays within the training
-/// trials' range of its channel widened by max(half the range, kTrainingRangeMarginRad).
+/// What drove a walk, for check_walk's message: along a path a walk off the training range is a
+/// model that diverges; driven by a capture's pelvis it is, first, a capture unlike the
+/// training's (a crouch, a run).
+enum class WalkDriver { kPath, kCapturedPelvis };
+
+/// Throws std::runtime_error with one line ("walk: the synthesized walk diverges: ..." or "walk:
+/// the capture's pelvis drives the model outside what it learned: ...": what, where, the value,
+/// the bound, a hint) unless every value of the walk is finite, the pelvis stays within
+/// kPelvisPathToleranceM of `smooth_path` (horizontally; skipped when null) and every exp-map
+/// component of the pelvis rotation and the chains stays within the training trials' range of
+/// its channel widened by max(half the range, kTrainingRangeMarginRad).
 void check_walk(const LocomotionModel& model,
                 const Walk& walk,
-                const Eigen::Matrix3Xd* smooth_path);
+                const Eigen::Matrix3Xd* smooth_path,
+                WalkDriver driver = WalkDriver::kPath);
 
 /// The walk as a motion on the model's skeleton (compose_motion with the template frame).
 Motion walk_motion(const LocomotionModel& model, const Walk& walk);

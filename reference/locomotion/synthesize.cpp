@@ -19,10 +19,13 @@ Eigen::Index warmup_frames(const LocomotionModel& model, const SynthesisOptions&
   return options.start_pose ? 0 : stride_frames(model);
 }
 
-Motion clean_up(const LocomotionModel& model, Walk walk, const SynthesisOptions& options) {
+Motion clean_up(const LocomotionModel& model,
+                Walk walk,
+                const SynthesisOptions& options,
+                WalkDriver driver) {
   if (options.foot_lock) {
     walk = foot_lock(model, walk);
-    check_walk(model, walk, nullptr);
+    check_walk(model, walk, nullptr, driver);
   }
   return walk_motion(model, walk);
 }
@@ -43,19 +46,19 @@ Motion synthesize_along_path(const LocomotionModel& model,
   const Walk walk = walk_along_smooth_path(
       model, smooth.points, smooth.heading_rad, x0, warmup_frames(model, options));
   check_walk(model, walk, &smooth.points);
-  return clean_up(model, walk, options);
+  return clean_up(model, walk, options, WalkDriver::kPath);
 }
 
 Motion synthesize_from_pelvis(const LocomotionModel& model,
-                              const GaitSignals& pelvis,
+                              const PelvisDrive& pelvis,
                               const SynthesisOptions& options) {
   const Walk walk = walk_from_pelvis(model,
-                                     pelvis.pelvis_position,
-                                     pelvis.path.heading_rad,
+                                     pelvis.position,
+                                     pelvis.heading_rad,
                                      initial_states(model, options),
                                      warmup_frames(model, options));
-  check_walk(model, walk, nullptr);
-  return clean_up(model, walk, options);
+  check_walk(model, walk, nullptr, WalkDriver::kCapturedPelvis);
+  return clean_up(model, walk, options, WalkDriver::kCapturedPelvis);
 }
 
 }  // namespace locoid

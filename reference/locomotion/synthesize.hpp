@@ -7,6 +7,7 @@
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/path.hpp"
+#include "reference/locomotion/pelvis_drive.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
 namespace locoid {
@@ -28,11 +29,11 @@ Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
                              const SynthesisOptions& options = {});
 
-/// The paper's second mode: the pelvis trajectory of `pelvis` (model_signals of a capture)
-/// drives PS and S1..S5; checked and cleaned up as synthesize_along_path (options.speed_m_s is
-/// not used: the capture sets its own).
+/// The paper's second mode: a captured pelvis trajectory (pelvis_drive: any skeleton, normalized
+/// to the training's pelvis height) drives PS and S1..S5; checked and cleaned up as
+/// synthesize_along_path (options.speed_m_s is not used: the capture sets its own).
 Motion synthesize_from_pelvis(const LocomotionModel& model,
-                              const GaitSignals& pelvis,
+                              const PelvisDrive& pelvis,
                               const SynthesisOptions& options = {});
 
 }  // namespace locoid

@@ -1,6 +1,7 @@
 // The suite's locomotion cases (groups.hpp): learn, drive with a held-out pelvis, judge against
 // the baselines of `locoid eval` (metrics/capture_evaluation.hpp).
 
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -103,6 +104,10 @@ CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
     const metrics::CaptureEvaluation e = metrics::evaluate_capture(model, c, {});
     add("model_joint_angle_mean_deg", e.model.joint_angle.all.mean_deg);
     add("model_joint_angle_p95_deg", e.model.joint_angle.all.p95_deg);
+    add("foot_locked_joint_angle_mean_deg", e.model_foot_locked.joint_angle.all.mean_deg);
+    add("foot_lock_joint_angle_change_deg",
+        std::abs(e.model_foot_locked.joint_angle.all.mean_deg - e.model.joint_angle.all.mean_deg));
+    add("foot_locked_footskate_ratio", e.model_foot_locked.footskate.skate_ratio);
     add("mean_pose_joint_angle_mean_deg", e.baseline_mean_pose.joint_angle.all.mean_deg);
     add("nearest_trial_joint_angle_mean_deg", e.baseline_nearest_trial.joint_angle.all.mean_deg);
     add("model_position_error_mm", e.model.position_error_mm);
@@ -130,10 +135,16 @@ SuiteCase procedural_case() {
   // half the mean pose). Footskate: measured 0.21 (the ground truth has 0); the bound 0.3 is what
   // the GMD ratio gives the real Bandai captures themselves (0.29-0.35), i.e. no worse than
   // motion capture.
+  // The foot-contact cleanup's change of the joint-angle error is judged on the real captures
+  // (locomotion/bandai); here it is reported: measured 0.53 deg (2.75 raw, 3.27 locked), the
+  // procedural walker's feet being planted harder than the model's IK can follow.
   c.thresholds = {at_most("model_joint_angle_mean_deg", 4.0),
                   at_most("model_over_mean_pose", 0.5),
                   at_most("model_footskate_ratio", 0.3)};
-  c.reported = {"mean_pose_joint_angle_mean_deg",
+  c.reported = {"foot_lock_joint_angle_change_deg",
+                "foot_locked_joint_angle_mean_deg",
+                "foot_locked_footskate_ratio",
+                "mean_pose_joint_angle_mean_deg",
                 "nearest_trial_joint_angle_mean_deg",
                 "model_joint_angle_p95_deg",
                 "model_position_error_mm",
@@ -161,8 +172,14 @@ SuiteCase bandai_case(const fs::path& dir) {
       "model's joint-angle error below the mean pose's";
   c.reference_only = true;
   c.parameters = {{"data", dir.string()}};
-  c.thresholds = {at_most("model_over_mean_pose", 1.0)};
+  // The foot-contact cleanup may move the joint-angle error by at most 0.5 deg (the synthesis
+  // issue's bound: it plants the feet, it must not change the gait). Measured 0.40 (3.89 raw,
+  // 4.29 locked).
+  c.thresholds = {at_most("model_over_mean_pose", 1.0),
+                  at_most("foot_lock_joint_angle_change_deg", 0.5)};
   c.reported = {"model_joint_angle_mean_deg",
+                "foot_locked_joint_angle_mean_deg",
+                "foot_locked_footskate_ratio",
                 "mean_pose_joint_angle_mean_deg",
                 "nearest_trial_joint_angle_mean_deg",
                 "model_position_error_mm",

@@ -9,6 +9,7 @@ add_executable(locomotion_tests
   locomotion_model_test.cpp
   lowpass_test.cpp
   path_test.cpp
+  pelvis_drive_test.cpp
   synthesis_test.cpp
 )
 target_link_libraries(locomotion_tests PRIVATE

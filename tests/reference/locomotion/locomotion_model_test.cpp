@@ -9,8 +9,10 @@
 #include "metrics/motion_scores.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/baselines.hpp"
+#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesis.hpp"
+#include "reference/skeleton/motion_ops.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
@@ -78,6 +80,27 @@ TEST(LocomotionLearn, RecoversTheProceduralGaitOnAHeldOutTrial) {
       walk_motion(model, mean_pose_walk(model, g.pelvis_position, g.path.heading_rad)));
   EXPECT_LT(e.all.mean_deg, 0.5 * mean.all.mean_deg) << "mean pose " << mean.all.mean_deg;
   EXPECT_LT(e.all.mean_deg, kProceduralBoundDeg);
+}
+
+TEST(LocomotionLearn, CapturesAt120FpsGiveTheModelOf30Fps) {
+  // learn resamples to kModelFrameTimeS. The 30 fps walks upsampled to 120 fps come back to
+  // their own samples (every 4th frame), so the model and its walks are those of the 30 fps
+  // captures: what the models see does not depend on the capture rate. (Learned at 120 fps
+  // itself, --fps 0, the same walkers once gave a zig-zag model with rho 1.05; docs/locomotion.md
+  // "Frame rate".)
+  const std::vector<Capture> at30 = test::procedural_captures(6, 7);
+  std::vector<Capture> at120 = at30;
+  for (Capture& c : at120) c.motion = resample(c.skeleton, c.motion, 1.0 / 120.0);
+  const LocomotionModel a = learn_locomotion(at30, {});
+  const LocomotionModel b = learn_locomotion(at120, {});
+  EXPECT_DOUBLE_EQ(b.frame_time_s, kModelFrameTimeS);
+  const Motion wa = walk_motion(a, foot_lock(a, test::walk_line(a, 10, a.mean_speed_m_s).walk));
+  const Motion wb = walk_motion(b, foot_lock(b, test::walk_line(b, 10, b.mean_speed_m_s).walk));
+  ASSERT_EQ(wa.frames(), wb.frames());
+  // 2 deg: the captures come back equal to 6e-13 deg, but learning amplifies rounding: the walks
+  // were measured 0.62 deg apart at most (the same sensitivity that makes the procedural
+  // 1.6 m/s walk pass in one build and fail in another, docs/suite.md).
+  EXPECT_NEAR((wa.values - wb.values).cwiseAbs().maxCoeff(), 0.0, 2.0);
 }
 
 }  // namespace

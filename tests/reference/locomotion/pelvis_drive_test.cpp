@@ -1,0 +1,127 @@
+// The paper's second mode on any skeleton (reference/locomotion/pelvis_drive.hpp).
+#include "reference/locomotion/pelvis_drive.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "reference/io/bvh.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/synthesize.hpp"
+#include "reference/skeleton/motion_ops.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
+
+namespace locoid {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PelvisDriveTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    captures_ = new std::vector<Capture>(test::procedural_captures(6, 7));
+    model_ = new LocomotionModel(learn_locomotion(*captures_, {}));
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete captures_;
+  }
+  static std::vector<Capture>* captures_;
+  static LocomotionModel* model_;
+};
+std::vector<Capture>* PelvisDriveTest::captures_ = nullptr;
+LocomotionModel* PelvisDriveTest::model_ = nullptr;
+
+TEST_F(PelvisDriveTest, ATrainingCaptureKeepsItsPathScaledToTheTrainingPelvisHeight) {
+  const Capture& c = (*captures_)[2];
+  const PelvisDrive d = pelvis_drive(*model_, c);
+  const GaitSignals g = model_signals(*model_, c);
+  ASSERT_EQ(d.position.cols(), g.pelvis_position.cols());
+  // 1e-12: one division and a mean of ~300 heights near 1 m.
+  EXPECT_NEAR(d.scale, model_->pelvis_height_m / g.pelvis_position.row(1).mean(), 1e-12);
+  EXPECT_NEAR(d.position.row(1).mean(), model_->pelvis_height_m, 1e-12);
+  // A uniform scale about the first ground point: the start stays, the heading is the same.
+  EXPECT_NEAR(d.position(0, 0), g.pelvis_position(0, 0), 1e-12);
+  EXPECT_NEAR(d.position(2, 0), g.pelvis_position(2, 0), 1e-12);
+  EXPECT_NEAR((d.heading_rad - g.path.heading_rad).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+}
+
+TEST_F(PelvisDriveTest, AnotherSkeletonUnitAndFrameRateWalkTheSame) {
+  // The capture in inches at 120 fps, under a static root joint (as Bandai's files have):
+  // assign_chains finds the pelvis below the root, estimate_units the inch, and the resampling
+  // back to the model's 30 fps lands on the original frames (every 4th). The drive and the walk
+  // it gives are the same.
+  const Capture& c = (*captures_)[2];
+  Capture other{"other.bvh", Skeleton{}, c.motion};
+  Joint root;
+  root.name = "Reference";
+  other.skeleton.add_joint(root);
+  for (const Joint& j : c.skeleton.joints()) {
+    Joint moved = j;
+    moved.parent = j.parent + 1;  // -1 (the pelvis) becomes the new root, 0
+    other.skeleton.add_joint(moved);
+  }
+  other.skeleton.scale(1 / 0.0254);
+  scale_positions(other.skeleton, other.motion, 1 / 0.0254);
+  other.motion = resample(other.skeleton, other.motion, c.motion.frame_time_s / 4);
+  const PelvisDrive a = pelvis_drive(*model_, c);
+  const PelvisDrive b = pelvis_drive(*model_, other);
+  ASSERT_EQ(b.position.cols(), a.position.cols());
+  EXPECT_NEAR(b.scale, a.scale, 1e-9);
+  // 1e-9 m: the inch's 1/0.0254 and back, and the interpolation at the original sample times.
+  EXPECT_NEAR((a.position - b.position).cwiseAbs().maxCoeff(), 0, 1e-9);
+  const Motion wa = synthesize_from_pelvis(*model_, a);
+  const Motion wb = synthesize_from_pelvis(*model_, b);
+  ASSERT_EQ(wa.frames(), wb.frames());
+  // 1e-6 deg: a linear cascade of stable models passes a 1e-9 m input difference on at ~1e-8.
+  EXPECT_NEAR((wa.values - wb.values).cwiseAbs().maxCoeff(), 0, 1e-6);
+}
+
+TEST_F(PelvisDriveTest, RefusesAPelvisBelowTheFloor) {
+  Capture c = (*captures_)[0];
+  c.name = "under.bvh";
+  const int y = c.skeleton.first_channel(0) + 1;  // the walker's pelvis: X, Y, Z position first
+  c.motion.values.col(y).array() -= 10.0;
+  try {
+    pelvis_drive(*model_, c);
+    FAIL() << "accepted a pelvis 10 m below the floor";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("under.bvh"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("above the floor"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
+  // CMU 131_01 ("start, walk, stop", stylised): 31 joints, CMU units, 120 fps, against the
+  // procedural walker's 23 joints in metres at 30 fps. It is read and scaled; at 2.5-3.5 s its
+  // pelvis drops to 60 % of its standing height, a crouch no training walk has, and the model's
+  // legs leave their range there (a Bandai model: the knee twisted 28 deg about its long axis):
+  // refused, the capture named as the cause.
+  const fs::path file = fs::path(LOCOID_DATA_DIR) / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
+  if (!fs::is_regular_file(file)) GTEST_SKIP() << "no CMU capture at " << file;
+  io::BvhFile f = io::read_bvh(file);
+  const Capture cmu{"131_01.bvh", std::move(f.skeleton), std::move(f.motion)};
+  const PelvisDrive d = pelvis_drive(*model_, cmu);
+  const double seconds = cmu.motion.frame_time_s * (cmu.motion.frames() - 1);
+  EXPECT_NEAR(static_cast<double>(d.position.cols() - 1) * model_->frame_time_s,
+              seconds,
+              model_->frame_time_s);
+  // An adult's pelvis against the walker's: within a factor 1.5 either way.
+  EXPECT_GT(d.scale, 1 / 1.5);
+  EXPECT_LT(d.scale, 1.5);
+  EXPECT_LT(d.position.row(1).minCoeff(), 0.7 * model_->pelvis_height_m);  // the crouch
+  try {
+    synthesize_from_pelvis(*model_, d);
+    FAIL() << "walked the crouch";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the capture's pelvis drives the model outside"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace locoid
