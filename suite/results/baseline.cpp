@@ -20,10 +20,28 @@ std::string number_text(const nlohmann::json& value) {
   return text;
 }
 
+/// Which way a score of MetricKind::kOther improves, from the case's thresholds.
+enum class Better { kEither, kLower, kHigher };
+
+/// kLower for a score with only a max bound in `thresholds` (results.json's cases[].thresholds),
+/// kHigher for one with only a min bound, kEither otherwise (both bounds, or not judged).
+Better better_direction(const nlohmann::json& thresholds, const std::string& score) {
+  if (!thresholds.is_array()) return Better::kEither;
+  for (const nlohmann::json& t : thresholds) {
+    if (t.value("score", "") != score) continue;
+    const bool has_max = t.contains("max") && t["max"].is_number();
+    const bool has_min = t.contains("min") && t["min"].is_number();
+    if (has_max && !has_min) return Better::kLower;
+    if (has_min && !has_max) return Better::kHigher;
+  }
+  return Better::kEither;
+}
+
 /// The broken rule, or "" when `current` is within tolerance of `baseline`.
 std::string check_score(const std::string& score,
                         const nlohmann::json& baseline,
-                        const nlohmann::json& current) {
+                        const nlohmann::json& current,
+                        Better better) {
   const MetricKind kind = metric_kind(score);
   if (kind == MetricKind::kTime || !baseline.is_number()) return "";  // nothing to keep
   if (!current.is_number()) return "was a number, now missing or not finite";
@@ -38,14 +56,23 @@ std::string check_score(const std::string& score,
       if (c >= b - kFitPoints) return "";
       std::snprintf(rule, sizeof rule, "fit more than %g point below the baseline", kFitPoints);
       return rule;
-    case MetricKind::kOther:
-      if (std::abs(c - b) <= kOtherRelative * std::abs(b) + kOtherAbsolute) return "";
+    case MetricKind::kOther: {
+      // A change towards the score's better side (Better) is an improvement, not a regression.
+      const double tolerance = kOtherRelative * std::abs(b) + kOtherAbsolute;
+      const bool worse = better == Better::kLower    ? c > b + tolerance
+                         : better == Better::kHigher ? c < b - tolerance
+                                                     : std::abs(c - b) > tolerance;
+      if (!worse) return "";
       std::snprintf(rule,
                     sizeof rule,
-                    "changed by more than %g %% (+%g)",
+                    "changed by more than %g %% (+%g)%s",
                     100 * kOtherRelative,
-                    kOtherAbsolute);
+                    kOtherAbsolute,
+                    better == Better::kLower    ? " upwards, towards its max bound"
+                    : better == Better::kHigher ? " downwards, towards its min bound"
+                                                : "");
       return rule;
+    }
     case MetricKind::kTime:
       break;
   }
@@ -133,12 +160,16 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
   BaselineComparison out;
   out.file = file;
   const Index before = index_results(baseline), now = index_results(current);
+  std::map<std::string, nlohmann::json> thresholds;  // the current run's, by case
+  for (const nlohmann::json& c : current.at("cases"))
+    thresholds[c.at("name").get<std::string>()] = c.value("thresholds", nlohmann::json());
   for (const auto& [case_name, implementations] : now) {
     const auto old_case = before.find(case_name);
     if (old_case == before.end()) {
       out.notes.push_back(case_name + ": not in the baseline (new case)");
       continue;
     }
+    const nlohmann::json& case_thresholds = thresholds[case_name];
     for (const auto& [implementation, result] : implementations) {
       const auto old = old_case->second.find(implementation);
       if (old == old_case->second.end()) {
@@ -157,7 +188,8 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
       for (const auto& [score, value] : b.at("scores").items()) {
         const nlohmann::json current_value = scores.contains(score) ? scores[score] : nullptr;
         ++out.compared;
-        const std::string rule = check_score(score, value, current_value);
+        const std::string rule =
+            check_score(score, value, current_value, better_direction(case_thresholds, score));
         if (!rule.empty())
           out.regressions.push_back({case_name, implementation, score, value, current_value, rule});
       }

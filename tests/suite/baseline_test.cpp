@@ -73,5 +73,32 @@ TEST(CompareWithBaseline, MissingScoresAndNewFailuresRegressNewCasesAreNotes) {
   EXPECT_TRUE(regressed_scores(results_with({}, false), results_with({}, false)).empty());
 }
 
+TEST(CompareWithBaseline, AJudgedScoreRegressesOnlyTowardsItsBound) {
+  // Scores without a direction in their name take it from the case's thresholds: under an
+  // at_most bound a drop is an improvement, under an at_least bound a rise is; with both bounds
+  // (or none) a change either way is flagged.
+  const auto judged = [](const nlohmann::json& scores) {
+    nlohmann::json r = results_with(scores);
+    r["cases"][0]["thresholds"] = {{{"score", "stance_cm_s"}, {"max", 10.0}, {"min", nullptr}},
+                                   {{"score", "still_fraction"}, {"max", nullptr}, {"min", 0.25}},
+                                   {{"score", "step_speed"}, {"max", 1.15}, {"min", 0.85}}};
+    return r;
+  };
+  const nlohmann::json before =
+      judged({{"stance_cm_s", 40.0}, {"still_fraction", 0.2}, {"step_speed", 1.0}, {"other", 1.0}});
+  EXPECT_TRUE(regressed_scores(before,
+                               judged({{"stance_cm_s", 8.0},
+                                       {"still_fraction", 0.5},
+                                       {"step_speed", 1.05},
+                                       {"other", 1.05}}))
+                  .empty());
+  EXPECT_EQ(regressed_scores(before,
+                             judged({{"stance_cm_s", 50.0},
+                                     {"still_fraction", 0.1},
+                                     {"step_speed", 0.8},
+                                     {"other", 0.8}})),
+            (std::vector<std::string>{"other", "stance_cm_s", "step_speed", "still_fraction"}));
+}
+
 }  // namespace
 }  // namespace locoid::suite
