@@ -27,11 +27,12 @@ using nlohmann::json;
 
 constexpr double kFilmstripIntervalS = 0.3;  // docs/results_schema.md, plots.synthesis
 
-/// One walk of a case: a path at a speed (0: the model's mean training speed).
+/// One walk of a case: a path (or a duration on a line) at a speed.
 struct PathWalk {
   std::string label;
   Path path;
-  double speed_m_s;
+  double speed_m_s;       ///< 0: the model's mean training speed
+  double duration_s = 0;  ///< > 0: `path` is a line walked for this long at the walk's speed
 };
 
 Path line(double length_m) { return {{}, {LineSegment{length_m}}}; }
@@ -53,9 +54,9 @@ Path s_curve() {
   return {{}, {left, right}};
 }
 
-/// The walks of DESIGN.md 2.7's synthesis check; `mean_speed` sets the 60 s line's length.
-std::vector<PathWalk> walks(double mean_speed) {
-  return {{"line-60s", line(60 * mean_speed), 0},
+/// The walks of DESIGN.md 2.7's synthesis check.
+std::vector<PathWalk> walks() {
+  return {{"line-60s", Path{}, 0, 60},
           {"line-10m-0.8", line(10), 0.8},
           {"line-10m-1.1", line(10), 1.1},
           {"line-10m-1.6", line(10), 1.6},
@@ -73,19 +74,19 @@ int frozen_frames(const Motion& motion) {
   return frozen;
 }
 
+/// A per-frame series, NaN as null.
+json numbers_json(const std::vector<double>& values) {
+  json out = json::array();
+  for (double v : values) out.push_back(number_or_null(v));
+  return out;
+}
+
 json series_json(const metrics::FootSeries& s) {
   json stance = json::array();
   for (bool b : s.stance) stance.push_back(b);
-  json heights = json::array(), speeds = json::array();
-  for (double h : s.toe_height_m) heights.push_back(number_or_null(h));
-  for (double v : s.speed_m_s) speeds.push_back(number_or_null(v));
-  return {{"toe_height_m", heights}, {"speed_m_s", speeds}, {"stance", stance}};
-}
-
-json knee_json(const std::vector<double>& knee) {
-  json out = json::array();
-  for (double k : knee) out.push_back(number_or_null(k));
-  return out;
+  return {{"toe_height_m", numbers_json(s.toe_height_m)},
+          {"speed_m_s", numbers_json(s.speed_m_s)},
+          {"stance", stance}};
 }
 
 json skeleton_json(const Skeleton& skeleton) {
@@ -126,15 +127,16 @@ WalkResult walk_and_measure(const LocomotionModel& model,
                             const PathWalk& w,
                             const std::string& case_name,
                             const json& captures) {
+  const double speed = w.speed_m_s > 0 ? w.speed_m_s : model.mean_speed_m_s;
+  const Path path = w.duration_s > 0 ? line(w.duration_s * speed) : w.path;
   const Motion motion =
-      synthesize_along_path(model, w.path, {.speed_m_s = w.speed_m_s, .start_pose = nullptr});
+      synthesize_along_path(model, path, {.speed_m_s = w.speed_m_s, .start_pose = nullptr});
   metrics::GaitParams params;
   params.floor_m = training_floor_m(model);
   WalkResult r;
   r.gait =
       metrics::gait_metrics(model.skeleton, model.chains, motion, model.meters_per_unit, params);
   r.bvh = io::to_bvh_string(model.skeleton, motion);
-  const double speed = w.speed_m_s > 0 ? w.speed_m_s : model.mean_speed_m_s;
   const std::string file =
       "synthesis/" + case_name.substr(case_name.find('/') + 1) + "/" + w.label + ".bvh";
   r.record = {
@@ -149,8 +151,8 @@ WalkResult walk_and_measure(const LocomotionModel& model,
       {"feet",
        {{"left", series_json(r.gait.left_series)}, {"right", series_json(r.gait.right_series)}}},
       {"knee_flexion_deg",
-       {{"left", knee_json(r.gait.left_series.knee_deg)},
-        {"right", knee_json(r.gait.right_series.knee_deg)}}},
+       {{"left", numbers_json(r.gait.left_series.knee_deg)},
+        {"right", numbers_json(r.gait.right_series.knee_deg)}}},
       {"gait",
        {{"cadence_steps_min", number_or_null(r.gait.cadence_steps_min)},
         {"step_length_m", number_or_null(r.gait.step_length_m)}}},
@@ -236,7 +238,7 @@ CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capt
   const json captures = capture_points(training);
   CaseOutcome outcome;
   outcome.plots["synthesis"] = json::array();
-  for (const PathWalk& w : walks(model.mean_speed_m_s)) {
+  for (const PathWalk& w : walks()) {
     // A walk the synthesis refuses (diverging) has no scores: its thresholds fail as missing
     // and plots.synthesis_errors says why; the other walks are still judged.
     WalkResult r;
@@ -265,7 +267,7 @@ SuiteCase synthesis_case(const std::string& name, const std::string& description
   c.group = "synthesis";
   c.description = description;
   c.reference_only = true;
-  const std::vector<PathWalk> ws = walks(1.0);
+  const std::vector<PathWalk> ws = walks();
   c.thresholds = synthesis_thresholds(ws);
   for (const PathWalk& w : ws)
     for (const char* s : {"cadence_steps_min", "step_length_m", "knee_range_deg", "penetration_cm"})

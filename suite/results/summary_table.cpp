@@ -18,11 +18,18 @@ std::string short_number(double value) {
   return buffer;
 }
 
-/// "score=value" for every judged score of the case, e.g. "markov_rel_error=3.1e-14", then the
-/// reported ones in brackets.
+/// "score=value" for the judged scores of the case, e.g. "markov_rel_error=3.1e-14", then the
+/// reported ones in brackets: the first kSummaryScores of them and how many more results.json
+/// has (a synthesis case judges ~60 scores; its missed ones are on the "->" line below it).
 std::string judged_scores(const SuiteCase& c, const ImplementationResult& r) {
   std::string text;
+  std::size_t shown = 0, more = 0;
   auto append = [&](const std::string& name, bool reported) {
+    if (shown == kSummaryScores) {
+      ++more;
+      return;
+    }
+    ++shown;
     const auto found = r.outcome.scores.find(name);
     if (!text.empty()) text += "  ";
     text += (reported ? "[" : "") + name + "=" +
@@ -31,6 +38,7 @@ std::string judged_scores(const SuiteCase& c, const ImplementationResult& r) {
   };
   for (const Threshold& t : c.thresholds) append(t.score, false);
   for (const std::string& name : c.reported) append(name, true);
+  if (more > 0) text += "  (+" + std::to_string(more) + " more in results.json)";
   return text;
 }
 
