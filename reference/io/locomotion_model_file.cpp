@@ -156,6 +156,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
       if (joint.end_site) detail::write_vector(g, "end_site", *joint.end_site);
     }
     detail::write_vector(root, "template_frame", m.template_frame);
+    detail::write_matrix(root, "turn_gain", m.turn_gain);
     for (std::size_t k = 0; k < kSubModelCount; ++k)
       write_sub_model(root, static_cast<SubModelId>(k), m.models[k]);
     const Hdf5Node training = detail::create_group(root, "training");
@@ -218,6 +219,17 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
     }
   }
   m.template_frame = detail::read_vector(root, "template_frame", "(channels,)");
+  // Optional: files written before the turn response walk curves as PS alone does (zero).
+  if (detail::has_member(root, "turn_gain")) {
+    const Eigen::MatrixXd g = detail::read_matrix(root, "turn_gain", "(3, 2)");
+    if (g.rows() != 3 || g.cols() != 2)
+      detail::fail(root,
+                   "/turn_gain",
+                   "expected shape (3, 2), found (" + std::to_string(g.rows()) + ", " +
+                       std::to_string(g.cols()) + ")",
+                   "PS's feedthrough from the heading rate and the centripetal acceleration");
+    m.turn_gain = g;
+  }
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     m.models[k] = read_sub_model(root, static_cast<SubModelId>(k));
   {

@@ -13,5 +13,6 @@ locoid_add_library(locomotion
     foot_lock.cpp
     synthesize.cpp
     pelvis_drive.cpp
+    turn_response.cpp
     baselines.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation Eigen3::Eigen)

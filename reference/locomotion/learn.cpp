@@ -8,6 +8,7 @@
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/lowpass.hpp"
 #include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/turn_response.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 
 namespace locoid {
@@ -87,7 +88,7 @@ double mean_horizontal_speed(const Eigen::Matrix3Xd& smooth, double frame_time_s
 GaitSignals model_signals(const LocomotionModel& model, const Capture& capture, Motion* resampled) {
   check_same_layout(model.skeleton, "the model", capture.skeleton, capture.name);
   Motion motion = capture.motion;
-  if (std::abs(motion.frame_time_s - model.frame_time_s) > 1e-9)
+  if (std::abs(motion.frame_time_s - model.frame_time_s) > kFrameTimeToleranceS)
     motion = resample(capture.skeleton, motion, model.frame_time_s);
   ExpMapReference reference;
   reference.pelvis = model.sub(SubModelId::kPs).operating_point.y_mean;
@@ -133,8 +134,14 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   for (Capture& c : captures) {
     check_same_layout(
         captures.front().skeleton, captures.front().name, c.skeleton, "learn: " + c.name);
-    if (options.frame_time_s > 0) c.motion = resample(c.skeleton, c.motion, options.frame_time_s);
-    if (std::abs(c.motion.frame_time_s - captures.front().motion.frame_time_s) > 1e-9)
+    // A capture already at the rate up to the BVH's printed precision (a 30 fps file says
+    // 0.0333333) is kept as it is: resampling it by 3e-8 s per frame would change nothing but
+    // the rounding, which learning amplifies (docs/locomotion.md, "Frame rate").
+    if (options.frame_time_s > 0 &&
+        std::abs(c.motion.frame_time_s - options.frame_time_s) > kFrameTimeToleranceS)
+      c.motion = resample(c.skeleton, c.motion, options.frame_time_s);
+    if (std::abs(c.motion.frame_time_s - captures.front().motion.frame_time_s) >
+        kFrameTimeToleranceS)
       throw std::invalid_argument(
           "learn: " + c.name + ": expected the frame time of " + captures.front().name + " (" +
           std::to_string(captures.front().motion.frame_time_s) + " s), got " +
@@ -172,6 +179,7 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   std::array<std::vector<Experiment>, kSubModelCount> experiments;
   model.template_frame = Eigen::VectorXd::Zero(model.skeleton.channel_count());
   ExpMapReference reference;
+  std::vector<Eigen::VectorXd> headings;  // per capture, for the turn response
   double frames = 0, height_sum = 0, speed_sum = 0;
   for (const Capture& c : captures) {
     // The first capture's first frame picks every joint's exp-map branch for all of them.
@@ -187,6 +195,7 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
       for (std::size_t k = 0; k < 5; ++k) reference.chains[k] = g.chains[k].col(0);
     }
     const Eigen::Index N = c.motion.frames();
+    headings.push_back(g.path.heading_rad);
     std::array<Experiment, kSubModelCount> e =
         sub_model_experiments(g, model.lower_neck, model.frame_time_s);
     for (std::size_t k = 0; k < kSubModelCount; ++k) experiments[k].push_back(std::move(e[k]));
@@ -223,6 +232,19 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
       };
   identify_id(SubModelId::kPreprocessing);
   identify_id(SubModelId::kPs);
+  // The turn response on what PS leaves unexplained in each trial (from its identified x0).
+  std::vector<Eigen::MatrixXd> residuals, turns;
+  for (std::size_t j = 0; j < captures.size(); ++j) {
+    const Experiment& e = experiments[static_cast<std::size_t>(SubModelId::kPs)][j];
+    const SubModel& ps = model.sub(SubModelId::kPs);
+    residuals.push_back(e.y - simulate_sub_model(ps, e.u, ps.x0[j]));
+    turns.push_back(turn_inputs(e.u, headings[j], model.frame_time_s));
+  }
+  model.turn_gain = fit_turn_gain(residuals, turns);
+  // S1..S3 are trained on PS's output without the turn response: trained with it, the Bandai
+  // model walked the 0.8 m/s line with its stance toes at 22.5 cm/s against 13.9, and the 180 deg
+  // arc at 22.4 against 12.1 (synthesis/bandai), for turns about the same (pelvis 1.8 deg into
+  // the 90 deg arc either way, lean 1.8 against 1.4 deg).
   if (options.cascade_training)
     feed(SubModelId::kPs, 0, {SubModelId::kS1, SubModelId::kS2, SubModelId::kS3});
   identify_id(SubModelId::kS1);

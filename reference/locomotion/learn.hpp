@@ -27,6 +27,9 @@ struct Capture {
 /// zig-zag model with rho 1.05 and stance feet sliding at 15 cm/s (docs/locomotion.md, "Frame
 /// rate"). Captures at other rates are resampled to it; `walk --fps` resamples the output.
 inline constexpr double kModelFrameTimeS = 1.0 / 30.0;
+/// Frame times that differ by less than this are one rate (BVH files print 7 digits:
+/// 0.0333333 for 30 fps).
+inline constexpr double kFrameTimeToleranceS = 1e-6;
 
 struct LearnOptions {
   /// preprocessing, PS, S1..S5 (the paper's orders by default).

@@ -92,6 +92,7 @@ Eigen::Index stride_frames(const LocomotionModel& model) {
 }
 
 void validate_locomotion_model(const LocomotionModel& m) {
+  check_finite("/turn_gain", m.turn_gain);
   const int joints = m.skeleton.size();
   if (joints == 0) fail("/skeleton", "expected at least one joint, found none");
   if (m.chains.pelvis < 0 || m.chains.pelvis >= joints)

@@ -70,6 +70,9 @@ struct LocomotionModel {
   double pelvis_height_m = 0;      ///< mean height of X_bar (artificial paths are at this height)
   double mean_speed_m_s = 0;       ///< mean of the trials' speeds (default --speed)
   int lower_neck = -1;             ///< position of the lower neck in the spine chain
+  /// PS's feedthrough from the turn inputs (turn_response.hpp): pelvis rotation += G [omega; v
+  /// omega]. Zero: the paper's PS, which walks a curve like a line.
+  Eigen::Matrix<double, 3, 2> turn_gain = Eigen::Matrix<double, 3, 2>::Zero();
   std::array<SubModel, kSubModelCount> models;
   std::vector<TrainingTrial> trials;
 

@@ -17,7 +17,7 @@ PelvisDrive pelvis_drive(const LocomotionModel& model, const Capture& capture) {
   const double meters_per_unit =
       estimate_units(capture.skeleton, capture.motion, chains).meters_per_unit;
   Motion motion = capture.motion;
-  if (std::abs(motion.frame_time_s - model.frame_time_s) > 1e-9)
+  if (std::abs(motion.frame_time_s - model.frame_time_s) > kFrameTimeToleranceS)
     motion = resample(capture.skeleton, motion, model.frame_time_s);
   if (motion.frames() < 2)
     throw std::invalid_argument(who + ": expected a walk of many frames, got " +

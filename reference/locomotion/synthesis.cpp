@@ -11,6 +11,7 @@
 #include "reference/ident/initial_state.hpp"
 #include "reference/locomotion/gait_oscillator.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/turn_response.hpp"
 
 namespace locoid {
 namespace {
@@ -129,10 +130,11 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   Walk w;
   w.pelvis_position = pelvis_position;
   w.heading_rad = heading_rad;
+  const Eigen::MatrixXd ps_inputs =
+      pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s);
   w.pelvis_rotation =
-      simulate_sub_model(model.sub(SubModelId::kPs),
-                         pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s),
-                         x(SubModelId::kPs));
+      simulate_sub_model(model.sub(SubModelId::kPs), ps_inputs, x(SubModelId::kPs)) +
+      model.turn_gain * turn_inputs(ps_inputs, heading_rad, model.frame_time_s);
   w.chains[0] =
       simulate_sub_model(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
   w.chains[1] =

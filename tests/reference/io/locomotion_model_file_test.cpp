@@ -2,6 +2,7 @@
 #include "reference/io/locomotion_model_file.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -59,6 +60,7 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
   EXPECT_EQ(r.meters_per_unit, m.meters_per_unit);
   EXPECT_EQ(r.lower_neck, m.lower_neck);
   EXPECT_EQ(r.template_frame, m.template_frame);
+  EXPECT_EQ(r.turn_gain, m.turn_gain);
   for (std::size_t k = 0; k < kSubModelCount; ++k) {
     EXPECT_EQ(r.models[k].model.A, m.models[k].model.A);
     EXPECT_EQ(r.models[k].model.B, m.models[k].model.B);
@@ -70,6 +72,23 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
   }
   ASSERT_EQ(r.trials.size(), m.trials.size());
   EXPECT_EQ(r.trials[0].chains[2], m.trials[0].chains[2]);
+}
+
+TEST(LocomotionModelFile, TheTurnGainIsKeptAndOptional) {
+  LocomotionModel m = small_model();
+  m.turn_gain << 0, 0, 0.2, -0.05, 0.01, -0.06;
+  const fs::path file = temp_file("turn_gain.h5");
+  io::write_locomotion_model(file, m);
+  EXPECT_EQ(io::read_locomotion_model(file).turn_gain, m.turn_gain);
+  // A file written before the turn response has none: read as zero (PS alone).
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "turn_gain", H5P_DEFAULT), 0);
+    H5Fclose(f);
+  }
+  EXPECT_TRUE(io::read_locomotion_model(file).turn_gain.isZero());
+  fs::remove(file);
 }
 
 TEST(LocomotionModelFile, ErrorsNameTheFileAndWhatIsWrong) {

@@ -11,6 +11,7 @@ add_executable(locomotion_tests
   path_test.cpp
   pelvis_drive_test.cpp
   synthesis_test.cpp
+  turn_response_test.cpp
 )
 target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics

@@ -1,0 +1,83 @@
+#include "reference/locomotion/turn_response.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace locoid {
+namespace {
+
+double wrapped(double d) { return std::remainder(d, 2 * std::numbers::pi); }
+
+}  // namespace
+
+Eigen::MatrixXd turn_inputs(const Eigen::MatrixXd& ps_inputs,
+                            const Eigen::VectorXd& heading_rad,
+                            double frame_time_s) {
+  const Eigen::Index n = heading_rad.size();
+  if (ps_inputs.rows() != 4 || ps_inputs.cols() != n)
+    throw std::invalid_argument("turn_inputs: expected PS inputs of 4 x " + std::to_string(n) +
+                                ", got " + std::to_string(ps_inputs.rows()) + " x " +
+                                std::to_string(ps_inputs.cols()));
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(2, n);
+  if (n < 2) return out;
+  for (Eigen::Index t = 0; t < n; ++t) {
+    const Eigen::Index a = t == 0 ? 0 : t - 1, b = t == n - 1 ? t : t + 1;
+    out(0, t) =
+        wrapped(heading_rad(b) - heading_rad(a)) / (static_cast<double>(b - a) * frame_time_s);
+    out(1, t) = ps_inputs(2, t) * out(0, t);
+  }
+  return out;
+}
+
+Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
+                                          const std::vector<Eigen::MatrixXd>& inputs) {
+  if (residuals.size() != inputs.size())
+    throw std::invalid_argument("fit_turn_gain: expected one input per residual, got " +
+                                std::to_string(inputs.size()) + " for " +
+                                std::to_string(residuals.size()));
+  Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
+  double left = 0, right = 0;  // sum of omega^2 over the frames turning each way
+  Eigen::Matrix<double, 3, 2> cross = Eigen::Matrix<double, 3, 2>::Zero();
+  for (std::size_t j = 0; j < residuals.size(); ++j) {
+    if (residuals[j].rows() != 3 || inputs[j].rows() != 2 ||
+        residuals[j].cols() != inputs[j].cols())
+      throw std::invalid_argument(
+          "fit_turn_gain: trial " + std::to_string(j) + ": expected 3 x N residuals and 2 x N " +
+          "inputs, got " + std::to_string(residuals[j].rows()) + " x " +
+          std::to_string(residuals[j].cols()) + " and " + std::to_string(inputs[j].rows()) + " x " +
+          std::to_string(inputs[j].cols()));
+    gram += inputs[j] * inputs[j].transpose();
+    cross += residuals[j] * inputs[j].transpose();
+    for (Eigen::Index t = 0; t < inputs[j].cols(); ++t)
+      (inputs[j](0, t) > 0 ? left : right) += inputs[j](0, t) * inputs[j](0, t);
+  }
+  // The eigenvalues of the symmetric 2 x 2 [a b; b c]: (a + c) / 2 +- hypot((a - c) / 2, b).
+  const double mid = 0.5 * (gram(0, 0) + gram(1, 1));
+  const double radius = std::hypot(0.5 * (gram(0, 0) - gram(1, 1)), gram(0, 1));
+  if (!(mid + radius > 0) || mid - radius < 1e-8 * (mid + radius))
+    return Eigen::Matrix<double, 3, 2>::Zero();
+  if (std::min(left, right) < kTurnBalance * (left + right))
+    return Eigen::Matrix<double, 3, 2>::Zero();
+  Eigen::Matrix<double, 3, 2> gain = gram.ldlt().solve(cross.transpose()).transpose();
+  // Each row (pitch, yaw, roll) is kept where it explains kTurnMinExplained of the residual's
+  // variance about its mean over all frames: 1 - SSE / SST >= the bound.
+  Eigen::Vector3d sse = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero(),
+                  sum_sq = Eigen::Vector3d::Zero();
+  double frames = 0;
+  for (std::size_t j = 0; j < residuals.size(); ++j) {
+    sse += (residuals[j] - gain * inputs[j]).rowwise().squaredNorm();
+    sum += residuals[j].rowwise().sum();
+    sum_sq += residuals[j].rowwise().squaredNorm();
+    frames += static_cast<double>(residuals[j].cols());
+  }
+  const Eigen::Vector3d sst = sum_sq - sum.cwiseAbs2() / frames;
+  for (Eigen::Index r = 0; r < 3; ++r)
+    if (!(sse(r) <= (1 - kTurnMinExplained) * sst(r))) gain.row(r).setZero();
+  return gain;
+}
+
+}  // namespace locoid

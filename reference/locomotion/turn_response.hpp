@@ -1,0 +1,50 @@
+/// @file
+/// How the pelvis turns into a curve and leans into it. PS's inputs (the pelvis velocity in the
+/// heading frame and its height) are the same on an arc as on a line, so PS alone walks a curve
+/// like a line. The turn response adds a direct feedthrough from two turn inputs to PS's output:
+/// pelvis rotation += G [omega; v omega], omega the heading rate (rad/s) and v omega the
+/// centripetal acceleration (m/s^2, v the forward speed), G (3 x 2) fitted by least squares to
+/// what PS leaves unexplained in the training captures. It is PS's D matrix for two more inputs,
+/// identified after A, B, C by a second least-squares stage: a dynamic response to them was tried
+/// first (the turn rate as a fifth PS input) and the training captures (two turns in ten walks)
+/// excited it too little: the arcs were refused as diverging (docs/locomotion.md, "Turns").
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace locoid {
+
+/// The turn inputs, 2 x N: the heading rate by central differences of heading_rad (one-sided at
+/// the ends, each difference wrapped into (-pi, pi]), and it times the forward speed, row 2 of
+/// `ps_inputs` (pelvis_motion_inputs: 4 x N).
+Eigen::MatrixXd turn_inputs(const Eigen::MatrixXd& ps_inputs,
+                            const Eigen::VectorXd& heading_rad,
+                            double frame_time_s);
+
+/// How much of the training's turning (sum of omega^2) each direction must hold for the turn
+/// response to be fitted. Why: learned from turns of one direction only it is an extrapolation to
+/// the other, and measured as one: leave-one-out on the Bandai walks (one turn of each direction),
+/// a model whose training had only the left turn scored the held-out right turn 8.12 degrees with
+/// it and 7.62 without (left turn held out: 8.38 against 7.25).
+inline constexpr double kTurnBalance = 0.2;
+
+/// The share of PS's residual variance a row of G must explain to be kept (coefficient of
+/// determination). Why: a walker without a turn response of its own still gives a G, fitted to
+/// chance correlations, and it made the walks worse. Measured (`locoid suite --cases
+/// 'synthesis/*'`): on the Bandai walks the rows (pitch, yaw, roll) explain 34, 40 and 33 %; on
+/// the procedural walker, which does not turn into curves, 0, 18 and 2 %, and its G walked the
+/// 90 deg arc with the stance feet at 49 cm/s against 24 and leaning out of the turn. The bound
+/// sits between the two.
+inline constexpr double kTurnMinExplained = 0.25;
+
+/// G minimizing sum_j ||residual_j - G inputs_j||_F^2 over the trials (residual_j 3 x N_j,
+/// inputs_j 2 x N_j). Zero when the inputs do not excite both regressors (their Gram matrix has a
+/// reciprocal condition number below 1e-8, e.g. captures without turns) or when one turn
+/// direction holds less than kTurnBalance of the turning; a row that explains less than
+/// kTurnMinExplained of the residual's variance is zero. Throws std::invalid_argument for
+/// mismatched shapes.
+Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
+                                          const std::vector<Eigen::MatrixXd>& inputs);
+
+}  // namespace locoid

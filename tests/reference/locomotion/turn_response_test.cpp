@@ -1,0 +1,83 @@
+// The turn response (reference/locomotion/turn_response.hpp).
+#include "reference/locomotion/turn_response.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "reference/locomotion/gait_signals.hpp"
+
+namespace locoid {
+namespace {
+
+// A walk at speed v around a circle of radius r, turning left (turn = +1) or right (-1), with
+// its PS inputs and heading.
+struct Circle {
+  Eigen::MatrixXd ps_inputs;
+  Eigen::VectorXd heading;
+};
+Circle circle(double v, double r, double turn, int frames, double dt) {
+  Eigen::Matrix3Xd X(3, frames);
+  Eigen::VectorXd heading(frames);
+  for (int t = 0; t < frames; ++t) {
+    const double arc = v * dt * t / r;  // the angle walked
+    heading(t) = turn * arc;
+    // Facing (sin heading, 0, cos heading) in BVH's X-Z plane, the centre to the turn's side.
+    X.col(t) << turn * r * (1 - std::cos(arc)), 0.9, r * std::sin(arc);
+  }
+  return {pelvis_motion_inputs(X, heading, dt), heading};
+}
+
+TEST(TurnInputs, AreTheTurnRateAndTheCentripetalAcceleration) {
+  const double v = 1.2, r = 2.0, dt = 1.0 / 30;
+  for (const double turn : {1.0, -1.0}) {
+    const Circle c = circle(v, r, turn, 90, dt);
+    const Eigen::MatrixXd u = turn_inputs(c.ps_inputs, c.heading, dt);
+    // 1e-3: central differences of the circle's position, second order in v dt / r = 0.02.
+    for (Eigen::Index t = 1; t + 1 < u.cols(); ++t) {
+      EXPECT_NEAR(u(0, t), turn * v / r, 1e-3) << t;
+      EXPECT_NEAR(u(1, t), turn * v * v / r, 1e-3) << t;
+    }
+  }
+  EXPECT_THROW(turn_inputs(Eigen::MatrixXd::Zero(3, 5), Eigen::VectorXd::Zero(5), dt),
+               std::invalid_argument);
+}
+
+TEST(FitTurnGain, RecoversTheGainFromTurnsBothWaysAndNothingFromOneWay) {
+  const double dt = 1.0 / 30;
+  Eigen::Matrix<double, 3, 2> G;
+  G << 0.1, -0.02, 0.2, -0.05, 0.01, -0.06;
+  std::vector<Eigen::MatrixXd> residuals, inputs;
+  for (const auto& [v, r, turn] : {std::tuple{1.0, 2.0, 1.0}, {1.4, 2.1, -1.0}, {0.9, 3.0, 1.0}}) {
+    const Circle c = circle(v, r, turn, 60, dt);
+    inputs.push_back(turn_inputs(c.ps_inputs, c.heading, dt));
+    residuals.push_back(G * inputs.back());
+  }
+  // 1e-9: an exact linear relation; the turns are balanced (left 20, right 27 of sum omega^2)
+  // and the speeds differ, so the 2 x 2 Gram is well conditioned.
+  EXPECT_NEAR((fit_turn_gain(residuals, inputs) - G).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  // Left turns only: an extrapolation to the right ones, not fitted.
+  const std::vector<Eigen::MatrixXd> left_r = {residuals[0], residuals[2]};
+  const std::vector<Eigen::MatrixXd> left_u = {inputs[0], inputs[2]};
+  EXPECT_TRUE(fit_turn_gain(left_r, left_u).isZero());
+  // A residual the turns do not explain (alternating +-1 each frame): chance correlations only,
+  // below kTurnMinExplained, not fitted.
+  std::vector<Eigen::MatrixXd> noise;
+  for (const Eigen::MatrixXd& u : inputs) {
+    Eigen::MatrixXd r(3, u.cols());
+    for (Eigen::Index t = 0; t < u.cols(); ++t) r.col(t).setConstant(t % 2 == 0 ? 1.0 : -1.0);
+    noise.push_back(r);
+  }
+  EXPECT_TRUE(fit_turn_gain(noise, inputs).isZero());
+  // No turning at all: nothing to learn.
+  EXPECT_TRUE(
+      fit_turn_gain({Eigen::MatrixXd::Ones(3, 40)}, {Eigen::MatrixXd::Zero(2, 40)}).isZero());
+  EXPECT_THROW(fit_turn_gain({Eigen::MatrixXd::Zero(3, 4)}, {Eigen::MatrixXd::Zero(2, 5)}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace locoid
