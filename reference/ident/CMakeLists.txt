@@ -8,6 +8,7 @@ locoid_add_library(ident
     hankel.cpp
     hankel_gram.cpp
     huge_pages.cpp
+    communicator.cpp
     concatenate.cpp
     identify.cpp
     experiment_checks.cpp

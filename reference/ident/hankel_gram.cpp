@@ -60,26 +60,41 @@ void add_window_correlations(const Experiment& piece,
 
 std::vector<WindowBlock> window_blocks(const SampleSource& source,
                                        Eigen::Index s,
-                                       Eigen::Index windows_per_block) {
-  std::vector<WindowBlock> out;
+                                       Eigen::Index windows_per_block,
+                                       int rank,
+                                       int ranks) {
+  Eigen::Index total = 0;
   for (std::size_t j = 0; j < source.experiments(); ++j)
-    for (Eigen::Index k = 0, K = hankel_columns(source.samples(j), s); k < K;
-         k += windows_per_block)
-      out.push_back({j, k, std::min(windows_per_block, K - k)});
+    total += hankel_columns(source.samples(j), s);
+  // This rank's windows are [begin, end) of all windows in a row; offset is where record j's
+  // windows start in that row.
+  const Eigen::Index begin = total * rank / ranks, end = total * (rank + 1) / ranks;
+  std::vector<WindowBlock> out;
+  Eigen::Index offset = 0;
+  for (std::size_t j = 0; j < source.experiments(); ++j) {
+    const Eigen::Index K = hankel_columns(source.samples(j), s);
+    const Eigen::Index first = std::max<Eigen::Index>(begin - offset, 0);
+    const Eigen::Index last = std::min(end - offset, K);
+    for (Eigen::Index k = first; k < last; k += windows_per_block)
+      out.push_back({j, k, std::min(windows_per_block, last - k)});
+    offset += K;
+  }
   return out;
 }
 
 Eigen::MatrixXd hankel_gram(const SampleSource& source,
                             Eigen::Index s,
                             int threads,
-                            Eigen::Index chunk_samples) {
+                            Eigen::Index chunk_samples,
+                            Communicator& comm) {
   const RowLayout at{s, source.inputs(), source.outputs()};
   const Eigen::Index q = at.m + at.p, r = 2 * s * q, offsets = 2 * s;
   const auto J = static_cast<Eigen::Index>(source.experiments());
 
   // The window sums C_d of all experiments, a block of windows (its samples plus the 2s - 1 that
   // follow) at a time; each worker sums its own blocks, added in worker order.
-  const std::vector<WindowBlock> blocks = window_blocks(source, s, chunk_samples);
+  const std::vector<WindowBlock> blocks =
+      window_blocks(source, s, chunk_samples, comm.rank(), comm.size());
   const std::size_t workers = detail::worker_count(blocks.size(), threads);
   std::vector<Eigen::MatrixXd> lags(workers, Eigen::MatrixXd::Zero(q, r)), zt(workers);
   std::vector<Experiment> piece(workers);
@@ -94,29 +109,39 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
   // that left at each record's head plus those that entered at its tail,
   //   E(k, d) = sum_j z_j(K_j + k) z_j(K_j + k + d)^T - z_j(k) z_j(k + d)^T,   k < o1,
   // one q x J by J x q product per (k, d) over the boundary samples of all experiments at once.
-  // Only the first and the last 2s - 1 samples of each record are read for them.
-  std::vector<Eigen::MatrixXd> head(static_cast<std::size_t>(offsets - 1), Eigen::MatrixXd(q, J));
-  std::vector<Eigen::MatrixXd> tail(head);
-  Experiment first, last;
-  for (Eigen::Index j = 0; j < J; ++j) {
-    const auto jj = static_cast<std::size_t>(j);
-    const Eigen::Index K = hankel_columns(source.samples(jj), s);
-    source.read(jj, 0, offsets - 1, first);
-    source.read(jj, K, offsets - 1, last);
-    for (Eigen::Index k = 0; k + 1 < offsets; ++k) {
-      head[static_cast<std::size_t>(k)].col(j) << first.u.col(k), first.y.col(k);
-      tail[static_cast<std::size_t>(k)].col(j) << last.u.col(k), last.y.col(k);
+  // Only the first and the last 2s - 1 samples of each record are read for them, by the rank
+  // whose block starts the record's windows (head) or ends them (tail: the samples that block
+  // reads last). head(k) (q x J) holds z_j(k) in column j and tail(k) holds z_j(K_j + k), beside
+  // the C_d in one matrix: each column is filled by one rank, so one sum over ranks gathers them.
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(q, r + 2 * (offsets - 1) * J);
+  sums.leftCols(r) = lags.front();
+  const auto head = [&](Eigen::Index k) { return sums.middleCols(r + k * J, J); };
+  const auto tail = [&](Eigen::Index k) { return sums.middleCols(r + (offsets - 1 + k) * J, J); };
+  Experiment boundary;
+  for (const WindowBlock& b : blocks) {
+    const auto j = static_cast<Eigen::Index>(b.experiment);
+    const Eigen::Index K = hankel_columns(source.samples(b.experiment), s);
+    if (b.first == 0) {
+      source.read(b.experiment, 0, offsets - 1, boundary);
+      for (Eigen::Index k = 0; k + 1 < offsets; ++k)
+        head(k).col(j) << boundary.u.col(k), boundary.y.col(k);
+    }
+    if (b.first + b.windows == K) {
+      source.read(b.experiment, K, offsets - 1, boundary);
+      for (Eigen::Index k = 0; k + 1 < offsets; ++k)
+        tail(k).col(j) << boundary.u.col(k), boundary.y.col(k);
     }
   }
+  reduce_sum(comm, sums);
+  if (!comm.root()) return {};
   Eigen::MatrixXd G = detail::huge_page_matrix(r, r), block(q, q);
   G.setZero();
   for (Eigen::Index d = 0; d < offsets; ++d) {
-    block = lags.front().middleCols(d * q, q);  // o1 = 0
+    block = sums.middleCols(d * q, q);  // o1 = 0
     for (Eigen::Index o1 = 0; o1 + d < offsets; ++o1) {
       if (o1 > 0) {
-        const auto k = static_cast<std::size_t>(o1 - 1), kd = static_cast<std::size_t>(o1 - 1 + d);
-        block.noalias() += tail[k] * tail[kd].transpose();
-        block.noalias() -= head[k] * head[kd].transpose();
+        block.noalias() += tail(o1 - 1) * tail(o1 - 1 + d).transpose();
+        block.noalias() -= head(o1 - 1) * head(o1 - 1 + d).transpose();
       }
       scatter(at, o1, o1 + d, block, G);
       if (d > 0) scatter(at, o1 + d, o1, block.transpose(), G);
@@ -126,7 +151,8 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
 }
 
 Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
-  return hankel_gram(MemorySource(experiments), s, threads, kDefaultChunkSamples);
+  SerialCommunicator one;
+  return hankel_gram(MemorySource(experiments), s, threads, kDefaultChunkSamples, one);
 }
 
 }  // namespace locoid::detail

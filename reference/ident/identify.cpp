@@ -43,21 +43,24 @@ Eigen::Index largest_block_rows(const SampleSource& source) {
 }
 
 // The data with per-channel means over all samples of all experiments removed, chunk by chunk
-// as it is read (one extra pass over the data for the means).
+// as it is read (one extra pass over the data for the means; each rank sums its own
+// experiments, and the sums are added on every rank).
 class CenteredSource final : public SampleSource {
  public:
-  CenteredSource(const SampleSource& data, Eigen::Index chunk_samples) : data_(data) {
-    Eigen::VectorXd u_sum = Eigen::VectorXd::Zero(data.inputs());
-    Eigen::VectorXd y_sum = Eigen::VectorXd::Zero(data.outputs());
+  CenteredSource(const SampleSource& data, Eigen::Index chunk_samples, Communicator& comm)
+      : data_(data) {
+    const Eigen::Index m = data.inputs();
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(m + data.outputs(), 1);  // [sum u; sum y]
     double samples = 0;
-    for (std::size_t j = 0; j < data.experiments(); ++j)
+    for (const std::size_t j : owned_experiments(data, comm.rank(), comm.size()))
       for_each_chunk(data, j, 0, data.samples(j), chunk_samples, [&](const Experiment& e, auto) {
-        u_sum += e.u.rowwise().sum();
-        y_sum += e.y.rowwise().sum();
+        sums.topRows(m) += e.u.rowwise().sum();
+        sums.bottomRows(data.outputs()) += e.y.rowwise().sum();
       });
+    all_sum(comm, sums);
     for (std::size_t j = 0; j < data.experiments(); ++j)
       samples += static_cast<double>(data.samples(j));
-    means_ = {u_sum / samples, y_sum / samples};
+    means_ = {sums.topRows(m) / samples, sums.bottomRows(data.outputs()) / samples};
   }
   std::size_t experiments() const override { return data_.experiments(); }
   Eigen::Index inputs() const override { return data_.inputs(); }
@@ -91,13 +94,16 @@ struct InputsAndStates {
 };
 
 // B, D (stage 4) and every experiment's x0 (stage 5) for the given A and C. With m = 0 there is
-// no B or D: only each record's z0 is estimated (eq. 20).
+// no B or D: only each record's z0 is estimated (eq. 20). B and D end up the same on every rank;
+// each rank estimates its own experiments' x0, all of them gathered on rank 0. eq. (11) needs L,
+// which only rank 0 has.
 InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
                                 const Eigen::MatrixXd& C,
                                 const SampleSource& source,
                                 const Eigen::MatrixXd& L,
                                 Eigen::Index s,
-                                const IdentifyOptions& options) {
+                                const IdentifyOptions& options,
+                                Communicator& comm) {
   detail::Stopwatch clock;
   const Eigen::Index n = A.rows(), m = source.inputs(), p = C.rows();
   InputsAndStates out;
@@ -109,9 +115,11 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
     InputMatrices bd;
     if (joint) {
       bd = input_matrices_joint(
-          A, C, source, options.feedthrough, options.threads, options.chunk_samples);
+          A, C, source, options.feedthrough, options.threads, options.chunk_samples, comm);
     } else {
-      bd = input_matrices_eq11(A, C, L, s, options.feedthrough);
+      if (comm.root()) bd = input_matrices_eq11(A, C, L, s, options.feedthrough);
+      broadcast(comm, bd.B);
+      broadcast(comm, bd.D);
     }
     out.B = std::move(bd.B);
     out.D = std::move(bd.D);
@@ -125,14 +133,18 @@ InputsAndStates estimate_inputs(const Eigen::MatrixXd& A,
   // The joint method already has every x0 unless eq. (16) is asked.
   if (!(joint && options.x0 == X0Method::kLeastSquares)) {
     const StateSpaceModel model{A, out.B, C, out.D};
-    for (std::size_t j = 0; j < source.experiments(); ++j) {
+    const std::vector<std::size_t> owned = owned_experiments(source, comm.rank(), comm.size());
+    std::vector<double> conditions(source.experiments(), 0.0);
+    out.x0.resize(source.experiments());
+    for (const std::size_t j : owned) {
       const InitialState x0 =
           options.x0 == X0Method::kEq16
               ? initial_state_eq16(model, source, j, s)
               : initial_state_least_squares(model, source, j, options.chunk_samples);
-      out.x0.push_back(x0.x0);
-      out.condition_x0 = std::max(out.condition_x0, x0.condition);
+      out.x0[j] = x0.x0;
+      conditions[j] = x0.condition;
     }
+    out.condition_x0 = gather_initial_states(comm, owned, A.rows(), out.x0, conditions);
   }
   out.x0_seconds = clock.lap();
   return out;
@@ -143,21 +155,27 @@ StateSpaceModel with_inputs(const StateSpaceModel& model, const InputsAndStates&
 }
 
 // Relative output error over all records: ||y - y_sim||_F / ||y||_F with y_sim simulated from
-// each record's estimated x0 (a non-finite simulation counts as +inf), a chunk at a time.
+// each record's estimated x0 (a non-finite simulation counts as +inf), a chunk at a time. Each
+// rank simulates its own experiments; the value is the fit on rank 0 only.
 double fit_error(const StateSpaceModel& model,
                  const std::vector<Eigen::VectorXd>& x0,
                  const SampleSource& source,
-                 Eigen::Index chunk_samples) {
-  double error = 0, energy = 0;
-  for (std::size_t j = 0; j < source.experiments(); ++j) {
-    if (!x0[j].allFinite() || !model.B.allFinite() || !model.D.allFinite())
-      return std::numeric_limits<double>::infinity();
+                 Eigen::Index chunk_samples,
+                 Communicator& comm) {
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(2, 1);  // [error; energy]
+  for (const std::size_t j : owned_experiments(source, comm.rank(), comm.size())) {
+    if (!x0[j].allFinite() || !model.B.allFinite() || !model.D.allFinite()) {
+      sums(0) = std::numeric_limits<double>::infinity();
+      break;
+    }
     Eigen::VectorXd x = x0[j];
     for_each_chunk(source, j, 0, source.samples(j), chunk_samples, [&](const Experiment& e, auto) {
-      error += (e.y - simulate_continue(model, e.u, x)).squaredNorm();
-      energy += e.y.squaredNorm();
+      sums(0) += (e.y - simulate_continue(model, e.u, x)).squaredNorm();
+      sums(1) += e.y.squaredNorm();
     });
   }
+  reduce_sum(comm, sums);
+  const double error = sums(0), energy = sums(1);
   if (!std::isfinite(error)) return std::numeric_limits<double>::infinity();
   return energy > 0 ? std::sqrt(error / energy) : std::sqrt(error);
 }
@@ -167,6 +185,25 @@ bool model_finite(const IdentifyResult& r) {
                 r.model.D.allFinite();
   for (const Eigen::VectorXd& x0 : r.x0) finite = finite && x0.allFinite();
   return finite;
+}
+
+// Runs `stage` on rank 0 only. A NumericalError there (an SVD that did not converge) is raised
+// on every rank, so that no rank waits in a collective step that rank 0 never reaches.
+template <typename Stage>
+void on_root(Communicator& comm, const Stage& stage) {
+  std::string failure;
+  if (comm.root()) {
+    try {
+      stage();
+    } catch (const detail::NumericalError& e) {
+      failure = e.what();
+      if (failure.empty()) failure = "numerical failure";
+    }
+  }
+  double failed = failure.empty() ? 0 : 1;
+  comm.broadcast({&failed, 1});
+  if (failed != 0)
+    throw detail::NumericalError(comm.root() ? failure : "numerical failure on rank 0");
 }
 
 void flag(IdentifyResult& r, IdentifyStatus status, const std::string& message) {
@@ -193,60 +230,71 @@ Eigen::Index block_rows_default(const SampleSource& source, Eigen::Index order) 
 
 namespace {
 
-// Stages 1-6 on checked data with s block rows.
+// Stages 1-6 on checked data with s block rows. With several ranks every rank runs this same
+// sequence of collective steps; the stages on the small r x r and n-sized matrices (SVD, order,
+// A/C, stability, eq. 11) run on rank 0, which broadcasts what the data stages need (A, C, B, D).
 IdentifyResult identify_checked(const SampleSource& data,
                                 const IdentifyOptions& options,
-                                Eigen::Index s) {
+                                Eigen::Index s,
+                                Communicator& comm) {
   detail::Stopwatch total, clock;
   IdentifyResult result;
   result.block_rows = s;
   std::optional<CenteredSource> centered;
   if (options.remove_operating_point) {
-    centered.emplace(data, options.chunk_samples);
+    centered.emplace(data, options.chunk_samples, comm);
     result.operating_point = centered->operating_point();
   }
   const SampleSource& source = centered ? *centered : data;
   const Eigen::Index m = source.inputs(), p = source.outputs();
 
   // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (../shared/DESIGN.md 2.1).
-  const RFactor rf = r_factor(source, s, options.rfactor, options.threads, options.chunk_samples);
+  const RFactor rf =
+      r_factor(source, s, options.rfactor, options.threads, options.chunk_samples, comm);
   result.rfactor_used = rf.used;
   result.rfactor_note = rf.note;
   result.seconds.hankel = rf.hankel_seconds;
   result.seconds.rfactor = rf.factor_seconds;
   clock.lap();
   const Eigen::MatrixXd& L = rf.L;
-  const Eigen::Index rank = input_rank(L, 2 * s * m);
-  if (rank < 2 * s * m)
-    flag(result,
-         IdentifyStatus::kNotPersistentlyExciting,
-         "input not persistently exciting of order 2s = " + std::to_string(2 * s) +
-             " (the input Hankel rows have numerical rank " + std::to_string(rank) + " of " +
-             std::to_string(2 * s * m) + "; hint: a richer input or fewer block rows)");
-
-  // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f.
   const Eigen::Index yf = 2 * s * m + s * p;
-  const detail::LeadingSvd svd(L.block(yf, s * m, s * p, s * (m + p)));
-  result.singular_values = svd.sigma();
-  result.order = options.order > 0
-                     ? options.order
-                     : choose_order(svd.sigma(), s * p, s * (m + p), s - 1, options.order_rule);
-  const Eigen::Index n = result.order;
-  result.seconds.svd = clock.lap();
+  Eigen::MatrixXd Gamma;
+  on_root(comm, [&] {
+    const Eigen::Index rank = input_rank(L, 2 * s * m);
+    if (rank < 2 * s * m)
+      flag(result,
+           IdentifyStatus::kNotPersistentlyExciting,
+           "input not persistently exciting of order 2s = " + std::to_string(2 * s) +
+               " (the input Hankel rows have numerical rank " + std::to_string(rank) + " of " +
+               std::to_string(2 * s * m) + "; hint: a richer input or fewer block rows)");
 
-  // Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
-  // Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
-  const Eigen::MatrixXd Gamma =
-      svd.leading_left_vectors(n) * svd.sigma().head(n).cwiseSqrt().asDiagonal();
-  const detail::LeastSquares shift =
-      detail::solve_least_squares(Gamma.topRows((s - 1) * p), Gamma.bottomRows((s - 1) * p));
-  result.model.A = shift.solution;
-  result.model.C = Gamma.topRows(p);
-  result.condition.ac = shift.condition;
-  result.seconds.ac = clock.lap();
+    // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f.
+    const detail::LeadingSvd svd(L.block(yf, s * m, s * p, s * (m + p)));
+    result.singular_values = svd.sigma();
+    result.order = options.order > 0
+                       ? options.order
+                       : choose_order(svd.sigma(), s * p, s * (m + p), s - 1, options.order_rule);
+    const Eigen::Index n = result.order;
+    result.seconds.svd = clock.lap();
+
+    // Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
+    // Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
+    Gamma = svd.leading_left_vectors(n) * svd.sigma().head(n).cwiseSqrt().asDiagonal();
+    const detail::LeastSquares shift =
+        detail::solve_least_squares(Gamma.topRows((s - 1) * p), Gamma.bottomRows((s - 1) * p));
+    result.model.A = shift.solution;
+    result.model.C = Gamma.topRows(p);
+    result.condition.ac = shift.condition;
+    result.seconds.ac = clock.lap();
+  });
+  broadcast(comm, result.model.A);
+  broadcast(comm, result.model.C);
+  const Eigen::Index n = result.model.A.rows();
+  result.order = n;
 
   // Stages 4-5: B, D and every x0 for the least-squares A.
-  InputsAndStates inputs = estimate_inputs(result.model.A, result.model.C, source, L, s, options);
+  InputsAndStates inputs =
+      estimate_inputs(result.model.A, result.model.C, source, L, s, options, comm);
   result.seconds.bd = inputs.bd_seconds;
   result.seconds.x0 = inputs.x0_seconds;
   clock.lap();  // stages 4-5 timed themselves; the stability stage starts here
@@ -255,16 +303,23 @@ IdentifyResult identify_checked(const SampleSource& data,
   const StabilityMethod method = options.stability == StabilityMethod::kAuto
                                      ? (m > 0 ? StabilityMethod::kLmi : StabilityMethod::kNone)
                                      : options.stability;
-  StableA stable = enforce_stability(Gamma, p, result.model.A, method, options.stability_margin);
+  StableA stable;
+  on_root(comm, [&] {
+    stable = enforce_stability(Gamma, p, result.model.A, method, options.stability_margin);
+  });
   result.stability = stable.report;
+  double changed = stable.report.changed ? 1 : 0;  // rank 0's verdict, and its A, for every rank
+  comm.broadcast({&changed, 1});
+  result.stability.changed = changed != 0;
+  if (result.stability.changed) broadcast(comm, stable.A);
   result.stability.fit_before =
-      fit_error(with_inputs(result.model, inputs), inputs.x0, source, options.chunk_samples);
+      fit_error(with_inputs(result.model, inputs), inputs.x0, source, options.chunk_samples, comm);
   if (result.stability.changed) {
-    InputsAndStates again = estimate_inputs(stable.A, result.model.C, source, L, s, options);
+    InputsAndStates again = estimate_inputs(stable.A, result.model.C, source, L, s, options, comm);
     StateSpaceModel enforced = result.model;
     enforced.A = stable.A;
     result.stability.fit_after =
-        fit_error(with_inputs(enforced, again), again.x0, source, options.chunk_samples);
+        fit_error(with_inputs(enforced, again), again.x0, source, options.chunk_samples, comm);
     result.model.A = stable.A;
     inputs = std::move(again);
   } else {
@@ -336,10 +391,24 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
 }
 
 IdentifyResult identify(const SampleSource& source, const IdentifyOptions& options) {
+  SerialCommunicator one;
+  return identify(source, options, one);
+}
+
+IdentifyResult identify(const SampleSource& source,
+                        const IdentifyOptions& options,
+                        Communicator& comm) {
   detail::check_source(source);
-  if (options.order == 0 && options.order_rule == OrderRule::kValidation)
+  if (options.order == 0 && options.order_rule == OrderRule::kValidation) {
+    if (comm.size() > 1)
+      throw std::invalid_argument(
+          "identify: the order rule validation (with order auto) reads the whole data into one "
+          "process, got " +
+          std::to_string(comm.size()) +
+          " ranks (hint: choose the order with one process, then pass --order under mpirun)");
     // The held-out folds are whole experiments: this rule reads the data into memory.
     return identify(read_all(source), options);
+  }
   const Eigen::Index s =
       options.block_rows > 0 ? options.block_rows : block_rows_default(source, options.order);
   if (options.block_rows < 0)
@@ -348,7 +417,7 @@ IdentifyResult identify(const SampleSource& source, const IdentifyOptions& optio
   detail::check_dimensions(source, s, options.order);
   detail::check_options(source, options);
   try {
-    return identify_checked(source, options, s);
+    return identify_checked(source, options, s, comm);
   } catch (const detail::NumericalError& e) {
     // No model to hand out: an empty one (n = 0) of the data's m and p, with the reason.
     const Eigen::Index m = source.inputs(), p = source.outputs();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/enum_names.hpp"
+#include "reference/ident/communicator.hpp"
 #include "reference/ident/r_factor.hpp"
 #include "reference/ident/stability.hpp"
 #include "reference/ident/state_space.hpp"
@@ -138,6 +139,19 @@ IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyO
 /// and finite values (it throws from read() otherwise). OrderRule::kValidation with order 0 reads
 /// the whole data into memory (its folds are whole experiments); every other option does not.
 IdentifyResult identify(const SampleSource& source, const IdentifyOptions& options);
+
+/// The same on the ranks of `comm` (communicator.hpp; `mpirun -np P locoid identify`, docs/
+/// scale.md): every rank calls it with the same source and options and reads only its share of
+/// the samples (the Hankel windows split by count for the R factor, whole experiments for B, D,
+/// x0 and the fit check); rank 0 combines the O(r^2) sums and factors, runs the SVD, A/C and
+/// stability stages, and its result is the model, equal to the one-process result up to rounding.
+/// The other ranks' results are incomplete (the model, but only their own experiments' x0, no
+/// singular values or stability report) and meant to be dropped. With more than one rank,
+/// --rfactor qr and the validation order rule (order 0) throw std::invalid_argument: both hold
+/// the whole data in one process.
+IdentifyResult identify(const SampleSource& source,
+                        const IdentifyOptions& options,
+                        Communicator& comm);
 
 /// The block rows used when options.block_rows == 0: s = 2n for a fixed order, otherwise the
 /// largest s <= 20 that the data allows (each N_j >= 2s and K >= 2s(m+p)).

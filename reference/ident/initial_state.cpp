@@ -1,5 +1,7 @@
 #include "reference/ident/initial_state.hpp"
 
+#include <algorithm>
+
 #include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/detail/output_regressor.hpp"
 
@@ -49,6 +51,35 @@ InitialState initial_state_least_squares(const StateSpaceModel& model,
                                          std::size_t experiment,
                                          Eigen::Index chunk_samples) {
   return fit_free_response(model, source, experiment, chunk_samples);
+}
+
+double gather_initial_states(Communicator& comm,
+                             const std::vector<std::size_t>& owned,
+                             Eigen::Index n,
+                             std::vector<Eigen::VectorXd>& x0,
+                             const std::vector<double>& conditions) {
+  // Column j: [x0_j; condition_j], filled by j's owner only, so the sum over ranks gathers them.
+  const auto J = static_cast<Eigen::Index>(x0.size());
+  Eigen::MatrixXd packed = Eigen::MatrixXd::Zero(n + 1, J);
+  for (const std::size_t j : owned) {
+    const auto column = static_cast<Eigen::Index>(j);
+    packed.col(column).head(n) = x0[j];
+    packed(n, column) = conditions[j];
+  }
+  reduce_sum(comm, packed);
+  double worst = 0;
+  const auto update = [&](std::size_t j) {
+    worst = std::max(worst, packed(n, static_cast<Eigen::Index>(j)));
+  };
+  if (comm.root()) {
+    for (std::size_t j = 0; j < x0.size(); ++j) {
+      x0[j] = packed.col(static_cast<Eigen::Index>(j)).head(n);
+      update(j);
+    }
+  } else {
+    for (const std::size_t j : owned) update(j);
+  }
+  return worst;
 }
 
 }  // namespace locoid

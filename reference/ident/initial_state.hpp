@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <vector>
 
+#include "reference/ident/communicator.hpp"
 #include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
@@ -35,5 +37,15 @@ InitialState initial_state_least_squares(const StateSpaceModel& model,
                                          const SampleSource& source,
                                          std::size_t experiment,
                                          Eigen::Index chunk_samples);
+
+/// Every experiment's x0 on rank 0 when each rank computed those of its `owned` experiments
+/// (owned_experiments): x0 and conditions hold one entry per experiment, set for the owned ones
+/// (x0[j] an n-vector). Returns the largest condition number, over all experiments on rank 0 and
+/// over the owned ones elsewhere. Sends n + 1 doubles per experiment.
+double gather_initial_states(Communicator& comm,
+                             const std::vector<std::size_t>& owned,
+                             Eigen::Index n,
+                             std::vector<Eigen::VectorXd>& x0,
+                             const std::vector<double>& conditions);
 
 }  // namespace locoid

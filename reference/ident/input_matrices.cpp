@@ -12,6 +12,7 @@
 #include "reference/ident/detail/output_gram.hpp"
 #include "reference/ident/detail/output_regressor.hpp"
 #include "reference/ident/detail/parallel.hpp"
+#include "reference/ident/initial_state.hpp"
 
 namespace locoid {
 namespace {
@@ -66,70 +67,114 @@ double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
 // (output_gram.hpp), each x0_j eliminated by its Schur complement:
 //   N = sum_j G_bb - G_bo G_oo^{-1} G_ob,  N theta = sum_j g_b - G_bo G_oo^{-1} g_o,
 //   x0_j = G_oo^{-1} (g_o - G_ob theta).
-// Empty when the conditioning makes the squared problem unsafe.
+// The sums over j are additive over ranks (each adds its own experiments). Empty on every rank
+// when the conditioning makes the squared problem unsafe.
 std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
                                                        const SampleSource& source,
                                                        int threads,
-                                                       Eigen::Index chunk_samples) {
+                                                       Eigen::Index chunk_samples,
+                                                       Communicator& comm) {
   const Eigen::Index n = jp.n, nb = jp.nb, y = jp.q - 1;
-  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(nb, nb);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nb);
-  std::vector<Eigen::MatrixXd> grams(source.experiments());
-  detail::parallel_for(grams.size(), threads, [&](std::size_t j, std::size_t) {
-    grams[j] = detail::output_regression_gram(jp.known_ac, source, j, jp.unknowns, chunk_samples);
+  const std::vector<std::size_t> owned = owned_experiments(source, comm.rank(), comm.size());
+  std::vector<Eigen::MatrixXd> grams(owned.size());
+  detail::parallel_for(owned.size(), threads, [&](std::size_t i, std::size_t) {
+    grams[i] =
+        detail::output_regression_gram(jp.known_ac, source, owned[i], jp.unknowns, chunk_samples);
   });
-  InputMatrices out;
-  for (const Eigen::MatrixXd& G : grams) {
+  // [N | rhs | count of experiments whose G_oo is unsafe (in row 0)], summed on rank 0.
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(nb, nb + 2);
+  std::vector<double> conditions(source.experiments(), 0.0);
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    const Eigen::MatrixXd& G = grams[i];
     const double condition_oo = spd_condition(G.topLeftCorner(n, n));
-    if (!(condition_oo <= kNormalEquationsMaxCondition)) return std::nullopt;
-    out.condition_x0 = std::max(out.condition_x0, std::sqrt(condition_oo));
+    if (!(condition_oo <= kNormalEquationsMaxCondition)) {
+      sums(0, nb + 1) += 1;
+      continue;
+    }
+    conditions[owned[i]] = std::sqrt(condition_oo);
     const Eigen::LLT<Eigen::MatrixXd> Goo(G.topLeftCorner(n, n));
-    N.noalias() += G.block(n, n, nb, nb) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, n, n, nb));
-    rhs.noalias() += G.block(n, y, nb, 1) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, y, n, 1));
+    sums.leftCols(nb).noalias() +=
+        G.block(n, n, nb, nb) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, n, n, nb));
+    sums.col(nb).noalias() +=
+        G.block(n, y, nb, 1) - G.block(n, 0, nb, n) * Goo.solve(G.block(0, y, n, 1));
   }
-  // Jacobi scaling, so that the condition number measures the problem and not the units.
-  const Eigen::VectorXd scale = N.diagonal().cwiseMax(0).cwiseSqrt().cwiseInverse();
-  if (!scale.allFinite()) return std::nullopt;
-  const Eigen::MatrixXd Ns = scale.asDiagonal() * N * scale.asDiagonal();
-  const double condition_bd = spd_condition(Ns);
-  if (!(condition_bd <= kNormalEquationsMaxCondition)) return std::nullopt;
-  out.condition_bd = std::sqrt(condition_bd);
-  const Eigen::VectorXd theta =
-      scale.asDiagonal() * Eigen::LLT<Eigen::MatrixXd>(Ns).solve(scale.asDiagonal() * rhs);
+  reduce_sum(comm, sums);
+  // Rank 0 solves; solved = [1 if safe, condition_bd, theta] goes to every rank.
+  Eigen::MatrixXd solved = Eigen::MatrixXd::Zero(nb + 2, 1);
+  if (comm.root() && sums(0, nb + 1) == 0) {
+    const auto N = sums.leftCols(nb);
+    // Jacobi scaling, so that the condition number measures the problem and not the units.
+    const Eigen::VectorXd scale = N.diagonal().cwiseMax(0).cwiseSqrt().cwiseInverse();
+    if (scale.allFinite()) {
+      const Eigen::MatrixXd Ns = scale.asDiagonal() * N * scale.asDiagonal();
+      const double condition_bd = spd_condition(Ns);
+      if (condition_bd <= kNormalEquationsMaxCondition) {
+        solved(0) = 1;
+        solved(1) = std::sqrt(condition_bd);
+        solved.bottomRows(nb) = scale.asDiagonal() * Eigen::LLT<Eigen::MatrixXd>(Ns).solve(
+                                                         scale.asDiagonal() * sums.col(nb));
+      }
+    }
+  }
+  comm.broadcast({solved.data(), static_cast<std::size_t>(solved.size())});
+  if (solved(0) != 1) return std::nullopt;
+  InputMatrices out;
+  out.condition_bd = solved(1);
+  const Eigen::VectorXd theta = solved.bottomRows(nb);
   unpack_theta(jp, theta, out);
-  for (const Eigen::MatrixXd& G : grams)
-    out.x0.push_back(Eigen::LLT<Eigen::MatrixXd>(G.topLeftCorner(n, n))
-                         .solve(G.block(0, y, n, 1) - G.block(0, n, n, nb) * theta));
+  out.x0.resize(source.experiments());
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    const Eigen::MatrixXd& G = grams[i];
+    out.x0[owned[i]] = Eigen::LLT<Eigen::MatrixXd>(G.topLeftCorner(n, n))
+                           .solve(G.block(0, y, n, 1) - G.block(0, n, n, nb) * theta);
+  }
+  out.condition_x0 = gather_initial_states(comm, owned, n, out.x0, conditions);
   return out;
 }
 
 // The same least squares by QR: per experiment [O_j | Phi_j | y_j] = Q_j [R_oo R_ob r_o;
 // 0 R_bb r_b; 0 0 r_e], the [R_bb r_b] rows of all experiments stacked and solved, then
-// R_oo x0_j = r_o - R_ob theta. Accurate for any conditioning, ~30x the flops.
+// R_oo x0_j = r_o - R_ob theta. Accurate for any conditioning, ~30x the flops. The stacked rows
+// of several ranks are merged by the TSQR tree.
 InputMatrices joint_by_qr(const JointProblem& jp,
                           const SampleSource& source,
-                          Eigen::Index chunk_samples) {
+                          Eigen::Index chunk_samples,
+                          Communicator& comm) {
   const Eigen::Index n = jp.n, q = jp.q, nb = jp.nb;
-  std::vector<Eigen::MatrixXd> top_rows;  // [R_oo R_ob r_o] of each experiment
+  const std::vector<std::size_t> owned = owned_experiments(source, comm.rank(), comm.size());
+  std::vector<Eigen::MatrixXd> top_rows;  // [R_oo R_ob r_o] of each owned experiment
   detail::QrAccumulator shared(nb + 1);   // the stacked [R_bb r_b] rows of all experiments
-  for (std::size_t j = 0; j < source.experiments(); ++j) {
+  for (const std::size_t j : owned) {
     detail::QrAccumulator acc(q);
     detail::fold_output_regression(jp.known_ac, source, j, jp.unknowns, acc, chunk_samples);
     top_rows.push_back(acc.r().topRows(n));
     shared.add_rows(acc.r().bottomRightCorner(q - n, nb + 1));
   }
+  Eigen::MatrixXd R = shared.r();
+  combine_triangular(comm, R);
+  // Rank 0 solves; solved = [condition_bd, theta] goes to every rank.
+  Eigen::MatrixXd solved = Eigen::MatrixXd::Zero(nb + 1, 1);
+  if (comm.root()) {
+    const detail::LeastSquares bd =
+        detail::solve_triangular_least_squares(R.topLeftCorner(nb, nb), R.topRightCorner(nb, 1));
+    solved(0) = bd.condition;
+    solved.bottomRows(nb) = bd.solution.col(0);
+  }
+  comm.broadcast({solved.data(), static_cast<std::size_t>(solved.size())});
   InputMatrices out;
-  const detail::LeastSquares bd = detail::solve_triangular_least_squares(
-      shared.r().topLeftCorner(nb, nb), shared.r().topRightCorner(nb, 1));
-  out.condition_bd = bd.condition;
-  const Eigen::VectorXd theta = bd.solution.col(0);
+  out.condition_bd = solved(0);
+  const Eigen::VectorXd theta = solved.bottomRows(nb);
   unpack_theta(jp, theta, out);
-  for (const Eigen::MatrixXd& top : top_rows) {
+  out.x0.resize(source.experiments());
+  std::vector<double> conditions(source.experiments(), 0.0);
+  for (std::size_t i = 0; i < owned.size(); ++i) {
+    const Eigen::MatrixXd& top = top_rows[i];
     const Eigen::VectorXd rhs = top.col(q - 1) - top.middleCols(n, nb) * theta;
     const detail::LeastSquares x0 = detail::solve_triangular_least_squares(top.leftCols(n), rhs);
-    out.x0.push_back(x0.solution.col(0));
-    out.condition_x0 = std::max(out.condition_x0, x0.condition);
+    out.x0[owned[i]] = x0.solution.col(0);
+    conditions[owned[i]] = x0.condition;
   }
+  out.condition_x0 = gather_initial_states(comm, owned, n, out.x0, conditions);
   return out;
 }
 
@@ -140,8 +185,9 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    std::span<const Experiment> experiments,
                                    bool feedthrough,
                                    int threads) {
+  SerialCommunicator one;
   return input_matrices_joint(
-      A, C, MemorySource(experiments), feedthrough, threads, kDefaultChunkSamples);
+      A, C, MemorySource(experiments), feedthrough, threads, kDefaultChunkSamples, one);
 }
 
 InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -149,12 +195,13 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    const SampleSource& source,
                                    bool feedthrough,
                                    int threads,
-                                   Eigen::Index chunk_samples) {
+                                   Eigen::Index chunk_samples,
+                                   Communicator& comm) {
   const JointProblem jp = joint_problem(A, C, source.inputs(), feedthrough);
   if (std::optional<InputMatrices> fast =
-          joint_by_normal_equations(jp, source, threads, chunk_samples))
+          joint_by_normal_equations(jp, source, threads, chunk_samples, comm))
     return *fast;
-  return joint_by_qr(jp, source, chunk_samples);
+  return joint_by_qr(jp, source, chunk_samples, comm);
 }
 
 InputMatrices input_matrices_eq11(const Eigen::Ref<const Eigen::MatrixXd>& A,

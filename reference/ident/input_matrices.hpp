@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/ident/communicator.hpp"
 #include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
@@ -31,12 +32,18 @@ InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    int threads = 1);
 /// The same, reading the experiments from `source` chunk_samples at a time: memory O(q^2 per
 /// experiment + (m+p) chunk) whatever the records' lengths (q = n + nm + pm + 1).
+/// With several ranks (communicator.hpp) each compresses its owned_experiments(); their
+/// x0-eliminated normal equations (nb x nb) are summed on rank 0, or their [R_bb r_b] factors
+/// merged by combine_triangular; rank 0 solves for B, D and broadcasts them; each rank solves
+/// for its experiments' x0, gathered on rank 0. B, D are the same on every rank; x0 and
+/// condition_x0 are complete on rank 0 only (the other ranks have their own experiments' x0).
 InputMatrices input_matrices_joint(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                    const Eigen::Ref<const Eigen::MatrixXd>& C,
                                    const SampleSource& source,
                                    bool feedthrough,
                                    int threads,
-                                   Eigen::Index chunk_samples);
+                                   Eigen::Index chunk_samples,
+                                   Communicator& comm);
 
 /// The paper's eq. (11) (Suleiman et al., after Verhaegen's PO-MOESP): with L the R factor (row
 /// and column blocks U_f, U_p, Y_p, Y_f of sizes sm, sm, sp, sp; L_ij block i, j) and U2 an

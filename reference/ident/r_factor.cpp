@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "reference/ident/detail/hankel_gram.hpp"
@@ -34,9 +35,11 @@ void normalize_signs(Eigen::MatrixXd& L) {
 Eigen::MatrixXd stream_upper(const SampleSource& source,
                              Eigen::Index s,
                              int threads,
-                             Eigen::Index chunk_samples) {
+                             Eigen::Index chunk_samples,
+                             Communicator& comm) {
   const Eigen::Index r = 2 * s * (source.inputs() + source.outputs());
-  const std::vector<detail::WindowBlock> blocks = detail::window_blocks(source, s, chunk_samples);
+  const std::vector<detail::WindowBlock> blocks =
+      detail::window_blocks(source, s, chunk_samples, comm.rank(), comm.size());
   // Each worker reads its blocks (the windows' samples plus the 2s - 1 that follow) and folds
   // them, kChunkRows windows at a time, into its own factor (R_w^T R_w = sum of B^T B).
   const std::size_t workers = detail::worker_count(blocks.size(), threads);
@@ -54,6 +57,8 @@ Eigen::MatrixXd stream_upper(const SampleSource& source,
   });
   // Merge: QR of [R_0; R_w] with R_w upper triangular (dtpqrt with l = r).
   for (std::size_t w = 1; w < partial.size(); ++w) detail::fold_rows(partial[0], partial[w], r);
+  // Then the ranks' factors, the same merge along a tree.
+  combine_triangular(comm, partial[0]);
   return partial[0];
 }
 
@@ -63,21 +68,32 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  Eigen::Index s,
                  RFactorStrategy strategy,
                  int threads) {
-  return r_factor(MemorySource(experiments), s, strategy, threads, kDefaultChunkSamples);
+  SerialCommunicator one;
+  return r_factor(MemorySource(experiments), s, strategy, threads, kDefaultChunkSamples, one);
 }
 
 RFactor r_factor(const SampleSource& source,
                  Eigen::Index s,
                  RFactorStrategy strategy,
                  int threads,
-                 Eigen::Index chunk_samples) {
+                 Eigen::Index chunk_samples,
+                 Communicator& comm) {
+  if (strategy == RFactorStrategy::kDenseQr && comm.size() > 1)
+    throw std::invalid_argument(
+        "r_factor: the dense QR (--rfactor qr) holds the whole K x r Hankel matrix in one "
+        "process, got " +
+        std::to_string(comm.size()) + " ranks (hint: gram, stream or auto under mpirun)");
   RFactor out;
   detail::Stopwatch clock;
   if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
-    Eigen::MatrixXd G = detail::hankel_gram(source, s, threads, chunk_samples);
+    Eigen::MatrixXd G = detail::hankel_gram(source, s, threads, chunk_samples, comm);
     out.hankel_seconds = clock.lap();
-    double rcond = 0;
-    const bool positive = detail::cholesky_lower(G, rcond);
+    // Rank 0 alone holds G: it decides, and every rank follows (both doubles: positive, rcond).
+    double verdict[2] = {0, 0};
+    if (comm.root()) verdict[0] = detail::cholesky_lower(G, verdict[1]) ? 1 : 0;
+    comm.broadcast(verdict);
+    const bool positive = verdict[0] == 1;
+    const double rcond = verdict[1];
     out.factor_seconds = clock.lap();
     if (positive && rcond >= kGramMinRcond) {
       out.L = std::move(G);  // dpotrf's diagonal is positive: already sign normalized
@@ -100,7 +116,8 @@ RFactor r_factor(const SampleSource& source,
       break;
     }
     case RFactorStrategy::kStream:
-      out.L = stream_upper(source, s, threads, chunk_samples).transpose();
+      out.L = stream_upper(source, s, threads, chunk_samples, comm).transpose();
+      if (!comm.root()) out.L.resize(0, 0);
       break;
     case RFactorStrategy::kGram:
     case RFactorStrategy::kAuto:

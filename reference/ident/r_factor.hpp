@@ -10,6 +10,7 @@
 #include <string>
 
 #include "reference/enum_names.hpp"
+#include "reference/ident/communicator.hpp"
 #include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
@@ -51,11 +52,16 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  int threads = 1);
 /// The same, reading the data from `source` in blocks of `chunk_samples` windows: kGram and
 /// kStream hold O(r^2 + r chunk) at a time whatever N is; kDenseQr reads everything (O(K r)).
+/// With several ranks (communicator.hpp) each reads its share of the windows: gram sums the
+/// correlations on rank 0, stream merges the ranks' factors by combine_triangular; only rank 0's
+/// L is the factor (the other ranks' is empty), `used` and `note` are the same on every rank.
+/// kDenseQr needs one process (it throws std::invalid_argument otherwise).
 RFactor r_factor(const SampleSource& source,
                  Eigen::Index s,
                  RFactorStrategy strategy,
                  int threads,
-                 Eigen::Index chunk_samples);
+                 Eigen::Index chunk_samples,
+                 Communicator& comm);
 
 inline const char* to_string(RFactorStrategy strategy) { return enum_name(strategy); }
 

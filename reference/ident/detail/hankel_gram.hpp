@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/ident/communicator.hpp"
 #include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
@@ -25,10 +26,15 @@ namespace locoid::detail {
 /// own S, added in worker order.
 /// The data is read from `source` in blocks of `chunk_samples` windows (each block's samples plus
 /// the 2s - 1 that follow), so memory is O(r (m+p) + (m+p) chunk) besides G.
+/// With several ranks each sums the lag products of its share of the windows (window_blocks)
+/// and the boundary samples of the records whose first or last window it holds; these q x r and
+/// 2 (2s - 1) q x J sums are added on rank 0 (comm.reduce_sum), which alone forms G: the other
+/// ranks return an empty matrix. Only rank 0's G is the Gram matrix.
 Eigen::MatrixXd hankel_gram(const SampleSource& source,
                             Eigen::Index s,
                             int threads,
-                            Eigen::Index chunk_samples);
+                            Eigen::Index chunk_samples,
+                            Communicator& comm);
 /// The same on experiments in memory, with the default chunk.
 Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments,
                             Eigen::Index s,
@@ -39,9 +45,13 @@ struct WindowBlock {
   std::size_t experiment;
   Eigen::Index first, windows;
 };
-/// All windows of all experiments in blocks of at most windows_per_block, in experiment order.
+/// The windows of rank `rank` of `ranks` in blocks of at most windows_per_block, in experiment
+/// order: the windows of all experiments in a row, split into `ranks` equal consecutive shares
+/// (so a long record's chunks can go to several ranks). Rank 0 of 1 gets all windows.
 std::vector<WindowBlock> window_blocks(const SampleSource& source,
                                        Eigen::Index s,
-                                       Eigen::Index windows_per_block);
+                                       Eigen::Index windows_per_block,
+                                       int rank = 0,
+                                       int ranks = 1);
 
 }  // namespace locoid::detail

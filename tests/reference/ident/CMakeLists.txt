@@ -1,5 +1,6 @@
 add_executable(ident_tests
   chunked_identify_test.cpp
+  communicator_test.cpp
   daisy_cd_player_test.cpp
   decompositions_test.cpp
   identify_checks_test.cpp
