@@ -36,6 +36,15 @@ find_package(rapidcheck REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# Open MPI (Debian libopenmpi-dev) for `mpirun -np P locoid identify` (docs/scale.md); optional:
+# without it the build has no MPI target and identify runs as one process.
+find_package(MPI COMPONENTS CXX)
+option(LOCOID_MPI "Build the MPI communicator of identify (mpirun -np P locoid identify)"
+       ${MPI_CXX_FOUND})
+if(LOCOID_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "LOCOID_MPI is ON but CMake found no MPI for C++ (hint: apt-get install "
+                      "libopenmpi-dev openmpi-bin, or configure with -DLOCOID_MPI=OFF)")
+endif()
 
 add_library(locoid_warnings INTERFACE)
 target_compile_options(locoid_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)

@@ -4,6 +4,7 @@ add_library(locoid_cli STATIC
   option_values.cpp
   synth_command.cpp
   identify_command.cpp
+  mpi_launch.cpp
   score_command.cpp
   suite_command.cpp
   bvh_command.cpp
@@ -21,6 +22,11 @@ target_link_libraries(locoid_cli
   PUBLIC locoid::suite locoid::ident locoid::synthetic locoid::metrics
          locoid::io locoid::skeleton locoid::rotation nlohmann_json::nlohmann_json
   PRIVATE locoid_warnings)
+# `mpirun -np P locoid identify` splits the work between ranks only in a build with MPI.
+if(LOCOID_MPI)
+  target_link_libraries(locoid_cli PUBLIC locoid::mpi)
+  target_compile_definitions(locoid_cli PRIVATE LOCOID_HAVE_MPI=1)
+endif()
 
 add_executable(locoid main.cpp)
 target_link_libraries(locoid PRIVATE locoid_cli locoid_warnings)

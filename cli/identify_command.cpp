@@ -5,10 +5,16 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
+#include "cli/mpi_launch.hpp"
 #include "cli/option_values.hpp"
+#include "reference/ident/communicator.hpp"
 #include "reference/io/dataset_reader.hpp"
 #include "reference/io/model_file_attributes.hpp"
+#ifdef LOCOID_HAVE_MPI
+#include "reference/mpi/mpi_communicator.hpp"
+#endif
 
 namespace locoid::cli {
 
@@ -45,19 +51,64 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
 
 namespace {
 
-void run_identify(const IdentifyCommandOptions& o) {
-  const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
-  // The samples are read chunk by chunk while identifying: memory does not grow with N.
+// Per rank: samples read, bytes sent to the other ranks and wall time, gathered on rank 0 (each
+// rank fills its own column of the sum) and printed there, one line per rank.
+void report_traffic(Communicator& comm, std::uint64_t bytes_read, double wall) {
+  Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(3, comm.size());
+  columns.col(comm.rank()) << static_cast<double>(bytes_read),
+      static_cast<double>(comm.bytes_sent()), wall;
+  reduce_sum(comm, columns);
+  if (!comm.root()) return;
+  for (int k = 0; k < comm.size(); ++k)
+    std::cerr << "locoid: rank " << k << " of " << comm.size() << ": read "
+              << static_cast<std::uint64_t>(columns(0, k)) << " bytes of samples, sent "
+              << static_cast<std::uint64_t>(columns(1, k)) << " bytes to other ranks, "
+              << columns(2, k) << " s\n";
+}
+
+// Identifies on the ranks of comm (one: SerialCommunicator); rank 0 writes the model.
+void identify_and_write(const IdentifyCommandOptions& o,
+                        const IdentifyOptions& options,
+                        Communicator& comm) {
+  // The samples are read chunk by chunk while identifying: memory does not grow with N. Every
+  // rank opens the file (its structure only) and reads just its share of the samples.
   const io::DatasetReader dataset(o.dataset);
   const auto start = std::chrono::steady_clock::now();
-  const IdentifyResult result = identify(dataset, options);
+  const IdentifyResult result = identify(dataset, options, comm);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.verbose) report_traffic(comm, dataset.bytes_read(), wall);
+  if (!comm.root()) return;
   io::ModelFile model = io::make_model_file(result, options, wall);
   io::write_model(o.output, model);
   if (result.status != IdentifyStatus::kSuccess)
     std::cerr << "locoid: warning: " << o.output << " written with status "
               << to_string(result.status) << ": " << result.message << '\n';
+}
+
+void run_identify(const IdentifyCommandOptions& o) {
+  const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
+  if (launched_ranks() > 1) {
+#ifdef LOCOID_HAVE_MPI
+    mpi::MpiCommunicator comm;
+    try {
+      identify_and_write(o, options, comm);
+    } catch (const std::exception& e) {
+      std::cerr << "locoid: error: rank " << comm.rank() << " of " << comm.size() << ": "
+                << e.what() << '\n';
+      comm.abort(1);
+    }
+    return;
+#else
+    throw std::invalid_argument("identify: started by mpirun -np " +
+                                std::to_string(launched_ranks()) +
+                                ", but this locoid was built without MPI (hint: install "
+                                "libopenmpi-dev and configure with -DLOCOID_MPI=ON, or run one "
+                                "process)");
+#endif
+  }
+  SerialCommunicator one;
+  identify_and_write(o, options, one);
 }
 
 }  // namespace
@@ -95,6 +146,9 @@ void add_identify_command(CLI::App& app) {
                   o->chunk_samples,
                   "samples read and held at a time by every stage (memory independent of N)")
       ->capture_default_str();
+  cmd->add_flag("--verbose",
+                o->verbose,
+                "print per rank the bytes of samples read and sent to the other ranks (stderr)");
   cmd->callback([o] { run_identify(*o); });
 }
 

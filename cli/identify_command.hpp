@@ -7,6 +7,10 @@
 /// (its `status` and `message` attributes say why) and one `locoid: warning: ...` line goes to
 /// stderr; the exit code is 0. A model holding NaN or Inf is never written: that is an error
 /// (exit code 1, no output file).
+///
+/// Under `mpirun -np P` (Open MPI, in a build with LOCOID_MPI) the P processes split the work
+/// (identify()'s Communicator overload, docs/scale.md); rank 0 writes the model, the others write
+/// nothing. A failure on any rank prints its error and ends the whole job (MPI_Abort, code 1).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -28,6 +32,8 @@ struct IdentifyCommandOptions {
   int threads = 1;
   Eigen::Index chunk_samples = kDefaultChunkSamples;
   bool no_feedthrough = false, remove_mean = false;
+  /// One line per rank on stderr: samples read, bytes sent to the other ranks, wall time.
+  bool verbose = false;
 };
 
 /// The identify options those flags ask for. Throws std::invalid_argument naming the flag, what

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/mpi_launch.hpp"
 #include "cli/option_values.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
@@ -71,6 +72,7 @@ LocomotionModel learn_from_files(const LearnArgs& a) {
 namespace {
 
 void run_learn(const LearnArgs& a) {
+  require_one_process("learn");  // the seven sub-models are not split between ranks (yet)
   const LocomotionModel model = learn_from_files(a);
   io::write_locomotion_model(a.out, model);
   std::cerr << "locoid: wrote " << a.out << " (" << a.captures.size() << " captures, "

@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libopenblas-dev liblapacke-dev libhdf5-dev
   libgtest-dev libbenchmark-dev librapidcheck-dev libcli11-dev nlohmann-json3-dev
-  libsdp-dev libslicot-dev
+  libsdp-dev libslicot-dev libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-h5py python3-matplotlib
   clang libclang-rt-14-dev clang-format chromium libjs-three
   pybind11-dev python3-pybind11 python3-pytest python3-dev

@@ -1,0 +1,13 @@
+# tests/mpi: `mpirun --oversubscribe -np P locoid identify` against one process (only with
+# LOCOID_MPI). The reduction logic itself is tested without MPI in
+# tests/reference/ident/communicator_test.cpp (ranks as threads).
+add_executable(mpi_tests mpi_identify_test.cpp)
+target_link_libraries(mpi_tests PRIVATE locoid::io locoid::metrics locoid_test_support)
+target_compile_definitions(mpi_tests PRIVATE LOCOID_EXE="$<TARGET_FILE:locoid>"
+                                             MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(mpi_tests locoid)
+# One ctest entry (the five cases start mpirun 6 times, a few seconds in all). CI runs as root,
+# which Open MPI refuses unless told; one BLAS thread per rank on 2 cores.
+add_test(NAME mpi.identify COMMAND mpi_tests)
+set_tests_properties(mpi.identify PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OPENBLAS_NUM_THREADS=1")
