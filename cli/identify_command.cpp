@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -51,19 +52,20 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
 
 namespace {
 
-// Per rank: samples read, bytes sent to the other ranks and wall time, gathered on rank 0 (each
-// rank fills its own column of the sum) and printed there, one line per rank.
-void report_traffic(Communicator& comm, std::uint64_t bytes_read, double wall) {
-  Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(3, comm.size());
+// Per rank: samples read, bytes sent to the other ranks, wall and CPU time (the CPU time says how
+// the work was split even on a loaded machine), gathered on rank 0 (each rank fills its own column
+// of the sum) and printed there, one line per rank.
+void report_traffic(Communicator& comm, std::uint64_t bytes_read, double wall, double cpu) {
+  Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(4, comm.size());
   columns.col(comm.rank()) << static_cast<double>(bytes_read),
-      static_cast<double>(comm.bytes_sent()), wall;
+      static_cast<double>(comm.bytes_sent()), wall, cpu;
   reduce_sum(comm, columns);
   if (!comm.root()) return;
   for (int k = 0; k < comm.size(); ++k)
     std::cerr << "locoid: rank " << k << " of " << comm.size() << ": read "
               << static_cast<std::uint64_t>(columns(0, k)) << " bytes of samples, sent "
               << static_cast<std::uint64_t>(columns(1, k)) << " bytes to other ranks, "
-              << columns(2, k) << " s\n";
+              << columns(2, k) << " s wall, " << columns(3, k) << " s CPU\n";
 }
 
 // Identifies on the ranks of comm (one: SerialCommunicator); rank 0 writes the model.
@@ -74,10 +76,12 @@ void identify_and_write(const IdentifyCommandOptions& o,
   // rank opens the file (its structure only) and reads just its share of the samples.
   const io::DatasetReader dataset(o.dataset);
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();  // this process's CPU time, all threads
   const IdentifyResult result = identify(dataset, options, comm);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (o.verbose) report_traffic(comm, dataset.bytes_read(), wall);
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  if (o.verbose) report_traffic(comm, dataset.bytes_read(), wall, cpu);
   if (!comm.root()) return;
   io::ModelFile model = io::make_model_file(result, options, wall);
   io::write_model(o.output, model);
@@ -148,7 +152,8 @@ void add_identify_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--verbose",
                 o->verbose,
-                "print per rank the bytes of samples read and sent to the other ranks (stderr)");
+                "print per rank the bytes of samples read and sent to the other ranks, wall and "
+                "CPU time (stderr)");
   cmd->callback([o] { run_identify(*o); });
 }
 

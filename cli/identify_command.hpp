@@ -32,7 +32,7 @@ struct IdentifyCommandOptions {
   int threads = 1;
   Eigen::Index chunk_samples = kDefaultChunkSamples;
   bool no_feedthrough = false, remove_mean = false;
-  /// One line per rank on stderr: samples read, bytes sent to the other ranks, wall time.
+  /// One line per rank on stderr: samples read, bytes sent to the other ranks, wall and CPU time.
   bool verbose = false;
 };
 
