@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <ostream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -226,6 +227,9 @@ struct RanksCase {
   X0Method x0 = X0Method::kLeastSquares;
   bool remove_mean = false;
 };
+
+// GoogleTest prints the case by its name, not as bytes.
+void PrintTo(const RanksCase& k, std::ostream* out) { *out << k.name; }
 
 class IdentifyOnRanks : public ::testing::TestWithParam<RanksCase> {};
 
