@@ -27,13 +27,8 @@ class ChunkedIdentify : public ::testing::TestWithParam<ChunkCase> {};
 TEST_P(ChunkedIdentify, AnyChunkLengthGivesTheSameModel) {
   const ChunkCase& k = GetParam();
   const testing::Case c = testing::make_case(31, 4, 2, 3, 3, 500, k.snr_db);
-  IdentifyOptions options;
-  options.order = 4;
-  options.block_rows = 8;
-  options.rfactor = k.rfactor;
-  options.remove_operating_point = k.remove_mean;
+  IdentifyOptions options = testing::order4_options(k.rfactor, k.remove_mean, 1 << 20);
   options.threads = k.threads;
-  options.chunk_samples = 1 << 20;
   const IdentifyResult whole = identify(c.data.experiments, options);
   ASSERT_EQ(whole.status, IdentifyStatus::kSuccess) << whole.message;
   for (const Eigen::Index chunk : {7, 64, 1000}) {

@@ -238,14 +238,10 @@ class IdentifyOnRanks : public ::testing::TestWithParam<RanksCase> {};
 TEST_P(IdentifyOnRanks, RankZeroHasTheOneProcessModel) {
   const RanksCase& k = GetParam();
   const testing::Case c = testing::make_case(41, 4, 2, 3, 3, 500, k.snr_db);
-  IdentifyOptions options;
-  options.order = 4;
-  options.block_rows = 8;
-  options.rfactor = k.rfactor;
+  // Chunks of 150: several blocks per record, so records are split between ranks.
+  IdentifyOptions options = testing::order4_options(k.rfactor, k.remove_mean, 150);
   options.bd = k.bd;
   options.x0 = k.x0;
-  options.remove_operating_point = k.remove_mean;
-  options.chunk_samples = 150;  // several blocks per record, so records are split between ranks
   const MemorySource source(c.data.experiments);
   const IdentifyResult one = identify(source, options);
   ASSERT_EQ(one.status, IdentifyStatus::kSuccess) << one.message;

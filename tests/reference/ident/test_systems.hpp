@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <random>
 
+#include "reference/ident/identify.hpp"
 #include "synthetic/random_system.hpp"
 
 namespace locoid::testing {
@@ -37,6 +39,20 @@ inline Case make_case(std::uint64_t seed,
   c.data = synthetic::random_problem(seed, system, spec);
   c.truth = c.data.truth;
   return c;
+}
+
+/// The options the chunked-read and the several-rank tests identify a 4-state case with: order 4,
+/// s = 8, the given R factor, operating point and chunk length.
+inline IdentifyOptions order4_options(RFactorStrategy rfactor,
+                                      bool remove_mean,
+                                      Eigen::Index chunk_samples) {
+  IdentifyOptions options;
+  options.order = 4;
+  options.block_rows = 8;
+  options.rfactor = rfactor;
+  options.remove_operating_point = remove_mean;
+  options.chunk_samples = chunk_samples;
+  return options;
 }
 
 }  // namespace locoid::testing
