@@ -157,6 +157,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
     }
     detail::write_vector(root, "template_frame", m.template_frame);
     detail::write_matrix(root, "turn_gain", m.turn_gain);
+    detail::write_vector(root, "turn_input_limit", m.turn_input_limit);
     for (std::size_t k = 0; k < kSubModelCount; ++k)
       write_sub_model(root, static_cast<SubModelId>(k), m.models[k]);
     const Hdf5Node training = detail::create_group(root, "training");
@@ -229,6 +230,17 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
                        std::to_string(g.cols()) + ")",
                    "PS's feedthrough from the heading rate and the centripetal acceleration");
     m.turn_gain = g;
+  }
+  // Optional: files written before the limit feed G the turn inputs unclamped (Inf).
+  if (detail::has_member(root, "turn_input_limit")) {
+    const Eigen::VectorXd limit = detail::read_vector(root, "turn_input_limit", "(2,)");
+    if (limit.size() != 2)
+      detail::fail(root,
+                   "/turn_input_limit",
+                   "expected shape (2,), found (" + std::to_string(limit.size()) + ",)",
+                   "the training's largest |heading rate| (rad/s) and |centripetal acceleration| "
+                   "(m/s^2)");
+    m.turn_input_limit = limit;
   }
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     m.models[k] = read_sub_model(root, static_cast<SubModelId>(k));

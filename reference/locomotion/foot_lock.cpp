@@ -58,6 +58,72 @@ double smoothstep(double x) {
   return x * x * (3 - 2 * x);
 }
 
+// How finely the lock yields where its full correction leaves the training range: 8 halvings,
+// 1/256 of the correction (under a millimetre for the 10-20 cm a stance foot slides).
+constexpr int kYieldBisections = 8;
+
+// The joints of a leg the IK moves, and the line between the hips (a straight knee's axis).
+struct LegJoints {
+  int hip, knee, ankle, foot, parent;
+  std::pair<int, int> hips;  // right, left
+};
+
+// The leg's hip, knee and ankle exp-maps (file's local rotations) that put the toe joint at
+// `goal` (metres; foot_lock.hpp gives the method), each the 2 pi-equivalent nearest the raw one.
+Eigen::Matrix<double, 9, 1> solve_leg(const Pose& p,
+                                      const LegJoints& j,
+                                      const Eigen::Vector3d& goal,
+                                      double mpu,
+                                      const Eigen::Matrix<double, 9, 1>& raw) {
+  // In file units from here on.
+  const Eigen::Vector3d H = p.world_p[at(j.hip)], K = p.world_p[at(j.knee)],
+                        A = p.world_p[at(j.ankle)];
+  const Eigen::Vector3d T = A + (goal / mpu - p.world_p[at(j.foot)]);
+  const Eigen::Vector3d thigh = K - H, shank = A - K;
+  const double a = thigh.norm(), b = shank.norm();
+  const double c = std::clamp((T - H).norm(), std::abs(a - b) + 1e-9 * a, (a + b) * (1 - 1e-9));
+  // Flexion = the angle between the thigh's and the shank's directions.
+  const double flex_now = std::atan2(thigh.cross(shank).norm(), thigh.dot(shank));
+  const double flex_new =
+      std::numbers::pi - std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0));
+  Eigen::Vector3d axis = thigh.cross(shank);
+  if (axis.norm() < 0.05 * a * b) {
+    // Nearly straight: bend about the pelvis's left axis (the hips' line). The part of left
+    // perpendicular to the thigh: the sign of thigh x shank for a knee bending backwards.
+    const Eigen::Vector3d left = p.world_p[at(j.hips.second)] - p.world_p[at(j.hips.first)];
+    axis = left - left.dot(thigh) / (a * a) * thigh;
+  }
+  const Eigen::Quaterniond bend(Eigen::AngleAxisd(flex_new - flex_now, axis.normalized()));
+  const Eigen::Vector3d A_bent = K + bend * shank;
+  const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A_bent - H, T - H);
+  const Eigen::Quaterniond hip_w = swing * p.world_q[at(j.hip)];
+  const Eigen::Quaterniond knee_w = swing * bend * p.world_q[at(j.knee)];
+  const Eigen::Quaterniond ankle_w = p.world_q[at(j.ankle)];
+  const Eigen::Quaterniond parent_w = p.world_q[at(j.parent)];
+  const std::array<Eigen::Quaterniond, 3> local = {
+      parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
+  // The 2 pi-equivalent nearest the raw exp-map: the signal stays continuous (and in the
+  // training's branch, which check_walk compares with).
+  Eigen::Matrix<double, 9, 1> out;
+  for (Eigen::Index r = 0; r < 3; ++r)
+    out.segment<3>(3 * r) =
+        unwrap_exp_map(log_map(local[at(r)].normalized()), Eigen::Vector3d(raw.segment<3>(3 * r)));
+  return out;
+}
+
+// Whether each component of `solved` lies within the range check_walk allows (the training range
+// and its margin), widened to the raw value where that is outside it: the cleanup may not turn a
+// walk the model made into one check_walk refuses.
+bool within(const Eigen::Matrix<double, 9, 1>& solved,
+            const Eigen::Matrix<double, 9, 1>& raw,
+            const TrainingRange& range) {
+  for (Eigen::Index r = 0; r < 9; ++r)
+    if (solved(r) < std::min(range.lo(r) - range.margin(r), raw(r)) ||
+        solved(r) > std::max(range.hi(r) + range.margin(r), raw(r)))
+      return false;
+  return true;
+}
+
 }  // namespace
 
 double training_floor_m(const LocomotionModel& model) {
@@ -104,6 +170,8 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
     const std::vector<int>& leg = model.chains.chain(legs[k]);
     if (leg.size() < 3) continue;
     const int hip = leg[0], knee = leg[1], ankle = leg[2], foot = leg.back();
+    const std::pair<int, int> hip_line = {model.chains.chain(Chain::kRightLeg).front(),
+                                          model.chains.chain(Chain::kLeftLeg).front()};
     // Toe joint track (metres), contacts, their lock points.
     std::vector<Eigen::Vector3d> toe(static_cast<std::size_t>(N));
     for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[at(t)].world_p[at(foot)];
@@ -160,47 +228,30 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
       }
     }
     Eigen::MatrixXd& chain = out.chains[static_cast<std::size_t>(legs[k])];
+    const TrainingRange range = chain_training_range(model, legs[k]);
+    const LegJoints joints{hip, knee, ankle, foot, sk.joint(hip).parent, hip_line};
     for (Eigen::Index t = 0; t < N; ++t) {
-      const Pose& p = poses[at(t)];
       Eigen::Vector3d goal = target[at(t)];
       goal.y() = std::max(goal.y(), floor_m);
       if ((goal - toe[at(t)]).norm() < 1e-6) continue;
-      // In file units from here on.
-      const Eigen::Vector3d H = p.world_p[at(hip)], K = p.world_p[at(knee)],
-                            A = p.world_p[at(ankle)];
-      const Eigen::Vector3d T = A + (goal / mpu - p.world_p[at(foot)]);
-      const Eigen::Vector3d thigh = K - H, shank = A - K;
-      const double a = thigh.norm(), b = shank.norm();
-      const double c = std::clamp((T - H).norm(), std::abs(a - b) + 1e-9 * a, (a + b) * (1 - 1e-9));
-      // Flexion = the angle between the thigh's and the shank's directions.
-      const double flex_now = std::atan2(thigh.cross(shank).norm(), thigh.dot(shank));
-      const double flex_new =
-          std::numbers::pi -
-          std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b), -1.0, 1.0));
-      Eigen::Vector3d axis = thigh.cross(shank);
-      if (axis.norm() < 0.05 * a * b) {
-        // Nearly straight: bend about the pelvis's left axis (the hips' line).
-        const Eigen::Vector3d left = p.world_p[at(model.chains.chain(Chain::kLeftLeg).front())] -
-                                     p.world_p[at(model.chains.chain(Chain::kRightLeg).front())];
-        // The part of left perpendicular to the thigh: the sign of thigh x shank for a knee
-        // bending backwards.
-        axis = left - left.dot(thigh) / (a * a) * thigh;
+      const Eigen::Matrix<double, 9, 1> raw_leg = chain.col(t).head<9>();
+      const auto solve = [&](double share) {
+        return solve_leg(
+            poses[at(t)], joints, toe[at(t)] + share * (goal - toe[at(t)]), mpu, raw_leg);
+      };
+      Eigen::Matrix<double, 9, 1> solved = solve(1.0);
+      if (range.lo.size() >= 9 && !within(solved, raw_leg, range)) {
+        // The lock yields: the largest share of the correction (bisection) that keeps the leg
+        // within the allowed range. Within the training range alone it yielded too often: the
+        // Bandai model's 1.6 m/s line kept its stance toes at 27-34 cm/s against 0.
+        double fits = 0, fails = 1;
+        for (int i = 0; i < kYieldBisections; ++i) {
+          const double mid = 0.5 * (fits + fails);
+          (within(solve(mid), raw_leg, range) ? fits : fails) = mid;
+        }
+        solved = fits > 0 ? solve(fits) : raw_leg;
       }
-      const Eigen::Quaterniond bend(Eigen::AngleAxisd(flex_new - flex_now, axis.normalized()));
-      const Eigen::Vector3d A_bent = K + bend * shank;
-      const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A_bent - H, T - H);
-      const Eigen::Quaterniond hip_w = swing * p.world_q[at(hip)];
-      const Eigen::Quaterniond knee_w = swing * bend * p.world_q[at(knee)];
-      const Eigen::Quaterniond ankle_w = p.world_q[at(ankle)];
-      const Eigen::Quaterniond parent_w = p.world_q[at(sk.joint(hip).parent)];
-      const std::array<Eigen::Quaterniond, 3> local = {
-          parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
-      // The 2 pi-equivalent nearest the raw exp-map: the signal stays continuous (and in the
-      // training's branch, which check_walk compares with).
-      for (std::size_t j = 0; j < 3; ++j) {
-        auto v = chain.block<3, 1>(3 * static_cast<Eigen::Index>(j), t);
-        v = unwrap_exp_map(log_map(local[j].normalized()), Eigen::Vector3d(v));
-      }
+      chain.col(t).head<9>() = solved;
     }
   }
   return out;

@@ -241,6 +241,7 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
     turns.push_back(turn_inputs(e.u, headings[j], model.frame_time_s));
   }
   model.turn_gain = fit_turn_gain(residuals, turns);
+  model.turn_input_limit = turn_input_limit(turns);
   // S1..S3 are trained on PS's output without the turn response: trained with it, the Bandai
   // model walked the 0.8 m/s line with its stance toes at 22.5 cm/s against 13.9, and the 180 deg
   // arc at 22.4 against 12.1 (synthesis/bandai), for turns about the same (pelvis 1.8 deg into

@@ -93,6 +93,8 @@ Eigen::Index stride_frames(const LocomotionModel& model) {
 
 void validate_locomotion_model(const LocomotionModel& m) {
   check_finite("/turn_gain", m.turn_gain);
+  if (!(m.turn_input_limit.array() >= 0).all())
+    fail("/turn_input_limit", "expected two values >= 0 (or Inf: unclamped), found NaN or < 0");
   const int joints = m.skeleton.size();
   if (joints == 0) fail("/skeleton", "expected at least one joint, found none");
   if (m.chains.pelvis < 0 || m.chains.pelvis >= joints)

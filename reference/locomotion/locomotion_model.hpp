@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,10 @@ struct LocomotionModel {
   /// PS's feedthrough from the turn inputs (turn_response.hpp): pelvis rotation += G [omega; v
   /// omega]. Zero: the paper's PS, which walks a curve like a line.
   Eigen::Matrix<double, 3, 2> turn_gain = Eigen::Matrix<double, 3, 2>::Zero();
+  /// The turn inputs' training range: G sees them clamped to +-this (clamp_turn_inputs).
+  /// Infinite: unclamped (model files written before the limit).
+  Eigen::Vector2d turn_input_limit =
+      Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   std::array<SubModel, kSubModelCount> models;
   std::vector<TrainingTrial> trials;
 

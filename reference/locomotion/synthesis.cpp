@@ -55,6 +55,23 @@ Walk drop_start(const Walk& w, Eigen::Index k) {
   return out;
 }
 
+template <typename Signal>
+TrainingRange training_range(const LocomotionModel& model, Signal signal) {
+  TrainingRange range;
+  for (const TrainingTrial& trial : model.trials) {
+    const Eigen::MatrixXd m = signal(trial);
+    if (range.lo.size() == 0) {
+      range.lo = m.rowwise().minCoeff();
+      range.hi = m.rowwise().maxCoeff();
+    } else {
+      range.lo = range.lo.cwiseMin(m.rowwise().minCoeff());
+      range.hi = range.hi.cwiseMax(m.rowwise().maxCoeff());
+    }
+  }
+  range.margin = (0.5 * (range.hi - range.lo)).cwiseMax(kTrainingRangeMarginRad);
+  return range;
+}
+
 }  // namespace
 
 Eigen::MatrixXd simulate_sub_model(const SubModel& s,
@@ -134,7 +151,8 @@ Walk walk_from_pelvis(const LocomotionModel& model,
       pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s);
   w.pelvis_rotation =
       simulate_sub_model(model.sub(SubModelId::kPs), ps_inputs, x(SubModelId::kPs)) +
-      model.turn_gain * turn_inputs(ps_inputs, heading_rad, model.frame_time_s);
+      model.turn_gain * clamp_turn_inputs(turn_inputs(ps_inputs, heading_rad, model.frame_time_s),
+                                          model.turn_input_limit);
   w.chains[0] =
       simulate_sub_model(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
   w.chains[1] =
@@ -211,6 +229,17 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   return walk_from_pelvis(model, X, heading_rad, x0);
 }
 
+TrainingRange pelvis_training_range(const LocomotionModel& model) {
+  return training_range(
+      model, [](const TrainingTrial& t) -> Eigen::MatrixXd { return t.pelvis_rotation; });
+}
+
+TrainingRange chain_training_range(const LocomotionModel& model, Chain chain) {
+  const auto c = static_cast<std::size_t>(chain);
+  return training_range(model,
+                        [c](const TrainingTrial& t) -> Eigen::MatrixXd { return t.chains[c]; });
+}
+
 void check_walk(const LocomotionModel& model,
                 const Walk& walk,
                 const Eigen::Matrix3Xd* smooth_path,
@@ -240,35 +269,25 @@ void check_walk(const LocomotionModel& model,
         fail("frame " + std::to_string(t) + ": the pelvis is " + std::to_string(d) +
              " m from the path, expected at most " + std::to_string(kPelvisPathToleranceM) + " m");
     }
-  const auto in_range = [&](const Eigen::MatrixXd& got, auto training, const std::string& name) {
-    Eigen::VectorXd lo =
-        Eigen::VectorXd::Constant(got.rows(), std::numeric_limits<double>::infinity());
-    Eigen::VectorXd hi = -lo;
-    for (const TrainingTrial& trial : model.trials) {
-      const Eigen::MatrixXd m = training(trial);
-      lo = lo.cwiseMin(m.rowwise().minCoeff());
-      hi = hi.cwiseMax(m.rowwise().maxCoeff());
-    }
-    for (Eigen::Index r = 0; r < got.rows(); ++r) {
-      const double margin = std::max(0.5 * (hi(r) - lo(r)), kTrainingRangeMarginRad);
-      for (Eigen::Index t = 0; t < got.cols(); ++t)
-        if (got(r, t) < lo(r) - margin || got(r, t) > hi(r) + margin)
-          fail(name + " exp-map component " + std::to_string(r) + ", frame " + std::to_string(t) +
-               ": " + std::to_string(got(r, t)) + " rad, expected within the training range [" +
-               std::to_string(lo(r)) + ", " + std::to_string(hi(r)) + "] +- " +
-               std::to_string(margin));
-    }
-  };
+  const auto in_range =
+      [&](const Eigen::MatrixXd& got, const TrainingRange& range, const std::string& name) {
+        const Eigen::VectorXd &lo = range.lo, &hi = range.hi;
+        for (Eigen::Index r = 0; r < got.rows(); ++r) {
+          const double margin = std::max(0.5 * (hi(r) - lo(r)), kTrainingRangeMarginRad);
+          for (Eigen::Index t = 0; t < got.cols(); ++t)
+            if (got(r, t) < lo(r) - margin || got(r, t) > hi(r) + margin)
+              fail(name + " exp-map component " + std::to_string(r) + ", frame " +
+                   std::to_string(t) + ": " + std::to_string(got(r, t)) +
+                   " rad, expected within the training range [" + std::to_string(lo(r)) + ", " +
+                   std::to_string(hi(r)) + "] +- " + std::to_string(margin));
+        }
+      };
   if (model.trials.empty()) return;
-  in_range(
-      walk.pelvis_rotation,
-      [](const TrainingTrial& t) -> Eigen::MatrixXd { return t.pelvis_rotation; },
-      "the pelvis");
-  for (std::size_t c = 0; c < 5; ++c)
-    in_range(
-        walk.chains[c],
-        [c](const TrainingTrial& t) -> Eigen::MatrixXd { return t.chains[c]; },
-        std::string(to_string(kAllChains[c])));
+  in_range(walk.pelvis_rotation, pelvis_training_range(model), "the pelvis");
+  for (Chain c : kAllChains)
+    in_range(walk.chains[static_cast<std::size_t>(c)],
+             chain_training_range(model, c),
+             std::string(to_string(c)));
 }
 
 Motion walk_motion(const LocomotionModel& model, const Walk& walk) {

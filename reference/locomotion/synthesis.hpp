@@ -106,6 +106,15 @@ inline constexpr double kPelvisPathToleranceM = 0.5;
 /// max(half the range, 20 degrees). A walk off by more is not a walk the model learned.
 inline constexpr double kTrainingRangeMarginRad = 0.35;
 
+/// Per exp-map component, the least and the largest value over the training trials, and how far
+/// beyond them a walk may go: max(half the range, kTrainingRangeMarginRad) (empty vectors for a
+/// model without trials).
+struct TrainingRange {
+  Eigen::VectorXd lo, hi, margin;
+};
+TrainingRange pelvis_training_range(const LocomotionModel& model);
+TrainingRange chain_training_range(const LocomotionModel& model, Chain chain);
+
 /// What drove a walk, for check_walk's message: along a path a walk off the training range is a
 /// model that diverges; driven by a capture's pelvis it is, first, a capture unlike the
 /// training's (a crouch, a run).

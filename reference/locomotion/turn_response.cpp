@@ -33,6 +33,27 @@ Eigen::MatrixXd turn_inputs(const Eigen::MatrixXd& ps_inputs,
   return out;
 }
 
+Eigen::Vector2d turn_input_limit(const std::vector<Eigen::MatrixXd>& inputs) {
+  Eigen::Vector2d limit = Eigen::Vector2d::Zero();
+  for (const Eigen::MatrixXd& u : inputs) {
+    if (u.rows() != 2)
+      throw std::invalid_argument("turn_input_limit: expected 2 x N turn inputs, got " +
+                                  std::to_string(u.rows()) + " rows");
+    if (u.cols() > 0) limit = limit.cwiseMax(u.cwiseAbs().rowwise().maxCoeff());
+  }
+  return limit;
+}
+
+Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Vector2d& limit) {
+  if (inputs.rows() != 2)
+    throw std::invalid_argument("clamp_turn_inputs: expected 2 x N turn inputs, got " +
+                                std::to_string(inputs.rows()) + " rows");
+  Eigen::MatrixXd out = inputs;
+  for (Eigen::Index r = 0; r < 2; ++r)
+    out.row(r) = out.row(r).cwiseMax(-limit(r)).cwiseMin(limit(r));
+  return out;
+}
+
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
                                           const std::vector<Eigen::MatrixXd>& inputs) {
   if (residuals.size() != inputs.size())

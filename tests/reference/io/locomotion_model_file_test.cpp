@@ -5,6 +5,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -74,21 +75,40 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
   EXPECT_EQ(r.trials[0].chains[2], m.trials[0].chains[2]);
 }
 
-TEST(LocomotionModelFile, TheTurnGainIsKeptAndOptional) {
+TEST(LocomotionModelFile, TheTurnResponseIsKeptAndOptional) {
   LocomotionModel m = small_model();
   m.turn_gain << 0, 0, 0.2, -0.05, 0.01, -0.06;
+  m.turn_input_limit << 0.9, 1.3;
   const fs::path file = temp_file("turn_gain.h5");
   io::write_locomotion_model(file, m);
-  EXPECT_EQ(io::read_locomotion_model(file).turn_gain, m.turn_gain);
-  // A file written before the turn response has none: read as zero (PS alone).
-  {
+  const LocomotionModel r = io::read_locomotion_model(file);
+  EXPECT_EQ(r.turn_gain, m.turn_gain);
+  EXPECT_EQ(r.turn_input_limit, m.turn_input_limit);
+  // A file written before the limit has none: read as unclamped; before the turn response, zero.
+  const auto remove = [&file](const char* name) {
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    ASSERT_GE(H5Ldelete(f, "turn_gain", H5P_DEFAULT), 0);
+    ASSERT_GE(H5Ldelete(f, name, H5P_DEFAULT), 0);
     H5Fclose(f);
-  }
+  };
+  remove("turn_input_limit");
+  EXPECT_TRUE(std::isinf(io::read_locomotion_model(file).turn_input_limit.minCoeff()));
+  remove("turn_gain");
   EXPECT_TRUE(io::read_locomotion_model(file).turn_gain.isZero());
   fs::remove(file);
+}
+
+TEST(LocomotionModelFile, ANegativeTurnInputLimitIsRefused) {
+  LocomotionModel m = small_model();
+  m.turn_input_limit << 0.9, -1;
+  const fs::path file = temp_file("bad_turn_limit.h5");
+  try {
+    io::write_locomotion_model(file, m);
+    FAIL() << "a negative limit was written";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("/turn_input_limit"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(file));
 }
 
 TEST(LocomotionModelFile, ErrorsNameTheFileAndWhatIsWrong) {

@@ -79,5 +79,30 @@ TEST(FitTurnGain, RecoversTheGainFromTurnsBothWaysAndNothingFromOneWay) {
                std::invalid_argument);
 }
 
+TEST(TurnInputLimit, IsTheTrainingRangeAndClampsBeyondIt) {
+  const double dt = 1.0 / 30;
+  // Two training trials: a faster, wider left turn (0.8 rad/s, 1.28 m/s^2) and a slower,
+  // tighter right one (1.0 rad/s, 1.0 m/s^2); each input's limit comes from a different trial.
+  const Circle left = circle(1.6, 2.0, 1.0, 60, dt), right = circle(1.0, 1.0, -1.0, 60, dt);
+  const Eigen::Vector2d limit = turn_input_limit({turn_inputs(left.ps_inputs, left.heading, dt),
+                                                  turn_inputs(right.ps_inputs, right.heading, dt)});
+  // 1e-3 as above: the central differences of the circles.
+  EXPECT_NEAR(limit(0), 1.0, 1e-3);
+  EXPECT_NEAR(limit(1), 1.6 * 1.6 / 2.0, 1e-3);
+  // A turn of 1.6 rad/s at 1.6 m/s is fed to G at the limit, its sign kept; gentler ones as they
+  // are.
+  const Circle tight = circle(1.6, 1.0, -1.0, 30, dt);  // 1.6 rad/s, 2.56 m/s^2
+  const Eigen::MatrixXd u = turn_inputs(tight.ps_inputs, tight.heading, dt);
+  const Eigen::MatrixXd clamped = clamp_turn_inputs(u, limit);
+  for (Eigen::Index t = 0; t < u.cols(); ++t) {
+    EXPECT_DOUBLE_EQ(clamped(0, t), -limit(0)) << t;
+    EXPECT_DOUBLE_EQ(clamped(1, t), -limit(1)) << t;
+  }
+  const Eigen::MatrixXd gentle = turn_inputs(left.ps_inputs, left.heading, dt);
+  EXPECT_EQ(clamp_turn_inputs(gentle, limit), gentle);
+  EXPECT_THROW(clamp_turn_inputs(Eigen::MatrixXd::Zero(3, 4), limit), std::invalid_argument);
+  EXPECT_THROW(turn_input_limit({Eigen::MatrixXd::Zero(1, 4)}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace locoid
