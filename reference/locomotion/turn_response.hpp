@@ -28,9 +28,9 @@ Eigen::Vector2d turn_input_limit(const std::vector<Eigen::MatrixXd>& inputs);
 
 /// `inputs` (2 x N) with each row clamped to [-limit, limit]. Why: G is a linear fit to turns of
 /// the training's range, and beyond it an extrapolation. Measured on the Bandai model (training
-/// up to 1.0 rad/s and 1.2 m/s^2, see docs/locomotion.md "Turns"): unclamped, the 180 deg arc of
-/// radius 1 m at 1.6 m/s (omega 1.6 rad/s, v omega 2.6 m/s^2) and the S-curve at 1.6 m/s were
-/// refused as diverging, and walked when G was zero.
+/// up to 1.24 rad/s and 1.59 m/s^2): unclamped, the 180 deg arc of radius 1 m at 1.6 m/s (omega
+/// 1.6 rad/s, v omega 2.6 m/s^2) was refused as diverging at its first frame, and walked when G
+/// was zero; clamped, it walks with the pelvis 7.8 degrees into the turn.
 Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Vector2d& limit);
 
 /// How much of the training's turning (sum of omega^2) each direction must hold for the turn
