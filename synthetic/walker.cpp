@@ -24,6 +24,17 @@ constexpr double kAnchorSwitchPhase = 0.54 * 2 * kPi;
 // Pure pursuit: look this far ahead along the path, turn towards it with this time constant.
 constexpr double kLookahead_m = 0.8;
 constexpr double kSteerTimeConstant_s = 0.4;
+// Into a turn the pelvis (and the trunk on it) turns ahead of the direction of travel and leans
+// to the inside, the legs still stepping along the heading. Yaw lead = kTurnLeadTime_s x the
+// turn rate omega; lean = kTurnLeanShare x atan(v omega / g), the share of the lean that balances
+// the centripetal acceleration v omega. Why these values: they give the Bandai captures' turns
+// (pelvis 4.8 and 9.8 degrees into the turn, lean 1.9 and 3.4 degrees, docs/locomotion_data.md)
+// at the training paths' turns (0.3-1.1 rad/s): 0.15 s x 0.65 rad/s = 5.6 degrees, half of
+// atan(1.3 x 0.65 / 9.81) = 2.5 degrees at 1.3 m/s on a 2 m radius.
+constexpr double kTurnLeadTime_s = 0.15;
+constexpr double kTurnLeanShare = 0.5;
+constexpr double kGravity_m_s2 = 9.81;
+
 // Sole points in the ankle and toe frames (canonical skeleton: the ankle is 0.09 m and the toe
 // joint 0.02 m above the ground in the rest pose): heel, ball, toe tip.
 const Eigen::Vector3d kHeelInAnkle(0, -0.09, -0.03);
@@ -70,6 +81,7 @@ class PoseBuilder {
       : skeleton_(skeleton), shape_(std::move(shape)) {
     for (int k = 0; k < 2; ++k) {
       const std::string side = k == 0 ? "right_" : "left_";
+      feet_.hip[k] = *skeleton.find(side + "hip");
       feet_.ankle[k] = *skeleton.find(side + "ankle");
       feet_.toe[k] = *skeleton.find(side + "toe");
     }
@@ -81,13 +93,30 @@ class PoseBuilder {
     double lowest_sole_y = 0;
   };
 
-  Result build(double phase, double t_s, double heading, const Eigen::VectorXd* previous) const {
-    const std::vector<Eigen::Quaterniond> local = gait_rotations(skeleton_, phase, t_s, shape_);
+  /// turn_rate (rad/s) turns the pelvis ahead and leans it in (kTurnLeadTime_s, kTurnLeanShare);
+  /// speed_m_s sets the lean.
+  Result build(double phase,
+               double t_s,
+               double heading,
+               double turn_rate,
+               double speed_m_s,
+               const Eigen::VectorXd* previous) const {
+    std::vector<Eigen::Quaterniond> local = gait_rotations(skeleton_, phase, t_s, shape_);
+    // The root as the gait makes it, and turned into the turn: the hips take the difference
+    // back, so the legs keep their world orientation.
+    const Eigen::Quaterniond stepping = facing_rotation(heading) * local[0];
+    // Facing +Z, the side the heading turns to is the pelvis's +X: a rotation about +Z by -lean
+    // tilts +Y towards it.
+    const double lean = kTurnLeanShare * std::atan(speed_m_s * turn_rate / kGravity_m_s2);
+    local[0] = facing_rotation(heading + kTurnLeadTime_s * turn_rate) *
+               Eigen::AngleAxisd(-lean, Eigen::Vector3d::UnitZ()) * local[0];
+    for (int hip : feet_.hip)
+      local[static_cast<std::size_t>(hip)] =
+          local[0].conjugate() * stepping * local[static_cast<std::size_t>(hip)];
     Result r;
     r.frame = Eigen::VectorXd::Zero(skeleton_.channel_count());
     for (int j = 0; j < skeleton_.size(); ++j) {
-      Eigen::Quaterniond q = local[static_cast<std::size_t>(j)];
-      if (j == 0) q = facing_rotation(heading) * q;
+      const Eigen::Quaterniond q = local[static_cast<std::size_t>(j)];
       const int first = skeleton_.first_channel(j) + (j == 0 ? 3 : 0);
       const Eigen::Vector3d reference =
           previous ? Eigen::Vector3d(previous->segment<3>(first) * kPi / 180)
@@ -197,12 +226,13 @@ Walk walk_along(const Skeleton& skeleton,
                 const SampledPath& path,
                 const PathPose& start,
                 double omega,
+                double speed_m_s,
                 double dt,
                 int max_frames) {
   Walk walk;
   auto& frames = walk.frames;
   auto& phases = walk.phases;
-  double heading = start.heading_rad;
+  double heading = start.heading_rad, turn_rate = 0;
   double s_tracked = 0;
   int anchor_foot = -1;
   Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
@@ -211,8 +241,8 @@ Walk walk_along(const Skeleton& skeleton,
   const std::array<int, 2> hips = {*skeleton.find("right_hip"), *skeleton.find("left_hip")};
   for (int f = 0; f < max_frames; ++f) {
     const double phase = omega * f * dt;
-    const auto pose =
-        builder.build(phase, f * dt, heading, frames.empty() ? nullptr : &frames.back());
+    const auto pose = builder.build(
+        phase, f * dt, heading, turn_rate, speed_m_s, frames.empty() ? nullptr : &frames.back());
     const int foot = anchored_foot(phase);
     const auto k = static_cast<std::size_t>(foot);
     if (anchor_foot < 0)  // the first frame: the pelvis starts on the path's start
@@ -262,6 +292,14 @@ Walk walk_along(const Skeleton& skeleton,
     double desired = std::atan2(to_target.y(), to_target.x());
     desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
     heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
+    // The turn the pelvis leans into: the path's mean curvature over the look-ahead times the
+    // speed (zero past the end). Not the steering's own heading rate: that follows the pelvis's
+    // zig-zag and would sway the trunk at the stride frequency on a straight line.
+    turn_rate = speed_m_s *
+                std::remainder(path.at(std::min(ahead, path.length_m())).heading_rad -
+                                   path.at(s_tracked).heading_rad,
+                               2 * kPi) /
+                kLookahead_m;
   }
 
   return walk;
@@ -278,7 +316,7 @@ double calibrate_leg_scale(PoseBuilder builder, double step_length_m, double ome
   const int last = static_cast<int>(std::lround(3 * cycle_frames));
   auto stride_at = [&](double scale) {
     builder.shape().leg_scale = scale;
-    const Walk walk = walk_along(builder.skeleton(), builder, line, {}, omega, dt, last + 1);
+    const Walk walk = walk_along(builder.skeleton(), builder, line, {}, omega, 0.0, dt, last + 1);
     const double advance = walk.frames[static_cast<std::size_t>(last)][0] -
                            walk.frames[static_cast<std::size_t>(first)][0];
     return advance * cycle_frames / (last - first);
@@ -319,7 +357,8 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
   const double walk_time_s = path.length_m() / params.speed_m_s;
   const int max_frames = static_cast<int>(std::ceil(2 * walk_time_s / dt)) + 2;
 
-  const Walk walk = walk_along(skeleton, builder, path, params.path.start, omega, dt, max_frames);
+  const Walk walk = walk_along(
+      skeleton, builder, path, params.path.start, omega, params.speed_m_s, dt, max_frames);
   if (!walk.finished)
     throw std::invalid_argument(
         "walker: path: expected a path the walker can follow, got one it did not finish in " +

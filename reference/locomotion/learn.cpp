@@ -240,8 +240,15 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
     residuals.push_back(e.y - simulate_sub_model(ps, e.u, ps.x0[j]));
     turns.push_back(turn_inputs(e.u, headings[j], model.frame_time_s));
   }
-  model.turn_gain = fit_turn_gain(residuals, turns);
   model.turn_input_limit = turn_input_limit(turns);
+  // Fitted on the slow parts: a turn lasts seconds, and what PS leaves at the gait frequencies is
+  // its error on the gait, which no turn input explains (it only dilutes the share of the
+  // residual a turn row explains, kTurnMinExplained).
+  for (std::size_t j = 0; j < captures.size(); ++j) {
+    residuals[j] = zero_phase_lowpass(residuals[j], model.cutoff_hz, model.frame_time_s);
+    turns[j] = zero_phase_lowpass(turns[j], model.cutoff_hz, model.frame_time_s);
+  }
+  model.turn_gain = fit_turn_gain(residuals, turns);
   // S1..S3 are trained on PS's output without the turn response: trained with it, the Bandai
   // model walked the 0.8 m/s line with its stance toes at 22.5 cm/s against 13.9, and the 180 deg
   // arc at 22.4 against 12.1 (synthesis/bandai), for turns about the same (pelvis 1.8 deg into

@@ -37,6 +37,8 @@ std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3X
   Eigen::VectorXd te(theta.size() + k);
   for (Eigen::Index j = 0; j < k; ++j) {
     Xe.col(j) = 2 * X.col(0) - X.col(k - j);
+    Xe(1, j) = X(1, k - j);  // the height mirrored in time only: a point reflection of a bob
+                             // low pushes the pelvis below its lowest (a crouch)
     te(j) = theta(k - j);
   }
   Xe.rightCols(X.cols()) = X;
@@ -149,16 +151,20 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   w.heading_rad = heading_rad;
   const Eigen::MatrixXd ps_inputs =
       pelvis_motion_inputs(pelvis_position, heading_rad, model.frame_time_s);
-  w.pelvis_rotation =
-      simulate_sub_model(model.sub(SubModelId::kPs), ps_inputs, x(SubModelId::kPs)) +
-      model.turn_gain * clamp_turn_inputs(turn_inputs(ps_inputs, heading_rad, model.frame_time_s),
-                                          model.turn_input_limit);
-  w.chains[0] =
-      simulate_sub_model(model.sub(SubModelId::kS1), w.pelvis_rotation, x(SubModelId::kS1));
-  w.chains[1] =
-      simulate_sub_model(model.sub(SubModelId::kS2), w.pelvis_rotation, x(SubModelId::kS2));
-  w.chains[2] =
-      simulate_sub_model(model.sub(SubModelId::kS3), w.pelvis_rotation, x(SubModelId::kS3));
+  // S1..S3 are driven by PS alone, as they were trained (learn.cpp); the turn response turns the
+  // pelvis, and the trunk with it, while the hips take it back (turn_hips_back).
+  const Eigen::MatrixXd ps_rotation =
+      simulate_sub_model(model.sub(SubModelId::kPs), ps_inputs, x(SubModelId::kPs));
+  w.chains[0] = simulate_sub_model(model.sub(SubModelId::kS1), ps_rotation, x(SubModelId::kS1));
+  w.chains[1] = simulate_sub_model(model.sub(SubModelId::kS2), ps_rotation, x(SubModelId::kS2));
+  w.chains[2] = simulate_sub_model(model.sub(SubModelId::kS3), ps_rotation, x(SubModelId::kS3));
+  w.pelvis_rotation = ps_rotation;
+  if (!model.turn_gain.isZero()) {
+    w.pelvis_rotation +=
+        model.turn_gain * clamp_turn_inputs(turn_inputs(ps_inputs, heading_rad, model.frame_time_s),
+                                            model.turn_input_limit);
+    turn_hips_back(model, ps_rotation, w.pelvis_rotation, w.chains);
+  }
   const Eigen::MatrixXd neck = w.chains[2].middleRows(3 * model.lower_neck, 3);
   w.chains[3] = simulate_sub_model(model.sub(SubModelId::kS4), neck, x(SubModelId::kS4));
   w.chains[4] = simulate_sub_model(model.sub(SubModelId::kS5), neck, x(SubModelId::kS5));

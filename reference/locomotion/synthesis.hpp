@@ -56,10 +56,12 @@ struct Walk {
 /// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
 /// drive PS and S1..S5; no preprocessing.
 /// With warmup_frames > 0 the cascade first runs through a time-reflected copy of the start
-/// (X(-k) = 2 X(0) - X(k), theta(-k) = theta(k), k = warmup_frames .. 1, at most
-/// N - 1), starting from x0 there, and those frames are dropped: the walk then starts in the
-/// state its own input leads to instead of a transient (zero states: up to 180 degrees of knee
-/// error in the first 20 frames of a Bandai walk).
+/// (horizontally X(-k) = 2 X(0) - X(k), the height Y(-k) = Y(k), theta(-k) = theta(k), k =
+/// warmup_frames .. 1, at most N - 1), starting from x0 there, and those frames are dropped: the
+/// walk then starts in the state its own input leads to instead of a transient (zero states: up
+/// to 180 degrees of knee error in the first 20 frames of a Bandai walk). The height is not
+/// point-reflected: from a bob low that put the pelvis below its lowest, and a procedural
+/// model's toe started at 0.39 rad against its training's [-0.43, 0.02] (refused).
 Walk walk_from_pelvis(const LocomotionModel& model,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,

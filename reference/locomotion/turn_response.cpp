@@ -1,11 +1,16 @@
 #include "reference/locomotion/turn_response.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "reference/rotation/rotation.hpp"
+#include "reference/rotation/series.hpp"
+#include "reference/skeleton/skeleton.hpp"
 
 namespace locoid {
 namespace {
@@ -99,6 +104,29 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
   for (Eigen::Index r = 0; r < 3; ++r)
     if (!(sse(r) <= (1 - kTurnMinExplained) * sst(r))) gain.row(r).setZero();
   return gain;
+}
+
+void turn_hips_back(const LocomotionModel& model,
+                    const Eigen::MatrixXd& ps_rotation,
+                    const Eigen::MatrixXd& turned_rotation,
+                    std::array<Eigen::MatrixXd, 5>& chains) {
+  const Pose rest = forward_kinematics(model.skeleton, model.template_frame);
+  const auto at = [](int j) { return static_cast<std::size_t>(j); };
+  for (Chain leg : {Chain::kRightLeg, Chain::kLeftLeg}) {
+    const std::vector<int>& joints = model.chains.chain(leg);
+    if (joints.empty()) continue;
+    const int parent = model.skeleton.joint(joints.front()).parent;
+    const Eigen::Quaterniond M =
+        rest.world_q[at(model.chains.pelvis)].conjugate() * rest.world_q[at(parent)];
+    Eigen::MatrixXd& chain = chains[static_cast<std::size_t>(leg)];
+    for (Eigen::Index t = 0; t < chain.cols(); ++t) {
+      const Eigen::Vector3d hip = chain.block<3, 1>(0, t);
+      const Eigen::Quaterniond back = exp_map(Eigen::Vector3d(turned_rotation.col(t))).conjugate() *
+                                      exp_map(Eigen::Vector3d(ps_rotation.col(t)));
+      chain.block<3, 1>(0, t) =
+          unwrap_exp_map(log_map((M.conjugate() * back * M * exp_map(hip)).normalized()), hip);
+    }
+  }
 }
 
 }  // namespace locoid

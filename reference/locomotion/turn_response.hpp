@@ -11,7 +11,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
+
+#include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid {
 
@@ -40,14 +43,14 @@ Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Ve
 /// it and 7.62 without (left turn held out: 8.38 against 7.25).
 inline constexpr double kTurnBalance = 0.2;
 
-/// The share of PS's residual variance a row of G must explain to be kept (coefficient of
-/// determination). Why: a walker without a turn response of its own still gives a G, fitted to
-/// chance correlations, and it made the walks worse. Measured (`locoid suite --cases
-/// 'synthesis/*'`): on the Bandai walks the rows (pitch, yaw, roll) explain 34, 40 and 33 %; on
-/// the procedural walker, which does not turn into curves, 0, 18 and 2 %, and its G walked the
-/// 90 deg arc with the stance feet at 49 cm/s against 24 and leaning out of the turn. The bound
-/// sits between the two.
-inline constexpr double kTurnMinExplained = 0.25;
+/// The share of PS's residual variance (its slow part, below the preprocessing cutoff: learn.cpp)
+/// a row of G must explain to be kept (coefficient of determination). Why: a walker without a
+/// turn response of its own still gives a G, fitted to chance correlations, and it made the
+/// walks worse. Measured (`locoid learn` on `locoid synth walk --trials 8 --seed 11 --fps 30`
+/// and on the Bandai walks), rows pitch / yaw / roll: the procedural walker with its turn
+/// response turned off 1 / 23 / 3 %, with it 1 / 57 / 35 %, the Bandai walks 48 / 52 / 57 %. The
+/// bound sits between chance and the smallest real response.
+inline constexpr double kTurnMinExplained = 0.3;
 
 /// G minimizing sum_j ||residual_j - G inputs_j||_F^2 over the trials (residual_j 3 x N_j,
 /// inputs_j 2 x N_j). Zero when the inputs do not excite both regressors (their Gram matrix has a
@@ -57,5 +60,18 @@ inline constexpr double kTurnMinExplained = 0.25;
 /// mismatched shapes.
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
                                           const std::vector<Eigen::MatrixXd>& inputs);
+
+/// The leg chains' hips turned back by the turn response: each leg's first exp-map row block
+/// re-solved so that the hip keeps the world orientation it has under `ps_rotation` (PS alone)
+/// when the pelvis turns by `turned_rotation` (PS plus G): L' = M^-1 exp(turned)^-1 exp(ps) M L,
+/// M the fixed rotation from the pelvis to the hip's parent (the template frame's). Why: the
+/// pelvis and the trunk on it turn into a curve while the legs step along the path; turned
+/// with the pelvis, the legs of the procedural model (walker.hpp: its pelvis leads the turn)
+/// walked the 90 deg arc of radius 2 m with the knee range at 47 degrees against 63 without G and
+/// a stance toe at 72 cm/s. Each result is the 2 pi-equivalent nearest the exp-map it replaces.
+void turn_hips_back(const LocomotionModel& model,
+                    const Eigen::MatrixXd& ps_rotation,
+                    const Eigen::MatrixXd& turned_rotation,
+                    std::array<Eigen::MatrixXd, 5>& chains);
 
 }  // namespace locoid

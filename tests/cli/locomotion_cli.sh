@@ -58,7 +58,10 @@ echo '{"segments": [{"arc": {"radius": -2.0, "angle_deg": 90}}]}' >badpath.json
 expect_error 1 bad.bvh -- walk walk.h5 --path badpath.json -o bad.bvh
 expect_error 1 bad.bvh -- walk walk.h5 --path path.json --speed -1 -o bad.bvh
 expect_error 1 bad.bvh -- walk path.json --path path.json -o bad.bvh
-expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from renamed.bvh -o bad.bvh
+# --pelvis-from takes a capture of any skeleton (its joint names are not the model's business).
+"$LOCOID" walk walk.h5 --pelvis-from renamed.bvh -o renamed_walk.bvh 2>/dev/null ||
+  fail "walk --pelvis-from a capture of another skeleton failed"
+expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from missing.bvh -o bad.bvh
 expect_error 1 "" -- eval walk.h5 renamed.bvh
 expect_error 1 "" -- eval missing.h5 trials/walk_006.bvh
 expect_error 1 "" -- eval walk.h5 trials/walk_006.bvh --skate-speed 0

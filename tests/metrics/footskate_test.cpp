@@ -116,13 +116,16 @@ TEST(Footskate, WalkerGroundTruthHasNoSkatingAndTheSlidMotionHas) {
 }
 
 TEST(Footskate, RandomWalkerTrialsAreNearlyFree) {
-  // Measured on these 6 trials: ratios 0 .. 0.7 %, from swing steps whose toe dips below the
-  // 5 cm contact height when the joint noise lowers the swing foot, never from a stance foot.
+  // Measured on these 6 trials: ratios 0 .. 1.2 % and contact speeds up to 6.2 cm/s, from swing
+  // steps whose toe dips below the 5 cm contact height when the joint noise lowers the swing
+  // foot, or in a turn the lean lowers the inside hip; never from a stance foot (their median
+  // speed is 0: gait_metrics_tool on `locoid synth walk --trials 6 --seed 7`). The bounds allow
+  // a quarter more.
   for (const synthetic::WalkerParams& p : synthetic::random_walker_params(6, 7)) {
     const synthetic::WalkTrial t = synthetic::make_walk_trial(p);
     const Footskate fs = footskate(t.skeleton, assign_chains(t.skeleton, &t.motion), t.motion, 1.0);
-    EXPECT_LT(fs.skate_ratio, 0.01);
-    EXPECT_LT(fs.contact_speed_cm_s, 5);
+    EXPECT_LT(fs.skate_ratio, 0.015);
+    EXPECT_LT(fs.contact_speed_cm_s, 7.5);
   }
 }
 

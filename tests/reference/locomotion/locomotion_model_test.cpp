@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/gait_metrics.hpp"
 #include "metrics/motion_scores.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/baselines.hpp"
@@ -94,13 +95,29 @@ TEST(LocomotionLearn, CapturesAt120FpsGiveTheModelOf30Fps) {
   const LocomotionModel a = learn_locomotion(at30, {});
   const LocomotionModel b = learn_locomotion(at120, {});
   EXPECT_DOUBLE_EQ(b.frame_time_s, kModelFrameTimeS);
-  const Motion wa = walk_motion(a, foot_lock(a, test::walk_line(a, 10, a.mean_speed_m_s).walk));
-  const Motion wb = walk_motion(b, foot_lock(b, test::walk_line(b, 10, b.mean_speed_m_s).walk));
+  const Walk raw_a = test::walk_line(a, 10, a.mean_speed_m_s).walk;
+  const Walk raw_b = test::walk_line(b, 10, b.mean_speed_m_s).walk;
+  const Motion wa = walk_motion(a, raw_a), wb = walk_motion(b, raw_b);
   ASSERT_EQ(wa.frames(), wb.frames());
-  // 2 deg: the captures come back equal to 6e-13 deg, but learning amplifies rounding: the walks
-  // were measured 0.62 deg apart at most (the same sensitivity that makes the procedural
-  // 1.6 m/s walk pass in one build and fail in another, docs/suite.md).
+  // 2 deg: the captures come back equal to 6e-13 deg, but learning amplifies rounding: the raw
+  // walks were measured 0.13-0.62 deg apart at most (the same sensitivity that makes the
+  // procedural 1.6 m/s walk pass in one build and fail in another, docs/suite.md).
   EXPECT_NEAR((wa.values - wb.values).cwiseAbs().maxCoeff(), 0.0, 2.0);
+  // After the foot lock the walks are compared by their gait, not channel by channel: its
+  // contacts are yes/no decisions, and one frame more or less of a contact moved a leg channel by
+  // 19 degrees for that frame. The tolerances: a tenth of the suite's bounds (stance toe 10 cm/s,
+  // still 25 %), one step per minute, a centimetre of step.
+  const auto gait = [](const LocomotionModel& m, const Walk& w) {
+    return metrics::gait_metrics(
+        m.skeleton, m.chains, walk_motion(m, foot_lock(m, w)), m.meters_per_unit);
+  };
+  const metrics::GaitMetrics ga = gait(a, raw_a), gb = gait(b, raw_b);
+  EXPECT_NEAR(ga.cadence_steps_min, gb.cadence_steps_min, 1.0);
+  EXPECT_NEAR(ga.step_length_m, gb.step_length_m, 0.01);
+  for (const auto& [fa, fb] : {std::pair{ga.right, gb.right}, std::pair{ga.left, gb.left}}) {
+    EXPECT_NEAR(fa.stance_speed_median_cm_s, fb.stance_speed_median_cm_s, 1.0);
+    EXPECT_NEAR(fa.still_fraction, fb.still_fraction, 0.025);
+  }
 }
 
 }  // namespace
