@@ -38,9 +38,13 @@ struct FootLockOptions {
   /// raw height) until its highest point is at least this far above the floor: a swing toe that
   /// stays within contact_height drags along the floor at swing speed (Bandai model at 0.8 m/s:
   /// 3-5 cm, and a median toe speed of 67 cm/s near the floor). The Bandai captures' swing toe
-  /// joint peaks at 12-15 cm; 0.08 m is well below that, so a walk that lifts its feet is
-  /// left alone.
-  double swing_clearance_m = 0.08;
+  /// joint peaks at 12-15 cm; 0.10 m is below that, so a walk that lifts its feet is left
+  /// alone. Measured (`locoid suite --cases 'synthesis/*:locomotion/*'`): 0.08 m left the Bandai
+  /// 0.8 m/s line's stance toe at 13.9 cm/s and the procedural 60 s line's at 17.5 (swing frames
+  /// below 5 cm count as stance); 0.09 m still failed the Bandai walks; 0.10 m: 0 and 8.8 cm/s,
+  /// the replayed Bandai capture's joint-angle error +0.48 degrees; 0.12 m: +0.63, over the 0.5
+  /// the cleanup may cost.
+  double swing_clearance_m = 0.10;
 };
 
 /// The floor the model's toe joints stand on (Y, metres): the training trials composed at the
