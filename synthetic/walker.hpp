@@ -17,7 +17,9 @@
 ///    leg IK (hip and knee; the ankle keeps the foot's orientation), so the ground truth has no
 ///    stance-foot sliding at all;
 ///  - a heading steered by pure pursuit towards the path point 0.8 m ahead of the pelvis's
-///    nearest path point, so the root follows lines, arcs and Beziers;
+///    nearest path point, so the root follows lines, arcs and Beziers; into a turn the pelvis
+///    and trunk turn ahead (0.15 s x the turn rate) and lean in (half of atan(v omega / g)),
+///    the legs stepping along the heading;
 ///  - the hip amplitude scaled (by bisection on a simulated straight walk) so that the pelvis
 ///    advances two step lengths per cycle, which makes the walking speed speed_m_s;
 ///  - smooth per-trial noise (offsets and slow waves of noise_deg) from the seed.
@@ -59,7 +61,7 @@ struct WalkTrial {
 WalkTrial make_walk_trial(const WalkerParams& params);
 
 /// `trials` parameter sets drawn from `seed` (std::mt19937_64): speed uniform in [1.0, 1.6] m/s,
-/// step length 0.4 s/(m/s) * speed + 0.18 m +- 0.04 m (0.54 .. 0.86 m), noise in [0.3, 1] deg, a
+/// step length 0.7 m (speed / 1.3 m/s)^0.42 +- 0.04 m (0.59 .. 0.80 m), noise in [0.3, 1] deg, a
 /// start anywhere in [-5, 5]^2 m with any heading, and a path of a 2-4 m line followed by 1 to 3
 /// segments: lines of 2-5 m, arcs of radius 1.5-4 m turning 30-120 deg either way, or S-shaped
 /// Beziers 3-5 m long. Throws std::invalid_argument unless trials >= 0.

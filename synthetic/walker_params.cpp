@@ -1,8 +1,10 @@
+#include <cmath>
 #include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
 
+#include "reference/locomotion/gait_oscillator.hpp"
 #include "synthetic/detail/random.hpp"
 #include "synthetic/walker.hpp"
 
@@ -17,10 +19,15 @@ std::vector<WalkerParams> random_walker_params(int trials, std::uint64_t seed) {
   std::vector<WalkerParams> out;
   for (int i = 0; i < trials; ++i) {
     WalkerParams p;
+    // Not wider: drawn from 0.7-1.8 m/s, 6 or 8 trials sample the speeds too thinly, and models
+    // learned from them walked 1.1 m/s (8 trials, seed 11) and 1.3 m/s (8, seed 5) with the
+    // stance toes at 84-132 cm/s.
     p.speed_m_s = uniform(rng, 1.0, 1.6);
-    // People lengthen their steps as they walk faster (cadence grows far less than speed): about
-    // 0.4 m per m/s plus 0.18 m, 0.7 m at 1.3 m/s, here with +-0.04 m of individual variation.
-    p.step_length_m = 0.4 * p.speed_m_s + 0.18 + uniform(rng, -0.04, 0.04);
+    // People lengthen their steps as they walk faster, step length ~ speed^0.42 (Grieve 1968:
+    // the relation the model's cadence follows, kStepFrequencySpeedExponent), 0.7 m at 1.3 m/s,
+    // here with +-0.04 m of individual variation.
+    p.step_length_m = 0.7 * std::pow(p.speed_m_s / 1.3, 1 - kStepFrequencySpeedExponent) +
+                      uniform(rng, -0.04, 0.04);
     p.noise_deg = uniform(rng, 0.3, 1.0);
     p.seed = rng();
     p.path.start.position = {uniform(rng, -5, 5), uniform(rng, -5, 5)};

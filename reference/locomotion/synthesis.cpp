@@ -57,6 +57,12 @@ Walk drop_start(const Walk& w, Eigen::Index k) {
   return out;
 }
 
+// Where a training trial's own step frequency is searched, relative to the model's, and how
+// finely: the procedural trials' fitted ratios were 0.80-1.00 (seed 5); a 0.5 % step is a tenth
+// of a stride's phase over 20 strides.
+constexpr std::pair<double, double> kTrialStepBand = {0.7, 1.4};
+constexpr double kTrialStepGrid = 0.005;
+
 template <typename Signal>
 TrainingRange training_range(const LocomotionModel& model, Signal signal) {
   TrainingRange range;
@@ -202,8 +208,17 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   Eigen::MatrixXd zigzag;
   const double speed = mean_horizontal_speed(smooth_path, model.frame_time_s);
   if (oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()) {
-    // The state: least squares of the sustained model (at that trial's own step frequency by
-    // the same relation) on the zig-zag of the training trial nearest in speed. Its identified
+    // The state: least squares of the sustained model, at that trial's own step frequency, on
+    // the zig-zag of the training trial nearest in speed. The trial's frequency ratio is the one
+    // whose fit leaves the least residual (a grid over kTrialStepBand), not the relation's for
+    // its speed: the model's step frequency is the peak of all trials' periodograms, not the
+    // cadence at their mean speed, and a trial's own cadence is off the relation by its step
+    // length; fitted at a frequency a few per cent off, the oscillation drifts out of phase over
+    // the trial and the least squares shrinks it. Measured on 8 procedural trials (seed 5), 12 m
+    // at 1.3 m/s from each trial in turn: at the relation's ratio the fits left 48-98 % of the
+    // zig-zag unexplained and five of the eight walks stepped short (step x cadence 0.55-0.78
+    // of the speed, stance toes at 26-148 cm/s); at the fitted ratio 6-17 % and 0.96-1.11,
+    // stance toes at <= 6 cm/s. Its identified
     // x0 is not the start: it was fitted to the decaying free response, which starts the
     // fast-decaying harmonics large so that their average over the trial is right; on the unit
     // circle they would stay that large (Bandai: knee range 74-82 degrees, captures 68).
@@ -217,10 +232,17 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
     const TrainingTrial& trial = model.trials[j];
     const Experiment record{Eigen::MatrixXd(0, trial.frames()),
                             trial.zigzag_local.colwise() - pre.operating_point.y_mean};
-    const Eigen::VectorXd z0 =
-        initial_state_least_squares(
-            sustained_oscillator(pre.model, stride_rad, ratio(trial.speed_m_s)), record)
-            .x0;
+    Eigen::VectorXd z0;
+    double least = std::numeric_limits<double>::infinity();
+    for (double r = kTrialStepBand.first; r <= kTrialStepBand.second; r += kTrialStepGrid) {
+      const StateSpaceModel m = sustained_oscillator(pre.model, stride_rad, r);
+      const Eigen::VectorXd x = initial_state_least_squares(m, record).x0;
+      const double residual = (simulate_free(m, x, trial.frames()) - record.y).squaredNorm();
+      if (residual < least) {
+        least = residual;
+        z0 = x;
+      }
+    }
     zigzag = simulate_free(
         sustained_oscillator(pre.model, stride_rad, ratio(speed)), z0, smooth_path.cols());
   } else {
