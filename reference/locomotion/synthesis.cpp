@@ -58,10 +58,13 @@ Walk drop_start(const Walk& w, Eigen::Index k) {
 }
 
 // Where a training trial's own step frequency is searched, relative to the model's, and how
-// finely: the procedural trials' fitted ratios were 0.80-1.00 (seed 5); a 0.5 % step is a tenth
-// of a stride's phase over 20 strides.
+// finely: the procedural trials' fitted ratios were 0.80-1.00 (seed 5). A coarse grid, then a
+// fine one about its best: the residual's basin is about 1 / strides wide (10 % for a 10-stride
+// trial), and a 0.25 % step is a twentieth of a stride's phase over 20 strides. 53 fits instead
+// of 141 on one 0.5 % grid, with the same walks (synthesis/* scores equal to 1e-11).
 constexpr std::pair<double, double> kTrialStepBand = {0.7, 1.4};
-constexpr double kTrialStepGrid = 0.005;
+constexpr double kTrialStepCoarse = 0.02;
+constexpr double kTrialStepFine = 0.0025;
 
 template <typename Signal>
 TrainingRange training_range(const LocomotionModel& model, Signal signal) {
@@ -233,16 +236,21 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
     const Experiment record{Eigen::MatrixXd(0, trial.frames()),
                             trial.zigzag_local.colwise() - pre.operating_point.y_mean};
     Eigen::VectorXd z0;
-    double least = std::numeric_limits<double>::infinity();
-    for (double r = kTrialStepBand.first; r <= kTrialStepBand.second; r += kTrialStepGrid) {
-      const StateSpaceModel m = sustained_oscillator(pre.model, stride_rad, r);
-      const Eigen::VectorXd x = initial_state_least_squares(m, record).x0;
-      const double residual = (simulate_free(m, x, trial.frames()) - record.y).squaredNorm();
-      if (residual < least) {
-        least = residual;
-        z0 = x;
+    double least = std::numeric_limits<double>::infinity(), best_ratio = 1;
+    const auto search = [&](double from, double to, double step) {
+      for (double r = from; r <= to + 1e-12; r += step) {
+        const StateSpaceModel m = sustained_oscillator(pre.model, stride_rad, r);
+        const Eigen::VectorXd x = initial_state_least_squares(m, record).x0;
+        const double residual = (simulate_free(m, x, trial.frames()) - record.y).squaredNorm();
+        if (residual < least) {
+          least = residual;
+          z0 = x;
+          best_ratio = r;
+        }
       }
-    }
+    };
+    search(kTrialStepBand.first, kTrialStepBand.second, kTrialStepCoarse);
+    search(best_ratio - kTrialStepCoarse, best_ratio + kTrialStepCoarse, kTrialStepFine);
     zigzag = simulate_free(
         sustained_oscillator(pre.model, stride_rad, ratio(speed)), z0, smooth_path.cols());
   } else {
