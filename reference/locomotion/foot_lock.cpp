@@ -62,23 +62,43 @@ double smoothstep(double x) {
 // 1/256 of the correction (under a millimetre for the 10-20 cm a stance foot slides).
 constexpr int kYieldBisections = 8;
 
-// The joints of a leg the IK moves, and the line between the hips (a straight knee's axis).
+// The joints of a leg the IK moves.
 struct LegJoints {
   int hip, knee, ankle, foot, parent;
-  std::pair<int, int> hips;  // right, left
 };
+
+// One frame of one leg as the IK needs it (file units), kept instead of the whole Pose: the
+// poses of a 1 km walk (22k frames, three heap vectors each) made the cleanup spend a third of
+// its time in malloc, memset and page faults.
+struct LegPose {
+  Eigen::Vector3d hip, knee, ankle, foot;
+  Eigen::Quaterniond hip_q, knee_q, ankle_q, parent_q;
+  Eigen::Vector3d left;  // right hip to left hip: a straight knee's axis
+};
+
+LegPose leg_pose(const Pose& p, const LegJoints& j, const std::pair<int, int>& hips) {
+  const auto at_p = [&p](int i) { return p.world_p[static_cast<std::size_t>(i)]; };
+  const auto at_q = [&p](int i) { return p.world_q[static_cast<std::size_t>(i)]; };
+  return {at_p(j.hip),
+          at_p(j.knee),
+          at_p(j.ankle),
+          at_p(j.foot),
+          at_q(j.hip),
+          at_q(j.knee),
+          at_q(j.ankle),
+          at_q(j.parent),
+          at_p(hips.second) - at_p(hips.first)};
+}
 
 // The leg's hip, knee and ankle exp-maps (file's local rotations) that put the toe joint at
 // `goal` (metres; foot_lock.hpp gives the method), each the 2 pi-equivalent nearest the raw one.
-Eigen::Matrix<double, 9, 1> solve_leg(const Pose& p,
-                                      const LegJoints& j,
+Eigen::Matrix<double, 9, 1> solve_leg(const LegPose& p,
                                       const Eigen::Vector3d& goal,
                                       double mpu,
                                       const Eigen::Matrix<double, 9, 1>& raw) {
   // In file units from here on.
-  const Eigen::Vector3d H = p.world_p[at(j.hip)], K = p.world_p[at(j.knee)],
-                        A = p.world_p[at(j.ankle)];
-  const Eigen::Vector3d T = A + (goal / mpu - p.world_p[at(j.foot)]);
+  const Eigen::Vector3d H = p.hip, K = p.knee, A = p.ankle;
+  const Eigen::Vector3d T = A + (goal / mpu - p.foot);
   const Eigen::Vector3d thigh = K - H, shank = A - K;
   const double a = thigh.norm(), b = shank.norm();
   const double c = std::clamp((T - H).norm(), std::abs(a - b) + 1e-9 * a, (a + b) * (1 - 1e-9));
@@ -90,16 +110,15 @@ Eigen::Matrix<double, 9, 1> solve_leg(const Pose& p,
   if (axis.norm() < 0.05 * a * b) {
     // Nearly straight: bend about the pelvis's left axis (the hips' line). The part of left
     // perpendicular to the thigh: the sign of thigh x shank for a knee bending backwards.
-    const Eigen::Vector3d left = p.world_p[at(j.hips.second)] - p.world_p[at(j.hips.first)];
-    axis = left - left.dot(thigh) / (a * a) * thigh;
+    axis = p.left - p.left.dot(thigh) / (a * a) * thigh;
   }
   const Eigen::Quaterniond bend(Eigen::AngleAxisd(flex_new - flex_now, axis.normalized()));
   const Eigen::Vector3d A_bent = K + bend * shank;
   const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A_bent - H, T - H);
-  const Eigen::Quaterniond hip_w = swing * p.world_q[at(j.hip)];
-  const Eigen::Quaterniond knee_w = swing * bend * p.world_q[at(j.knee)];
-  const Eigen::Quaterniond ankle_w = p.world_q[at(j.ankle)];
-  const Eigen::Quaterniond parent_w = p.world_q[at(j.parent)];
+  const Eigen::Quaterniond hip_w = swing * p.hip_q;
+  const Eigen::Quaterniond knee_w = swing * bend * p.knee_q;
+  const Eigen::Quaterniond ankle_w = p.ankle_q;
+  const Eigen::Quaterniond parent_w = p.parent_q;
   const std::array<Eigen::Quaterniond, 3> local = {
       parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
   // The 2 pi-equivalent nearest the raw exp-map: the signal stays continuous (and in the
@@ -160,21 +179,30 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
   if (N < 3) return walk;
   const double floor_m = training_floor_m(model);
   const double speed = std::max(mean_horizontal_speed(walk.pelvis_position, dt), 0.1);
-  std::vector<Pose> poses;
-  poses.reserve(static_cast<std::size_t>(N));
-  for (Eigen::Index t = 0; t < N; ++t)
-    poses.push_back(forward_kinematics(sk, raw, static_cast<int>(t)));
-  Walk out = walk;
   const std::array<Chain, 2> legs = {Chain::kRightLeg, Chain::kLeftLeg};
+  const std::pair<int, int> hip_line = {model.chains.chain(Chain::kRightLeg).front(),
+                                        model.chains.chain(Chain::kLeftLeg).front()};
+  std::array<LegJoints, 2> joints{};
+  std::array<bool, 2> solved_leg{};  // a leg of fewer than 3 joints is left as it is
+  std::array<std::vector<LegPose>, 2> poses;
   for (std::size_t k = 0; k < 2; ++k) {
     const std::vector<int>& leg = model.chains.chain(legs[k]);
-    if (leg.size() < 3) continue;
-    const int hip = leg[0], knee = leg[1], ankle = leg[2], foot = leg.back();
-    const std::pair<int, int> hip_line = {model.chains.chain(Chain::kRightLeg).front(),
-                                          model.chains.chain(Chain::kLeftLeg).front()};
+    solved_leg[k] = leg.size() >= 3;
+    if (!solved_leg[k]) continue;
+    joints[k] = {leg[0], leg[1], leg[2], leg.back(), sk.joint(leg[0]).parent};
+    poses[k].reserve(static_cast<std::size_t>(N));
+  }
+  for (Eigen::Index t = 0; t < N; ++t) {
+    const Pose p = forward_kinematics(sk, raw, static_cast<int>(t));
+    for (std::size_t k = 0; k < 2; ++k)
+      if (solved_leg[k]) poses[k].push_back(leg_pose(p, joints[k], hip_line));
+  }
+  Walk out = walk;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (!solved_leg[k]) continue;
     // Toe joint track (metres), contacts, their lock points.
     std::vector<Eigen::Vector3d> toe(static_cast<std::size_t>(N));
-    for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[at(t)].world_p[at(foot)];
+    for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[k][at(t)].foot;
     std::vector<bool> contact(static_cast<std::size_t>(N)), on_floor(contact);
     for (Eigen::Index t = 0; t < N; ++t) {
       const std::size_t a = at(std::max<Eigen::Index>(t - 1, 0));
@@ -229,15 +257,13 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
     }
     Eigen::MatrixXd& chain = out.chains[static_cast<std::size_t>(legs[k])];
     const TrainingRange range = chain_training_range(model, legs[k]);
-    const LegJoints joints{hip, knee, ankle, foot, sk.joint(hip).parent, hip_line};
     for (Eigen::Index t = 0; t < N; ++t) {
       Eigen::Vector3d goal = target[at(t)];
       goal.y() = std::max(goal.y(), floor_m);
       if ((goal - toe[at(t)]).norm() < 1e-6) continue;
       const Eigen::Matrix<double, 9, 1> raw_leg = chain.col(t).head<9>();
       const auto solve = [&](double share) {
-        return solve_leg(
-            poses[at(t)], joints, toe[at(t)] + share * (goal - toe[at(t)]), mpu, raw_leg);
+        return solve_leg(poses[k][at(t)], toe[at(t)] + share * (goal - toe[at(t)]), mpu, raw_leg);
       };
       Eigen::Matrix<double, 9, 1> solved = solve(1.0);
       if (range.lo.size() >= 9 && !within(solved, raw_leg, range)) {
