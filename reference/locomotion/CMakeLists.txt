@@ -11,6 +11,7 @@ locoid_add_library(locomotion
     path_walk.cpp
     gait_oscillator.cpp
     foot_lock.cpp
+    leg_kinematics.cpp
     synthesize.cpp
     pelvis_drive.cpp
     turn_response.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/leg_kinematics.hpp"
 #include "reference/rotation/rotation.hpp"
 #include "reference/rotation/series.hpp"
 
@@ -69,25 +70,25 @@ struct LegJoints {
 
 // One frame of one leg as the IK needs it (file units), kept instead of the whole Pose: the
 // poses of a 1 km walk (22k frames, three heap vectors each) made the cleanup spend a third of
-// its time in malloc, memset and page faults.
+// its time in malloc, memset and page faults. Posed by LegKinematics, not by forward kinematics
+// of the walk's BVH motion: the Euler round trip and the whole skeleton's poses were most of
+// what was left.
 struct LegPose {
   Eigen::Vector3d hip, knee, ankle, foot;
   Eigen::Quaterniond hip_q, knee_q, ankle_q, parent_q;
   Eigen::Vector3d left;  // right hip to left hip: a straight knee's axis
 };
 
-LegPose leg_pose(const Pose& p, const LegJoints& j, const std::pair<int, int>& hips) {
-  const auto at_p = [&p](int i) { return p.world_p[static_cast<std::size_t>(i)]; };
-  const auto at_q = [&p](int i) { return p.world_q[static_cast<std::size_t>(i)]; };
-  return {at_p(j.hip),
-          at_p(j.knee),
-          at_p(j.ankle),
-          at_p(j.foot),
-          at_q(j.hip),
-          at_q(j.knee),
-          at_q(j.ankle),
-          at_q(j.parent),
-          at_p(hips.second) - at_p(hips.first)};
+LegPose leg_pose(const LegKinematics& p, const LegJoints& j, const std::pair<int, int>& hips) {
+  return {p.position(j.hip),
+          p.position(j.knee),
+          p.position(j.ankle),
+          p.position(j.foot),
+          p.rotation(j.hip),
+          p.rotation(j.knee),
+          p.rotation(j.ankle),
+          p.rotation(j.parent),
+          p.position(hips.second) - p.position(hips.first)};
 }
 
 // The leg's hip, knee and ankle exp-maps (file's local rotations) that put the toe joint at
@@ -174,8 +175,7 @@ double training_floor_m(const LocomotionModel& model) {
 Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOptions& o) {
   const Skeleton& sk = model.skeleton;
   const double mpu = model.meters_per_unit, dt = model.frame_time_s;
-  const Motion raw = walk_motion(model, walk);
-  const Eigen::Index N = raw.frames();
+  const Eigen::Index N = walk.pelvis_position.cols();
   if (N < 3) return walk;
   const double floor_m = training_floor_m(model);
   const double speed = std::max(mean_horizontal_speed(walk.pelvis_position, dt), 0.1);
@@ -192,10 +192,11 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
     joints[k] = {leg[0], leg[1], leg[2], leg.back(), sk.joint(leg[0]).parent};
     poses[k].reserve(static_cast<std::size_t>(N));
   }
+  LegKinematics kinematics(model, walk);
   for (Eigen::Index t = 0; t < N; ++t) {
-    const Pose p = forward_kinematics(sk, raw, static_cast<int>(t));
+    kinematics.pose(t);
     for (std::size_t k = 0; k < 2; ++k)
-      if (solved_leg[k]) poses[k].push_back(leg_pose(p, joints[k], hip_line));
+      if (solved_leg[k]) poses[k].push_back(leg_pose(kinematics, joints[k], hip_line));
   }
   Walk out = walk;
   for (std::size_t k = 0; k < 2; ++k) {
