@@ -35,6 +35,17 @@ def drawn_parents(frames, parents):
     return [-1 if p >= 0 and not moving[p] and moving[j] else p for j, p in enumerate(parents)]
 
 
+def hide_still_joints(frames, *coordinates):
+    """The coordinates (frames x joints each) with NaN for the joints that never move while
+    others do (Bandai's joint_Root at the origin, cut off by drawn_parents): drawn as a dot, they
+    stretched every window's axes back to the origin."""
+    points = np.asarray(frames, dtype=float)  # F x J x 3
+    moving = np.ptp(points, axis=0).max(axis=1) > 1e-9
+    if not moving.any():
+        return coordinates
+    return tuple(np.where(moving[None, :], c, np.nan) for c in coordinates)
+
+
 def strip_coordinates(frames, parents):
     """frames x joints x 3 -> (along, sideways, up) per point, and whether frames were spaced.
 
@@ -81,7 +92,7 @@ def draw_skeletons(ax, xs, ys, parents, joint_colours=None):
 
 
 def extent(values, pad=0.05, minimum=0.3):
-    low, high = float(values.min()) - pad, float(values.max()) + pad
+    low, high = float(np.nanmin(values)) - pad, float(np.nanmax(values)) + pad
     if high - low < minimum:
         middle = (low + high) / 2
         low, high = middle - minimum / 2, middle + minimum / 2

@@ -10,8 +10,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from .plot_common import PlotSection, absent, implementations, save_figure, short_case_name
-from .plot_stick_figure import (IN_PLACE_M, draw_skeletons, drawn_parents, extent, root_of,
-                                strip_coordinates)
+from .plot_stick_figure import (IN_PLACE_M, draw_skeletons, drawn_parents, extent,
+                                hide_still_joints, root_of, strip_coordinates)
 
 ANCHOR, TITLE = "synthesis", "Synthesized walks"
 SHOWS = (
@@ -142,6 +142,8 @@ def _filmstrip_axes(strip, parents, joint_names):
     """Per shown row: (top-view coordinates, side-view coordinates, sample indices)."""
     along_top, sideways, _, _ = strip_coordinates(strip, parents)
     along_side, up, walked = unrolled_side_view(strip, parents)
+    along_top, sideways, along_side, up = hide_still_joints(strip, along_top, sideways,
+                                                            along_side, up)
     rows, cut = strip_rows(walked)
     colours = [SIDES[side_of(name)] for name in joint_names]
     return [(along_top[r], sideways[r], along_side[r], up[r], r) for r in rows], cut, colours
