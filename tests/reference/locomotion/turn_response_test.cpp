@@ -3,12 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/leg_kinematics.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
 namespace {
@@ -102,6 +106,41 @@ TEST(TurnInputLimit, IsTheTrainingRangeAndClampsBeyondIt) {
   EXPECT_EQ(clamp_turn_inputs(gentle, limit), gentle);
   EXPECT_THROW(clamp_turn_inputs(Eigen::MatrixXd::Zero(3, 4), limit), std::invalid_argument);
   EXPECT_THROW(turn_input_limit({Eigen::MatrixXd::Zero(1, 4)}), std::invalid_argument);
+}
+
+TEST(TurnHipsBack, KeepsTheLegsWhereThePelvisTurns) {
+  // The pelvis turned by a few degrees about every axis (what G adds); with the hips turned
+  // back, every leg joint has the world pose it had, and the pelvis has turned.
+  const LocomotionModel model = learn_locomotion(test::procedural_captures(6, 7), {});
+  const Walk walk = test::walk_line(model, 4, 1.3).walk;
+  Walk turned = walk;
+  turned.pelvis_rotation.row(0).array() += 0.03;
+  turned.pelvis_rotation.row(1).array() += 0.10;
+  turned.pelvis_rotation.row(2).array() -= 0.05;
+  turn_hips_back(model, walk.pelvis_rotation, turned.pelvis_rotation, turned.chains);
+  LegKinematics before(model, walk), after(model, turned);
+  double legs = 0, pelvis = 0;
+  for (Eigen::Index t = 0; t < walk.pelvis_position.cols(); ++t) {
+    before.pose(t);
+    after.pose(t);
+    pelvis = std::max(
+        pelvis,
+        before.rotation(model.chains.pelvis).angularDistance(after.rotation(model.chains.pelvis)));
+    for (Chain c : {Chain::kRightLeg, Chain::kLeftLeg}) {
+      // The hip joint sits on the pelvis and moves with it; the leg below keeps its shape.
+      const int hip = model.chains.chain(c).front();
+      for (int j : model.chains.chain(c)) {
+        legs = std::max(legs, before.rotation(j).angularDistance(after.rotation(j)));
+        legs = std::max(legs,
+                        ((before.position(j) - before.position(hip)) -
+                         (after.position(j) - after.position(hip)))
+                            .norm());
+      }
+    }
+  }
+  EXPECT_GT(pelvis, 0.05);
+  // 1e-9 (radians, file units of ~1 m legs): one rotation composed and undone in doubles.
+  EXPECT_LT(legs, 1e-9) << "pelvis turned by " << pelvis;
 }
 
 }  // namespace
