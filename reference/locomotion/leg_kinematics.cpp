@@ -23,7 +23,8 @@ LegKinematics::LegKinematics(const LocomotionModel& model, const Walk& walk)
       for (int a = j; a != pelvis_; a = sk.joint(a).parent) {
         if (a < 0)
           throw std::invalid_argument("leg kinematics: joint '" + sk.joint(j).name + "' of the " +
-                                      std::string(to_string(leg)) + " does not hang below the pelvis");
+                                      std::string(to_string(leg)) +
+                                      " does not hang below the pelvis");
         needed.push_back(a);
       }
   std::sort(needed.begin(), needed.end());  // a parent precedes its children (Skeleton)
