@@ -59,6 +59,13 @@ double smoothstep(double x) {
   return x * x * (3 - 2 * x);
 }
 
+// The floor is the height of a trial's lowest stance toes (training_floor_m): a low percentile
+// of all its toe-joint heights, robust to a few frames of noise. At the 25th percentile (the
+// middle of the stance heights) about half of a replayed capture's stance frames were below it,
+// and lifting them cost 0.14 of the 0.52 degrees of joint-angle error the cleanup added
+// (locomotion/bandai); at the 5th: 0.49 in all.
+constexpr double kFloorPercentile = 0.05;
+
 // How finely the lock yields where its full correction leaves the training range: 8 halvings,
 // 1/256 of the correction (under a millimetre for the 10-20 cm a stance foot slides).
 constexpr int kYieldBisections = 8;
@@ -96,10 +103,18 @@ LegPose leg_pose(const LegKinematics& p, const LegJoints& j, const std::pair<int
 Eigen::Matrix<double, 9, 1> solve_leg(const LegPose& p,
                                       const Eigen::Vector3d& goal,
                                       double mpu,
+                                      double toe_pivot,
                                       const Eigen::Matrix<double, 9, 1>& raw) {
   // In file units from here on.
   const Eigen::Vector3d H = p.hip, K = p.knee, A = p.ankle;
-  const Eigen::Vector3d T = A + (goal / mpu - p.foot);
+  // The ankle target T: the raw ankle carried with the toe (the foot translated), moved
+  // toe_pivot of the way back to the raw ankle, at the foot's length from the toe goal; the foot
+  // rotates about the toe by what is left (FootLockOptions::toe_pivot).
+  const Eigen::Vector3d toe_goal = goal / mpu;
+  const Eigen::Vector3d carried = A + (toe_goal - p.foot);
+  const Eigen::Vector3d T =
+      toe_goal +
+      (p.foot - A).norm() * ((1 - toe_pivot) * carried + toe_pivot * A - toe_goal).normalized();
   const Eigen::Vector3d thigh = K - H, shank = A - K;
   const double a = thigh.norm(), b = shank.norm();
   const double c = std::clamp((T - H).norm(), std::abs(a - b) + 1e-9 * a, (a + b) * (1 - 1e-9));
@@ -118,7 +133,8 @@ Eigen::Matrix<double, 9, 1> solve_leg(const LegPose& p,
   const Eigen::Quaterniond swing = Eigen::Quaterniond::FromTwoVectors(A_bent - H, T - H);
   const Eigen::Quaterniond hip_w = swing * p.hip_q;
   const Eigen::Quaterniond knee_w = swing * bend * p.knee_q;
-  const Eigen::Quaterniond ankle_w = p.ankle_q;
+  const Eigen::Quaterniond ankle_w =
+      Eigen::Quaterniond::FromTwoVectors(p.foot - A, toe_goal - T) * p.ankle_q;
   const Eigen::Quaterniond parent_w = p.parent_q;
   const std::array<Eigen::Quaterniond, 3> local = {
       parent_w.conjugate() * hip_w, hip_w.conjugate() * knee_w, knee_w.conjugate() * ankle_w};
@@ -167,7 +183,7 @@ double training_floor_m(const LocomotionModel& model) {
       const Pose pose = forward_kinematics(model.skeleton, m, f);
       for (int foot : feet) h.push_back(model.meters_per_unit * pose.world_p[at(foot)].y());
     }
-    floors.push_back(percentile(h, 0.25));
+    floors.push_back(percentile(h, kFloorPercentile));
   }
   return floors.empty() ? 0.0 : percentile(floors, 0.5);
 }
@@ -264,7 +280,8 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
       if ((goal - toe[at(t)]).norm() < 1e-6) continue;
       const Eigen::Matrix<double, 9, 1> raw_leg = chain.col(t).head<9>();
       const auto solve = [&](double share) {
-        return solve_leg(poses[k][at(t)], toe[at(t)] + share * (goal - toe[at(t)]), mpu, raw_leg);
+        return solve_leg(
+            poses[k][at(t)], toe[at(t)] + share * (goal - toe[at(t)]), mpu, o.toe_pivot, raw_leg);
       };
       Eigen::Matrix<double, 9, 1> solved = solve(1.0);
       if (range.lo.size() >= 9 && !within(solved, raw_leg, range)) {

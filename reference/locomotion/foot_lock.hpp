@@ -27,10 +27,12 @@ struct FootLockOptions {
   /// contact_speed_fraction does not catch; a swinging toe moves at 2-3 x the walking speed.
   /// Longer or faster extensions moved a replayed capture's joint-angle error by more than the
   /// 0.5 degrees the cleanup may cost (0.1 s: 0.51-0.53; 0.2 s: 0.62) and made the IK twist the
-  /// hip out of the training range on the 180 deg arc of radius 1 m.
+  /// hip out of the training range on the 180 deg arc of radius 1 m. With the toe pivot below,
+  /// 0.13 s costs 0.35 degrees on the replayed captures and plants the Bandai model's 0.8 m/s
+  /// stance toe (0 cm/s, 0.07 s: 14.6); 0.17 s: 0.38 degrees.
   double floor_contact_height_m = 0.01;
   double floor_contact_speed_fraction = 1.0;
-  double max_floor_extension_s = 0.07;
+  double max_floor_extension_s = 0.13;
   double min_contact_s = 0.15;  ///< shorter contacts are dropped (a swing foot passing low)
   double max_gap_s = 0.1;       ///< shorter gaps inside a contact are filled
   double blend_s = 0.12;        ///< the foot eases into / out of its lock over this time
@@ -45,22 +47,32 @@ struct FootLockOptions {
   /// the replayed Bandai capture's joint-angle error +0.48 degrees; 0.12 m: +0.63, over the 0.5
   /// the cleanup may cost.
   double swing_clearance_m = 0.10;
+  /// How a moved toe is reached: 0 carries the ankle with the toe (the foot keeps its world
+  /// orientation, hip and knee take the whole correction), 1 keeps the ankle as near the raw one
+  /// as the foot's length allows (the foot rotates about the toe, as it does when the heel rises
+  /// at toe-off). Joint-angle error the cleanup adds to replayed Bandai captures
+  /// (locomotion/bandai): 0.49 degrees at 0, 0.38 at 0.15, 0.34 at 0.25-0.35, 0.38 at 0.45, 0.93
+  /// at 1 (the whole correction in the ankle); the synthesized walks' stance toes are the same.
+  double toe_pivot = 0.3;
 };
 
 /// The floor the model's toe joints stand on (Y, metres): the training trials composed at the
-/// model's pelvis height (compose_motion), the median over trials of the 25th percentile of
-/// their toe-joint heights (a walking foot is in stance about 60 % of the time, at one height).
+/// model's pelvis height (compose_motion), the median over trials of the 5th percentile of
+/// their toe-joint heights: the height of their lowest stance toes (a walking foot is in stance
+/// about 60 % of the time, at one height within a centimetre).
 double training_floor_m(const LocomotionModel& model);
 
 /// The walk with the leg chains' exp-maps re-solved so that each contact of a foot keeps the toe
 /// joint at one ground point: the mean position of the raw toe over the contact, not below the
 /// floor (training_floor_m). Around a contact the target blends from the raw toe to the lock
 /// and back (smoothstep over blend_s); every other frame keeps the raw toe but not below the
-/// floor. Per frame and leg: the ankle target is the toe target minus the foot's raw world
-/// offset (the foot keeps its world orientation); the knee bends about the hinge axis of
+/// floor. Per frame and leg: the ankle target is at the foot's length from the toe target,
+/// between the raw ankle carried with the toe and the raw ankle itself (toe_pivot), and the foot
+/// turns about the toe by the least rotation onto it; the knee bends about the hinge axis of
 /// thigh and shank (the pelvis's left axis when nearly straight) until hip-ankle fits (a target
 /// out of reach straightens the leg), the hip swings by the smallest rotation onto the target,
-/// the ankle's local rotation restores the foot's orientation. Pelvis, spine and arms unchanged.
+/// the ankle's local rotation gives the foot its turned orientation. Pelvis, spine and arms
+/// unchanged.
 Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOptions& options = {});
 
 }  // namespace locoid
