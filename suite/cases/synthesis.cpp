@@ -213,6 +213,8 @@ void add_scores(const std::string& label,
 ///   within the training captures' (Bandai: knee 22-75 deg, toe 12-15 cm; bounds 80 deg, 20 cm);
 /// - turns: the pelvis at least 1.5 deg into the 2 m arc, the trunk leaning at least 0.75 deg
 ///   (captured turns: 3-7 deg and 1.5-2.7 deg);
+/// - no foot below the ground: the toe joints at most 1 cm below the training floor (the foot
+///   lock keeps them on it; a centimetre is the spread of a capture's stance toe heights);
 /// - no frozen frames (a diverging or stuck cascade; NaN is refused by synthesize_along_path).
 std::vector<Threshold> synthesis_thresholds(const std::vector<PathWalk>& ws) {
   std::vector<Threshold> t = {at_least("line-60s.knee_trend", 0.85),
@@ -226,6 +228,7 @@ std::vector<Threshold> synthesis_thresholds(const std::vector<PathWalk>& ws) {
     t.push_back(at_most(w.label + ".start_toe_height_max_cm", 20.0));
     t.push_back(at_most(w.label + ".end_knee_max_deg", 80.0));
     t.push_back(at_most(w.label + ".end_toe_height_max_cm", 20.0));
+    t.push_back(at_most(w.label + ".penetration_cm", 1.0));
     t.push_back(at_most(w.label + ".frozen_frames", 0.0));
     if (w.label.starts_with("line-"))
       t.push_back({.score = w.label + ".step_speed_ratio", .min = 0.85, .max = 1.15});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -20,57 +21,90 @@ std::string number_text(const nlohmann::json& value) {
   return text;
 }
 
-/// Which way a score of MetricKind::kOther improves, from the case's thresholds.
-enum class Better { kEither, kLower, kHigher };
+/// A score's bounds in the case's thresholds (results.json's cases[].thresholds); infinite where
+/// it has none.
+struct Bounds {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+};
 
-/// kLower for a score with only a max bound in `thresholds` (results.json's cases[].thresholds),
-/// kHigher for one with only a min bound, kEither otherwise (both bounds, or not judged).
-Better better_direction(const nlohmann::json& thresholds, const std::string& score) {
-  if (!thresholds.is_array()) return Better::kEither;
+Bounds bounds_of(const nlohmann::json& thresholds, const std::string& score) {
+  Bounds bounds;
+  if (!thresholds.is_array()) return bounds;
   for (const nlohmann::json& t : thresholds) {
     if (t.value("score", "") != score) continue;
-    const bool has_max = t.contains("max") && t["max"].is_number();
-    const bool has_min = t.contains("min") && t["min"].is_number();
-    if (has_max && !has_min) return Better::kLower;
-    if (has_min && !has_max) return Better::kHigher;
+    if (t.contains("max") && t["max"].is_number()) bounds.max = t["max"].get<double>();
+    if (t.contains("min") && t["min"].is_number()) bounds.min = t["min"].get<double>();
   }
-  return Better::kEither;
+  return bounds;
+}
+
+/// How far a score may move towards a bound before it counts as a regression: kBoundShare of
+/// the baseline's distance to it (0 without a bound, or for a baseline already past it).
+double margin_tolerance(double baseline, double bound) {
+  const double margin = std::abs(bound - baseline);
+  return std::isfinite(margin) ? kBoundShare * margin : 0.0;
+}
+
+/// The margin rule in words: "<lead> more than 10 % of the way to <which> bound".
+std::string towards_bound(const char* lead, const char* which) {
+  char text[96];
+  std::snprintf(text,
+                sizeof text,
+                "%s more than %g %% of the way to %s bound",
+                lead,
+                100 * kBoundShare,
+                which);
+  return text;
 }
 
 /// The broken rule, or "" when `current` is within tolerance of `baseline`.
 std::string check_score(const std::string& score,
                         const nlohmann::json& baseline,
                         const nlohmann::json& current,
-                        Better better) {
+                        const Bounds& bounds) {
   const MetricKind kind = metric_kind(score);
   if (kind == MetricKind::kTime || !baseline.is_number()) return "";  // nothing to keep
   if (!current.is_number()) return "was a number, now missing or not finite";
   const double b = baseline.get<double>(), c = current.get<double>();
-  char rule[128];
+  const double up = b < bounds.max ? margin_tolerance(b, bounds.max) : 0.0;
+  const double down = b > bounds.min ? margin_tolerance(b, bounds.min) : 0.0;
+  char rule[160];
   switch (kind) {
-    case MetricKind::kError:
-      if (c <= kErrorFactor * b + kErrorFloor) return "";
-      std::snprintf(rule, sizeof rule, "error above %g x baseline + %g", kErrorFactor, kErrorFloor);
+    case MetricKind::kError: {
+      if (c <= std::max(kErrorFactor * b + kErrorFloor, b + up)) return "";
+      const std::string margin = up > 0 ? towards_bound(" and", "its max") : std::string();
+      std::snprintf(rule,
+                    sizeof rule,
+                    "error above %g x baseline + %g%s",
+                    kErrorFactor,
+                    kErrorFloor,
+                    margin.c_str());
       return rule;
+    }
     case MetricKind::kFit:
       if (c >= b - kFitPoints) return "";
       std::snprintf(rule, sizeof rule, "fit more than %g point below the baseline", kFitPoints);
       return rule;
     case MetricKind::kOther: {
-      // A change towards the score's better side (Better) is an improvement, not a regression.
-      const double tolerance = kOtherRelative * std::abs(b) + kOtherAbsolute;
-      const bool worse = better == Better::kLower    ? c > b + tolerance
-                         : better == Better::kHigher ? c < b - tolerance
-                                                     : std::abs(c - b) > tolerance;
-      if (!worse) return "";
+      // A change towards the better side of a score judged by one bound only is an improvement;
+      // a change towards a bound may use kBoundShare of the way there.
+      const double relative = kOtherRelative * std::abs(b) + kOtherAbsolute;
+      const bool only_max = std::isfinite(bounds.max) && !std::isfinite(bounds.min);
+      const bool only_min = std::isfinite(bounds.min) && !std::isfinite(bounds.max);
+      const bool rose = c > b + std::max(relative, up), fell = c < b - std::max(relative, down);
+      if (!(only_max ? rose : only_min ? fell : rose || fell)) return "";
+      const std::string direction = only_max   ? " upwards" + towards_bound(", and by", "its max")
+                                    : only_min ? " downwards" + towards_bound(", and by", "its min")
+                                    : std::isfinite(bounds.max) || std::isfinite(bounds.min)
+                                        ? towards_bound(", and by", "a")
+                                        : std::string();
       std::snprintf(rule,
                     sizeof rule,
                     "changed by more than %g %% (+%g)%s",
                     100 * kOtherRelative,
                     kOtherAbsolute,
-                    better == Better::kLower    ? " upwards, towards its max bound"
-                    : better == Better::kHigher ? " downwards, towards its min bound"
-                                                : "");
+                    direction.c_str());
       return rule;
     }
     case MetricKind::kTime:
@@ -102,7 +136,7 @@ MetricKind metric_kind(const std::string& score) {
       name.rfind("fit_gain", 0) == 0)
     return MetricKind::kFit;
   if (contains(name, "error") || contains(name, "angle_deg") || contains(name, "rel_diff") ||
-      contains(name, "ratio") || name == "d_max_abs")
+      contains(name, "_ratio") || contains(name, "ratio_") || name == "d_max_abs")
     return MetricKind::kError;
   return MetricKind::kOther;
 }
@@ -189,7 +223,7 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
         const nlohmann::json current_value = scores.contains(score) ? scores[score] : nullptr;
         ++out.compared;
         const std::string rule =
-            check_score(score, value, current_value, better_direction(case_thresholds, score));
+            check_score(score, value, current_value, bounds_of(case_thresholds, score));
         if (!rule.empty())
           out.regressions.push_back({case_name, implementation, score, value, current_value, rule});
       }

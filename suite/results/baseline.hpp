@@ -12,7 +12,7 @@ namespace locoid::suite {
 
 /// How a score is compared, chosen from its name (the part after the last '.').
 enum class MetricKind {
-  kError,  ///< *error*, *angle_deg, *rel_diff*, *ratio*, d_max_abs: lower is better
+  kError,  ///< *error*, *angle_deg, *rel_diff*, *_ratio / ratio_*, d_max_abs: lower is better
   kFit,    ///< *fit_percent*, *vaf_percent*, fit_gain*: higher is better, in points
   kTime,   ///< *seconds*: never compared
   kOther,  ///< everything else (order, spectral radius, slopes): must stay put
@@ -25,6 +25,10 @@ inline constexpr double kErrorFloor = 1e-9;     ///< so that 1e-15 against 3e-15
 inline constexpr double kFitPoints = 1.0;       ///< fit regresses below baseline - 1 point
 inline constexpr double kOtherRelative = 0.1;   ///< other scores: |change| <= 10 % |baseline|
 inline constexpr double kOtherAbsolute = 1e-9;  ///< ... + 1e-9
+/// A score judged by a bound may also move towards it by 10 % of the baseline's distance to it:
+/// 0.6 -> 1.0 cm/s of a stance-speed bound of 10 is no regression (a relative rule alone flags
+/// the noise of scores near zero), 2 -> 3.5 is.
+inline constexpr double kBoundShare = 0.1;
 
 /// One score (or pass/fail) that got worse.
 struct Regression {

@@ -30,6 +30,9 @@ TEST(MetricKind, FollowsTheScoreName) {
   EXPECT_EQ(metric_kind("stage_seconds"), MetricKind::kTime);
   EXPECT_EQ(metric_kind("markov_slope"), MetricKind::kOther);
   EXPECT_EQ(metric_kind("noise-floor.order"), MetricKind::kOther);
+  // "ratio" as a word of the name, not inside one: a penetration is no error ratio.
+  EXPECT_EQ(metric_kind("model_footskate_ratio"), MetricKind::kError);
+  EXPECT_EQ(metric_kind("arc.penetration_cm"), MetricKind::kOther);
 }
 
 TEST(CompareWithBaseline, ErrorsHaveARelativeFactorAndAnAbsoluteFloor) {
@@ -98,6 +101,48 @@ TEST(CompareWithBaseline, AJudgedScoreRegressesOnlyTowardsItsBound) {
                                      {"step_speed", 0.8},
                                      {"other", 0.8}})),
             (std::vector<std::string>{"other", "stance_cm_s", "step_speed", "still_fraction"}));
+}
+
+TEST(CompareWithBaseline, AJudgedScoreMayMoveATenthOfTheWayToItsBound) {
+  // Near zero the relative rule alone flags noise: a planted foot's 0.6 cm/s becoming 1.0 is no
+  // regression against a bound of 10, 2 becoming 3.5 is (more than 0.8, a tenth of 10 - 2); an
+  // error ratio of 0.1 under a max of 0.5 may reach 0.15 by the factor and 0.14 by the margin.
+  const auto judged = [](const nlohmann::json& scores) {
+    nlohmann::json r = results_with(scores);
+    r["cases"][0]["thresholds"] = {{{"score", "stance_cm_s"}, {"max", 10.0}, {"min", nullptr}},
+                                   {{"score", "near_cm_s"}, {"max", 10.0}, {"min", nullptr}},
+                                   {{"score", "lean_deg_min"}, {"max", nullptr}, {"min", 0.75}},
+                                   {{"score", "footskate_ratio"}, {"max", 0.5}, {"min", nullptr}},
+                                   {{"score", "cadence"}, {"max", 130.0}, {"min", 90.0}}};
+    return r;
+  };
+  const nlohmann::json before = judged({{"stance_cm_s", 0.6},
+                                        {"near_cm_s", 2.0},
+                                        {"lean_deg_min", 2.75},
+                                        {"footskate_ratio", 0.1},
+                                        {"cadence", 110.0},
+                                        {"unjudged_cm", 3e-14}});
+  EXPECT_TRUE(regressed_scores(before,
+                               judged({{"stance_cm_s", 1.0},
+                                       {"near_cm_s", 2.7},
+                                       {"lean_deg_min", 2.56},
+                                       {"footskate_ratio", 0.149},
+                                       {"cadence", 108.5},
+                                       {"unjudged_cm", 3.2e-14}}))
+                  .empty());
+  EXPECT_EQ(regressed_scores(before,
+                             judged({{"stance_cm_s", 1.6},
+                                     {"near_cm_s", 3.5},
+                                     {"lean_deg_min", 2.45},
+                                     {"footskate_ratio", 0.16},
+                                     {"cadence", 97.0},
+                                     {"unjudged_cm", 4e-5}})),
+            (std::vector<std::string>{"cadence",
+                                      "footskate_ratio",
+                                      "lean_deg_min",
+                                      "near_cm_s",
+                                      "stance_cm_s",
+                                      "unjudged_cm"}));
 }
 
 }  // namespace
