@@ -16,4 +16,5 @@ gtest_discover_tests(metrics_tests TEST_PREFIX "metrics." PROPERTIES ENVIRONMENT
 
 # The measuring tool of the gait metrics (not a test): prints their table for BVH files.
 add_executable(gait_metrics_tool gait_metrics_tool.cpp)
-target_link_libraries(gait_metrics_tool PRIVATE locoid::metrics locoid::io locoid_warnings)
+target_link_libraries(gait_metrics_tool PRIVATE locoid::metrics locoid::io locoid::locomotion
+                                                locoid_warnings)

@@ -1,8 +1,9 @@
 // Prints the gait metrics (metrics/gait_metrics.hpp) of BVH files, one table row each: the
 // measuring tool behind the figures of docs/locomotion.md and issue 12's table.
-//   gait_metrics_tool [--floor-from CAPTURE.bvh] FILE.bvh...
+//   gait_metrics_tool [--floor-from CAPTURE.bvh | --floor-of MODEL.h5] FILE.bvh...
 // --floor-from: the toe joints' floor is that capture's stance height (the median height of
-// its still toe frames) instead of each file's own.
+// its still toe frames) instead of each file's own; --floor-of: the locomotion model's training
+// floor (training_floor_m), the floor the foot lock and the synthesis suite cases use.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -10,6 +11,8 @@
 
 #include "metrics/gait_metrics.hpp"
 #include "reference/io/bvh.hpp"
+#include "reference/io/locomotion_model_file.hpp"
+#include "reference/locomotion/foot_lock.hpp"
 
 namespace {
 
@@ -33,6 +36,8 @@ int main(int argc, char** argv) {
       if (a == "--floor-from" && i + 1 < argc) {
         const GaitMetrics m = measure(argv[++i], params);
         params.floor_m = 0.5 * (m.left.floor_m + m.right.floor_m);
+      } else if (a == "--floor-of" && i + 1 < argc) {
+        params.floor_m = locoid::training_floor_m(locoid::io::read_locomotion_model(argv[++i]));
       } else {
         files.push_back(a);
       }
