@@ -63,7 +63,7 @@ WalkResult synthesize_walk(const LocomotionModel& model,
   }
   // --pelvis-from uses no zig-zag model.
   out.initial = !a.start_pose.empty() ? "eq. (16) on " + a.start_pose
-                : !along_path         ? "zero, warmed up on one stride"
+                : !along_path         ? "zero, warmed up on two strides"
                               : "zero, warmed up on one stride (zig-zag: nearest training trial)";
   if (a.fps > 0) out.motion = resample(model.skeleton, out.motion, 1.0 / a.fps);
   return out;

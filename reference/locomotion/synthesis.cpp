@@ -180,6 +180,8 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   return w;
 }
 
+Eigen::Index pelvis_warmup_frames(const LocomotionModel& model) { return 2 * stride_frames(model); }
+
 Replay replay_capture(const LocomotionModel& model, const Capture& capture) {
   Replay r;
   r.signals = model_signals(model, capture, &r.truth);
@@ -187,7 +189,7 @@ Replay replay_capture(const LocomotionModel& model, const Capture& capture) {
                             r.signals.pelvis_position,
                             r.signals.path.heading_rad,
                             zero_initial_states(model),
-                            stride_frames(model));
+                            pelvis_warmup_frames(model));
   return r;
 }
 

@@ -25,13 +25,21 @@ struct InitialStates {
 };
 
 /// The default when no start pose is given: every state zero, i.e. each sub-model starts at its
-/// operating point (the training mean pose); used with a warm-up of one stride
-/// (stride_frames) in walk_from_pelvis / walk_along_smooth_path. With the bounded state memory of
-/// learn_locomotion (0.15 s) the start is forgotten within a step; a training trial's identified x0
-/// is not a better start: it was fitted with that trial's inputs, and with another input it starts
-/// a transient (Bandai, learned on 7 normal walks, 008 held out: 14.4 degrees mean error
-/// instead of 7.4).
+/// operating point (the training mean pose); used with a warm-up of one stride along a path
+/// (stride_frames, walk_along_smooth_path) and of pelvis_warmup_frames behind a captured pelvis
+/// (walk_from_pelvis). A training trial's identified x0 is not a better start: it was fitted with
+/// that trial's inputs, and with another input it starts a transient (Bandai, learned on 7 normal
+/// walks, 008 held out: 14.4 degrees mean error instead of 7.4).
 InitialStates zero_initial_states(const LocomotionModel& model);
+
+/// How long the cascade is warmed up before a captured pelvis drives it (replay_capture, `walk
+/// --pelvis-from`): two strides. The bounded state memory (0.15 s) does not make one stride
+/// enough: the zero state's transient through PS, S3 and the arms outlasts it. Measured on the
+/// Bandai walks, leave-one-out, one stride against two: held-out walk 002's first 0.5 s at 17.9
+/// against 5.9 degrees mean joint-angle error (2.5 once walking), and `walk --pelvis-from` of it
+/// refused (the right arm 0.81 rad at frame 0, the training's 1.17-1.31 +- 0.35); `eval` over the
+/// 10 captures 4.12 against 4.08 degrees on average, three strides as two.
+Eigen::Index pelvis_warmup_frames(const LocomotionModel& model);
 
 /// The identified initial states (all
 /// seven, so their gait phases agree) of the training trial whose speed is nearest `speed_m_s`.
@@ -69,8 +77,8 @@ Walk walk_from_pelvis(const LocomotionModel& model,
                       Eigen::Index warmup_frames = 0);
 
 /// A capture replayed through the model: its own pelvis trajectory (model_signals) drives
-/// walk_from_pelvis from zero initial states warmed up on one stride. What `locoid eval`, the
-/// suite's locomotion cases and the tests compare with the capture (`truth`, resampled).
+/// walk_from_pelvis from zero initial states warmed up for pelvis_warmup_frames. What `locoid
+/// eval`, the suite's locomotion cases and the tests compare with the capture (`truth`, resampled).
 struct Replay {
   GaitSignals signals;
   Motion truth;

@@ -8,15 +8,18 @@ namespace locoid {
 namespace {
 
 // Zero states (the operating point) for PS and S1..S5 unless a start pose gives eq. (16) ones.
-// Zero states are warmed up on one stride of the reflected start; eq. (16) states are for
-// frame 0.
+// Zero states are warmed up on the reflected start (one stride along a path, two behind a
+// captured pelvis: pelvis_warmup_frames); eq. (16) states are for frame 0.
 InitialStates initial_states(const LocomotionModel& model, const SynthesisOptions& options) {
   return options.start_pose ? start_pose_initial_states(model, *options.start_pose)
                             : zero_initial_states(model);
 }
 
-Eigen::Index warmup_frames(const LocomotionModel& model, const SynthesisOptions& options) {
-  return options.start_pose ? 0 : stride_frames(model);
+Eigen::Index warmup_frames(const LocomotionModel& model,
+                           const SynthesisOptions& options,
+                           WalkDriver driver) {
+  if (options.start_pose) return 0;
+  return driver == WalkDriver::kCapturedPelvis ? pelvis_warmup_frames(model) : stride_frames(model);
 }
 
 Motion clean_up(const LocomotionModel& model,
@@ -43,8 +46,11 @@ Motion synthesize_along_path(const LocomotionModel& model,
   // trial nearest in speed.
   const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
   if (!options.start_pose) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
-  const Walk walk = walk_along_smooth_path(
-      model, smooth.points, smooth.heading_rad, x0, warmup_frames(model, options));
+  const Walk walk = walk_along_smooth_path(model,
+                                           smooth.points,
+                                           smooth.heading_rad,
+                                           x0,
+                                           warmup_frames(model, options, WalkDriver::kPath));
   check_walk(model, walk, &smooth.points);
   return clean_up(model, walk, options, WalkDriver::kPath);
 }
@@ -56,7 +62,7 @@ Motion synthesize_from_pelvis(const LocomotionModel& model,
                                      pelvis.position,
                                      pelvis.heading_rad,
                                      initial_states(model, options),
-                                     warmup_frames(model, options));
+                                     warmup_frames(model, options, WalkDriver::kCapturedPelvis));
   check_walk(model, walk, nullptr, WalkDriver::kCapturedPelvis);
   return clean_up(model, walk, options, WalkDriver::kCapturedPelvis);
 }

@@ -15,8 +15,8 @@ namespace locoid {
 struct SynthesisOptions {
   double speed_m_s = 0;  ///< along a path; 0: the model's mean training speed
   /// Initial states by eq. (16) from this clip's first frames (on the learned skeleton); null:
-  /// zero states warmed up on one stride, the zig-zag oscillator fitted to the training trial
-  /// nearest in speed.
+  /// zero states warmed up (one stride along a path, two behind a captured pelvis:
+  /// pelvis_warmup_frames), the zig-zag oscillator fitted to the training trial nearest in speed.
   const GaitSignals* start_pose = nullptr;
   bool foot_lock = true;  ///< the foot-contact cleanup (foot_lock.hpp); false: the raw cascade
 };

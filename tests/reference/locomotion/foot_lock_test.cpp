@@ -5,22 +5,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "metrics/gait_metrics.hpp"
 #include "metrics/motion_scores.hpp"
-#include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
+#include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
 namespace {
-
-namespace fs = std::filesystem;
 
 TEST(FootLock, PlantsTheFeetOfAWalkAlongAPath) {
   // Learned on procedural trials, a 12 m line: raw, the stance feet slide; locked, they are
@@ -77,17 +74,8 @@ TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
   // Leave-one-out on the Bandai walks (learn on 9, replay the 10th through the model): the lock
   // moves the joint-angle error by less than 0.5 degrees (measured on walk 008: 3.95 raw, 4.40
   // locked).
-  const fs::path dir = fs::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << "no captures under " << dir;
-  std::vector<Capture> captures;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".bvh") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const fs::path& f : files) {
-    io::BvhFile b = io::read_bvh(f);
-    captures.push_back({f.filename().string(), std::move(b.skeleton), std::move(b.motion)});
-  }
+  std::vector<Capture> captures = test::bandai_captures();
+  if (captures.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
   const Capture held_out = captures.back();  // walk 008
   captures.pop_back();
   const LocomotionModel model = learn_locomotion(captures, {});

@@ -4,17 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <vector>
 
-#include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
 namespace {
-
-namespace fs = std::filesystem;
 
 // The largest position (file units) and rotation (radians) difference, over the frames and the
 // pelvis and leg joints, between LegKinematics and forward kinematics of the walk's BVH motion.
@@ -50,17 +47,8 @@ TEST(LegKinematics, PosesTheLegsAsForwardKinematicsOfTheWalkDoes) {
 
 TEST(LegKinematics, OnBandaiSkeletonsWithTheirStaticRoot) {
   // Bandai's pelvis hangs below a static root, with joint frames turned from the BVH axes.
-  const fs::path dir = fs::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
-  if (!fs::is_directory(dir)) GTEST_SKIP() << "no captures under " << dir;
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".bvh") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  std::vector<Capture> captures;
-  for (std::size_t i = 0; i < std::min<std::size_t>(files.size(), 4); ++i) {
-    io::BvhFile b = io::read_bvh(files[i]);
-    captures.push_back({files[i].filename().string(), std::move(b.skeleton), std::move(b.motion)});
-  }
+  const std::vector<Capture> captures = test::bandai_captures(4);
+  if (captures.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
   const LocomotionModel model = learn_locomotion(captures, {});
   const auto [position, rotation] = largest_difference(model, test::walk_line(model, 6, 1.1).walk);
   EXPECT_LT(position, kTolerance);

@@ -14,6 +14,7 @@
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesis.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
@@ -21,22 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> bandai_walks() {
-  std::vector<fs::path> files;
-  const fs::path dir = fs::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
-  if (!fs::is_directory(dir)) return files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".bvh") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // A 2 pi jump of an exp-map is a step of about 6 rad; a human joint turns at most about
 // 15 rad/s (0.5 rad per frame at 30 fps), so 1 rad per frame separates the two by a factor 6.
 constexpr double kMaxExpMapStepRad = 1.0;
 
 TEST(LocomotionSignals, RealCapturesGiveExpMapsWithoutJumps) {
-  const std::vector<fs::path> files = bandai_walks();
+  const std::vector<fs::path> files = test::bandai_walk_files();
   if (files.empty()) GTEST_SKIP() << "no Bandai captures under " << LOCOID_DATA_DIR;
   for (const fs::path& file : files) {
     const io::BvhFile f = io::read_bvh(file);

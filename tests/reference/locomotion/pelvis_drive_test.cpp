@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesize.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
@@ -121,6 +123,23 @@ TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(PelvisDrive, EveryHeldOutBandaiWalkIsWalkedFromItsFirstFrame) {
+  // Learned on the other 9, walk 002's pelvis drives the model from frame 0. Warmed up on one
+  // stride it was refused there: the zero state's transient left the right arm at 0.81 rad
+  // against the training's 1.17-1.31 +- 0.35 (pelvis_warmup_frames: two strides).
+  std::vector<Capture> captures = test::bandai_captures();
+  if (captures.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
+  const auto held = std::find_if(captures.begin(), captures.end(), [](const Capture& c) {
+    return c.name == "dataset-2_walk_normal_002.bvh";
+  });
+  ASSERT_NE(held, captures.end());
+  const Capture walk_002 = *held;
+  captures.erase(held);
+  const LocomotionModel model = learn_locomotion(captures, {});
+  const Motion m = synthesize_from_pelvis(model, pelvis_drive(model, walk_002));
+  EXPECT_EQ(m.frames(), walk_002.motion.frames());
 }
 
 }  // namespace
