@@ -40,10 +40,7 @@ IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
     throw std::invalid_argument("--threads: expected an integer in [1, 256], got " +
                                 std::to_string(o.threads) + " (hint: one per core)");
   options.threads = o.threads;
-  if (o.chunk_samples < 1)
-    throw std::invalid_argument("--chunk-samples: expected a positive integer, got " +
-                                std::to_string(o.chunk_samples) + " (hint: the default " +
-                                std::to_string(kDefaultChunkSamples) + " suits most data)");
+  check_chunk_samples(o.chunk_samples);
   options.chunk_samples = o.chunk_samples;
   options.feedthrough = !o.no_feedthrough;
   options.remove_operating_point = o.remove_mean;

@@ -24,6 +24,13 @@ void require(bool ok, const std::string& option, const std::string& what, const 
   if (!ok) throw std::invalid_argument(option + ": expected " + what + ", got " + got);
 }
 
+void check_chunk_samples(Eigen::Index chunk_samples) {
+  if (chunk_samples < 1)
+    throw std::invalid_argument("--chunk-samples: expected a positive integer, got " +
+                                std::to_string(chunk_samples) + " (hint: the default " +
+                                std::to_string(kDefaultChunkSamples) + " suits most data)");
+}
+
 Eigen::Index parse_order(const std::string& value, const std::string& option) {
   return parse_positive_or_auto(value, option);
 }

@@ -27,6 +27,9 @@ RFactorStrategy parse_rfactor(const std::string& value);    ///< "qr", "stream",
 StabilityMethod parse_stability(const std::string& value);  ///< "auto", "none", "lmi", "cg", "pad"
 synthetic::InputKind parse_input_kind(const std::string& value);  ///< "white", "prbs", ...
 
+/// --chunk-samples (identify, score): throws unless it is a positive number of samples.
+void check_chunk_samples(Eigen::Index chunk_samples);
+
 /// Throws std::invalid_argument("<option>: expected <what>, got <value>") unless `ok`.
 void require(bool ok, const std::string& option, const std::string& what, const std::string& got);
 

@@ -137,11 +137,11 @@ double max_principal_angle_deg(const StateSpaceModel& truth,
   return std::atan2(sin_max, cos_min) * 180.0 / std::numbers::pi;
 }
 
-ModelScores score_model(const std::optional<StateSpaceModel>& truth,
-                        const StateSpaceModel& estimate,
-                        std::span<const Experiment> experiments,
-                        std::span<const Eigen::VectorXd> x0,
-                        const OperatingPoint& operating_point) {
+namespace {
+
+// Everything but the fit.
+ModelScores model_scores(const std::optional<StateSpaceModel>& truth,
+                         const StateSpaceModel& estimate) {
   validate_model(estimate, "score_model: estimate");
   ModelScores scores;
   scores.spectral_radius = spectral_radius(estimate.A);
@@ -155,7 +155,29 @@ ModelScores score_model(const std::optional<StateSpaceModel>& truth,
     scores.max_principal_angle_deg =
         max_principal_angle_deg(*truth, estimate, std::max(truth->states(), estimate.states()) + 1);
   }
+  return scores;
+}
+
+}  // namespace
+
+ModelScores score_model(const std::optional<StateSpaceModel>& truth,
+                        const StateSpaceModel& estimate,
+                        std::span<const Experiment> experiments,
+                        std::span<const Eigen::VectorXd> x0,
+                        const OperatingPoint& operating_point) {
+  ModelScores scores = model_scores(truth, estimate);
   if (!experiments.empty()) scores.fit = simulation_fit(estimate, experiments, x0, operating_point);
+  return scores;
+}
+
+ModelScores score_model(const std::optional<StateSpaceModel>& truth,
+                        const StateSpaceModel& estimate,
+                        const SampleSource& data,
+                        std::span<const Eigen::VectorXd> x0,
+                        const OperatingPoint& operating_point,
+                        Eigen::Index chunk_samples) {
+  ModelScores scores = model_scores(truth, estimate);
+  scores.fit = simulation_fit(estimate, data, x0, operating_point, chunk_samples);
   return scores;
 }
 

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::metrics {
@@ -63,8 +64,19 @@ struct FitScores {
 /// yhat = y_mean + G(u - u_mean) from x0 (the empty parts of the operating point count as zero);
 /// m = 0 uses the free response C A^t x0 (u may then be 0 x N or empty). A channel with zero
 /// deviation scores 100 if it is predicted exactly, else -inf.
+/// The data are read `chunk_samples` at a time (the state carried from one chunk to the next), so
+/// a dataset file (io::DatasetReader) is scored in memory that does not grow with its length; any
+/// chunk length gives the same scores to rounding.
 /// Throws std::invalid_argument if x0 does not hold one vector of size n per experiment, on
-/// no experiments or no samples, on shapes that disagree with the model, or NaN/Inf data.
+/// no experiments or no samples, on shapes that disagree with the model, or chunk_samples < 1; the
+/// source throws on NaN/Inf data (io::DatasetReader: io::FileError naming sample and channel).
+FitScores simulation_fit(const StateSpaceModel& model,
+                         const SampleSource& data,
+                         std::span<const Eigen::VectorXd> x0,
+                         const OperatingPoint& operating_point = {},
+                         Eigen::Index chunk_samples = kDefaultChunkSamples);
+
+/// The same on experiments in memory (checked first: shapes, NaN/Inf).
 FitScores simulation_fit(const StateSpaceModel& model,
                          std::span<const Experiment> experiments,
                          std::span<const Eigen::VectorXd> x0,
@@ -85,5 +97,13 @@ ModelScores score_model(const std::optional<StateSpaceModel>& truth,
                         std::span<const Experiment> experiments,
                         std::span<const Eigen::VectorXd> x0,
                         const OperatingPoint& operating_point = {});
+
+/// The same with the fit read from `data` chunk by chunk (simulation_fit above).
+ModelScores score_model(const std::optional<StateSpaceModel>& truth,
+                        const StateSpaceModel& estimate,
+                        const SampleSource& data,
+                        std::span<const Eigen::VectorXd> x0,
+                        const OperatingPoint& operating_point = {},
+                        Eigen::Index chunk_samples = kDefaultChunkSamples);
 
 }  // namespace locoid::metrics

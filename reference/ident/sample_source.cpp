@@ -9,7 +9,11 @@ void MemorySource::read(std::size_t experiment,
                         Eigen::Index count,
                         Experiment& out) const {
   const Experiment& e = experiments_[experiment];
-  out.u = e.u.middleCols(first, count);
+  // An output-only record may hold u as 0 x 0 (scoring accepts it): its chunks are 0 x count.
+  if (e.u.rows() == 0)
+    out.u.resize(0, count);
+  else
+    out.u = e.u.middleCols(first, count);
   out.y = e.y.middleCols(first, count);
 }
 

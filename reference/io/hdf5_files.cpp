@@ -270,6 +270,16 @@ DatasetFile read_dataset(const fs::path& file) {
   return dataset;
 }
 
+std::optional<StateSpaceModel> read_truth(const fs::path& file, Eigen::Index m, Eigen::Index p) {
+  const Hdf5Node root = detail::open_file_for_reading(file, "a locoid dataset file");
+  detail::check_format(root, kDatasetFormat, kVersion);
+  const std::optional<Hdf5Node> group = detail::open_optional_group(root, "truth");
+  if (!group) return std::nullopt;
+  StateSpaceModel truth = read_state_space(*group);
+  check_model_shapes(file, "/truth", truth, m, p, "/experiments/000/u", "/experiments/000/y");
+  return truth;
+}
+
 void write_dataset(const fs::path& file, const DatasetFile& dataset) {
   validate_dataset(file, dataset);
   detail::write_atomically(file, [&dataset](const Hdf5Node& root) {

@@ -61,6 +61,13 @@ struct ModelFile {
 DatasetFile read_dataset(const std::filesystem::path& file);
 void write_dataset(const std::filesystem::path& file, const DatasetFile& dataset);
 
+/// A dataset file's /truth without reading its samples (for scoring a file read chunk by chunk,
+/// io::DatasetReader): nullopt when it has none. Checks its shapes against m and p (those of the
+/// experiments' u and y) and its values, as read_dataset does. Throws io::FileError.
+std::optional<StateSpaceModel> read_truth(const std::filesystem::path& file,
+                                          Eigen::Index m,
+                                          Eigen::Index p);
+
 /// One experiment of a dataset written by write_dataset_by_experiment.
 struct ExperimentRecord {
   Experiment experiment;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Chunked reading end to end (docs/scale.md): the same samples stored contiguous and HDF5-chunked
-# with gzip (written by h5py) identify to the same model with any --chunk-samples, `synth lti`
-# writes chunked files, and a bad chunk length is one clear error.
+# with gzip (written by h5py) identify to the same model with any --chunk-samples and score the
+# same with any --chunk-samples, `synth lti` writes chunked files, and a bad chunk length is one
+# clear error.
 source "$(dirname "$0")/lib.sh" "$1"
 
 "$PY" - <<'PY'
@@ -52,5 +53,17 @@ with h5py.File("synth.h5") as f:
     print("synth lti chunks", f["experiments/000/y"].chunks)
 PY
 
+"$LOCOID" score contiguous.h5 whole.h5 >score_whole.json
+"$LOCOID" score chunked.h5 whole.h5 --chunk-samples 37 >score37.json
+"$PY" - <<'PY'
+import json
+a, b = (json.load(open(f)) for f in ["score_whole.json", "score37.json"])
+for key in ["fit_percent", "vaf_percent"]:
+    for x, y in zip(a[key], b[key]):
+        assert abs(x - y) <= 1e-12 * abs(x), (key, x, y)
+print("score: the same fit with --chunk-samples 37", a["fit_percent_mean"])
+PY
+
 expect_error 1 bad.h5 -- identify contiguous.h5 -o bad.h5 --chunk-samples 0
+expect_error 1 "" -- score contiguous.h5 whole.h5 --chunk-samples 0
 finish

@@ -2,6 +2,7 @@
 # captures (skipped when LOCOID_DATA_DIR has none).
 add_executable(metrics_tests
   assignment_test.cpp
+  chunked_score_test.cpp
   footskate_test.cpp
   model_scores_test.cpp
   motion_scores_test.cpp

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <span>
 #include <stdexcept>
 
 #include "synthetic/detail/random.hpp"
@@ -19,6 +20,8 @@ namespace {
 
 constexpr double kTol = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// No data (a braced {} would also fit score_model's SampleSource overload).
+const std::span<const Experiment> kNoExperiments;
 
 StateSpaceModel scalar(double a, double b, double c, double d) {
   StateSpaceModel model;
@@ -164,7 +167,7 @@ TEST(ModelScores, MismatchedShapesThrow) {
     EXPECT_THROW(hinf_rel_error(truth, *other), std::invalid_argument);
     EXPECT_THROW(eig_match_error(truth, *other), std::invalid_argument);
     EXPECT_THROW(max_principal_angle_deg(truth, *other, 3), std::invalid_argument);
-    EXPECT_THROW(score_model(truth, *other, {}, {}), std::invalid_argument);
+    EXPECT_THROW(score_model(truth, *other, kNoExperiments, {}), std::invalid_argument);
   }
   try {
     markov_rel_error(truth, wrong_m);
@@ -201,7 +204,7 @@ TEST(ModelScores, OutputOnlyLeavesTheInputOutputScoresEmpty) {
 
 TEST(ModelScores, WithoutTruthOrData) {
   const StateSpaceModel model = diagonal({0.5, -0.7}, 1, 1);
-  const ModelScores scores = score_model(std::nullopt, model, {}, {});
+  const ModelScores scores = score_model(std::nullopt, model, kNoExperiments, {});
   EXPECT_FALSE(scores.markov_rel_error);
   EXPECT_FALSE(scores.eig_match_error);
   EXPECT_NEAR(scores.spectral_radius, 0.7, kTol);

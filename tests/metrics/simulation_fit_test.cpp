@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -135,7 +136,7 @@ TEST(SimulationFit, RejectsBadArguments) {
   const StateSpaceModel model = static_gain(1.0);
   const std::vector<Experiment> data = {alternating(10, 1.0)};
   const std::vector<Eigen::VectorXd> x0(1, Eigen::VectorXd(0));
-  EXPECT_THROW(simulation_fit(model, {}, {}), std::invalid_argument);
+  EXPECT_THROW(simulation_fit(model, std::span<const Experiment>(), {}), std::invalid_argument);
   EXPECT_THROW(simulation_fit(model, data, {}), std::invalid_argument);
   EXPECT_THROW(
       simulation_fit(model, data, std::vector<Eigen::VectorXd>(1, Eigen::VectorXd::Zero(2))),
