@@ -13,9 +13,6 @@
 #include "reference/ident/communicator.hpp"
 #include "reference/io/dataset_reader.hpp"
 #include "reference/io/model_file_attributes.hpp"
-#ifdef LOCOID_HAVE_MPI
-#include "reference/mpi/mpi_communicator.hpp"
-#endif
 
 namespace locoid::cli {
 
@@ -89,27 +86,7 @@ void identify_and_write(const IdentifyCommandOptions& o,
 
 void run_identify(const IdentifyCommandOptions& o) {
   const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
-  if (launched_ranks() > 1) {
-#ifdef LOCOID_HAVE_MPI
-    mpi::MpiCommunicator comm;
-    try {
-      identify_and_write(o, options, comm);
-    } catch (const std::exception& e) {
-      std::cerr << "locoid: error: rank " << comm.rank() << " of " << comm.size() << ": "
-                << e.what() << '\n';
-      comm.abort(1);
-    }
-    return;
-#else
-    throw std::invalid_argument("identify: started by mpirun -np " +
-                                std::to_string(launched_ranks()) +
-                                ", but this locoid was built without MPI (hint: install "
-                                "libopenmpi-dev and configure with -DLOCOID_MPI=ON, or run one "
-                                "process)");
-#endif
-  }
-  SerialCommunicator one;
-  identify_and_write(o, options, one);
+  run_on_ranks("identify", [&](Communicator& comm) { identify_and_write(o, options, comm); });
 }
 
 }  // namespace

@@ -51,6 +51,11 @@ std::array<Eigen::Index, kSubModelCount> parse_list(const std::string& text,
 }  // namespace
 
 LocomotionModel learn_from_files(const LearnArgs& a) {
+  SerialCommunicator one;
+  return learn_from_files(a, one);
+}
+
+LocomotionModel learn_from_files(const LearnArgs& a, Communicator& comm) {
   LearnOptions options;
   options.orders = parse_list(a.orders, "--orders", 1);
   options.block_rows = parse_list(a.block_rows, "--block-rows", 0);
@@ -66,14 +71,16 @@ LocomotionModel learn_from_files(const LearnArgs& a) {
     io::BvhFile f = io::read_bvh(file);
     captures.push_back({file, std::move(f.skeleton), std::move(f.motion)});
   }
-  return learn_locomotion(captures, options);
+  return learn_locomotion(captures, options, comm);
 }
 
 namespace {
 
-void run_learn(const LearnArgs& a) {
-  require_one_process("learn");  // the seven sub-models are not split between ranks (yet)
-  const LocomotionModel model = learn_from_files(a);
+// Learns on the ranks of comm (each reads every capture, identifies its share of the sub-models
+// and receives the others'); rank 0 writes the model.
+void learn_and_write(const LearnArgs& a, Communicator& comm) {
+  const LocomotionModel model = learn_from_files(a, comm);
+  if (!comm.root()) return;
   io::write_locomotion_model(a.out, model);
   std::cerr << "locoid: wrote " << a.out << " (" << a.captures.size() << " captures, "
             << 1.0 / model.frame_time_s << " fps, unit " << model.unit << ", step "
@@ -112,7 +119,8 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--state-memory",
                   args->state_memory_s,
                   "PS and S1..S5 get rho(A) <= exp(-frame time / this) (seconds)");
-  cmd->callback([args] { run_learn(*args); });
+  cmd->callback(
+      [args] { run_on_ranks("learn", [&](Communicator& comm) { learn_and_write(*args, comm); }); });
 }
 
 }  // namespace locoid::cli

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/ident/communicator.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid::cli {
@@ -25,6 +26,8 @@ struct LearnArgs {
 /// The locomotion model `locoid learn` writes, from the captures' files. Throws
 /// std::invalid_argument naming the flag for a bad value, io::FileError for a bad capture.
 LocomotionModel learn_from_files(const LearnArgs& a);
+/// The same on the ranks of `comm` (reference/locomotion/learn.hpp): every rank returns it.
+LocomotionModel learn_from_files(const LearnArgs& a, Communicator& comm);
 
 /// Registers `learn` on `app`.
 void add_learn_command(CLI::App& app);

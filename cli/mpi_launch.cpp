@@ -1,7 +1,13 @@
 #include "cli/mpi_launch.hpp"
 
 #include <cstdlib>
+#include <exception>
+#include <iostream>
 #include <stdexcept>
+
+#ifdef LOCOID_HAVE_MPI
+#include "reference/mpi/mpi_communicator.hpp"
+#endif
 
 namespace locoid::cli {
 
@@ -17,12 +23,30 @@ int launched_ranks() {
   return static_cast<int>(ranks);
 }
 
-void require_one_process(const std::string& command) {
-  if (const int ranks = launched_ranks(); ranks > 1)
-    throw std::invalid_argument("locoid " + command + " runs as one process, got mpirun -np " +
-                                std::to_string(ranks) +
-                                " (hint: only `locoid identify` splits its work between ranks; "
-                                "run this command without mpirun)");
+// `command` names the command only in a build without MPI.
+void run_on_ranks([[maybe_unused]] const std::string& command,
+                  const std::function<void(Communicator&)>& body) {
+  if (launched_ranks() > 1) {
+#ifdef LOCOID_HAVE_MPI
+    mpi::MpiCommunicator comm;
+    try {
+      body(comm);
+    } catch (const std::exception& e) {
+      std::cerr << "locoid: error: rank " << comm.rank() << " of " << comm.size() << ": "
+                << e.what() << '\n';
+      comm.abort(1);
+    }
+    return;
+#else
+    throw std::invalid_argument(command + ": started by mpirun -np " +
+                                std::to_string(launched_ranks()) +
+                                ", but this locoid was built without MPI (hint: install "
+                                "libopenmpi-dev and configure with -DLOCOID_MPI=ON, or run one "
+                                "process)");
+#endif
+  }
+  SerialCommunicator one;
+  body(one);
 }
 
 }  // namespace locoid::cli

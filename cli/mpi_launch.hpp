@@ -1,10 +1,13 @@
 /// @file
-/// How a command learns that `mpirun` started it as one of several processes (docs/scale.md,
-/// "Beyond one machine"). Only `identify` splits its work between ranks; the others refuse to
-/// run P times over.
+/// How a command learns that `mpirun` started it as one of several processes, and runs its work
+/// on them (docs/scale.md, "Beyond one machine"). `identify` and `learn` split their work
+/// between the ranks.
 #pragma once
 
+#include <functional>
 #include <string>
+
+#include "reference/ident/communicator.hpp"
 
 namespace locoid::cli {
 
@@ -13,8 +16,12 @@ namespace locoid::cli {
 /// positive integer.
 int launched_ranks();
 
-/// Throws std::invalid_argument when launched_ranks() > 1: `command` does not split its work
-/// between ranks, and P copies of it would each do all of it and write the same output.
-void require_one_process(const std::string& command);
+/// body(comm) on the ranks mpirun started (MpiCommunicator over MPI_COMM_WORLD), or on one
+/// process (SerialCommunicator) without mpirun or with -np 1. On several ranks an exception
+/// prints "locoid: error: rank k of P: ..." and ends the whole job (MPI_Abort, exit code 1), so
+/// that no rank waits for one that is gone. In a build without MPI, several ranks throw
+/// std::invalid_argument (`command` names the command in the message) instead of running P times
+/// over.
+void run_on_ranks(const std::string& command, const std::function<void(Communicator&)>& body);
 
 }  // namespace locoid::cli

@@ -64,6 +64,39 @@ void combine_triangular(Communicator& comm, Eigen::MatrixXd& R) {
   }
 }
 
+void share(Communicator& comm, int owner, std::vector<double>& values) {
+  double length = static_cast<double>(values.size());
+  if (owner != 0) {
+    if (comm.rank() == owner) {
+      comm.send(0, {&length, 1});
+      comm.send(0, values);
+    } else if (comm.root()) {
+      comm.receive(owner, {&length, 1});
+      values.resize(static_cast<std::size_t>(length));
+      comm.receive(owner, values);
+    }
+  }
+  comm.broadcast({&length, 1});
+  values.resize(static_cast<std::size_t>(length));
+  comm.broadcast(values);
+}
+
+std::vector<int> balanced_owners(std::span<const double> costs, int ranks) {
+  std::vector<std::size_t> order(costs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return costs[a] > costs[b];
+  });
+  std::vector<double> load(static_cast<std::size_t>(ranks), 0.0);
+  std::vector<int> owner(costs.size(), 0);
+  for (const std::size_t i : order) {
+    const auto least = std::min_element(load.begin(), load.end());
+    owner[i] = static_cast<int>(least - load.begin());
+    *least += costs[i];
+  }
+  return owner;
+}
+
 std::vector<std::size_t> owned_experiments(const SampleSource& source, int rank, int ranks) {
   double total = 0;
   for (std::size_t j = 0; j < source.experiments(); ++j)

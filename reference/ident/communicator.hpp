@@ -68,6 +68,16 @@ void broadcast(Communicator& comm, Eigen::MatrixXd& values);
 /// non-finite factor makes the result NaN. The other ranks' R are left unspecified.
 void combine_triangular(Communicator& comm, Eigen::MatrixXd& R);
 
+/// `owner`'s values, of a length only it knows, on every rank (the other ranks' values are
+/// replaced): a send to rank 0 unless it is rank 0, then a broadcast of the length and the values.
+/// For results of different sizes made on different ranks (`locoid learn`'s sub-models).
+void share(Communicator& comm, int owner, std::vector<double>& values);
+
+/// Independent jobs of the given costs split between `ranks` (longest processing time first:
+/// the costliest job goes to the rank with the least cost so far, ties to the lowest rank);
+/// owner[i] is job i's rank. The same on every rank: it depends on the costs only.
+std::vector<int> balanced_owners(std::span<const double> costs, int ranks);
+
 /// The experiments rank `rank` of `ranks` takes whole (B/D, x0, the fit check, the means):
 /// experiment j goes to the rank whose equal share of all samples holds j's middle sample, so
 /// they are the experiments its windows mostly cover too. Rank 0 of 1 takes all, in order.

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <tuple>
@@ -327,6 +328,11 @@ SdpSolution solve_sdp(const SdpProblem& problem) {
                                   " appears in no block (hint: drop it or constrain it)");
   }
 
+  // Debian's libsdp is not safe to call from two threads at once (two simultaneous solves crash
+  // in its op_o: `locoid learn`'s sub-models identified on thread ranks, learn_ranks_test.cpp),
+  // so solves are one at a time in a process.
+  static std::mutex csdp_mutex;
+  const std::lock_guard<std::mutex> lock(csdp_mutex);
   blockmatrix C = make_constant(problem);
   double* a = c_alloc<double>(static_cast<std::size_t>(k) + 1);
   for (int i = 0; i < k; ++i) a[i + 1] = problem.cost(i);

@@ -7,6 +7,7 @@ locoid_add_library(locomotion
     gait_signals.cpp
     locomotion_model.cpp
     learn.cpp
+    sub_model_exchange.cpp
     synthesis.cpp
     path_walk.cpp
     gait_oscillator.cpp

@@ -4,9 +4,11 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/lowpass.hpp"
+#include "reference/locomotion/sub_model_exchange.hpp"
 #include "reference/locomotion/synthesis.hpp"
 #include "reference/locomotion/turn_response.hpp"
 #include "reference/skeleton/motion_ops.hpp"
@@ -52,6 +54,24 @@ SubModel identify_sub_model(SubModelId id,
   m.status = to_string(r.status);
   m.message = r.message;
   return m;
+}
+
+// What an identification costs, to split them between ranks: N r^2 for r = 2 s (m + p) rows, the
+// cost of the R factor (the stream QR's 2 N r^2; gram's N (m + p) r grows the same way in s).
+// Measured on six procedural walks of 4e3 frames (docs/scale.md), the R factor took 35-87 % of
+// each sub-model's time and B/D most of the rest, by data-dependent paths no size predicts.
+double identify_cost(SubModelId id,
+                     const std::vector<Experiment>& experiments,
+                     const LearnOptions& options) {
+  const std::size_t k = static_cast<std::size_t>(id);
+  const Eigen::Index s = options.block_rows[k] > 0
+                             ? options.block_rows[k]
+                             : block_rows_default(experiments, options.orders[k]);
+  double samples = 0;
+  for (const Experiment& e : experiments) samples += static_cast<double>(e.samples());
+  const auto r =
+      static_cast<double>(2 * s * (experiments.front().u.rows() + experiments.front().y.rows()));
+  return samples * r * r;
 }
 
 }  // namespace
@@ -123,6 +143,13 @@ std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& 
 }
 
 LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnOptions& options) {
+  SerialCommunicator one;
+  return learn_locomotion(input, options, one);
+}
+
+LocomotionModel learn_locomotion(const std::vector<Capture>& input,
+                                 const LearnOptions& options,
+                                 Communicator& comm) {
   if (input.empty()) throw std::invalid_argument("learn: expected at least one capture, got none");
   if (!(options.state_memory_s > 0 && std::isfinite(options.state_memory_s)))
     throw std::invalid_argument("learn: expected a state memory > 0 s, got " +
@@ -214,9 +241,30 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   model.template_frame /= frames;
   model.pelvis_height_m = height_sum / frames;
   model.mean_speed_m_s = speed_sum / static_cast<double>(captures.size());
-  const auto identify_id = [&](SubModelId id) {
-    const auto k = static_cast<std::size_t>(id);
-    model.models[k] = identify_sub_model(id, experiments[k], options, model.frame_time_s);
+  // The sub-models of one step are independent identifications: split between the ranks by
+  // their cost, each identified by one rank and shared with all (every rank then holds the
+  // one-process model: the same sums in the same order).
+  const auto identify_ids = [&](std::initializer_list<SubModelId> ids) {
+    std::vector<double> costs;
+    for (const SubModelId id : ids)
+      costs.push_back(identify_cost(id, experiments[static_cast<std::size_t>(id)], options));
+    const std::vector<int> owners = balanced_owners(costs, comm.size());
+    std::vector<SubModelOutcome> outcomes(costs.size());
+    std::size_t i = 0;
+    for (const SubModelId id : ids) {
+      const auto k = static_cast<std::size_t>(id);
+      if (owners[i] == comm.rank()) try {
+          outcomes[i].model = identify_sub_model(id, experiments[k], options, model.frame_time_s);
+        } catch (const std::invalid_argument& e) {
+          outcomes[i].error = e.what();
+        }
+      ++i;
+    }
+    i = 0;
+    for (const SubModelId id : ids) {
+      model.models[static_cast<std::size_t>(id)] = share_sub_model(comm, owners[i], outcomes[i]);
+      ++i;
+    }
   };
   // Replaces the input of `targets` in every trial by `source`'s simulated output (rows
   // first_row .. first_row + 2).
@@ -230,8 +278,7 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
             experiments[static_cast<std::size_t>(t)][j].u = y.middleRows(first_row, 3);
         }
       };
-  identify_id(SubModelId::kPreprocessing);
-  identify_id(SubModelId::kPs);
+  identify_ids({SubModelId::kPreprocessing, SubModelId::kPs});
   // The turn response on what PS leaves unexplained in each trial (from its identified x0).
   std::vector<Eigen::MatrixXd> residuals, turns;
   for (std::size_t j = 0; j < captures.size(); ++j) {
@@ -255,13 +302,10 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   // the 90 deg arc either way, lean 1.8 against 1.4 deg).
   if (options.cascade_training)
     feed(SubModelId::kPs, 0, {SubModelId::kS1, SubModelId::kS2, SubModelId::kS3});
-  identify_id(SubModelId::kS1);
-  identify_id(SubModelId::kS2);
-  identify_id(SubModelId::kS3);
+  identify_ids({SubModelId::kS1, SubModelId::kS2, SubModelId::kS3});
   if (options.cascade_training)
     feed(SubModelId::kS3, 3 * model.lower_neck, {SubModelId::kS4, SubModelId::kS5});
-  identify_id(SubModelId::kS4);
-  identify_id(SubModelId::kS5);
+  identify_ids({SubModelId::kS4, SubModelId::kS5});
   validate_locomotion_model(model);
   return model;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/ident/communicator.hpp"
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 
@@ -98,5 +99,14 @@ std::array<Experiment, kSubModelCount> sub_model_experiments(const GaitSignals& 
 /// times, a skeleton that cannot be driven, a capture that does not walk, or captures too short
 /// for the block rows.
 LocomotionModel learn_locomotion(const std::vector<Capture>& captures, const LearnOptions& options);
+
+/// The same on the ranks of `comm` (`mpirun -np P locoid learn`, docs/scale.md): every rank
+/// gets the same captures, the sub-models of each step of the cascade (preprocessing and PS; S1,
+/// S2 and S3; S4 and S5) are split between the ranks by their cost, and every rank returns the
+/// model one process makes (each sub-model identified by one rank as one process would, then
+/// shared). An error of a rank's identification is thrown on every rank.
+LocomotionModel learn_locomotion(const std::vector<Capture>& captures,
+                                 const LearnOptions& options,
+                                 Communicator& comm);
 
 }  // namespace locoid

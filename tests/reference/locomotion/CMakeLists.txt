@@ -6,6 +6,7 @@ add_executable(locomotion_tests
   foot_lock_test.cpp
   gait_oscillator_test.cpp
   gait_signals_test.cpp
+  learn_ranks_test.cpp
   leg_kinematics_test.cpp
   locomotion_model_test.cpp
   lowpass_test.cpp

@@ -2,6 +2,7 @@
 // machine"): the model rank 0 writes is the one-process model to 1e-10 (relative Markov
 // difference) on noisy data (gram) and on noise-free data (stream), for P = 2, 3 and more ranks
 // than experiments; each rank reads only its share of the samples and sends O(r^2) doubles.
+// `mpirun -np 3 locoid learn` writes the one-process locomotion model.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,6 +17,8 @@
 
 #include "metrics/model_scores.hpp"
 #include "reference/io/hdf5_files.hpp"
+#include "reference/io/locomotion_model_file.hpp"
+#include "tests/reference/locomotion/expect_same_model.hpp"
 
 namespace locoid {
 namespace {
@@ -26,7 +29,7 @@ struct Traffic {
   std::uint64_t read = 0, sent = 0;
 };
 
-class MpiIdentify : public ::testing::Test {
+class MpiCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("locoid-mpi-test-" + std::to_string(::getpid()));
@@ -107,25 +110,25 @@ class MpiIdentify : public ::testing::Test {
   std::string last_stderr_;
 };
 
-TEST_F(MpiIdentify, NoisyDataGramOnThreeAndTwoRanks) {
+TEST_F(MpiCommand, NoisyDataGramOnThreeAndTwoRanks) {
   synth("noisy.h5", "--experiments 3 --snr 30");
   expect_same_model(3, "noisy.h5", "");
   expect_same_model(2, "noisy.h5", "--remove-mean");
 }
 
-TEST_F(MpiIdentify, NoiseFreeDataStreamOnThreeRanks) {
+TEST_F(MpiCommand, NoiseFreeDataStreamOnThreeRanks) {
   synth("exact.h5", "--experiments 3");
   expect_same_model(3, "exact.h5", "--rfactor stream");
 }
 
 // Four ranks, two experiments: the records' windows are split between ranks.
-TEST_F(MpiIdentify, MoreRanksThanExperiments) {
+TEST_F(MpiCommand, MoreRanksThanExperiments) {
   synth("two.h5", "--experiments 2");
   expect_same_model(4, "two.h5", "--rfactor stream");
 }
 
 // A rank that fails ends the job with its error instead of leaving the others waiting.
-TEST_F(MpiIdentify, AFailureEndsTheJob) {
+TEST_F(MpiCommand, AFailureEndsTheJob) {
   const int status = run(std::string(MPIEXEC) + " --oversubscribe -np 2 " + LOCOID_EXE +
                          " identify missing.h5 -o model.h5");
   EXPECT_NE(status, 0);
@@ -133,11 +136,17 @@ TEST_F(MpiIdentify, AFailureEndsTheJob) {
   EXPECT_FALSE(fs::exists(path("model.h5")));
 }
 
-TEST_F(MpiIdentify, LearnRefusesSeveralRanks) {
-  const int status = run(std::string(MPIEXEC) + " --oversubscribe -np 2 " + LOCOID_EXE +
-                         " learn walk.bvh -o model.h5");
-  EXPECT_NE(status, 0);
-  EXPECT_NE(last_stderr_.find("runs as one process"), std::string::npos) << last_stderr_;
+// `locoid learn` on 3 ranks (its seven sub-models split between them, rank 0 writing) writes
+// the model file of one process.
+TEST_F(MpiCommand, LearnOnThreeRanksWritesTheOneProcessModel) {
+  run_ok(std::string(LOCOID_EXE) + " synth walk --trials 6 --fps 30 --seed 4 -o trials");
+  const std::string learn = std::string(LOCOID_EXE) + " learn trials/walk_00[0-5].bvh -o ";
+  ASSERT_NO_FATAL_FAILURE(run_ok(learn + "one.h5"));
+  ASSERT_NO_FATAL_FAILURE(
+      run_ok(std::string(MPIEXEC) + " --oversubscribe -np 3 " + learn + "many.h5"));
+  test::expect_same_sub_models(io::read_locomotion_model(path("one.h5")),
+                               io::read_locomotion_model(path("many.h5")),
+                               "mpirun -np 3");
 }
 
 }  // namespace
