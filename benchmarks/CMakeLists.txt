@@ -8,6 +8,8 @@ add_executable(locoid_benchmarks
   identify_benchmark.cpp
   slicot_benchmark.cpp
   locomotion_benchmark.cpp
+  streamed_source.cpp
+  scaling_benchmark.cpp
 )
 target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
 # LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT comes

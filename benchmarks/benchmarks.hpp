@@ -9,5 +9,6 @@ void register_r_factor_benchmarks(bool full);
 void register_stage_benchmarks(bool full);
 void register_identify_benchmarks(bool full);
 void register_slicot_benchmarks(bool full);
+void register_scaling_benchmarks(bool full);
 
 }  // namespace locoid::bench

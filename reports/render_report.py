@@ -30,6 +30,7 @@ from . import plot_consistency
 from . import plot_footskate
 from . import plot_joint_curves
 from . import plot_poles
+from . import plot_scaling
 from . import plot_singular_values
 from . import plot_stability
 from . import plot_stages
@@ -54,11 +55,13 @@ PLOT_FAMILIES = (
 )
 
 
-def render(out_dir, results_path):
-    """Loads results_path, writes the images and OUT/index.html; returns the page's path."""
+def render(out_dir, results_path, bench_path=None):
+    """Loads results_path, writes the images and OUT/index.html; returns the page's path. The
+    benchmark section (plot_scaling) draws bench_path, a locoid_benchmarks JSON file, if given."""
     results = load_results(results_path)
     colors = plot_common.ImplementationColors(results)
     sections = [family.render(results, out_dir, colors) for family in PLOT_FAMILIES]
+    sections.append(plot_scaling.render(bench_path, out_dir))
     index = os.path.join(out_dir, "index.html")
     with atomic_write(index) as f:
         f.write(html_page.page(results, sections, colors.names))
@@ -82,6 +85,8 @@ def main(argv):
     )
     parser.add_argument("out", metavar="OUT", help="the output directory of `locoid suite -o OUT`")
     parser.add_argument("--results", help="results.json to render (default OUT/results.json)")
+    parser.add_argument("--bench", help="a locoid_benchmarks JSON file with the N sweep "
+                        "(BM_identify_scaling) for the benchmark section")
     args = parser.parse_args(argv)
     if not os.path.isdir(args.out):
         print(f"render_report: error: {args.out}: expected a directory (the suite's OUT), found "
@@ -89,7 +94,7 @@ def main(argv):
               "(hint: run `locoid suite -o OUT` first, then render OUT)", file=sys.stderr)
         return 1
     try:
-        render(args.out, args.results or os.path.join(args.out, "results.json"))
+        render(args.out, args.results or os.path.join(args.out, "results.json"), args.bench)
     except ResultsError as e:
         print(f"render_report: error: {e}", file=sys.stderr)
         return 1

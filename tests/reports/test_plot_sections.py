@@ -11,11 +11,12 @@ from reports import (
     plot_common,
     plot_consistency,
     plot_footskate,
+    plot_scaling,
     plot_singular_values,
     plot_stability,
     plot_stick_figure,
 )
-from reports.results_loader import load_results
+from reports.results_loader import ResultsError, load_results
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -136,6 +137,23 @@ class PlotSections(unittest.TestCase):
         self.assertTrue(np.all(np.diff(along[:, root]) > 0))
         results = self.with_locomotion("locomotion/", stick_figure=in_place)
         self.assertIsNotNone(self.render(plot_stick_figure, results).image)
+
+    def test_scaling_draws_the_sweep_and_says_when_it_has_none(self):
+        bench = os.path.join(HERE, "fixtures", "nsweep.json")
+        section = plot_scaling.render(bench, self.out.name)
+        self.assertTrue(os.path.isfile(os.path.join(self.out.name, section.image)))
+        header, rows = section.table
+        self.assertEqual([row[0] for row in rows], [10_000, 100_000, 1_000_000, 10_000_000])
+        self.assertIn("Not in this run", plot_scaling.render(None, self.out.name).note)
+        other = os.path.join(self.out.name, "other.json")
+        with open(other, "w", encoding="utf-8") as f:
+            f.write('{"benchmarks": [{"name": "BM_dgemm/n:2000", "real_time": 1}]}')
+        self.assertIn("holds no BM_identify_scaling", plot_scaling.render(other, self.out.name).note)
+        with open(other, "w", encoding="utf-8") as f:
+            f.write('{"benchmarks": [{"name": "BM_identify_scaling/x", "real_time": 1, '
+                    '"time_unit": "ms", "samples": 10}]}')
+        with self.assertRaisesRegex(ResultsError, "expected the counter 'source_s'"):
+            plot_scaling.render(other, self.out.name)
 
 
 if __name__ == "__main__":

@@ -18,9 +18,12 @@ from reports import render_report
 from tests.reports import check_page, synthesis_fixture
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# An N sweep of benchmarks/scaling_benchmark.cpp (a copy of reports/bench/vm-2026-12-24-nsweep.json).
+BENCH_FIXTURE = os.path.join(HERE, "fixtures", "nsweep.json")
 
-# Every plot family of the page; the fixture fills all of them.
-PLOT_FAMILIES = len(render_report.PLOT_FAMILIES)
+# Every plot section of the page: the families of the suite's results and the benchmark section;
+# the fixtures fill all of them.
+PLOT_SECTIONS = len(render_report.PLOT_FAMILIES) + 1
 # The quick suite lasts ~10 s on an idle 2-core machine; the limit allows for a loaded one.
 SUITE_TIMEOUT_S = 240
 
@@ -74,8 +77,8 @@ class Checker(unittest.TestCase):
 
 
 class RenderedPages(unittest.TestCase):
-    def render_and_check(self, out_dir, min_images):
-        index = render_report.render(out_dir, os.path.join(out_dir, "results.json"))
+    def render_and_check(self, out_dir, min_images, bench=None):
+        index = render_report.render(out_dir, os.path.join(out_dir, "results.json"), bench)
         return self.check(index, min_images)
 
     def check(self, index, min_images):
@@ -97,7 +100,7 @@ class RenderedPages(unittest.TestCase):
             "synthesis/line", [{"label": "10 m line at 1.1 m/s", "speed": 1.1}])])
         with open(os.path.join(out_dir, "results.json"), "w", encoding="utf-8") as f:
             json.dump(results, f)
-        text = self.render_and_check(out_dir, PLOT_FAMILIES)
+        text = self.render_and_check(out_dir, PLOT_SECTIONS, BENCH_FIXTURE)
         self.assertNotIn("Not in this run", text)
         for name in ("exactness/n4-m2-p3", "broken on purpose", "command exited with status 1"):
             self.assertIn(name, text)
@@ -116,7 +119,7 @@ class RenderedPages(unittest.TestCase):
         index = render_report.render(out_dir, os.path.join(out_dir, "results.json"))
         text, images = page_images(index)
         self.assertEqual(images, [])
-        self.assertEqual(text.count("Not in this run:"), PLOT_FAMILIES)
+        self.assertEqual(text.count("Not in this run:"), PLOT_SECTIONS)
         self.assertEqual(sorted(os.listdir(out_dir)), ["index.html", "results.json"])
 
     @unittest.skipUnless(os.environ.get("LOCOID_EXE"), "LOCOID_EXE (the locoid executable) not set")
