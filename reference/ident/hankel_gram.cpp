@@ -100,8 +100,12 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
   std::vector<Experiment> piece(workers);
   detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
     const WindowBlock& b = blocks[i];
-    source.read(b.experiment, b.first, b.windows + offsets - 1, piece[worker]);
-    add_window_correlations(piece[worker], s, b.windows, zt[worker], lags[worker]);
+    add_window_correlations(
+        read_range(source, b.experiment, b.first, b.windows + offsets - 1, piece[worker]),
+        s,
+        b.windows,
+        zt[worker],
+        lags[worker]);
   });
   for (std::size_t w = 1; w < workers; ++w) lags.front() += lags[w];
 

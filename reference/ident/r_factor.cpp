@@ -47,11 +47,12 @@ Eigen::MatrixXd stream_upper(const SampleSource& source,
   std::vector<Experiment> piece(workers);
   detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
     const detail::WindowBlock& b = blocks[i];
-    source.read(b.experiment, b.first, b.windows + 2 * s - 1, piece[worker]);
+    const Experiment& samples =
+        read_range(source, b.experiment, b.first, b.windows + 2 * s - 1, piece[worker]);
     Eigen::MatrixXd& B = rows[worker];
     for (Eigen::Index k = 0; k < b.windows; k += kChunkRows) {
       B.resize(std::min(kChunkRows, b.windows - k), r);
-      hankel_rows_transposed(piece[worker], s, k, B);
+      hankel_rows_transposed(samples, s, k, B);
       detail::fold_rows(partial[worker], B);
     }
   });

@@ -17,6 +17,22 @@ void MemorySource::read(std::size_t experiment,
   out.y = e.y.middleCols(first, count);
 }
 
+const Experiment* MemorySource::whole(std::size_t experiment) const {
+  const Experiment& e = experiments_[experiment];
+  return e.u.cols() == e.y.cols() ? &e : nullptr;
+}
+
+const Experiment& read_range(const SampleSource& source,
+                             std::size_t experiment,
+                             Eigen::Index first,
+                             Eigen::Index count,
+                             Experiment& buffer) {
+  if (first == 0 && count == source.samples(experiment))
+    if (const Experiment* whole = source.whole(experiment)) return *whole;
+  source.read(experiment, first, count, buffer);
+  return buffer;
+}
+
 std::vector<Experiment> read_all(const SampleSource& source) {
   std::vector<Experiment> out(source.experiments());
   for (std::size_t j = 0; j < out.size(); ++j) source.read(j, 0, source.samples(j), out[j]);

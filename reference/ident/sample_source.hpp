@@ -35,9 +35,14 @@ class SampleSource {
                     Eigen::Index first,
                     Eigen::Index count,
                     Experiment& out) const = 0;
+  /// The whole of one experiment when the source already holds it in memory as read() would
+  /// give it (u m x N_j, y p x N_j), so that a read of all its samples needs no copy
+  /// (read_range); nullptr when it must be read (a file).
+  virtual const Experiment* whole(std::size_t /*experiment*/) const { return nullptr; }
 };
 
-/// Experiments already in memory (the span must outlive the source). read() copies the range.
+/// Experiments already in memory (the span must outlive the source). read() copies the range;
+/// whole() gives the record itself.
 class MemorySource final : public SampleSource {
  public:
   explicit MemorySource(std::span<const Experiment> experiments) : experiments_(experiments) {}
@@ -51,13 +56,25 @@ class MemorySource final : public SampleSource {
             Eigen::Index first,
             Eigen::Index count,
             Experiment& out) const override;
+  /// nullptr for an output-only record stored with a 0 x 0 u (read() gives 0 x N_j).
+  const Experiment* whole(std::size_t experiment) const override;
 
  private:
   std::span<const Experiment> experiments_;
 };
 
+/// Samples first .. first + count - 1 of one experiment: the source's own record when the range
+/// is all of one it holds in memory (SampleSource::whole: no copy), else read into `buffer`.
+/// The reference is valid while the source and the buffer are, until the buffer is read again.
+const Experiment& read_range(const SampleSource& source,
+                             std::size_t experiment,
+                             Eigen::Index first,
+                             Eigen::Index count,
+                             Experiment& buffer);
+
 /// Calls body(piece, first) for consecutive pieces of at most `chunk` samples covering samples
-/// first .. last - 1 of one experiment; `piece` is reused between calls.
+/// first .. last - 1 of one experiment; a buffer is reused between calls (read_range: a record
+/// in memory that fits in one chunk is passed as it is).
 template <typename Body>
 void for_each_chunk(const SampleSource& source,
                     std::size_t experiment,
@@ -65,11 +82,10 @@ void for_each_chunk(const SampleSource& source,
                     Eigen::Index last,
                     Eigen::Index chunk,
                     const Body& body) {
-  Experiment piece;
+  Experiment buffer;
   for (Eigen::Index t = first; t < last; t += chunk) {
     const Eigen::Index count = std::min(chunk, last - t);
-    source.read(experiment, t, count, piece);
-    body(static_cast<const Experiment&>(piece), t);
+    body(read_range(source, experiment, t, count, buffer), t);
   }
 }
 

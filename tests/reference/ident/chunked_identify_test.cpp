@@ -69,5 +69,24 @@ TEST(ChunkedIdentifyChecks, AChunkLengthBelowOneIsRejected) {
   }
 }
 
+// A read of a whole record held in memory is the record itself (no copy); a part of it, or an
+// output-only record stored with a 0 x 0 u, is read into the buffer.
+TEST(MemorySourceReads, AWholeRecordIsNotCopied) {
+  const testing::Case c = testing::make_case(33, 2, 1, 2, 2, 300);
+  const MemorySource source(c.data.experiments);
+  Experiment buffer;
+  const Eigen::Index N = c.data.experiments[1].samples();
+  EXPECT_EQ(&read_range(source, 1, 0, N, buffer), &c.data.experiments[1]);
+  const Experiment& part = read_range(source, 1, 5, N - 5, buffer);
+  EXPECT_EQ(&part, &buffer);
+  EXPECT_EQ(part.y, c.data.experiments[1].y.rightCols(N - 5));
+  const std::vector<Experiment> output_only = {{Eigen::MatrixXd(), Eigen::MatrixXd::Ones(2, 40)}};
+  const MemorySource free_response(output_only);
+  const Experiment& e = read_range(free_response, 0, 0, 40, buffer);
+  EXPECT_EQ(&e, &buffer);
+  EXPECT_EQ(e.u.rows(), 0);
+  EXPECT_EQ(e.u.cols(), 40);
+}
+
 }  // namespace
 }  // namespace locoid
