@@ -34,16 +34,10 @@ synthetic::SyntheticData problem(std::uint64_t seed,
                                  Eigen::Index experiments,
                                  Eigen::Index shortest,
                                  Eigen::Index longest) {
-  synthetic::SystemSpec system;
-  system.n = n;
-  system.m = m;
-  system.p = p;
-  synthetic::ExperimentSpec spec;
-  spec.experiments = experiments;
-  spec.samples_min = shortest;
-  spec.samples_max = longest;
-  spec.snr_db = 20;
-  return synthetic::random_problem(seed, system, spec);
+  return synthetic::random_problem(
+      seed,
+      {.n = n, .m = m, .p = p},
+      {.experiments = experiments, .samples_min = shortest, .samples_max = longest, .snr_db = 20});
 }
 
 void expect_same(const Eigen::VectorXd& expected, const Eigen::VectorXd& got, Eigen::Index chunk) {
