@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -268,18 +269,24 @@ IdentifyResult identify_checked(const SampleSource& data,
                " (the input Hankel rows have numerical rank " + std::to_string(rank) + " of " +
                std::to_string(2 * s * m) + "; hint: a richer input or fewer block rows)");
 
-    // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f.
-    const detail::LeadingSvd svd(L.block(yf, s * m, s * p, s * (m + p)));
-    result.singular_values = svd.sigma();
+    // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f. After
+    // the gram R factor, from the eigen-decomposition of L32 L32^T: L is a Cholesky factor of the
+    // data's Gram there, so squaring again loses no accuracy it had (GramLeadingSvd).
+    const auto block = L.block(yf, s * m, s * p, s * (m + p));
+    const std::unique_ptr<const detail::SingularSubspace> svd =
+        rf.used == RFactorStrategy::kGram ? std::unique_ptr<const detail::SingularSubspace>(
+                                                std::make_unique<detail::GramLeadingSvd>(block))
+                                          : std::make_unique<detail::LeadingSvd>(block);
+    result.singular_values = svd->sigma();
     result.order = options.order > 0
                        ? options.order
-                       : choose_order(svd.sigma(), s * p, s * (m + p), s - 1, options.order_rule);
+                       : choose_order(svd->sigma(), s * p, s * (m + p), s - 1, options.order_rule);
     const Eigen::Index n = result.order;
     result.seconds.svd = clock.lap();
 
     // Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
     // Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
-    Gamma = svd.leading_left_vectors(n) * svd.sigma().head(n).cwiseSqrt().asDiagonal();
+    Gamma = svd->leading_left_vectors(n) * svd->sigma().head(n).cwiseSqrt().asDiagonal();
     const detail::LeastSquares shift =
         detail::solve_least_squares(Gamma.topRows((s - 1) * p), Gamma.bottomRows((s - 1) * p));
     result.model.A = shift.solution;

@@ -4,6 +4,7 @@
 #include <lapacke.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -218,6 +219,93 @@ Eigen::MatrixXd LeadingSvd::leading_left_vectors(Eigen::Index k) const {
                         U.data(),
                         rows);
   check_argument(info, "dormbr");
+  return U;
+}
+
+GramLeadingSvd::GramLeadingSvd(const Eigen::Ref<const Eigen::MatrixXd>& A)
+    : reduced_(Eigen::MatrixXd::Zero(A.rows(), A.rows())) {
+  const auto n = static_cast<lapack_int>(A.rows());
+  const Eigen::Index k = std::min(A.rows(), A.cols());
+  diagonal_.resize(A.rows());
+  off_diagonal_.resize(std::max<Eigen::Index>(A.rows(), 1));  // dstemr's e has n entries
+  tau_.resize(std::max<Eigen::Index>(A.rows() - 1, 1));
+  sigma_.resize(k);
+  if (n == 0) return;
+  if (A.cols() > 0)
+    cblas_dsyrk(CblasColMajor,
+                CblasUpper,
+                CblasNoTrans,
+                n,
+                static_cast<int>(A.cols()),
+                1.0,
+                A.data(),
+                static_cast<int>(A.outerStride()),
+                0.0,
+                reduced_.data(),
+                n);
+  check_argument(LAPACKE_dsytrd(LAPACK_COL_MAJOR,
+                                'U',
+                                n,
+                                reduced_.data(),
+                                n,
+                                diagonal_.data(),
+                                off_diagonal_.data(),
+                                tau_.data()),
+                 "dsytrd");
+  Eigen::VectorXd lambda = diagonal_, e = off_diagonal_;
+  const lapack_int info = LAPACKE_dsterf(n, lambda.data(), e.data());
+  check_argument(info, "dsterf");
+  if (info > 0)
+    throw NumericalError("eigenvalues did not converge (LAPACK dsterf info " +
+                         std::to_string(info) + ")");
+  // Ascending eigenvalues; rounding can leave the zero ones slightly negative.
+  for (Eigen::Index i = 0; i < k; ++i) sigma_(i) = std::sqrt(std::max(lambda(n - 1 - i), 0.0));
+}
+
+Eigen::MatrixXd GramLeadingSvd::leading_left_vectors(Eigen::Index k) const {
+  const auto n = static_cast<lapack_int>(diagonal_.size());
+  if (k < 1 || k > sigma_.size())
+    throw std::logic_error("leading_left_vectors: k out of range (bug in locoid)");
+  const auto wanted = static_cast<lapack_int>(k);
+  Eigen::VectorXd d = diagonal_, e = off_diagonal_, w(n);
+  Eigen::MatrixXd z(n, wanted);
+  std::vector<lapack_int> support(2 * static_cast<std::size_t>(wanted));
+  lapack_int found = 0;
+  lapack_logical tryrac = 1;
+  lapack_int info = LAPACKE_dstemr(LAPACK_COL_MAJOR,
+                                   'V',
+                                   'I',
+                                   n,
+                                   d.data(),
+                                   e.data(),
+                                   0,
+                                   0,
+                                   n - wanted + 1,
+                                   n,
+                                   &found,
+                                   w.data(),
+                                   z.data(),
+                                   n,
+                                   wanted,
+                                   support.data(),
+                                   &tryrac);
+  check_argument(info, "dstemr");
+  if (info > 0 || found != wanted) {
+    Eigen::MatrixXd all(n, n);
+    d = diagonal_;
+    e = off_diagonal_;
+    info = LAPACKE_dsteqr(LAPACK_COL_MAJOR, 'I', n, d.data(), e.data(), all.data(), n);
+    check_argument(info, "dsteqr");
+    if (info > 0)
+      throw NumericalError("eigenvectors did not converge (LAPACK dstemr, then dsteqr info " +
+                           std::to_string(info) + ")");
+    z = all.rightCols(wanted);
+  }
+  // Ascending eigenvalues: the largest is the last column.
+  Eigen::MatrixXd U = z.rowwise().reverse();
+  info = LAPACKE_dormtr(
+      LAPACK_COL_MAJOR, 'L', 'U', 'N', n, wanted, reduced_.data(), n, tau_.data(), U.data(), n);
+  check_argument(info, "dormtr");
   return U;
 }
 

@@ -40,26 +40,61 @@ struct LeftSvd {
 /// Throws NumericalError if the SVD did not converge (dgesdd info > 0).
 LeftSvd left_svd(Eigen::MatrixXd A);
 
+/// Every singular value of a matrix and, on demand, its leading left singular vectors: what
+/// PO-MOESP's order choice and Gamma_s need (identify.cpp, stage 2).
+class SingularSubspace {
+ public:
+  virtual ~SingularSubspace() = default;
+  /// Decreasing, min(rows, cols).
+  virtual const Eigen::VectorXd& sigma() const = 0;
+  /// The left singular vectors of sigma(0 .. k-1), rows x k, orthonormal to working precision.
+  /// Throws std::logic_error for k outside 1 .. sigma().size(), NumericalError where LAPACK does
+  /// not converge.
+  virtual Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const = 0;
+};
+
 /// The SVD of A in two steps, so that only the left singular vectors that are used get computed
 /// (PO-MOESP needs every singular value but only the leading n vectors): A = Q B P^T (dgebrd),
 /// every singular value of the bidiagonal B (dbdsqr without vectors: dqds, high relative
 /// accuracy), then on demand the leading k left vectors of B (dbdsvdx) mapped back by Q (dormbr).
 /// About 3x faster than left_svd for the paper's L32 blocks.
-class LeadingSvd {
+class LeadingSvd : public SingularSubspace {
  public:
   /// Throws NumericalError if dbdsqr does not converge.
   explicit LeadingSvd(Eigen::MatrixXd A);
-  /// Decreasing, min(rows, cols).
-  const Eigen::VectorXd& sigma() const { return sigma_; }
-  /// The left singular vectors of sigma(0 .. k-1), rows x k, orthonormal to working precision.
+  const Eigen::VectorXd& sigma() const override { return sigma_; }
   /// Computed by dbdsvdx; where it fails or loses orthogonality (vectors of singular values at
   /// rounding level), by dbdsqr. Throws NumericalError if that does not converge either.
-  Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const;
+  Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const override;
 
  private:
   Eigen::MatrixXd reduced_;  // dgebrd's output: B and the Householder vectors of Q and P
   Eigen::VectorXd diagonal_, off_diagonal_, tau_q_, sigma_;
   char uplo_ = 'U';  // B is upper bidiagonal for rows >= cols, lower otherwise
+};
+
+/// The same from the eigen-decomposition of the Gram A A^T (rows x rows): dsyrk, the
+/// tridiagonal form (dsytrd), every eigenvalue (dsterf), then on demand the k largest
+/// eigenvectors (dstemr, MRRR) mapped back (dormtr); sigma_i = sqrt(lambda_i). Forming A A^T
+/// squares the spread of the spectrum: sigma_i comes with an absolute error of about
+/// eps sigma_1^2 / sigma_i instead of eps sigma_1. That is no loss where A itself came from a
+/// Cholesky factor of the data's Gram (identify's gram R factor, whose singular values carry that
+/// error already); it is one where A came from a QR of the data (noise-free data, where the
+/// trailing singular values at 1e-14 sigma_1 decide the order). Faster than LeadingSvd on L32
+/// (480 x 540 on the SLICOT case: about 9 against 16 ms, one BLAS thread): dsytrd of the 480 x 480
+/// Gram does a third of dgebrd's slow, level-2 flops.
+class GramLeadingSvd : public SingularSubspace {
+ public:
+  /// Throws NumericalError if dsterf does not converge.
+  explicit GramLeadingSvd(const Eigen::Ref<const Eigen::MatrixXd>& A);
+  const Eigen::VectorXd& sigma() const override { return sigma_; }
+  /// By dstemr; where it fails, every eigenvector of the tridiagonal by dsteqr. Throws
+  /// NumericalError if that does not converge either.
+  Eigen::MatrixXd leading_left_vectors(Eigen::Index k) const override;
+
+ private:
+  Eigen::MatrixXd reduced_;  // dsytrd's output: T and the Householder vectors of Q (upper)
+  Eigen::VectorXd diagonal_, off_diagonal_, tau_, sigma_;
 };
 
 /// Whether a product operand is used as stored or transposed.

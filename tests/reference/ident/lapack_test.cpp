@@ -1,4 +1,4 @@
-// The two-step SVD against the one-shot dgesdd.
+// The two-step SVD, and the one from the Gram's eigen-decomposition, against the one-shot dgesdd.
 #include "reference/ident/detail/lapack.hpp"
 
 #include <gtest/gtest.h>
@@ -106,6 +106,43 @@ RC_GTEST_PROP(LeadingSvd, MatchesDgesddOnAnySpectrum, ()) {
     const Eigen::MatrixXd Uf = full.U.leftCols(k);
     RC_ASSERT((U * U.transpose() - Uf * Uf.transpose()).norm() <= 1e-6);
   }
+}
+
+// The Gram's eigen-decomposition on the same shapes and spectra: a backward-stable eigen-solver
+// of A A^T, so sigma^2 agrees with dgesdd's to ~eps sigma_1^2 (not sigma to ~eps sigma_1: the
+// trailing values of a rank-deficient A come out near sqrt(eps) sigma_1), the vectors are
+// orthonormal eigenvectors of A A^T, and where sigma_k^2 is separated from sigma_{k+1}^2 they span
+// dgesdd's leading subspace.
+RC_GTEST_PROP(GramLeadingSvd, MatchesDgesddSquaredOnAnySpectrum, ()) {
+  const Eigen::Index rows = *rc::gen::inRange(1, 40), cols = *rc::gen::inRange(1, 40);
+  const Eigen::Index k = *rc::gen::inRange<Eigen::Index>(1, std::min(rows, cols) + 1);
+  const auto kind =
+      *rc::gen::element(Spectrum::kRandom, Spectrum::kRankDeficient, Spectrum::kClustered);
+  const Eigen::MatrixXd A = with_spectrum(rows, cols, kind, *rc::gen::arbitrary<std::uint32_t>());
+  const detail::LeftSvd full = detail::left_svd(A);
+  const detail::GramLeadingSvd gram(A);
+  const double scale2 = std::max(full.sigma(0) * full.sigma(0), std::numeric_limits<double>::min());
+  RC_ASSERT(gram.sigma().size() == full.sigma.size());
+  RC_ASSERT((gram.sigma().array().square() - full.sigma.array().square()).matrix().norm() <=
+            kTolerance * scale2);
+  const Eigen::MatrixXd U = gram.leading_left_vectors(k);
+  RC_ASSERT(U.rows() == rows);
+  RC_ASSERT(U.cols() == k);
+  RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm() <= kTolerance);
+  const Eigen::VectorXd s2 = gram.sigma().head(k).array().square();
+  RC_ASSERT((A * (A.transpose() * U) - U * s2.asDiagonal()).norm() <= kTolerance * scale2);
+  const double next = k < full.sigma.size() ? full.sigma(k) * full.sigma(k) : 0.0;
+  if (full.sigma(k - 1) * full.sigma(k - 1) - next > 1e-3 * scale2) {
+    const Eigen::MatrixXd Uf = full.U.leftCols(k);
+    RC_ASSERT((U * U.transpose() - Uf * Uf.transpose()).norm() <= 1e-6);
+  }
+}
+
+TEST(GramLeadingSvd, RejectsMoreVectorsThanSingularValues) {
+  const detail::GramLeadingSvd svd(random_matrix(5, 3, 1));
+  EXPECT_EQ(svd.sigma().size(), 3);
+  EXPECT_THROW(svd.leading_left_vectors(4), std::logic_error);
+  EXPECT_THROW(svd.leading_left_vectors(0), std::logic_error);
 }
 
 TEST(LeadingSvd, RejectsMoreVectorsThanSingularValues) {
