@@ -40,10 +40,10 @@ Bounds bounds_of(const nlohmann::json& thresholds, const std::string& score) {
 }
 
 /// How far a score may move towards a bound before it counts as a regression: kBoundShare of
-/// the baseline's distance to it (0 without a bound, or for a baseline already past it).
-double margin_tolerance(double baseline, double bound) {
-  const double margin = std::abs(bound - baseline);
-  return std::isfinite(margin) ? kBoundShare * margin : 0.0;
+/// the baseline's distance to it (`margin`, positive while the baseline is within the bound); 0
+/// without a bound (an infinite margin) or for a baseline already past it.
+double margin_tolerance(double margin) {
+  return margin > 0 && std::isfinite(margin) ? kBoundShare * margin : 0.0;
 }
 
 /// The margin rule in words: "<lead> more than 10 % of the way to <which> bound".
@@ -67,8 +67,7 @@ std::string check_score(const std::string& score,
   if (kind == MetricKind::kTime || !baseline.is_number()) return "";  // nothing to keep
   if (!current.is_number()) return "was a number, now missing or not finite";
   const double b = baseline.get<double>(), c = current.get<double>();
-  const double up = b < bounds.max ? margin_tolerance(b, bounds.max) : 0.0;
-  const double down = b > bounds.min ? margin_tolerance(b, bounds.min) : 0.0;
+  const double up = margin_tolerance(bounds.max - b), down = margin_tolerance(b - bounds.min);
   char rule[160];
   switch (kind) {
     case MetricKind::kError: {
@@ -197,10 +196,26 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
   std::map<std::string, nlohmann::json> thresholds;  // the current run's, by case
   for (const nlohmann::json& c : current.at("cases"))
     thresholds[c.at("name").get<std::string>()] = c.value("thresholds", nlohmann::json());
+  // A result the baseline does not hold is a note; if it is judged and fails, it is also a
+  // regression: there is no known failure to excuse it (a new --impl that errors must not pass a
+  // run with --baseline).
+  const auto judged_failure = [&out](const std::string& case_name,
+                                     const std::string& implementation,
+                                     const nlohmann::json& result) {
+    if (result.value("judged", true) && !result.at("passed").get<bool>())
+      out.regressions.push_back({case_name,
+                                 implementation,
+                                 "passed",
+                                 nullptr,
+                                 false,
+                                 "not in the baseline, and fails (judged)"});
+  };
   for (const auto& [case_name, implementations] : now) {
     const auto old_case = before.find(case_name);
     if (old_case == before.end()) {
       out.notes.push_back(case_name + ": not in the baseline (new case)");
+      for (const auto& [implementation, result] : implementations)
+        judged_failure(case_name, implementation, *result);
       continue;
     }
     const nlohmann::json& case_thresholds = thresholds[case_name];
@@ -208,6 +223,7 @@ BaselineComparison compare_with_baseline(const nlohmann::json& baseline,
       const auto old = old_case->second.find(implementation);
       if (old == old_case->second.end()) {
         out.notes.push_back(case_name + " / " + implementation + ": not in the baseline");
+        judged_failure(case_name, implementation, *result);
         continue;
       }
       const nlohmann::json& b = *old->second;

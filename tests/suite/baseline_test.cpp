@@ -76,6 +76,31 @@ TEST(CompareWithBaseline, MissingScoresAndNewFailuresRegressNewCasesAreNotes) {
   EXPECT_TRUE(regressed_scores(results_with({}, false), results_with({}, false)).empty());
 }
 
+TEST(CompareWithBaseline, AJudgedFailureTheBaselineDoesNotHoldIsARegression) {
+  // A new --impl (or a new case) that fails has no known failure to excuse it: a regression if
+  // it is judged; a failing comparison or a passing result is a note only.
+  const nlohmann::json before = results_with({{"markov_rel_error", 1e-15}});
+  nlohmann::json now = results_with({{"markov_rel_error", 1e-15}});
+  const auto implementation = [](const char* name, bool passed, bool judged) {
+    return nlohmann::json{{"implementation", name},
+                          {"passed", passed},
+                          {"judged", judged},
+                          {"scores", nlohmann::json::object()}};
+  };
+  now["cases"][0]["implementations"].push_back(implementation("mine", false, true));
+  now["cases"][0]["implementations"].push_back(implementation("peer", false, false));
+  now["cases"][0]["implementations"].push_back(implementation("good", true, true));
+  now["cases"].push_back(
+      {{"name", "new/case"}, {"implementations", {implementation("mine", false, true)}}});
+  const BaselineComparison c = compare_with_baseline(before, now, "b.json");
+  ASSERT_EQ(c.regressions.size(), 2u);
+  EXPECT_EQ(c.regressions[0].case_name, "exactness/a");
+  EXPECT_EQ(c.regressions[0].implementation, "mine");
+  EXPECT_EQ(c.regressions[0].score, "passed");
+  EXPECT_EQ(c.regressions[1].case_name, "new/case");
+  EXPECT_EQ(c.notes.size(), 4u);  // three implementations and one case not in the baseline
+}
+
 TEST(CompareWithBaseline, AJudgedScoreRegressesOnlyTowardsItsBound) {
   // Scores without a direction in their name take it from the case's thresholds: under an
   // at_most bound a drop is an improvement, under an at_least bound a rise is; with both bounds
