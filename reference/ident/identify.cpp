@@ -273,10 +273,11 @@ IdentifyResult identify_checked(const SampleSource& data,
     // the gram R factor, from the eigen-decomposition of L32 L32^T: L is a Cholesky factor of the
     // data's Gram there, so squaring again loses no accuracy it had (GramLeadingSvd).
     const auto block = L.block(yf, s * m, s * p, s * (m + p));
-    const std::unique_ptr<const detail::SingularSubspace> svd =
-        rf.used == RFactorStrategy::kGram ? std::unique_ptr<const detail::SingularSubspace>(
-                                                std::make_unique<detail::GramLeadingSvd>(block))
-                                          : std::make_unique<detail::LeadingSvd>(block);
+    std::unique_ptr<const detail::SingularSubspace> svd;
+    if (rf.used == RFactorStrategy::kGram)
+      svd = std::make_unique<detail::GramLeadingSvd>(block);
+    else
+      svd = std::make_unique<detail::LeadingSvd>(block);
     result.singular_values = svd->sigma();
     result.order = options.order > 0
                        ? options.order

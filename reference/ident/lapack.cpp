@@ -231,18 +231,7 @@ GramLeadingSvd::GramLeadingSvd(const Eigen::Ref<const Eigen::MatrixXd>& A)
   tau_.resize(std::max<Eigen::Index>(A.rows() - 1, 1));
   sigma_.resize(k);
   if (n == 0) return;
-  if (A.cols() > 0)
-    cblas_dsyrk(CblasColMajor,
-                CblasUpper,
-                CblasNoTrans,
-                n,
-                static_cast<int>(A.cols()),
-                1.0,
-                A.data(),
-                static_cast<int>(A.outerStride()),
-                0.0,
-                reduced_.data(),
-                n);
+  add_gram_upper(A, reduced_, Op::kPlain);  // A A^T
   check_argument(LAPACKE_dsytrd(LAPACK_COL_MAJOR,
                                 'U',
                                 n,
@@ -336,15 +325,19 @@ void add_product(Op op_a,
               static_cast<int>(C.outerStride()));
 }
 
-void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V, Eigen::Ref<Eigen::MatrixXd> G) {
-  if (G.rows() != V.cols() || G.cols() != V.cols())
+void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V,
+                    Eigen::Ref<Eigen::MatrixXd> G,
+                    Op op) {
+  const bool plain = op == Op::kPlain;
+  const Eigen::Index n = plain ? V.rows() : V.cols(), depth = plain ? V.cols() : V.rows();
+  if (G.rows() != n || G.cols() != n)
     throw std::logic_error("add_gram_upper: shapes do not match (bug in locoid)");
-  if (G.size() == 0 || V.rows() == 0) return;
+  if (G.size() == 0 || depth == 0) return;
   cblas_dsyrk(CblasColMajor,
               CblasUpper,
-              CblasTrans,
-              static_cast<int>(V.cols()),
-              static_cast<int>(V.rows()),
+              plain ? CblasNoTrans : CblasTrans,
+              static_cast<int>(n),
+              static_cast<int>(depth),
               1.0,
               V.data(),
               static_cast<int>(V.outerStride()),

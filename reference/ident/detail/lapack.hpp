@@ -109,7 +109,10 @@ void add_product(Op op_a,
                  const Eigen::Ref<const Eigen::MatrixXd>& B,
                  Eigen::Ref<Eigen::MatrixXd> C);
 
-/// The upper triangle of G += V^T V by dsyrk (the lower triangle is not touched).
-void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V, Eigen::Ref<Eigen::MatrixXd> G);
+/// The upper triangle of G += V^T V by dsyrk (the lower triangle is not touched); with
+/// Op::kPlain, G += V V^T.
+void add_gram_upper(const Eigen::Ref<const Eigen::MatrixXd>& V,
+                    Eigen::Ref<Eigen::MatrixXd> G,
+                    Op op = Op::kTransposed);
 
 }  // namespace locoid::detail

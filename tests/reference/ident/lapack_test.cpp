@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <utility>
 
 namespace locoid {
 namespace {
@@ -80,62 +81,75 @@ Eigen::MatrixXd with_spectrum(Eigen::Index rows,
   return Q1 * sigma.asDiagonal() * Q2.transpose();
 }
 
-// Any shape and spectrum: the singular values agree with dgesdd's, the k vectors are orthonormal
-// left singular vectors (A A^T U = U diag(sigma^2)), and where sigma_k is separated from
-// sigma_{k+1} they span dgesdd's leading subspace. Run under ASan (CI) or valgrind, this also
-// checks that dbdsvdx stays inside its Z buffer: it writes up to N + 1 columns on these spectra.
-RC_GTEST_PROP(LeadingSvd, MatchesDgesddOnAnySpectrum, ()) {
+// A matrix of any shape (up to 40 x 40) and spectrum, how many leading vectors to ask of it, and
+// its SVD by dgesdd.
+struct AnySpectrum {
+  Eigen::MatrixXd A;
+  Eigen::Index k;
+  detail::LeftSvd full;
+  double scale;  // sigma_1, or the least positive double for A = 0
+};
+
+AnySpectrum any_spectrum() {
   const Eigen::Index rows = *rc::gen::inRange(1, 40), cols = *rc::gen::inRange(1, 40);
   const Eigen::Index k = *rc::gen::inRange<Eigen::Index>(1, std::min(rows, cols) + 1);
   const auto kind =
       *rc::gen::element(Spectrum::kRandom, Spectrum::kRankDeficient, Spectrum::kClustered);
-  const Eigen::MatrixXd A = with_spectrum(rows, cols, kind, *rc::gen::arbitrary<std::uint32_t>());
-  const detail::LeftSvd full = detail::left_svd(A);
-  const detail::LeadingSvd two_step(A);
+  Eigen::MatrixXd A = with_spectrum(rows, cols, kind, *rc::gen::arbitrary<std::uint32_t>());
+  detail::LeftSvd full = detail::left_svd(A);
   const double scale = std::max(full.sigma(0), std::numeric_limits<double>::min());
-  RC_ASSERT((two_step.sigma() - full.sigma).norm() <= kTolerance * scale);
-  const Eigen::MatrixXd U = two_step.leading_left_vectors(k);
-  RC_ASSERT(U.rows() == rows);
-  RC_ASSERT(U.cols() == k);
-  RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm() <= kTolerance);
-  const Eigen::VectorXd s2 = two_step.sigma().head(k).array().square();
-  RC_ASSERT((A * (A.transpose() * U) - U * s2.asDiagonal()).norm() <= kTolerance * scale * scale);
-  const double next = k < full.sigma.size() ? full.sigma(k) : 0.0;
-  const bool separated = full.sigma(k - 1) - next > 1e-3 * scale;
+  return {std::move(A), k, std::move(full), scale};
+}
+
+// U holds k orthonormal left singular vectors of p.A for the leading `sigma` (A A^T U = U
+// diag(sigma^2)); where `separated`, they span dgesdd's leading subspace.
+void check_leading_vectors(const AnySpectrum& p,
+                           const Eigen::MatrixXd& U,
+                           const Eigen::VectorXd& sigma,
+                           bool separated) {
+  RC_ASSERT(U.rows() == p.A.rows());
+  RC_ASSERT(U.cols() == p.k);
+  RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(p.k, p.k)).norm() <= kTolerance);
+  const Eigen::VectorXd s2 = sigma.head(p.k).array().square();
+  RC_ASSERT((p.A * (p.A.transpose() * U) - U * s2.asDiagonal()).norm() <=
+            kTolerance * p.scale * p.scale);
   if (separated) {
-    const Eigen::MatrixXd Uf = full.U.leftCols(k);
+    const Eigen::MatrixXd Uf = p.full.U.leftCols(p.k);
     RC_ASSERT((U * U.transpose() - Uf * Uf.transpose()).norm() <= 1e-6);
   }
 }
 
+// Any shape and spectrum: the singular values agree with dgesdd's, the k vectors are orthonormal
+// left singular vectors, and where sigma_k is separated from sigma_{k+1} they span dgesdd's
+// leading subspace. Run under ASan (CI) or valgrind, this also checks that dbdsvdx stays inside
+// its Z buffer: it writes up to N + 1 columns on these spectra.
+RC_GTEST_PROP(LeadingSvd, MatchesDgesddOnAnySpectrum, ()) {
+  const AnySpectrum p = any_spectrum();
+  const detail::LeadingSvd two_step(p.A);
+  RC_ASSERT((two_step.sigma() - p.full.sigma).norm() <= kTolerance * p.scale);
+  const double next = p.k < p.full.sigma.size() ? p.full.sigma(p.k) : 0.0;
+  check_leading_vectors(p,
+                        two_step.leading_left_vectors(p.k),
+                        two_step.sigma(),
+                        p.full.sigma(p.k - 1) - next > 1e-3 * p.scale);
+}
+
 // The Gram's eigen-decomposition on the same shapes and spectra: a backward-stable eigen-solver
 // of A A^T, so sigma^2 agrees with dgesdd's to ~eps sigma_1^2 (not sigma to ~eps sigma_1: the
-// trailing values of a rank-deficient A come out near sqrt(eps) sigma_1), the vectors are
-// orthonormal eigenvectors of A A^T, and where sigma_k^2 is separated from sigma_{k+1}^2 they span
-// dgesdd's leading subspace.
+// trailing values of a rank-deficient A come out near sqrt(eps) sigma_1), and where sigma_k^2 is
+// separated from sigma_{k+1}^2 the vectors span dgesdd's leading subspace.
 RC_GTEST_PROP(GramLeadingSvd, MatchesDgesddSquaredOnAnySpectrum, ()) {
-  const Eigen::Index rows = *rc::gen::inRange(1, 40), cols = *rc::gen::inRange(1, 40);
-  const Eigen::Index k = *rc::gen::inRange<Eigen::Index>(1, std::min(rows, cols) + 1);
-  const auto kind =
-      *rc::gen::element(Spectrum::kRandom, Spectrum::kRankDeficient, Spectrum::kClustered);
-  const Eigen::MatrixXd A = with_spectrum(rows, cols, kind, *rc::gen::arbitrary<std::uint32_t>());
-  const detail::LeftSvd full = detail::left_svd(A);
-  const detail::GramLeadingSvd gram(A);
-  const double scale2 = std::max(full.sigma(0) * full.sigma(0), std::numeric_limits<double>::min());
-  RC_ASSERT(gram.sigma().size() == full.sigma.size());
-  RC_ASSERT((gram.sigma().array().square() - full.sigma.array().square()).matrix().norm() <=
-            kTolerance * scale2);
-  const Eigen::MatrixXd U = gram.leading_left_vectors(k);
-  RC_ASSERT(U.rows() == rows);
-  RC_ASSERT(U.cols() == k);
-  RC_ASSERT((U.transpose() * U - Eigen::MatrixXd::Identity(k, k)).norm() <= kTolerance);
-  const Eigen::VectorXd s2 = gram.sigma().head(k).array().square();
-  RC_ASSERT((A * (A.transpose() * U) - U * s2.asDiagonal()).norm() <= kTolerance * scale2);
-  const double next = k < full.sigma.size() ? full.sigma(k) * full.sigma(k) : 0.0;
-  if (full.sigma(k - 1) * full.sigma(k - 1) - next > 1e-3 * scale2) {
-    const Eigen::MatrixXd Uf = full.U.leftCols(k);
-    RC_ASSERT((U * U.transpose() - Uf * Uf.transpose()).norm() <= 1e-6);
-  }
+  const AnySpectrum p = any_spectrum();
+  const detail::GramLeadingSvd gram(p.A);
+  const Eigen::ArrayXd squared = p.full.sigma.array().square();
+  RC_ASSERT(gram.sigma().size() == p.full.sigma.size());
+  RC_ASSERT((gram.sigma().array().square() - squared).matrix().norm() <=
+            kTolerance * p.scale * p.scale);
+  const double next = p.k < squared.size() ? squared(p.k) : 0.0;
+  check_leading_vectors(p,
+                        gram.leading_left_vectors(p.k),
+                        gram.sigma(),
+                        squared(p.k - 1) - next > 1e-3 * p.scale * p.scale);
 }
 
 TEST(GramLeadingSvd, RejectsMoreVectorsThanSingularValues) {
