@@ -6,6 +6,7 @@ source "$(dirname "$0")/lib.sh" "$1"
 
 "$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run1 --save-baseline b.json >/dev/null ||
   fail "the first run failed"
+cp b.json clean.json
 rc=0
 "$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run2 --baseline b.json >out.txt 2>err.txt || rc=$?
 [[ $rc -eq 0 ]] || fail "against its own baseline: exit $rc: $(cat err.txt)"
@@ -32,6 +33,18 @@ grep -q 'regression: exactness/n1-m1-p1 / reference: fit_percent_min 101.5 -> 10
   fail "fit regression not named: $(cat out.txt)"
 "$PY" -c "import json,sys; b=json.load(open('run3/results.json'))['baseline']; assert len(b['regressions']) == 2, b" ||
   fail "results.json baseline section"
+
+# A new --impl that fails is not excused by the baseline, which has no result of it: judged, it
+# is a regression (exit 1), not only a note.
+IMPLS="$(cd "$(dirname "$0")/impls" && pwd)"
+rc=0
+"$LOCOID" suite --no-data --cases 'exactness/n1-*' -o run5 --baseline clean.json \
+  --impl broken="$PY $IMPLS/broken_impl.py exit {dataset} {model} {order} {block_rows}" \
+  >out.txt 2>err.txt || rc=$?
+[[ $rc -eq 1 ]] || fail "a failing new --impl against the baseline exited $rc, expected 1"
+grep -q '^locoid: error: 1 regressions against clean.json' err.txt || fail "stderr: $(cat err.txt)"
+grep -q 'regression: exactness/n1-m1-p1 / broken: passed null -> false (not in the baseline, and fails (judged))' \
+  out.txt || fail "the new failing --impl is not a regression: $(cat out.txt)"
 
 echo '{"schema": "something-else"}' >other.json
 expect_error 1 "" -- suite --no-data --cases 'exactness/n1-*' --baseline other.json -o run4
