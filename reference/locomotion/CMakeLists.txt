@@ -9,6 +9,7 @@ locoid_add_library(locomotion
     learn.cpp
     sub_model_exchange.cpp
     synthesis.cpp
+    warmup_past.cpp
     path_walk.cpp
     gait_oscillator.cpp
     foot_lock.cpp

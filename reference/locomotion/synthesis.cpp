@@ -12,6 +12,7 @@
 #include "reference/locomotion/gait_oscillator.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/turn_response.hpp"
+#include "reference/locomotion/warmup_past.hpp"
 
 namespace locoid {
 namespace {
@@ -23,27 +24,6 @@ void check_states(const LocomotionModel& model, const InitialStates& x0) {
                                   to_string(static_cast<SubModelId>(k)) + ": expected " +
                                   std::to_string(model.models[k].model.states()) +
                                   " entries, got " + std::to_string(x0.x0[k].size()));
-}
-
-// The trajectory with the time-reflected copy of frames k .. 1 in front (odd reflection about
-// frame 0: continuous position and velocity there). The point-reflected path moves, at -k, in
-// the direction it moves at +k, so the heading there is theta(k): 2 theta(0) - theta(k) turned
-// the body sideways to its motion on a curving start (an S-curve began with the knee at 92
-// degrees and the toe 27 cm up; now 72 and 10).
-std::pair<Eigen::Matrix3Xd, Eigen::VectorXd> reflect_start(const Eigen::Matrix3Xd& X,
-                                                           const Eigen::VectorXd& theta,
-                                                           Eigen::Index k) {
-  Eigen::Matrix3Xd Xe(3, X.cols() + k);
-  Eigen::VectorXd te(theta.size() + k);
-  for (Eigen::Index j = 0; j < k; ++j) {
-    Xe.col(j) = 2 * X.col(0) - X.col(k - j);
-    Xe(1, j) = X(1, k - j);  // the height mirrored in time only: a point reflection of a bob
-                             // low pushes the pelvis below its lowest (a crouch)
-    te(j) = theta(k - j);
-  }
-  Xe.rightCols(X.cols()) = X;
-  te.tail(theta.size()) = theta;
-  return {Xe, te};
 }
 
 // The walk without its first k frames.
@@ -151,8 +131,9 @@ Walk walk_from_pelvis(const LocomotionModel& model,
   const Eigen::Index k =
       std::max<Eigen::Index>(0, std::min(warmup_frames, pelvis_position.cols() - 1));
   if (k > 0) {
-    const auto [X, theta] = reflect_start(pelvis_position, heading_rad, k);
-    return drop_start(walk_from_pelvis(model, X, theta, x0, 0), k);
+    const ExtendedTrajectory past =
+        captured_past(pelvis_position, heading_rad, k, model.frame_time_s, stride_frames(model));
+    return drop_start(walk_from_pelvis(model, past.position, past.heading_rad, x0, 0), k);
   }
   const auto x = [&x0](SubModelId id) { return x0.x0[static_cast<std::size_t>(id)]; };
   Walk w;
@@ -206,8 +187,9 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
                                 std::to_string(heading_rad.size()));
   const Eigen::Index k = std::max<Eigen::Index>(0, std::min(warmup_frames, smooth_path.cols() - 1));
   if (k > 0) {
-    const auto [X, theta] = reflect_start(smooth_path, heading_rad, k);
-    return drop_start(walk_along_smooth_path(model, X, theta, x0, 0, oscillator), k);
+    const ExtendedTrajectory past = reflected_past(smooth_path, heading_rad, k);
+    return drop_start(
+        walk_along_smooth_path(model, past.position, past.heading_rad, x0, 0, oscillator), k);
   }
   const SubModel& pre = model.sub(SubModelId::kPreprocessing);
   Eigen::MatrixXd zigzag;

@@ -38,7 +38,8 @@ InitialStates zero_initial_states(const LocomotionModel& model);
 /// Bandai walks, leave-one-out, one stride against two: held-out walk 002's first 0.5 s at 17.9
 /// against 5.9 degrees mean joint-angle error (2.5 once walking), and `walk --pelvis-from` of it
 /// refused (the right arm 0.81 rad at frame 0, the training's 1.17-1.31 +- 0.35); `eval` over the
-/// 10 captures 4.12 against 4.08 degrees on average, three strides as two.
+/// 10 captures 4.12 against 4.08 degrees on average, three strides as two (with the reflected
+/// past; with the capture's own, captured_past, one stride 3.83 against 3.61).
 Eigen::Index pelvis_warmup_frames(const LocomotionModel& model);
 
 /// The identified initial states (all
@@ -63,13 +64,12 @@ struct Walk {
 
 /// The paper's second mode: a given pelvis trajectory X (3 x N, world metres) and its heading
 /// drive PS and S1..S5; no preprocessing.
-/// With warmup_frames > 0 the cascade first runs through a time-reflected copy of the start
-/// (horizontally X(-k) = 2 X(0) - X(k), the height Y(-k) = Y(k), theta(-k) = theta(k), k =
-/// warmup_frames .. 1, at most N - 1), starting from x0 there, and those frames are dropped: the
-/// walk then starts in the state its own input leads to instead of a transient (zero states: up
-/// to 180 degrees of knee error in the first 20 frames of a Bandai walk). The height is not
-/// point-reflected: from a bob low that put the pelvis below its lowest, and a procedural
-/// model's toe started at 0.39 rad against its training's [-0.43, 0.02] (refused).
+/// With warmup_frames > 0 (at most N - 1) the cascade first runs through that many frames of
+/// past in front of the trajectory (captured_past, warmup_past.hpp: a repeated stride of the
+/// walk, standing still for a capture that starts at rest), starting from x0 there, and those
+/// frames are dropped: the walk then starts in the state its own input leads to instead of a
+/// transient (zero states: up to 180 degrees of knee error in the first 20 frames of a Bandai
+/// walk).
 Walk walk_from_pelvis(const LocomotionModel& model,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,
@@ -101,7 +101,8 @@ enum class ZigzagOscillator {
 
 /// An artificial smooth path X_bar (3 x N, world metres, e.g. from sample_path_walk) and its
 /// heading: the output-only model adds the zig-zags back, X = X_bar + R_y(theta) X_tilde, then
-/// walk_from_pelvis. warmup_frames as there (the reflected smooth path, zig-zags included).
+/// walk_from_pelvis. warmup_frames as there, but the past is the time-reflected smooth path
+/// (reflected_past; zig-zags included): an artificial path has no stride to repeat.
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const Eigen::Matrix3Xd& smooth_path,
                             const Eigen::VectorXd& heading_rad,

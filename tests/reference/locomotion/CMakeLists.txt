@@ -14,6 +14,7 @@ add_executable(locomotion_tests
   pelvis_drive_test.cpp
   synthesis_test.cpp
   turn_response_test.cpp
+  warmup_past_test.cpp
 )
 target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics

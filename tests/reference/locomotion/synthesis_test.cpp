@@ -109,9 +109,10 @@ TEST(WalkFromPelvis, CascadeOutputIsTheClosedForm) {
   expect_walk_is(w, closed_form(x0, 40, kHeight));
 }
 
-TEST(WalkFromPelvis, WarmUpStartsTheCascadeEarlierOnTheReflectedPath) {
-  // The odd reflection of a straight walk is the same walk extended backwards, so a warm-up of
-  // k frames is the cascade started k frames earlier.
+TEST(WalkFromPelvis, WarmUpStartsTheCascadeEarlierOnTheWalksOwnPast) {
+  // A straight walk's past (captured_past: repeated, or reflected when too short to repeat) is
+  // the same walk extended backwards, so a warm-up of k frames is the cascade started k frames
+  // earlier.
   const LocomotionModel m = test::tiny_model();
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd X = test::straight_path(40, kTheta, kSpeed, kHeight);
