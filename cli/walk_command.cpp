@@ -38,6 +38,20 @@ void check_walk_args(const WalkArgs& a, bool along_path) {
   require(std::isfinite(a.fps) && a.fps >= 0, "--fps", "a frame rate > 0", std::to_string(a.fps));
   if (!a.pelvis_from.empty() && a.speed > 0)
     throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
+  if (a.pelvis_from.empty() && !a.pelvis_window.empty())
+    throw std::invalid_argument("walk: --pelvis-window applies to --pelvis-from only");
+}
+
+// The --pelvis-from capture, cut to --pelvis-window when given.
+Capture pelvis_capture(const WalkArgs& a) {
+  Capture capture = read_capture(a.pelvis_from);
+  if (a.pelvis_window.empty()) return capture;
+  try {
+    capture.motion = time_window(capture.motion, a.pelvis_window[0], a.pelvis_window[1]);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("walk: --pelvis-window on " + a.pelvis_from + ": " + e.what());
+  }
+  return capture;
 }
 
 }  // namespace
@@ -57,7 +71,7 @@ WalkResult synthesize_walk(const LocomotionModel& model,
     out.motion = synthesize_along_path(
         model, given_path ? *given_path : io::read_path_json(a.path), options);
   } else {
-    const PelvisDrive drive = pelvis_drive(model, read_capture(a.pelvis_from));
+    const PelvisDrive drive = pelvis_drive(model, pelvis_capture(a));
     out.motion = synthesize_from_pelvis(model, drive, options);
     out.pelvis_scale = drive.scale;
   }
@@ -97,6 +111,11 @@ void add_walk_command(CLI::App& app) {
                   args->pelvis_from,
                   "BVH capture (any skeleton) whose pelvis trajectory drives the model, scaled to "
                   "the training's pelvis height");
+  cmd->add_option("--pelvis-window",
+                  args->pelvis_window,
+                  "START END: walk only these seconds of the --pelvis-from capture (e.g. its "
+                  "walking part)")
+      ->expected(2);
   cmd->add_option("--start-pose",
                   args->start_pose,
                   "BVH clip on the learned skeleton: initial states by eq. (16) from its first "

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/path.hpp"
@@ -20,6 +21,7 @@ struct WalkArgs {
   double speed = 0;  // 0: the model's mean training speed
   double fps = 0;    // 0: the model's frame rate
   bool no_foot_lock = false;
+  std::vector<double> pelvis_window;  // {START, END} seconds of --pelvis-from; empty: all of it
 };
 
 /// The motion `locoid walk` writes, on the model's skeleton, how its initial states were

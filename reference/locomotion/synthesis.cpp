@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -269,7 +271,8 @@ void check_walk(const LocomotionModel& model,
       throw std::runtime_error(
           "walk: the capture's pelvis drives the model outside what it learned: " + what +
           " (hint: the model walks like its training captures; a crouch, a run or a jump in the "
-          "capture is not in it: cut the capture to its walking)");
+          "capture is not in it: walk only its walking part, locoid walk --pelvis-window START "
+          "END)");
     throw std::runtime_error("walk: the synthesized walk diverges: " + what +
                              " (hint: the model may be unstable, e.g. learned from few or short "
                              "captures; try learn --fps 30 or more captures)");
@@ -289,6 +292,11 @@ void check_walk(const LocomotionModel& model,
         fail("frame " + std::to_string(t) + ": the pelvis is " + std::to_string(d) +
              " m from the path, expected at most " + std::to_string(kPelvisPathToleranceM) + " m");
     }
+  const auto seconds = [&model](Eigen::Index t) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(2) << static_cast<double>(t) * model.frame_time_s << " s";
+    return o.str();
+  };
   const auto in_range =
       [&](const Eigen::MatrixXd& got, const TrainingRange& range, const std::string& name) {
         const Eigen::VectorXd &lo = range.lo, &hi = range.hi;
@@ -297,7 +305,7 @@ void check_walk(const LocomotionModel& model,
           for (Eigen::Index t = 0; t < got.cols(); ++t)
             if (got(r, t) < lo(r) - margin || got(r, t) > hi(r) + margin)
               fail(name + " exp-map component " + std::to_string(r) + ", frame " +
-                   std::to_string(t) + ": " + std::to_string(got(r, t)) +
+                   std::to_string(t) + " (" + seconds(t) + "): " + std::to_string(got(r, t)) +
                    " rad, expected within the training range [" + std::to_string(lo(r)) + ", " +
                    std::to_string(hi(r)) + "] +- " + std::to_string(margin));
         }

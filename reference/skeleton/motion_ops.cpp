@@ -1,5 +1,6 @@
 #include "reference/skeleton/motion_ops.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -33,6 +34,33 @@ void scale_positions(const Skeleton& s, Motion& m, double factor) {
     for (std::size_t i = 0; i < s.joint(j).channels.size(); ++i)
       if (!is_rotation(s.joint(j).channels[i]))
         m.values.col(s.first_channel(j) + static_cast<int>(i)) *= factor;
+}
+
+Motion time_window(const Motion& motion, double start_s, double end_s) {
+  const double dt = motion.frame_time_s;
+  const double duration = dt * static_cast<double>(std::max(motion.frames() - 1, 0));
+  const auto refuse = [&](const std::string& got) {
+    throw std::invalid_argument(
+        "time window: expected 0 <= START < END seconds spanning at least "
+        "two frames of a motion of " +
+        std::to_string(duration) + " s (" + std::to_string(motion.frames()) + " frames), got " +
+        got);
+  };
+  if (!(std::isfinite(start_s) && std::isfinite(end_s) && start_s >= 0 && start_s < end_s))
+    refuse("START " + std::to_string(start_s) + ", END " + std::to_string(end_s));
+  // Times on a frame up to rounding: 3.8 s at 120 fps is frame 456 whether 3.8 / dt gives
+  // 455.9999999 or 456.0000001.
+  const double tolerance = 1e-9;
+  const int first = static_cast<int>(std::ceil(start_s / dt - tolerance));
+  const int last =
+      std::min(motion.frames() - 1, static_cast<int>(std::floor(end_s / dt + tolerance)));
+  if (last - first < 1)
+    refuse("START " + std::to_string(start_s) + " s, which leaves " +
+           std::to_string(std::max(last - first + 1, 0)) + " frame(s)");
+  Motion out;
+  out.frame_time_s = dt;
+  out.values = motion.values.middleRows(first, last - first + 1);
+  return out;
 }
 
 Motion resample(const Skeleton& s, const Motion& m, double frame_time_s) {

@@ -1,6 +1,6 @@
 /// @file
-/// Operations on whole motions: unit scaling, resampling to another frame time (slerp), and
-/// rewriting every joint's rotation channels in another Euler order.
+/// Operations on whole motions: unit scaling, resampling to another frame time (slerp), a time
+/// window, and rewriting every joint's rotation channels in another Euler order.
 #pragma once
 
 #include "reference/rotation/euler.hpp"
@@ -20,6 +20,12 @@ void scale_positions(const Skeleton& skeleton, Motion& motion, double factor);
 /// Throws std::invalid_argument unless frame_time_s is finite and > 0, and the motion has
 /// skeleton.channel_count() columns. An empty motion stays empty; one frame stays one frame.
 Motion resample(const Skeleton& skeleton, const Motion& motion, double frame_time_s);
+
+/// The frames of `motion` whose times t = frame * frame_time_s lie in [start_s, end_s] (an end
+/// past the last frame is the last frame), e.g. the walking part of a capture that also
+/// crouches. Throws std::invalid_argument (what was expected, what was given, the motion's
+/// duration) unless 0 <= start_s < end_s, both finite, and the window holds at least 2 frames.
+Motion time_window(const Motion& motion, double start_s, double end_s);
 
 /// Rewrites every joint that has three rotation channels so that they come in `order`
 /// (position channels first, then the rotations), converting the angles so that forward

@@ -62,6 +62,14 @@ expect_error 1 bad.bvh -- walk path.json --path path.json -o bad.bvh
 "$LOCOID" walk walk.h5 --pelvis-from renamed.bvh -o renamed_walk.bvh 2>/dev/null ||
   fail "walk --pelvis-from a capture of another skeleton failed"
 expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from missing.bvh -o bad.bvh
+# --pelvis-window walks a part of the capture: 2 s at 30 fps are 61 frames (both ends kept).
+"$LOCOID" walk walk.h5 --pelvis-from trials/walk_006.bvh --pelvis-window 1 3 -o part.bvh \
+  2>part.txt || fail "walk --pelvis-window: $(cat part.txt)"
+"$LOCOID" bvh info part.bvh | grep -q '^frames: 61$' ||
+  fail "walk --pelvis-window 1 3: $("$LOCOID" bvh info part.bvh | grep frames)"
+expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from trials/walk_006.bvh --pelvis-window 3 1 -o bad.bvh
+expect_error 1 bad.bvh -- walk walk.h5 --path path.json --pelvis-window 1 3 -o bad.bvh
+expect_error 2 bad.bvh -- walk walk.h5 --pelvis-from trials/walk_006.bvh --pelvis-window 1 -o bad.bvh
 expect_error 1 "" -- eval walk.h5 renamed.bvh
 expect_error 1 "" -- eval missing.h5 trials/walk_006.bvh
 expect_error 1 "" -- eval walk.h5 trials/walk_006.bvh --skate-speed 0

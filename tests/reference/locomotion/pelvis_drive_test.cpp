@@ -125,6 +125,25 @@ TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
   }
 }
 
+TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
+  // The paper's second example: CMU 131_01 refused whole by a model of the 10 Bandai walks (its
+  // pelvis rotation leaves the range at 1.9 s, as the crouch begins), its walking part after
+  // the crouch (`walk --pelvis-window 3.8 7`) walked on the Bandai skeleton.
+  const fs::path file = fs::path(LOCOID_DATA_DIR) / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
+  const std::vector<Capture> captures = test::bandai_captures();
+  if (!fs::is_regular_file(file) || captures.empty()) GTEST_SKIP() << "no CMU or Bandai captures";
+  io::BvhFile f = io::read_bvh(file);
+  const Capture cmu{"131_01.bvh", std::move(f.skeleton), std::move(f.motion)};
+  const LocomotionModel model = learn_locomotion(captures, {});
+  EXPECT_THROW(synthesize_from_pelvis(model, pelvis_drive(model, cmu)), std::runtime_error);
+  const Capture walking{cmu.name, cmu.skeleton, time_window(cmu.motion, 3.8, 7.0)};
+  const PelvisDrive drive = pelvis_drive(model, walking);
+  const Motion m = synthesize_from_pelvis(model, drive);
+  EXPECT_NEAR(static_cast<double>(m.frames()) * model.frame_time_s, 3.2, 0.05);  // 3.2 s
+  EXPECT_EQ(m.frames(), drive.position.cols());
+  EXPECT_EQ(m.values.cols(), model.skeleton.channel_count());
+}
+
 TEST(PelvisDrive, EveryHeldOutBandaiWalkIsWalkedFromItsFirstFrame) {
   // Learned on the other 9, walk 002's pelvis drives the model from frame 0. Warmed up on one
   // stride it was refused there: the zero state's transient left the right arm at 0.81 rad

@@ -4,6 +4,8 @@
 #include <rapidcheck/gtest.h>
 
 #include <random>
+#include <string>
+#include <utility>
 
 #include "reference/rotation/rotation.hpp"
 #include "reference/skeleton/chains.hpp"
@@ -65,6 +67,37 @@ TEST(Resample, RejectsBadFrameTimes) {
   EXPECT_THROW(resample(s, m, 0), std::invalid_argument);
   EXPECT_THROW(resample(s, m, NAN), std::invalid_argument);
   EXPECT_THROW(resample(s, m, 1e-12), std::invalid_argument);
+}
+
+TEST(TimeWindow, KeepsTheFramesWhoseTimesLieInTheWindow) {
+  const Skeleton s = canonical_skeleton();
+  const Motion m = smooth_motion(s, 994, 1.0 / 120, 7);  // CMU 131_01's length and rate
+  const Motion w = time_window(m, 3.8, 7.0);
+  EXPECT_EQ(w.frame_time_s, m.frame_time_s);
+  ASSERT_EQ(w.frames(), 840 - 456 + 1);  // frames 456 .. 840: 3.8 and 7.0 s are on frames
+  EXPECT_EQ(w.values, m.values.middleRows(456, w.frames()));
+  const Motion to_end = time_window(m, 8.0, 100);  // an end past the last frame: the last one
+  EXPECT_EQ(to_end.frames(), 994 - 960);
+  EXPECT_EQ(to_end.values.bottomRows(1), m.values.bottomRows(1));
+}
+
+TEST(TimeWindow, RejectsEmptyReversedAndNonFiniteWindowsNamingTheDuration) {
+  const Skeleton s = canonical_skeleton();
+  const Motion m = smooth_motion(s, 31, 0.1, 1);  // 3 s
+  for (const auto& [a, b] : {std::pair{2.0, 1.0},
+                             {1.0, 1.0},
+                             {-1.0, 1.0},
+                             {NAN, 1.0},
+                             {0.0, INFINITY},
+                             {3.0, 4.0},
+                             {1.01, 1.09}})
+    try {
+      time_window(m, a, b);
+      ADD_FAILURE() << "accepted [" << a << ", " << b << "]";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("3.000000 s (31 frames)"), std::string::npos)
+          << e.what();
+    }
 }
 
 TEST(RotationOrder, EveryTaitBryanOrderKeepsForwardKinematics) {
