@@ -4,10 +4,13 @@
 /// read from a StreamedSource, which makes each chunk when it is read, so that the data are never
 /// in memory and the peak memory is identify()'s own. Counters: threads, chunk length, peak
 /// memory, bytes read, the seconds spent making the samples (source_s, what reading a file would
-/// cost instead) and samples per second. 1e6 and 1e7 only with LOCOID_BENCH_FULL=1 (about 10
-/// and 80 s an iteration on one core).
+/// cost instead) and samples per second. 1e6 and 1e7 only with LOCOID_BENCH_FULL=1 (about 6
+/// and 55 s an iteration on one core), 1e8 only with LOCOID_BENCH_1E8=1 as well (about 9 min:
+/// 1e8 x 27 float64 = 21.6 GB of samples, made chunk by chunk in each of identify()'s three
+/// passes over the data, 65 GB read in all; a file of it would take 21.6 GB of a CI disk).
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -58,6 +61,8 @@ void BM_identify_scaling(benchmark::State& state, Eigen::Index samples) {
 void register_scaling_benchmarks(bool full) {
   std::vector<Eigen::Index> sizes = {10'000, 100'000};
   if (full) sizes.insert(sizes.end(), {1'000'000, 10'000'000});
+  const char* huge = std::getenv("LOCOID_BENCH_1E8");
+  if (full && huge != nullptr && std::string(huge) == "1") sizes.push_back(100'000'000);
   for (const Eigen::Index N : sizes)
     benchmark::RegisterBenchmark(
         ("BM_identify_scaling/streamed/N:" + std::to_string(N) + "/s:20/30dB").c_str(),
