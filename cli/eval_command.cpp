@@ -32,7 +32,7 @@ void check_params(const metrics::FootskateParams& params) {
           std::to_string(params.moving_average_frames));
 }
 
-// NaN (no contact frames) becomes null.
+// NaN (no contact frames, no step, no turn) becomes null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json stats_json(const metrics::AngleStats& s) {
@@ -51,6 +51,25 @@ json footskate_json(const metrics::Footskate& f) {
           {"right", foot(f.right)}};
 }
 
+// The walk-level figures (metrics::gait_summary) and each foot's own.
+json gait_json(const metrics::GaitMetrics& g) {
+  json r;
+  for (const auto& [name, value] : metrics::gait_summary(g)) r[name] = number(value);
+  const auto foot = [](const metrics::FootGait& f) {
+    return json{{"stance_speed_median_cm_s", number(f.stance_speed_median_cm_s)},
+                {"still_fraction", f.still_fraction},
+                {"stance_fraction", f.stance_fraction},
+                {"penetration_cm", f.penetration_cm},
+                {"floor_m", f.floor_m}};
+  };
+  r["right"] = foot(g.right);
+  r["left"] = foot(g.left);
+  r["speed_m_s"] = g.speed_m_s;
+  r["steps"] = g.steps;
+  r["turning_frames"] = g.turning_frames;
+  return r;
+}
+
 json motion_json(const metrics::MotionEvaluation& e) {
   json angles = stats_json(e.joint_angle.all);
   angles["per_joint"] = json::object();
@@ -59,7 +78,8 @@ json motion_json(const metrics::MotionEvaluation& e) {
   for (const auto& [name, s] : e.joint_angle.per_chain) angles["per_chain"][name] = stats_json(s);
   return {{"joint_angle_deg", angles},
           {"position_error_mm", e.position_error_mm},
-          {"footskate", footskate_json(e.footskate)}};
+          {"footskate", footskate_json(e.footskate)},
+          {"gait", gait_json(e.gait)}};
 }
 
 // The object `locoid eval` prints for one capture.
@@ -73,7 +93,8 @@ json evaluation_json(const metrics::CaptureEvaluation& e) {
   r["baseline_mean_pose"] = motion_json(e.baseline_mean_pose);
   r["baseline_nearest_trial"] = motion_json(e.baseline_nearest_trial);
   r["baseline_nearest_trial"]["trial"] = e.nearest_trial;
-  r["captured"] = {{"footskate", footskate_json(e.captured_footskate)}};
+  r["captured"] = {{"footskate", footskate_json(e.captured_footskate)},
+                   {"gait", gait_json(e.captured_gait)}};
   return r;
 }
 

@@ -10,12 +10,15 @@ namespace {
 MotionEvaluation evaluate_motion(const LocomotionModel& model,
                                  const Motion& truth,
                                  const Motion& estimate,
-                                 const FootskateParams& params) {
+                                 const FootskateParams& params,
+                                 double floor_m) {
   return {
       .joint_angle = joint_angle_error(model.skeleton, model.chains, truth, estimate),
       .position_error_mm = mean_joint_position_error_mm(
           model.skeleton, model.chains, truth, estimate, model.meters_per_unit),
       .footskate = footskate(model.skeleton, model.chains, estimate, model.meters_per_unit, params),
+      .gait = gait_metrics(
+          model.skeleton, model.chains, estimate, model.meters_per_unit, {.floor_m = floor_m}),
   };
 }
 
@@ -38,13 +41,17 @@ CaptureEvaluation evaluate_capture(const LocomotionModel& model,
                                           r.speed_m_s,
                                           &r.nearest_trial);
   const Walk mean = mean_pose_walk(model, g.pelvis_position, g.path.heading_rad);
-  r.model = evaluate_motion(model, truth, walk_motion(model, replay.walk), params);
-  r.model_foot_locked =
-      evaluate_motion(model, truth, walk_motion(model, foot_lock(model, replay.walk)), params);
-  r.baseline_mean_pose = evaluate_motion(model, truth, walk_motion(model, mean), params);
-  r.baseline_nearest_trial = evaluate_motion(model, truth, walk_motion(model, nearest), params);
+  const double floor_m = training_floor_m(model);  // what foot_lock keeps the feet on
+  const auto score = [&](const Walk& w) {
+    return evaluate_motion(model, truth, walk_motion(model, w), params, floor_m);
+  };
+  r.model = score(replay.walk);
+  r.model_foot_locked = score(foot_lock(model, replay.walk));
+  r.baseline_mean_pose = score(mean);
+  r.baseline_nearest_trial = score(nearest);
   r.captured_footskate =
       footskate(model.skeleton, model.chains, truth, model.meters_per_unit, params);
+  r.captured_gait = gait_metrics(model.skeleton, model.chains, truth, model.meters_per_unit);
   return r;
 }
 

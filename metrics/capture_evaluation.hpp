@@ -2,12 +2,13 @@
 /// A locomotion model judged on one held-out capture (`locoid eval`, the suite's locomotion
 /// cases): the capture's own pelvis trajectory drives the model, and the synthesized motion is
 /// scored against the capture beside two baselines (reference/locomotion/baselines.hpp) and the
-/// capture's own footskate. Definitions of the scores: docs/locomotion_data.md.
+/// capture's own footskate and gait metrics. Definitions of the scores: docs/locomotion_data.md.
 #pragma once
 
 #include <string>
 
 #include "metrics/footskate.hpp"
+#include "metrics/gait_metrics.hpp"
 #include "metrics/motion_scores.hpp"
 #include "reference/locomotion/learn.hpp"
 
@@ -18,6 +19,9 @@ struct MotionEvaluation {
   JointAngleError joint_angle;   ///< geodesic joint-angle error (motion_scores.hpp)
   double position_error_mm = 0;  ///< root-relative mean joint position error
   Footskate footskate;           ///< of this motion (footskate.hpp)
+  /// Gait metrics of this motion (gait_metrics.hpp): the model's and the baselines' on the
+  /// model's floor (training_floor_m), the capture's on its own (each foot's stance height).
+  GaitMetrics gait;
 };
 
 struct CaptureEvaluation {
@@ -30,6 +34,7 @@ struct CaptureEvaluation {
   MotionEvaluation baseline_nearest_trial;  ///< the training trial nearest in speed, in phase
   std::string nearest_trial;                ///< that trial's name
   Footskate captured_footskate;             ///< of the capture itself (the floor to aim at)
+  GaitMetrics captured_gait;                ///< likewise
 };
 
 /// Evaluates `model` on `capture`. The model starts from the default initial states (the

@@ -280,4 +280,24 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
   return m;
 }
 
+std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g) {
+  return {
+      {"stance_speed_median_cm_s",
+       std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s)},
+      {"still_fraction", std::min(g.right.still_fraction, g.left.still_fraction)},
+      {"penetration_cm", std::max(g.right.penetration_cm, g.left.penetration_cm)},
+      {"cadence_steps_min", g.cadence_steps_min},
+      {"step_length_m", g.step_length_m},
+      {"step_speed_ratio", g.step_speed_ratio},
+      {"knee_range_deg", g.knee_range_deg},
+      {"knee_trend", g.knee_trend},
+      {"start_knee_max_deg", g.start.knee_max_deg},
+      {"start_toe_height_max_cm", g.start.toe_height_max_cm},
+      {"end_knee_max_deg", g.end.knee_max_deg},
+      {"end_toe_height_max_cm", g.end.toe_height_max_cm},
+      {"pelvis_into_turn_deg", g.pelvis_into_turn_deg},
+      {"trunk_lean_deg", g.trunk_lean_deg},
+  };
+}
+
 }  // namespace locoid::metrics

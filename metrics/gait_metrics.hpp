@@ -8,6 +8,8 @@
 #pragma once
 
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "reference/skeleton/chains.hpp"
@@ -88,5 +90,11 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
                          const Motion& motion,
                          double meters_per_unit,
                          const GaitParams& params = {});
+
+/// The walk's figures by name, the worse foot for the per-foot ones (the larger stance speed
+/// and penetration, the smaller still fraction): what the suite's synthesis cases score per
+/// walk and `locoid eval` reports per motion. NaN where a figure is undefined (no stance frame,
+/// fewer than 2 steps, no turn).
+std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g);
 
 }  // namespace locoid::metrics

@@ -113,6 +113,13 @@ CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
     add("model_position_error_mm", e.model.position_error_mm);
     add("model_footskate_ratio", e.model.footskate.skate_ratio);
     add("captured_footskate_ratio", e.captured_footskate.skate_ratio);
+    // The gait metrics' stance figures (worse foot) of what `walk --pelvis-from` writes and of
+    // the capture: reported, not judged (the replayed turns' outer feet slide).
+    for (const auto& [prefix, gait] :
+         {std::pair{"foot_locked_", &e.model_foot_locked.gait}, {"captured_", &e.captured_gait}})
+      for (const auto& [name, value] : metrics::gait_summary(*gait))
+        if (name == "stance_speed_median_cm_s" || name == "still_fraction")
+          add(prefix + name, value);
     evaluations.push_back(e);
   }
   outcome.scores["model_over_mean_pose"] = outcome.scores["model_joint_angle_mean_deg"] /

@@ -184,21 +184,7 @@ void add_scores(const std::string& label,
   const auto score = [&](const std::string& name, double value) {
     scores[label + "." + name] = value;
   };
-  score("stance_speed_median_cm_s",
-        std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s));
-  score("still_fraction", std::min(g.right.still_fraction, g.left.still_fraction));
-  score("penetration_cm", std::max(g.right.penetration_cm, g.left.penetration_cm));
-  score("cadence_steps_min", g.cadence_steps_min);
-  score("step_length_m", g.step_length_m);
-  score("step_speed_ratio", g.step_speed_ratio);
-  score("knee_range_deg", g.knee_range_deg);
-  score("knee_trend", g.knee_trend);
-  score("start_knee_max_deg", g.start.knee_max_deg);
-  score("start_toe_height_max_cm", g.start.toe_height_max_cm);
-  score("end_knee_max_deg", g.end.knee_max_deg);
-  score("end_toe_height_max_cm", g.end.toe_height_max_cm);
-  score("pelvis_into_turn_deg", g.pelvis_into_turn_deg);
-  score("trunk_lean_deg", g.trunk_lean_deg);
+  for (const auto& [name, value] : metrics::gait_summary(g)) score(name, value);
   score("frozen_frames", frozen);
 }
 

@@ -39,6 +39,15 @@ for k in ["model", "baseline_mean_pose", "baseline_nearest_trial"]:
 # The procedural gait is recovered: well below the mean pose (measured 2-3 deg against 6).
 assert r["model"]["joint_angle_deg"]["mean"] < 0.5 * r["baseline_mean_pose"]["joint_angle_deg"]["mean"]
 assert "footskate" in r["captured"]
+# Gait metrics per motion: the capture walks (feet still a quarter of the time), the mean-pose
+# baseline is a frozen pose gliding along the path (no knee motion, feet never still).
+for k in ["model", "model_foot_locked", "baseline_mean_pose", "baseline_nearest_trial", "captured"]:
+    g = r[k]["gait"]
+    assert {"stance_speed_median_cm_s", "still_fraction", "cadence_steps_min", "knee_range_deg",
+            "step_speed_ratio", "right", "left"} <= set(g), k
+c, frozen = r["captured"]["gait"], r["baseline_mean_pose"]["gait"]
+assert c["still_fraction"] >= 0.25 and c["knee_range_deg"] > 30, c
+assert frozen["knee_range_deg"] < 1 and frozen["still_fraction"] < 0.05, frozen
 PY
 "$LOCOID" eval walk.h5 trials/walk_005.bvh trials/walk_006.bvh >eval2.json || fail "eval of two"
 $PY -c 'import json; r = json.load(open("eval2.json")); assert isinstance(r, list) and len(r) == 2' ||

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,20 @@ TEST(GaitMetrics, RealCapturesWalk) {
     }
   }
   EXPECT_EQ(files, 10);
+}
+
+TEST(GaitSummary, NamesEachFigureOnceAndTakesTheWorseFoot) {
+  GaitMetrics g;
+  g.right = {.stance_speed_median_cm_s = 4, .still_fraction = 0.4, .penetration_cm = 0.5};
+  g.left = {.stance_speed_median_cm_s = 12, .still_fraction = 0.2, .penetration_cm = 0.1};
+  g.cadence_steps_min = 108;
+  const auto summary = gait_summary(g);
+  std::map<std::string, double> by_name(summary.begin(), summary.end());
+  EXPECT_EQ(by_name.size(), summary.size());
+  EXPECT_EQ(by_name.at("stance_speed_median_cm_s"), 12);
+  EXPECT_EQ(by_name.at("still_fraction"), 0.2);
+  EXPECT_EQ(by_name.at("penetration_cm"), 0.5);
+  EXPECT_EQ(by_name.at("cadence_steps_min"), 108);
 }
 
 }  // namespace
