@@ -35,9 +35,9 @@ def load_walk_model(path):
 
 
 def eval(model, capture_paths, **options):  # noqa: A001 - the command's name
-    """`locoid eval`: the joint-angle error and footskate of `model` (a WalkModel or its file) on
-    held-out captures, against the mean-pose and nearest-trial baselines: a dict per capture,
-    a list for several. Options: contact_height (m), skate_speed (m/s), average_frames."""
+    """`locoid eval`: the joint-angle error, footskate and gait metrics of `model` (a WalkModel or
+    its file) on held-out captures, against the mean-pose and nearest-trial baselines: a dict per
+    capture, a list for several. Options: contact_height (m), skate_speed (m/s), average_frames."""
     if isinstance(model, (str, os.PathLike)):
         model = load_walk_model(model)
     return _locoid.evaluate(model, _paths(capture_paths), **options)
