@@ -21,6 +21,16 @@ double step_frequency_at(double speed_m_s, double reference_m_s, double referenc
   return reference_hz * std::pow(speed_m_s / reference_m_s, kStepFrequencySpeedExponent);
 }
 
+double bob_amplitude_ratio(double step_m, double reference_step_m) {
+  if (!(std::isfinite(step_m) && step_m > 0 && std::isfinite(reference_step_m) &&
+        reference_step_m > 0))
+    throw std::invalid_argument("bob_amplitude_ratio: expected positive step lengths, got " +
+                                std::to_string(step_m) + " and " +
+                                std::to_string(reference_step_m));
+  const double r = step_m / reference_step_m;
+  return r * r;
+}
+
 StateSpaceModel sustained_oscillator(const StateSpaceModel& model, double stride_rad, double r) {
   if (!(std::isfinite(r) && r > 0 && std::isfinite(stride_rad) && stride_rad > 0))
     throw std::invalid_argument(

@@ -19,6 +19,15 @@ inline constexpr double kStepFrequencySpeedExponent = 0.58;
 /// positive and finite.
 double step_frequency_at(double speed_m_s, double reference_m_s, double reference_hz);
 
+/// How much larger the pelvis bob of a gait is than that of a reference gait of the same walker:
+/// in the inverted-pendulum model of walking (Kuo 2007, "The six determinants of gait and the
+/// inverted pendulum analogy", Hum. Mov. Sci. 26:617-656) the pelvis rises over a step of length
+/// s by L (1 - cos theta) ~ s^2 / (8 L) for a leg of length L, so the bob grows as (s / s_ref)^2.
+/// The Bandai walks agree within their speed range: 2.9-3.1 cm peak to peak at 1.08-1.13 m/s,
+/// 3.8-4.1 at 1.19-1.29 (docs/locomotion.md). Throws std::invalid_argument unless both lengths
+/// are positive and finite.
+double bob_amplitude_ratio(double step_m, double reference_step_m);
+
 /// The output-only model with its gait modes sustained and retimed; A = V diag(lambda) V^-1
 /// with the eigenvectors V kept (C unchanged):
 ///  - a complex mode at w rad/frame is harmonic h = round(w / stride_rad) of the stride (one

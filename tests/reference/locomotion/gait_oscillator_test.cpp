@@ -91,5 +91,23 @@ TEST(GaitOscillator, AWalkAlongALineKeepsItsGaitAndItsCadenceFollowsSpeed) {
   EXPECT_GE(fast.cadence_steps_min, 1.15 * slow.cadence_steps_min);
 }
 
+TEST(GaitOscillator, BobGrowsAsTheSquareOfTheStepLength) {
+  EXPECT_DOUBLE_EQ(bob_amplitude_ratio(0.7, 0.7), 1);
+  EXPECT_DOUBLE_EQ(bob_amplitude_ratio(1.4, 0.7), 4);
+  EXPECT_THROW(bob_amplitude_ratio(0, 0.7), std::invalid_argument);
+  EXPECT_THROW(bob_amplitude_ratio(0.7, NAN), std::invalid_argument);
+  // Walked: two speeds below every training trial's (1.0-1.6 m/s) share the slowest trial's
+  // zig-zag, so their bobs differ by the step lengths alone: s ~ v^0.42, the bob ~ v^0.84.
+  const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 3), {});
+  const auto bob = [&](double speed) {
+    const Eigen::VectorXd y = test::walk_line(model, 30, speed).walk.pelvis_position.row(1);
+    const Eigen::Index n = y.size();
+    const auto middle = y.segment(n / 4, n / 2);  // away from the warm-up's and the end's frames
+    return middle.maxCoeff() - middle.minCoeff();
+  };
+  // Tolerance: the peaks are sampled at 30 fps over about 20 bob cycles, within 1 %.
+  EXPECT_NEAR(bob(0.75) / bob(0.6), std::pow(0.75 / 0.6, 0.84), 0.02);
+}
+
 }  // namespace
 }  // namespace locoid
