@@ -21,7 +21,14 @@ struct RowLayout {
   }
 };
 
-// Adds the q x q correlation block of offsets (o1, o2) into G at H's rows.
+// A worker's buffers for add_window_correlations, kept from one block to the next.
+struct CorrelationScratch {
+  Eigen::MatrixXd zt;       // the piece's samples, time-major: samples x q
+  Eigen::MatrixXd stacked;  // a block of windows' lags side by side: windows x 2 s q
+};
+
+// Writes the q x q correlation block of offsets (o1, o2) into G at H's rows. Every pair of offsets
+// is written once, so G needs no zeroing first (9 MB on the SLICOT case).
 void scatter(const RowLayout& at,
              Eigen::Index o1,
              Eigen::Index o2,
@@ -30,30 +37,41 @@ void scatter(const RowLayout& at,
   const Eigen::Index m = at.m, p = at.p;
   const Eigen::Index u1 = at.input_row(o1), u2 = at.input_row(o2);
   const Eigen::Index y1 = at.output_row(o1), y2 = at.output_row(o2);
-  G.block(u1, u2, m, m) += B.topLeftCorner(m, m);
-  G.block(u1, y2, m, p) += B.topRightCorner(m, p);
-  G.block(y1, u2, p, m) += B.bottomLeftCorner(p, m);
-  G.block(y1, y2, p, p) += B.bottomRightCorner(p, p);
+  G.block(u1, u2, m, m) = B.topLeftCorner(m, m);
+  G.block(u1, y2, m, p) = B.topRightCorner(m, p);
+  G.block(y1, u2, p, m) = B.bottomLeftCorner(p, m);
+  G.block(y1, y2, p, p) = B.bottomRightCorner(p, p);
 }
 
+// Windows per product of the lag-stacked copy below: its windows x r block (550 KB on the SLICOT
+// case, r = 1080) stays in the L2 cache between the copy and the GEMM.
+constexpr Eigen::Index kLagBlockWindows = 64;
+
 // C_d += sum_k z(k) z(k + d)^T over the first `windows` windows of a piece of one experiment
-// (windows + 2s - 1 samples), added into lags(:, d q ..): one BLAS product per lag (time-major
-// signals, so the lagged operand is a plain submatrix).
+// (windows + 2s - 1 samples), added into lags(:, d q ..). For a block of windows k0 .. k0 + b,
+//   [C_0 | C_1 | ... | C_{2s-1}] += Z_{k0}^T [Z_{k0} | Z_{k0+1} | ... | Z_{k0+2s-1}],
+// Z_k = zt(k .. k + b, :) (time-major signals, so each Z_k is a plain submatrix): one q x r
+// product with a b-long inner dimension instead of 2s q x q ones, which the BLAS runs at a far
+// higher rate (q = 27 is too narrow for its kernels); the price is copying Z's lags side by side.
 void add_window_correlations(const Experiment& piece,
                              Eigen::Index s,
                              Eigen::Index windows,
-                             Eigen::MatrixXd& zt,
+                             CorrelationScratch& scratch,
                              Eigen::MatrixXd& lags) {
   const Eigen::Index m = piece.u.rows(), q = m + piece.y.rows();
+  Eigen::MatrixXd& zt = scratch.zt;
   zt.resize(piece.samples(), q);
   zt.leftCols(m) = piece.u.transpose();
   zt.rightCols(q - m) = piece.y.transpose();
-  for (Eigen::Index d = 0; d < 2 * s; ++d)
-    detail::add_product(detail::Op::kTransposed,
-                        zt.middleRows(0, windows),
-                        detail::Op::kPlain,
-                        zt.middleRows(d, windows),
-                        lags.middleCols(d * q, q));
+  scratch.stacked.resize(std::min(kLagBlockWindows, windows), 2 * s * q);
+  for (Eigen::Index k0 = 0; k0 < windows; k0 += kLagBlockWindows) {
+    const Eigen::Index b = std::min(kLagBlockWindows, windows - k0);
+    auto stacked = scratch.stacked.topRows(b);
+    for (Eigen::Index d = 0; d < 2 * s; ++d)
+      stacked.middleCols(d * q, q) = zt.middleRows(k0 + d, b);
+    detail::add_product(
+        detail::Op::kTransposed, zt.middleRows(k0, b), detail::Op::kPlain, stacked, lags);
+  }
 }
 
 }  // namespace
@@ -96,7 +114,8 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
   const std::vector<WindowBlock> blocks =
       window_blocks(source, s, chunk_samples, comm.rank(), comm.size());
   const std::size_t workers = detail::worker_count(blocks.size(), threads);
-  std::vector<Eigen::MatrixXd> lags(workers, Eigen::MatrixXd::Zero(q, r)), zt(workers);
+  std::vector<Eigen::MatrixXd> lags(workers, Eigen::MatrixXd::Zero(q, r));
+  std::vector<CorrelationScratch> scratch(workers);
   std::vector<Experiment> piece(workers);
   detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
     const WindowBlock& b = blocks[i];
@@ -104,7 +123,7 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
         read_range(source, b.experiment, b.first, b.windows + offsets - 1, piece[worker]),
         s,
         b.windows,
-        zt[worker],
+        scratch[worker],
         lags[worker]);
   });
   for (std::size_t w = 1; w < workers; ++w) lags.front() += lags[w];
@@ -139,7 +158,6 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
   reduce_sum(comm, sums);
   if (!comm.root()) return {};
   Eigen::MatrixXd G = detail::huge_page_matrix(r, r), block(q, q);
-  G.setZero();
   for (Eigen::Index d = 0; d < offsets; ++d) {
     block = sums.middleCols(d * q, q);  // o1 = 0
     for (Eigen::Index o1 = 0; o1 + d < offsets; ++o1) {

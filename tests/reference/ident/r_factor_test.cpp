@@ -66,6 +66,23 @@ RC_GTEST_PROP(HankelGramProperty, EqualsTheProductOfTheStackedHankelMatrix, ()) 
   RC_ASSERT((got - expected).norm() <= 1e-12 * expected.norm());
 }
 
+// The lagged correlations run in blocks of 64 windows: records one window short of a block, exactly
+// one, one over, two and one over, and a single window, all in one sum.
+TEST(HankelGram, EqualsTheStackedProductAcrossTheBlocksOfWindows) {
+  const Eigen::Index s = 3;
+  testing::Case c = testing::make_case(17, 2, 2, 3, 5, 200, 20.0);
+  const Eigen::Index windows[] = {63, 64, 65, 129, 1};
+  for (std::size_t j = 0; j < c.data.experiments.size(); ++j) {
+    Experiment& e = c.data.experiments[j];
+    const Eigen::Index N = windows[j] + 2 * s - 1;
+    e = Experiment{e.u.leftCols(N), e.y.leftCols(N)};
+  }
+  const Eigen::MatrixXd Ht = stacked_hankel_transposed(c.data.experiments, s);
+  const Eigen::MatrixXd expected = Ht.transpose() * Ht;
+  EXPECT_LE((detail::hankel_gram(c.data.experiments, s) - expected).norm(),
+            1e-13 * expected.norm());
+}
+
 // Well-conditioned data (20 dB output noise keeps H full rank): every strategy gives the same L.
 // The Gram path squares cond(H) (~1e2 here), so agreement is ~eps cond(H)^2 ~ 1e-12; 1e-10 is the
 // issue's bound and leaves a margin.
