@@ -32,7 +32,7 @@ struct CorrelationScratch {
 void scatter(const RowLayout& at,
              Eigen::Index o1,
              Eigen::Index o2,
-             const Eigen::MatrixXd& B,
+             const Eigen::Ref<const Eigen::MatrixXd>& B,
              Eigen::MatrixXd& G) {
   const Eigen::Index m = at.m, p = at.p;
   const Eigen::Index u1 = at.input_row(o1), u2 = at.input_row(o2);
@@ -72,6 +72,50 @@ void add_window_correlations(const Experiment& piece,
     detail::add_product(
         detail::Op::kTransposed, zt.middleRows(k0, b), detail::Op::kPlain, stacked, lags);
   }
+}
+
+// The columns of hankel_gram's sums: C_d in the first r, then the boundary samples of each record
+// j: head(k) (q x J) holds z_j(k) in column j and tail(k) holds z_j(K_j + k), k < 2s - 1.
+struct SumsLayout {
+  Eigen::Index r, J, offsets;
+  Eigen::Index head(Eigen::Index k) const { return r + k * J; }
+  Eigen::Index tail(Eigen::Index k) const { return r + (offsets - 1 + k) * J; }
+  Eigen::Index columns() const { return r + 2 * (offsets - 1) * J; }
+};
+
+// G from the sums. Offsets (o1, o1 + d) hold C_d + sum_{k < o1} E(k, d) with
+//   E(k, d) = tail(k) tail(k + d)^T - head(k) head(k + d)^T
+//           = [tail(k) head(k)] [tail(k + d) -head(k + d)]^T,
+// so going from o1 - 1 to o1 adds, for every lag d at once, one q x 2J by 2J x (2s - o1) q
+// product: 2s - 1 BLAS products in all instead of two q x J by J x q ones per pair of offsets.
+Eigen::MatrixXd assemble_gram(const RowLayout& at,
+                              const SumsLayout& in,
+                              const Eigen::MatrixXd& sums) {
+  const Eigen::Index q = at.m + at.p, J = in.J, offsets = in.offsets;
+  Eigen::MatrixXd plus(2 * J, (offsets - 1) * q);  // column block k: [tail(k) head(k)]^T
+  for (Eigen::Index k = 0; k + 1 < offsets; ++k) {
+    plus.block(0, k * q, J, q) = sums.middleCols(in.tail(k), J).transpose();
+    plus.block(J, k * q, J, q) = sums.middleCols(in.head(k), J).transpose();
+  }
+  Eigen::MatrixXd minus = plus;  // column block k: [tail(k) -head(k)]^T
+  minus.bottomRows(J) *= -1;
+  Eigen::MatrixXd running = sums.leftCols(in.r);  // block d: offsets (o1, o1 + d)
+  Eigen::MatrixXd G = detail::huge_page_matrix(in.r, in.r);
+  for (Eigen::Index o1 = 0; o1 < offsets; ++o1) {
+    const Eigen::Index lags = offsets - o1;
+    if (o1 > 0)
+      detail::add_product(detail::Op::kTransposed,
+                          plus.middleCols((o1 - 1) * q, q),
+                          detail::Op::kPlain,
+                          minus.middleCols((o1 - 1) * q, lags * q),
+                          running.leftCols(lags * q));
+    for (Eigen::Index d = 0; d < lags; ++d) {
+      const auto block = running.middleCols(d * q, q);
+      scatter(at, o1, o1 + d, block, G);
+      if (d > 0) scatter(at, o1 + d, o1, block.transpose(), G);
+    }
+  }
+  return G;
 }
 
 }  // namespace
@@ -131,15 +175,14 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
   // Offsets (o1, o1 + d) sum the windows shifted by o1: C_d minus the products of the o1 samples
   // that left at each record's head plus those that entered at its tail,
   //   E(k, d) = sum_j z_j(K_j + k) z_j(K_j + k + d)^T - z_j(k) z_j(k + d)^T,   k < o1,
-  // one q x J by J x q product per (k, d) over the boundary samples of all experiments at once.
-  // Only the first and the last 2s - 1 samples of each record are read for them, by the rank
-  // whose block starts the record's windows (head) or ends them (tail: the samples that block
-  // reads last). head(k) (q x J) holds z_j(k) in column j and tail(k) holds z_j(K_j + k), beside
-  // the C_d in one matrix: each column is filled by one rank, so one sum over ranks gathers them.
-  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(q, r + 2 * (offsets - 1) * J);
+  // products over the boundary samples of all experiments at once (assemble_gram). Only the first
+  // and the last 2s - 1 samples of each record are read for them, by the rank whose block starts
+  // the record's windows (head) or ends them (tail: the samples that block reads last), beside the
+  // C_d in one matrix (SumsLayout): each column is filled by one rank, so one sum over ranks
+  // gathers them.
+  const SumsLayout layout{r, J, offsets};
+  Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(q, layout.columns());
   sums.leftCols(r) = lags.front();
-  const auto head = [&](Eigen::Index k) { return sums.middleCols(r + k * J, J); };
-  const auto tail = [&](Eigen::Index k) { return sums.middleCols(r + (offsets - 1 + k) * J, J); };
   Experiment boundary;
   for (const WindowBlock& b : blocks) {
     const auto j = static_cast<Eigen::Index>(b.experiment);
@@ -147,29 +190,17 @@ Eigen::MatrixXd hankel_gram(const SampleSource& source,
     if (b.first == 0) {
       source.read(b.experiment, 0, offsets - 1, boundary);
       for (Eigen::Index k = 0; k + 1 < offsets; ++k)
-        head(k).col(j) << boundary.u.col(k), boundary.y.col(k);
+        sums.col(layout.head(k) + j) << boundary.u.col(k), boundary.y.col(k);
     }
     if (b.first + b.windows == K) {
       source.read(b.experiment, K, offsets - 1, boundary);
       for (Eigen::Index k = 0; k + 1 < offsets; ++k)
-        tail(k).col(j) << boundary.u.col(k), boundary.y.col(k);
+        sums.col(layout.tail(k) + j) << boundary.u.col(k), boundary.y.col(k);
     }
   }
   reduce_sum(comm, sums);
   if (!comm.root()) return {};
-  Eigen::MatrixXd G = detail::huge_page_matrix(r, r), block(q, q);
-  for (Eigen::Index d = 0; d < offsets; ++d) {
-    block = sums.middleCols(d * q, q);  // o1 = 0
-    for (Eigen::Index o1 = 0; o1 + d < offsets; ++o1) {
-      if (o1 > 0) {
-        block.noalias() += tail(o1 - 1) * tail(o1 - 1 + d).transpose();
-        block.noalias() -= head(o1 - 1) * head(o1 - 1 + d).transpose();
-      }
-      scatter(at, o1, o1 + d, block, G);
-      if (d > 0) scatter(at, o1 + d, o1, block.transpose(), G);
-    }
-  }
-  return G;
+  return assemble_gram(at, layout, sums);
 }
 
 Eigen::MatrixXd hankel_gram(std::span<const Experiment> experiments, Eigen::Index s, int threads) {
