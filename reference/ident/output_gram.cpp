@@ -79,11 +79,11 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
   // convolution, one dsyrk for the chunk's Gram. W_t carries over from one piece of the record
   // (chunk_samples, read from the source) to the next, so the pieces' sums are the record's.
   const ChunkOperators full = chunk_operators(A, f.F, std::min(kChunk, N));
-  Eigen::MatrixXd W(n, w), next(n, w), V, convolution, h, h_chunk, Z(n * n, m);
+  Eigen::MatrixXd W(n, w), next(n, w), V, convolution, h, h_chunk;
   W.leftCols(n).setIdentity();                            // A^0
   W.rightCols(n * m).setZero();                           // x_0 does not depend on B
   Eigen::MatrixXd WtMW = Eigen::MatrixXd::Zero(w, w);     // upper triangle only until the end
-  Eigen::MatrixXd uV = Eigen::MatrixXd::Zero(m, rc * w);  // row b: sum_t u_b(t) vec(F W_t)
+  Eigen::MatrixXd Vu = Eigen::MatrixXd::Zero(rc * w, m);  // col b: sum_t u_b(t) vec(F W_t)
   Eigen::VectorXd Wty = Eigen::VectorXd::Zero(w);         // sum_t W_t^T C^T y_t
   Eigen::MatrixXd uu = Eigen::MatrixXd::Zero(m, m), yu = Eigen::MatrixXd::Zero(p, m);
   double yy = 0;
@@ -109,15 +109,16 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
           h_chunk = h.middleCols(t0, T).transpose();  // T x rc: entry i T + k is h_i(t0 + k)
           Wty.noalias() +=
               V.transpose() * Eigen::Map<const Eigen::VectorXd>(h_chunk.data(), h_chunk.size());
+          // As V^T u^T, (rc w) x m: on the SLICOT shapes (m = 3, rc w = 400, T = 16) OpenBLAS
+          // ran this 1.4 ms per 10^4 samples against 1.9 for the m-row product u V.
           const Eigen::Map<const Eigen::MatrixXd> V_view(V.data(), T, rc * w);
-          detail::add_product(Op::kPlain, inputs, Op::kPlain, V_view, uV);
+          detail::add_product(Op::kTransposed, V_view, Op::kTransposed, inputs, Vu);
           // W_{t0+T} = A^T W_{t0} + Z_T, vec Z_T's block b = [A^{T-1} .. A^0] u_b(t0 .. t0+T-1).
-          next.noalias() = ops.advance * W;
-          Z.setZero();
+          // Column b of the n^2 x m product is vec Z_T's block b, stored where next keeps it.
+          next.setZero();
+          Eigen::Map<Eigen::MatrixXd> Z(next.col(n).data(), n * n, m);
           detail::add_product(Op::kPlain, ops.powers, Op::kTransposed, inputs, Z);
-          for (Eigen::Index b = 0; b < m; ++b)
-            next.middleCols(n + b * n, n) +=
-                Eigen::Map<const Eigen::MatrixXd>(Z.col(b).data(), n, n);
+          detail::add_product(Op::kPlain, ops.advance, Op::kPlain, W, next);
           W.swap(next);
         }
         if (with_d) {
@@ -134,9 +135,8 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
   if (with_d) {
     for (Eigen::Index b = 0; b < m; ++b) {
       // (C W)^T kron(u^T, I_p) column block b is sum_t u_b W^T C^T = (sum_t u_b (F W)^T) Q^T.
-      const Eigen::VectorXd uFW = uV.row(b).transpose();  // vec of rc x w
       G.block(0, d0 + b * p, w, p) =
-          Eigen::Map<const Eigen::MatrixXd>(uFW.data(), rc, w).transpose() * f.Qt;
+          Eigen::Map<const Eigen::MatrixXd>(Vu.col(b).data(), rc, w).transpose() * f.Qt;
       for (Eigen::Index b2 = 0; b2 < m; ++b2)
         G.block(d0 + b * p, d0 + b2 * p, p, p).diagonal().setConstant(uu(b, b2));
       G.block(d0 + b * p, y, p, 1) = yu.col(b);
