@@ -89,7 +89,8 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
   double yy = 0;
   for_each_chunk(
       source, experiment, 0, N, chunk_samples, [&](const Experiment& piece, Eigen::Index) {
-        h.noalias() = f.Qt * piece.y;  // rc x T: Q^T y_t
+        h.setZero(rc, piece.samples());  // rc x T: Q^T y_t
+        detail::add_product(Op::kPlain, f.Qt, Op::kPlain, piece.y, h);
         for (Eigen::Index t0 = 0; t0 < piece.samples(); t0 += kChunk) {
           const Eigen::Index T = std::min(kChunk, piece.samples() - t0);
           const ChunkOperators tail = T == full.T ? ChunkOperators{} : chunk_operators(A, f.F, T);
