@@ -67,8 +67,10 @@ void add_window_correlations(const Experiment& piece,
   for (Eigen::Index k0 = 0; k0 < windows; k0 += kLagBlockWindows) {
     const Eigen::Index b = std::min(kLagBlockWindows, windows - k0);
     auto stacked = scratch.stacked.topRows(b);
+    // Column by column through std::copy_n, which becomes the C library's memmove: it uses the
+    // machine's widest vectors, where Eigen's copy is compiled for baseline SSE2.
     for (Eigen::Index d = 0; d < 2 * s; ++d)
-      stacked.middleCols(d * q, q) = zt.middleRows(k0 + d, b);
+      for (Eigen::Index c = 0; c < q; ++c) std::copy_n(&zt(k0 + d, c), b, &stacked(0, d * q + c));
     detail::add_product(
         detail::Op::kTransposed, zt.middleRows(k0, b), detail::Op::kPlain, stacked, lags);
   }
