@@ -17,11 +17,11 @@ namespace locoid::detail {
 /// G = H H^T, r x r, for H = [U_f; U_p; Y_p; Y_f] over all experiments side by side.
 /// Every row of H is a signal z_c (z = [u; y]) at an offset o in [0, 2s), so
 ///   G[(c1,o1),(c2,o2)] = sum_j sum_{k < K_j} z_c1(k + o1) z_c2(k + o2)
-/// is a lagged correlation. For each lag d = o2 - o1 >= 0 the o1 = 0 term is one GEMM
+/// is a lagged correlation. For each lag d = o2 - o1 >= 0 the o1 = 0 term is
 /// Z(:, 0:K) Z(:, d:d+K)^T; each later o1 follows from the previous by removing the sample that
-/// leaves the window and adding the one that enters it. The o1 = 0 products run as one GEMM per
-/// chunk of windows against a lag-stacked copy of the chunk. Experiments are summed with their own
-/// windows, so no window straddles two. Precondition: as stacked_hankel_transposed.
+/// leaves the window and adding the one that enters it. The o1 = 0 products of all lags run as one
+/// GEMM per block of 64 windows against a lag-stacked copy of the block. Experiments are summed
+/// with their own windows, so no window straddles two. Precondition: as stacked_hankel_transposed.
 /// `threads` > 1 splits the experiments between threads (detail::parallel_for), each summing its
 /// own S, added in worker order.
 /// The data is read from `source` in blocks of `chunk_samples` windows (each block's samples plus
