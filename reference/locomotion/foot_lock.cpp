@@ -160,6 +160,55 @@ bool within(const Eigen::Matrix<double, 9, 1>& solved,
   return true;
 }
 
+// One toe joint's track over the walk (metres) and the contact rules' verdicts per frame.
+struct FootTrack {
+  std::vector<Eigen::Vector3d> toe;
+  std::vector<double> speed;   // horizontal, central differences (m/s)
+  std::vector<bool> contact;   // within contact height and slow (FootLockOptions)
+  std::vector<bool> on_floor;  // within floor contact height, at most the floor speed
+};
+
+FootTrack foot_track(const std::vector<LegPose>& poses,
+                     double mpu,
+                     double dt,
+                     double floor_m,
+                     double walking_speed,
+                     const FootLockOptions& o) {
+  const auto N = static_cast<Eigen::Index>(poses.size());
+  FootTrack f{std::vector<Eigen::Vector3d>(at(N)),
+              std::vector<double>(at(N)),
+              std::vector<bool>(at(N)),
+              std::vector<bool>(at(N))};
+  for (Eigen::Index t = 0; t < N; ++t) f.toe[at(t)] = mpu * poses[at(t)].foot;
+  for (Eigen::Index t = 0; t < N; ++t) {
+    const std::size_t a = at(std::max<Eigen::Index>(t - 1, 0));
+    const std::size_t b = at(std::min<Eigen::Index>(t + 1, N - 1));
+    const Eigen::Vector3d d = f.toe[b] - f.toe[a];
+    const double v = std::hypot(d.x(), d.z()) / (dt * static_cast<double>(b - a));
+    const double h = f.toe[at(t)].y() - floor_m;
+    f.speed[at(t)] = v;
+    f.contact[at(t)] = h < o.contact_height_m && v < o.contact_speed_fraction * walking_speed;
+    f.on_floor[at(t)] =
+        h < o.floor_contact_height_m && v < o.floor_contact_speed_fraction * walking_speed;
+  }
+  return f;
+}
+
+// Walking has no flight phase (FootLockOptions::support_swing_speed_fraction): where neither
+// foot is in contact while one swings, the slower one within contact height supports.
+void add_support_contacts(std::array<FootTrack, 2>& feet,
+                          double floor_m,
+                          double walking_speed,
+                          const FootLockOptions& o) {
+  for (std::size_t i = 0; i < feet[0].toe.size(); ++i) {
+    if (feet[0].contact[i] || feet[1].contact[i]) continue;
+    const std::size_t slow = feet[0].speed[i] <= feet[1].speed[i] ? 0 : 1;
+    if (feet[slow].toe[i].y() - floor_m < o.contact_height_m &&
+        feet[1 - slow].speed[i] > o.support_swing_speed_fraction * walking_speed)
+      feet[slow].contact[i] = true;
+  }
+}
+
 }  // namespace
 
 double training_floor_m(const LocomotionModel& model) {
@@ -215,21 +264,16 @@ Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOpt
       if (solved_leg[k]) poses[k].push_back(leg_pose(kinematics, joints[k], hip_line));
   }
   Walk out = walk;
+  std::array<FootTrack, 2> feet;
+  for (std::size_t k = 0; k < 2; ++k)
+    if (solved_leg[k]) feet[k] = foot_track(poses[k], mpu, dt, floor_m, speed, o);
+  if (solved_leg[0] && solved_leg[1]) add_support_contacts(feet, floor_m, speed, o);
   for (std::size_t k = 0; k < 2; ++k) {
     if (!solved_leg[k]) continue;
-    // Toe joint track (metres), contacts, their lock points.
-    std::vector<Eigen::Vector3d> toe(static_cast<std::size_t>(N));
-    for (Eigen::Index t = 0; t < N; ++t) toe[at(t)] = mpu * poses[k][at(t)].foot;
-    std::vector<bool> contact(static_cast<std::size_t>(N)), on_floor(contact);
-    for (Eigen::Index t = 0; t < N; ++t) {
-      const std::size_t a = at(std::max<Eigen::Index>(t - 1, 0));
-      const std::size_t b = at(std::min<Eigen::Index>(t + 1, N - 1));
-      const Eigen::Vector3d d = toe[b] - toe[a];
-      const double v = std::hypot(d.x(), d.z()) / (dt * static_cast<double>(b - a));
-      const double h = toe[at(t)].y() - floor_m;
-      contact[at(t)] = h < o.contact_height_m && v < o.contact_speed_fraction * speed;
-      on_floor[at(t)] = h < o.floor_contact_height_m && v < o.floor_contact_speed_fraction * speed;
-    }
+    // Contacts and their lock points.
+    const std::vector<Eigen::Vector3d>& toe = feet[k].toe;
+    const std::vector<bool>& contact = feet[k].contact;
+    const std::vector<bool>& on_floor = feet[k].on_floor;
     const auto frames = [dt](double s) { return static_cast<Eigen::Index>(std::lround(s / dt)); };
     const auto core = contact_runs(contact, frames(o.min_contact_s), frames(o.max_gap_s));
     // Each contact lasts on while its toe stays on the floor (FootLockOptions), up to the next

@@ -33,6 +33,17 @@ struct FootLockOptions {
   double floor_contact_height_m = 0.01;
   double floor_contact_speed_fraction = 1.0;
   double max_floor_extension_s = 0.13;
+  /// Walking has no flight phase: at a frame where neither foot is in contact by the rules above
+  /// while one swings faster than this fraction of the walking speed, the other (the slower,
+  /// within contact_height_m of the floor) is in contact. In a tight turn the raw model's outer
+  /// stance toe slides forward on the floor at about the walking speed (S1, S2 walk the legs as
+  /// on a line while the heading turns), too fast for contact_speed_fraction, while the other
+  /// foot swings at 2-3 x the walking speed. Measured (`walk --pelvis-from`, learned on the other
+  /// 9 Bandai walks; stance toe medians right / left): held-out turn-right 24 / 86 -> 0 / 16
+  /// cm/s, turn-left 11 / 11 -> 0 / 0; the bare 180 deg arc of radius 1 m at 1.1 m/s 30 -> 3
+  /// (0.8 m/s: 51 -> 45, 1.6 m/s: 54 / 100 -> 38 / 32); the straight walks unchanged; the
+  /// replayed captures' joint-angle change 0.33 -> 0.41 degrees (locomotion/bandai, bound 0.5).
+  double support_swing_speed_fraction = 1.5;
   double min_contact_s = 0.15;  ///< shorter contacts are dropped (a swing foot passing low)
   double max_gap_s = 0.1;       ///< shorter gaps inside a contact are filled
   double blend_s = 0.12;        ///< the foot eases into / out of its lock over this time

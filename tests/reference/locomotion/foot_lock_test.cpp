@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,6 +89,36 @@ TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
           model.skeleton, model.chains, r.truth, walk_motion(model, foot_lock(model, r.walk)))
           .all.mean_deg;
   EXPECT_LT(std::abs(locked - raw), 0.5) << raw << " -> " << locked;
+}
+
+TEST(FootLock, PlantsTheOuterFootOfAHeldOutTurn) {
+  // Learned on the other 9 Bandai walks, the right turn replayed: the raw model's outer (left)
+  // stance toe slides forward on the floor at about the walking speed while the right foot
+  // swings, too fast for the contact rules; that no walk has a flight phase plants it (measured
+  // foot-locked stance toe medians right / left: without the rule 22 / 82 cm/s, with it 0 / 13;
+  // the captures' own are 3-8). The bounds leave room over the measured figures: 5 and 25
+  // against 0 and 13, and 50 under 82 for the slide without the rule.
+  std::vector<Capture> captures = test::bandai_captures();
+  if (captures.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
+  const Capture turn = captures[1];  // walk-turn-right 001
+  captures.erase(captures.begin() + 1);
+  const LocomotionModel model = learn_locomotion(captures, {});
+  const Walk raw = replay_capture(model, turn).walk;
+  metrics::GaitParams params;
+  params.floor_m = training_floor_m(model);
+  const auto measure = [&](const FootLockOptions& o) {
+    return metrics::gait_metrics(model.skeleton,
+                                 model.chains,
+                                 walk_motion(model, foot_lock(model, raw, o)),
+                                 model.meters_per_unit,
+                                 params);
+  };
+  FootLockOptions no_support;
+  no_support.support_swing_speed_fraction = std::numeric_limits<double>::infinity();
+  const metrics::GaitMetrics with = measure({}), without = measure(no_support);
+  EXPECT_LE(with.right.stance_speed_median_cm_s, 5);
+  EXPECT_LE(with.left.stance_speed_median_cm_s, 25);
+  EXPECT_GT(without.left.stance_speed_median_cm_s, 50);
 }
 
 }  // namespace
