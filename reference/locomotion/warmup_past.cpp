@@ -1,11 +1,11 @@
 #include "reference/locomotion/warmup_past.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/learn.hpp"
 
 namespace locoid {
 namespace {
@@ -70,7 +70,7 @@ ExtendedTrajectory periodic_past(const Eigen::Matrix3Xd& X,
                                  Eigen::Index T) {
   ExtendedTrajectory e = with_room(X, theta, k);
   const double turn = theta(0) - theta(T);
-  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d yaw = heading_rotation(turn);
   // g maps frame i onto frame i - T for every i, so frame -j is g of frame T - j, which is either
   // the trajectory's or a past frame already in place.
   for (Eigen::Index j = 1; j <= k; ++j) {
@@ -95,14 +95,10 @@ ExtendedTrajectory captured_past(const Eigen::Matrix3Xd& X,
                                  Eigen::Index k,
                                  double frame_time_s,
                                  Eigen::Index stride_frames) {
-  if (X.cols() > 1) {
-    const Eigen::Index window =
-        std::clamp<Eigen::Index>(std::lround(kStartWindowS / frame_time_s), 1, X.cols() - 1);
-    Eigen::Vector3d moved = X.col(window) - X.col(0);
-    moved(1) = 0;  // horizontal speed: a standing pelvis still bobs
-    if (moved.norm() / (static_cast<double>(window) * frame_time_s) < kHeadingMinSpeed)
-      return standing_past(X, theta, k);
-  }
+  const Eigen::Index start_frames = std::lround(kStartWindowS / frame_time_s) + 1;
+  if (X.cols() > 1 && mean_horizontal_speed(X.leftCols(std::min(start_frames, X.cols())),
+                                            frame_time_s) < kHeadingMinSpeed)
+    return standing_past(X, theta, k);
   const Eigen::Index T = repeating_lag(X, theta, frame_time_s, stride_frames);
   return T > 0 ? periodic_past(X, theta, k, T) : reflected_past(X, theta, k);
 }

@@ -46,14 +46,14 @@ Motion time_window(const Motion& motion, double start_s, double end_s) {
         std::to_string(duration) + " s (" + std::to_string(motion.frames()) + " frames), got " +
         got);
   };
-  if (!(std::isfinite(start_s) && std::isfinite(end_s) && start_s >= 0 && start_s < end_s))
+  if (!(std::isfinite(start_s) && std::isfinite(end_s) && start_s >= 0 && start_s < end_s &&
+        start_s <= duration))
     refuse("START " + std::to_string(start_s) + ", END " + std::to_string(end_s));
   // Times on a frame up to rounding: 3.8 s at 120 fps is frame 456 whether 3.8 / dt gives
-  // 455.9999999 or 456.0000001.
+  // 455.9999999 or 456.0000001. Both are within the motion before the casts.
   const double tolerance = 1e-9;
   const int first = static_cast<int>(std::ceil(start_s / dt - tolerance));
-  const int last =
-      std::min(motion.frames() - 1, static_cast<int>(std::floor(end_s / dt + tolerance)));
+  const int last = static_cast<int>(std::floor(std::min(end_s, duration) / dt + tolerance));
   if (last - first < 1)
     refuse("START " + std::to_string(start_s) + " s, which leaves " +
            std::to_string(std::max(last - first + 1, 0)) + " frame(s)");

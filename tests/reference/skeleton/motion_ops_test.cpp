@@ -90,7 +90,8 @@ TEST(TimeWindow, RejectsEmptyReversedAndNonFiniteWindowsNamingTheDuration) {
                              {NAN, 1.0},
                              {0.0, INFINITY},
                              {3.0, 4.0},
-                             {1.01, 1.09}})
+                             {1.01, 1.09},
+                             {1e300, 2e300}})
     try {
       time_window(m, a, b);
       ADD_FAILURE() << "accepted [" << a << ", " << b << "]";
