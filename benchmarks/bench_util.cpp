@@ -98,9 +98,8 @@ double leading_svd_flops(double rows, double cols, double k) {
   return 4 * a * b * b - 4.0 / 3.0 * b * b * b + 4 * a * b * k;
 }
 double bd_flops(double samples, double n, double m, double p) {
-  const double w = n * (1 + m), c = std::min(p, n), T = 16;
-  return samples * (2 * c * n * w + 2 * T * m * c * n + c * w * w + 2 * m * c * w +
-                    2 * n * n * (w + T * m) / T);
+  const double w = n * (1 + m);
+  return samples * (w * w + 2 * w * m + 2 * w * n + 2 * p * n + 6 * w);
 }
 double gemm_flops(double n) { return 2 * n * n * n; }
 

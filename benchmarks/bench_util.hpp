@@ -46,9 +46,9 @@ double svd_flops(double rows, double cols);
 /// identify()'s SVD: the bidiagonalization 4 a b^2 - 4/3 b^3 (dgebrd) plus applying Q to the k
 /// leading vectors 4 a b k (dormbr); the bidiagonal stages are O(b^2) and O(b k) and left out.
 double leading_svd_flops(double rows, double cols, double k);
-/// Joint B/D/x0 structured normal equations (output_gram.cpp, chunks of T = 16 samples), per
-/// sample with w = n(1+m), c = min(p, n): 2 c n w (F A^k W GEMM) + 2 T m c n (in-chunk
-/// convolution) + c w^2 (dsyrk) + 2 m c w (input-weighted sums) + 2 n^2 (w + T m) / T (W update).
+/// Joint B/D/x0 normal equations by the modal recursion (modal_gram.hpp), which the benchmark's
+/// identified A takes (cond(V) of 2 to 4), per sample with w = n(1+m) real rows: w^2 (dsyrk) +
+/// 2 w m (input sums) + 2 w n (output sums) + 2 p n (C~^H y) + 6 w (the complex recursions).
 double bd_flops(double samples, double n, double m, double p);
 /// DGEMM of n x n by n x n: 2 n^3.
 double gemm_flops(double n);

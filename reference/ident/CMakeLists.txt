@@ -17,11 +17,13 @@ locoid_add_library(ident
     input_matrices.cpp
     lapack.cpp
     least_squares.cpp
+    modal_gram.cpp
     order_selection.cpp
     order_validation.cpp
     output_gram.cpp
     output_regressor.cpp
     r_factor.cpp
+    regression_sums.cpp
     sample_source.cpp
     sdp_solver.cpp
     stability.cpp

@@ -77,9 +77,9 @@ std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
   const Eigen::Index n = jp.n, nb = jp.nb, y = jp.q - 1;
   const std::vector<std::size_t> owned = owned_experiments(source, comm.rank(), comm.size());
   std::vector<Eigen::MatrixXd> grams(owned.size());
+  const detail::OutputRegressionGram gram(jp.known_ac, jp.unknowns);
   detail::parallel_for(owned.size(), threads, [&](std::size_t i, std::size_t) {
-    grams[i] =
-        detail::output_regression_gram(jp.known_ac, source, owned[i], jp.unknowns, chunk_samples);
+    grams[i] = gram(source, owned[i], chunk_samples);
   });
   // [N | rhs | count of experiments whose G_oo is unsafe (in row 0)], summed on rank 0.
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(nb, nb + 2);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/detail/modal_gram.hpp"
 
 namespace locoid::detail {
 namespace {
@@ -56,37 +57,32 @@ ChunkOperators chunk_operators(const Eigen::MatrixXd& A, const Eigen::MatrixXd& 
   return ops;
 }
 
-}  // namespace
-
-Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
-                                       const SampleSource& source,
-                                       std::size_t experiment,
-                                       RegressorUnknowns unknowns,
-                                       Eigen::Index chunk_samples) {
-  if (unknowns == RegressorUnknowns::kX0)
-    throw std::logic_error("output_regression_gram: B must be unknown (bug in locoid)");
+// Within a chunk, W_{t0+k} = A^k W_{t0} + Z_k with Z_k = [0 | sum_{i<k} u_b(t0+i) A^{k-1-i}]_b,
+// so F W_{t0+k} = (F A^k) W_{t0} + F Z_k: one GEMM for the first term, one per input for the
+// convolution, one dsyrk for the chunk's Gram. W_t carries over from one piece of the record
+// (chunk_samples, read from the source) to the next, so the pieces' sums are the record's.
+RegressionSums structured_regression_sums(const StateSpaceModel& model,
+                                          const SampleSource& source,
+                                          std::size_t experiment,
+                                          Eigen::Index chunk_samples,
+                                          bool with_d) {
   const Eigen::MatrixXd& A = model.A;
   const Eigen::Index n = A.rows(), p = model.C.rows(), m = source.inputs();
   const Eigen::Index N = source.samples(experiment);
   const Eigen::Index w = n + n * m;  // columns of W_t: x0, then vec B
-  const bool with_d = unknowns == RegressorUnknowns::kX0BD;
-  const Eigen::Index q = regressor_columns(n, m, p, unknowns);
   const OutputFactor f = output_factor(model.C);
   const Eigen::Index rc = f.F.rows();
 
-  // Within a chunk, W_{t0+k} = A^k W_{t0} + Z_k with Z_k = [0 | sum_{i<k} u_b(t0+i) A^{k-1-i}]_b,
-  // so F W_{t0+k} = (F A^k) W_{t0} + F Z_k: one GEMM for the first term, one per input for the
-  // convolution, one dsyrk for the chunk's Gram. W_t carries over from one piece of the record
-  // (chunk_samples, read from the source) to the next, so the pieces' sums are the record's.
   const ChunkOperators full = chunk_operators(A, f.F, std::min(kChunk, N));
   Eigen::MatrixXd W(n, w), next(n, w), V, convolution, h, h_chunk;
   W.leftCols(n).setIdentity();                            // A^0
   W.rightCols(n * m).setZero();                           // x_0 does not depend on B
   Eigen::MatrixXd WtMW = Eigen::MatrixXd::Zero(w, w);     // upper triangle only until the end
   Eigen::MatrixXd Vu = Eigen::MatrixXd::Zero(rc * w, m);  // col b: sum_t u_b(t) vec(F W_t)
-  Eigen::VectorXd Wty = Eigen::VectorXd::Zero(w);         // sum_t W_t^T C^T y_t
-  Eigen::MatrixXd uu = Eigen::MatrixXd::Zero(m, m), yu = Eigen::MatrixXd::Zero(p, m);
-  double yy = 0;
+  RegressionSums sums;
+  sums.Wy = Eigen::VectorXd::Zero(w);
+  sums.uu = Eigen::MatrixXd::Zero(m, m);
+  sums.yu = Eigen::MatrixXd::Zero(p, m);
   for_each_chunk(
       source, experiment, 0, N, chunk_samples, [&](const Experiment& piece, Eigen::Index) {
         h.setZero(rc, piece.samples());  // rc x T: Q^T y_t
@@ -108,7 +104,7 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
           }
           add_gram_upper(V, WtMW);
           h_chunk = h.middleCols(t0, T).transpose();  // T x rc: entry i T + k is h_i(t0 + k)
-          Wty.noalias() +=
+          sums.Wy.noalias() +=
               V.transpose() * Eigen::Map<const Eigen::VectorXd>(h_chunk.data(), h_chunk.size());
           // As V^T u^T, (rc w) x m: on the SLICOT shapes (m = 3, rc w = 400, T = 16) OpenBLAS
           // ran this 1.4 ms per 10^4 samples against 1.9 for the m-row product u V.
@@ -122,39 +118,47 @@ Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
           detail::add_product(Op::kPlain, ops.advance, Op::kPlain, W, next);
           W.swap(next);
         }
-        if (with_d) {
-          uu.noalias() += piece.u * piece.u.transpose();
-          yu.noalias() += piece.y * piece.u.transpose();
-        }
-        yy += piece.y.squaredNorm();
+        add_data_sums(piece, with_d, sums);
       });
   WtMW.triangularView<Eigen::StrictlyLower>() = WtMW.transpose();
-
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(q, q);
-  G.topLeftCorner(w, w) = WtMW;
-  const Eigen::Index d0 = w, y = q - 1;
+  sums.WW = std::move(WtMW);
   if (with_d) {
-    for (Eigen::Index b = 0; b < m; ++b) {
-      // (C W)^T kron(u^T, I_p) column block b is sum_t u_b W^T C^T = (sum_t u_b (F W)^T) Q^T.
-      G.block(0, d0 + b * p, w, p) =
+    // (C W)^T kron(u^T, I_p) column block b is sum_t u_b W^T C^T = (sum_t u_b (F W)^T) Q^T.
+    sums.WD.resize(w, p * m);
+    for (Eigen::Index b = 0; b < m; ++b)
+      sums.WD.middleCols(b * p, p) =
           Eigen::Map<const Eigen::MatrixXd>(Vu.col(b).data(), rc, w).transpose() * f.Qt;
-      for (Eigen::Index b2 = 0; b2 < m; ++b2)
-        G.block(d0 + b * p, d0 + b2 * p, p, p).diagonal().setConstant(uu(b, b2));
-      G.block(d0 + b * p, y, p, 1) = yu.col(b);
-    }
-    G.block(d0, 0, p * m, w) = G.block(0, d0, w, p * m).transpose();
   }
-  G.block(0, y, w, 1) = Wty;
-  G.row(y).head(y) = G.col(y).head(y).transpose();
-  G(y, y) = yy;
-  return G;
+  return sums;
+}
+
+}  // namespace
+
+OutputRegressionGram::OutputRegressionGram(const StateSpaceModel& model,
+                                           RegressorUnknowns unknowns,
+                                           bool allow_modal)
+    : model_(model), unknowns_(unknowns) {
+  if (unknowns == RegressorUnknowns::kX0)
+    throw std::logic_error("output_regression_gram: B must be unknown (bug in locoid)");
+  if (allow_modal) modal_ = modal_basis(model.A, kModalMaxCondition);
+}
+
+Eigen::MatrixXd OutputRegressionGram::operator()(const SampleSource& source,
+                                                 std::size_t experiment,
+                                                 Eigen::Index chunk_samples) const {
+  const bool with_d = unknowns_ == RegressorUnknowns::kX0BD;
+  const RegressionSums sums =
+      modal_ ? modal_regression_sums(*modal_, model_.C, source, experiment, chunk_samples, with_d)
+             : structured_regression_sums(model_, source, experiment, chunk_samples, with_d);
+  return assemble_regression_gram(
+      sums, model_.states(), source.inputs(), model_.outputs(), unknowns_);
 }
 
 Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
                                        const Experiment& experiment,
                                        RegressorUnknowns unknowns) {
   const MemorySource one({&experiment, 1});
-  return output_regression_gram(model, one, 0, unknowns, kDefaultChunkSamples);
+  return OutputRegressionGram(model, unknowns)(one, 0, kDefaultChunkSamples);
 }
 
 }  // namespace locoid::detail

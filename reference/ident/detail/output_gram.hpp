@@ -13,24 +13,42 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 
+#include "reference/ident/detail/modal_gram.hpp"
 #include "reference/ident/detail/output_regressor.hpp"
 #include "reference/ident/sample_source.hpp"
 #include "reference/ident/state_space.hpp"
 
 namespace locoid::detail {
 
-/// G = sum_t R_t^T R_t for one experiment, q x q with q = regressor_columns(n, m, p, unknowns),
-/// in the column order of fold_output_regression. Only kX0BD and kX0BNoFeedthrough.
+/// G = sum_t R_t^T R_t of every experiment of a source for one (A, C), q x q with q =
+/// regressor_columns(n, m, p, unknowns), in the column order of fold_output_regression. Only
+/// kX0BD and kX0BNoFeedthrough. The W parts come from the modal recursion (modal_gram.hpp)
+/// where A has a well-conditioned eigenvector basis, else from the structured one.
+class OutputRegressionGram {
+ public:
+  /// allow_modal = false: always the structured recursion (for comparing the two). Throws
+  /// std::logic_error for kX0.
+  OutputRegressionGram(const StateSpaceModel& model,
+                       RegressorUnknowns unknowns,
+                       bool allow_modal = true);
+  bool modal() const { return modal_.has_value(); }
+  /// Experiment `experiment` of `source`, read chunk_samples at a time: memory
+  /// O(q^2 + (m+p) chunk) whatever the record's length.
+  Eigen::MatrixXd operator()(const SampleSource& source,
+                             std::size_t experiment,
+                             Eigen::Index chunk_samples) const;
+
+ private:
+  StateSpaceModel model_;
+  RegressorUnknowns unknowns_;
+  std::optional<ModalBasis> modal_;
+};
+
+/// The Gram of one experiment in memory (OutputRegressionGram's choice of recursion).
 Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
                                        const Experiment& experiment,
                                        RegressorUnknowns unknowns);
-/// The same for experiment `experiment` of `source`, read chunk_samples at a time: memory
-/// O(q^2 + (m+p) chunk) whatever the record's length.
-Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
-                                       const SampleSource& source,
-                                       std::size_t experiment,
-                                       RegressorUnknowns unknowns,
-                                       Eigen::Index chunk_samples);
 
 }  // namespace locoid::detail

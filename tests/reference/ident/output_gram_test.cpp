@@ -44,23 +44,64 @@ Eigen::MatrixXd folded_gram(const RegressionCase& c, detail::RegressorUnknowns u
 }
 
 // Both sides sum O(N) products of O(1) terms in different orders: rounding of ~N eps relative to
-// the Gram's largest entry; 1e-11 leaves two orders of margin at N <= 200.
+// the Gram's largest entry, times up to cond(V)^2 <= 100 for the modal recursion
+// (modal_gram.hpp); 1e-11 leaves 2.5x margin over that at N <= 200 (and 250x for the structured
+// one).
 constexpr double kRelativeTolerance = 1e-11;
 
+Eigen::MatrixXd gram(const RegressionCase& c, detail::RegressorUnknowns unknowns, bool modal) {
+  const MemorySource one({&c.experiment, 1});
+  return detail::OutputRegressionGram(c.model, unknowns, modal)(one, 0, kDefaultChunkSamples);
+}
+
+// Both recursions (the modal one where the random A's eigenvectors allow it).
 RC_GTEST_PROP(OutputGram, EqualsTheGramOfTheFoldedRows, ()) {
   const Eigen::Index n = *rc::gen::inRange(1, 7), m = *rc::gen::inRange(1, 4),
                      p = *rc::gen::inRange(1, 9);
-  // Lengths around and across the chunk size (16) and a single sample.
-  const Eigen::Index N = *rc::gen::inRange(1, 200);
+  // Lengths around and across the chunk sizes (16, 256) and a single sample.
+  const Eigen::Index N = *rc::gen::inRange(1, 600);
   const bool with_d = *rc::gen::arbitrary<bool>();
+  const bool allow_modal = *rc::gen::arbitrary<bool>();
   const auto seed = *rc::gen::arbitrary<std::uint32_t>();
   const auto unknowns =
       with_d ? detail::RegressorUnknowns::kX0BD : detail::RegressorUnknowns::kX0BNoFeedthrough;
   const RegressionCase c = random_case(n, m, p, N, seed);
   const Eigen::MatrixXd expected = folded_gram(c, unknowns);
-  const Eigen::MatrixXd got = detail::output_regression_gram(c.model, c.experiment, unknowns);
+  const Eigen::MatrixXd got = gram(c, unknowns, allow_modal);
+  RC_TAG(detail::OutputRegressionGram(c.model, unknowns, allow_modal).modal() ? "modal"
+                                                                              : "structured");
   RC_ASSERT(got.rows() == expected.rows());
   RC_ASSERT((got - expected).norm() <= kRelativeTolerance * expected.norm());
+}
+
+TEST(OutputGram, ModalRecursionWhereTheEigenvectorsAreWellConditioned) {
+  RegressionCase c = random_case(5, 2, 4, 300, 3);
+  // A normal A (cond(V) = 1), with a complex pair: the modal recursion.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5, 5);
+  A.topLeftCorner(2, 2) << 0.8, -0.3, 0.3, 0.8;
+  A.diagonal().tail(3) << 0.5, -0.2, 0.95;
+  c.model.A = A;
+  const auto unknowns = detail::RegressorUnknowns::kX0BD;
+  EXPECT_TRUE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  const Eigen::MatrixXd expected = folded_gram(c, unknowns);
+  EXPECT_LE((gram(c, unknowns, true) - expected).norm(), kRelativeTolerance * expected.norm());
+  // A Jordan block has no eigenvector basis: the structured recursion, just as exact.
+  c.model.A.topLeftCorner(2, 2) << 0.8, 1.0, 0.0, 0.8;
+  EXPECT_FALSE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  const Eigen::MatrixXd jordan = folded_gram(c, unknowns);
+  EXPECT_LE((gram(c, unknowns, true) - jordan).norm(), kRelativeTolerance * jordan.norm());
+}
+
+// Long records reach lambda^t below the subnormal range (|lambda| = 0.3 after ~590 samples);
+// the modal recursion flushes such terms and must stay exact.
+TEST(OutputGram, ModalRecursionOverALongRecordWithFastModes) {
+  RegressionCase c = random_case(3, 1, 2, 5000, 4);
+  c.model.A = Eigen::Vector3d(0.3, -0.25, 0.9).asDiagonal();
+  const auto unknowns = detail::RegressorUnknowns::kX0BNoFeedthrough;
+  ASSERT_TRUE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  const Eigen::MatrixXd expected = folded_gram(c, unknowns);
+  // N = 5000: N eps = 1e-12 relative; 1e-10 leaves 100x for the order of the sums.
+  EXPECT_LE((gram(c, unknowns, true) - expected).norm(), 1e-10 * expected.norm());
 }
 
 TEST(OutputGram, JointLeastSquaresIsTheSameOnTwoThreads) {

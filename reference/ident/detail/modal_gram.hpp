@@ -1,0 +1,55 @@
+/// @file
+/// The W parts of the output regression's Gram (regression_sums.hpp) in A's eigenvector basis.
+/// With A = V diag(lambda) V^{-1}, x0~ = V^{-1} x0, B~ = V^{-1} B and C~ = C V,
+///   C A^t x0 = sum_i c~_i lambda_i^t x0~_i,   C dx_t/dvecB vec B = sum_{i,b} c~_i xi_bi(t) B~_ib,
+///   xi_bi(t + 1) = lambda_i xi_bi(t) + u_b(t),   xi_bi(0) = 0,
+/// so the modal regressor's column (type, i) is c~_i z(t) for one scalar sequence z: the w = n +
+/// nm sequences of a sample replace the n x w matrix W_t, and
+///   sum W~^H C~^H C~ W~ = (C~^H C~)_{i j} sum_t conj(z_(.,i)(t)) z_(.,j)(t)
+/// is one Gram per block of samples of the real rows of z: a real lambda's z is real, and the
+/// two members of a complex pair have conjugate z (u is real), so one member's real and imaginary
+/// parts carry both: w real rows, w^2 flops per sample against the structured recursion's
+/// min(p, n) w^2 + O(T n w) (output_gram.cpp; 13.5 against 3.4 ms on the SLICOT case). The sums are
+/// mapped back by J = I_{1+m} kron V^{-1}: sum W^T ... W = J^H (modal sums) J.
+///
+/// Rounding: the modal sums carry N eps relative errors as the structured ones do, and the map
+/// back multiplies them by at most cond(V)^2; below kModalMaxCondition that is two digits at
+/// most (cond(V) is 2 to 4 for the SLICOT case's identified A and for every sub-model learnt
+/// from the Bandai walks of ../shared/data).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+
+#include "reference/ident/detail/regression_sums.hpp"
+#include "reference/ident/sample_source.hpp"
+
+namespace locoid::detail {
+
+/// Largest 2-norm condition number of the unit-column eigenvector matrix V for which the modal
+/// recursion is used: its cond(V)^2 = 100 bound on the error growth keeps the Gram within 1e-13
+/// relative for N = 1e3 (the structured recursion's N eps), far inside the normal equations'
+/// 10-digit budget (input_matrices.cpp).
+constexpr double kModalMaxCondition = 10;
+
+/// A = V diag(lambda) V^{-1} with unit columns in V.
+struct ModalBasis {
+  Eigen::VectorXcd lambda;
+  Eigen::MatrixXcd V, V_inverse;
+  double condition = 0;  ///< cond_2(V)
+};
+
+/// A's eigenvector basis, or nullopt where A has none with cond(V) <= max_condition (a defective
+/// or nearly defective A: repeated poles, Jordan blocks) or the eigen-decomposition failed.
+std::optional<ModalBasis> modal_basis(const Eigen::MatrixXd& A, double max_condition);
+
+/// Every sum of experiment `experiment` (WD, uu, yu only with_d), read chunk_samples at a time.
+RegressionSums modal_regression_sums(const ModalBasis& basis,
+                                     const Eigen::MatrixXd& C,
+                                     const SampleSource& source,
+                                     std::size_t experiment,
+                                     Eigen::Index chunk_samples,
+                                     bool with_d);
+
+}  // namespace locoid::detail

@@ -1,0 +1,203 @@
+#include "reference/ident/detail/modal_gram.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <complex>
+#include <vector>
+
+#include "reference/ident/detail/lapack.hpp"
+
+namespace locoid::detail {
+namespace {
+
+// Samples per dsyrk: 256 columns of the 2w-row block keep OpenBLAS in its level-3 regime (the
+// block is 2w x 256, 80 KiB for w = 40) while the recursions' state stays in registers and L1.
+constexpr Eigen::Index kBlockSamples = 256;
+
+// |z| below this is set to 0 between blocks: its products are below 1e-200 of the t = 0 term
+// (|z| = 1), far under eps, and decaying modes (lambda^t of |lambda| = 0.3 reaches it after 190
+// samples) would otherwise reach subnormal numbers, which the FPU handles ~100x slower.
+constexpr double kNegligible = 1e-100;
+
+void flush_negligible(Eigen::Ref<Eigen::ArrayXXcd> z) {
+  z = (z.abs() < kNegligible).select(std::complex<double>(0, 0), z);
+}
+
+// A real input gives real sequences for a real lambda and conjugate ones for the two members of
+// a complex pair (whose eigenvectors are conjugate), so only one member of each pair, its real
+// and imaginary parts, needs recursing: n real rows per type of sequence instead of 2n.
+struct RealRows {
+  std::vector<Eigen::Index> representatives;  // the indices recursed
+  std::vector<Eigen::Index> re, im;           // per index: its representative's rows (im -1: real)
+  std::vector<double> sign;                   // -1: the conjugate of its representative
+  Eigen::Index count = 0;                     // rows per type of sequence
+};
+
+RealRows real_rows(const ModalBasis& basis) {
+  const Eigen::Index n = basis.lambda.size();
+  RealRows rows{{},
+                std::vector<Eigen::Index>(n),
+                std::vector<Eigen::Index>(n, -1),
+                std::vector<double>(n, 1.0),
+                0};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::complex<double> lambda = basis.lambda(i);
+    const bool second_of_pair = i > 0 && lambda.imag() != 0 &&
+                                lambda == std::conj(basis.lambda(i - 1)) &&
+                                basis.V.col(i) == basis.V.col(i - 1).conjugate();
+    if (second_of_pair) {
+      rows.re[i] = rows.re[i - 1];
+      rows.im[i] = rows.im[i - 1];
+      rows.sign[i] = -1;
+      continue;
+    }
+    rows.representatives.push_back(i);
+    rows.re[i] = rows.count++;
+    if (lambda.imag() != 0) rows.im[i] = rows.count++;
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::optional<ModalBasis> modal_basis(const Eigen::MatrixXd& A, double max_condition) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> eig(A, true);
+  if (eig.info() != Eigen::Success) return std::nullopt;
+  ModalBasis basis{eig.eigenvalues(), eig.eigenvectors(), {}, 0};
+  basis.V.colwise().normalize();
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(basis.V);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  if (!(sigma(sigma.size() - 1) > 0)) return std::nullopt;
+  basis.condition = sigma(0) / sigma(sigma.size() - 1);
+  if (!(basis.condition <= max_condition)) return std::nullopt;
+  basis.V_inverse = basis.V.partialPivLu().inverse();
+  return basis;
+}
+
+RegressionSums modal_regression_sums(const ModalBasis& basis,
+                                     const Eigen::MatrixXd& C,
+                                     const SampleSource& source,
+                                     std::size_t experiment,
+                                     Eigen::Index chunk_samples,
+                                     bool with_d) {
+  const Eigen::Index n = basis.lambda.size(), m = source.inputs(), p = C.rows();
+  const Eigen::Index w = n + n * m;  // sequence (a, i) at a n + i: a = 0 lambda_i^t, 1 + b xi_bi
+  const Eigen::MatrixXcd Cm = C * basis.V;  // C~
+  const RealRows rows = real_rows(basis);
+  const Eigen::Index nr = rows.count, nrep = static_cast<Eigen::Index>(rows.representatives.size());
+  Eigen::ArrayXcd lambda(nrep);
+  // h_r = c~_r^H y = Re(c~_r)^T y - i Im(c~_r)^T y, as the real rows of z.
+  Eigen::MatrixXd h_basis = Eigen::MatrixXd::Zero(p, nr);
+  for (Eigen::Index k = 0; k < nrep; ++k) {
+    const Eigen::Index i = rows.representatives[static_cast<std::size_t>(k)];
+    lambda(k) = basis.lambda(i);
+    h_basis.col(rows.re[i]) = Cm.col(i).real();
+    if (rows.im[i] >= 0) h_basis.col(rows.im[i]) = -Cm.col(i).imag();
+  }
+
+  Eigen::ArrayXXcd z(nrep, 1 + m);  // the representatives' sequences at the current sample
+  z.col(0).setOnes();
+  z.rightCols(m).setZero();
+  const Eigen::Index wr = (1 + m) * nr;
+  Eigen::MatrixXd block(wr, kBlockSamples);            // real rows, sample by sample
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(wr, wr);   // block block^T, upper triangle
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(wr, m);    // block u^T
+  Eigen::MatrixXd Zh = Eigen::MatrixXd::Zero(wr, nr);  // block h^T
+  Eigen::MatrixXd h(nr, kBlockSamples);
+  RegressionSums sums;
+  sums.uu = Eigen::MatrixXd::Zero(m, m);
+  sums.yu = Eigen::MatrixXd::Zero(p, m);
+  for_each_chunk(
+      source,
+      experiment,
+      0,
+      source.samples(experiment),
+      chunk_samples,
+      [&](const Experiment& piece, Eigen::Index) {
+        for (Eigen::Index t0 = 0; t0 < piece.samples(); t0 += kBlockSamples) {
+          const Eigen::Index T = std::min(kBlockSamples, piece.samples() - t0);
+          const auto u = piece.u.middleCols(t0, T);
+          for (Eigen::Index k = 0; k < T; ++k) {
+            for (Eigen::Index a = 0; a <= m; ++a)
+              for (Eigen::Index r = 0; r < nrep; ++r) {
+                const Eigen::Index i = rows.representatives[static_cast<std::size_t>(r)];
+                block(a * nr + rows.re[i], k) = z(r, a).real();
+                if (rows.im[i] >= 0) block(a * nr + rows.im[i], k) = z(r, a).imag();
+              }
+            // z(t + 1): lambda^{t+1} = lambda lambda^t, xi_b(t + 1) = lambda xi_b(t) + u_b(t).
+            z.colwise() *= lambda;
+            for (Eigen::Index b = 0; b < m; ++b) z.col(1 + b) += u(b, k);
+          }
+          flush_negligible(z);
+          const auto used = block.leftCols(T);
+          h.leftCols(T).setZero();
+          add_product(
+              Op::kTransposed, h_basis, Op::kPlain, piece.y.middleCols(t0, T), h.leftCols(T));
+          add_gram_upper(used, S, Op::kPlain);
+          add_product(Op::kPlain, used, Op::kTransposed, u, P);
+          add_product(Op::kPlain, used, Op::kTransposed, h.leftCols(T), Zh);
+        }
+        add_data_sums(piece, with_d, sums);
+      });
+  S.triangularView<Eigen::StrictlyLower>() = S.transpose();
+
+  // Sums of sequence (a, i) from its representative's real rows: z = re + i s im, s = -1 for the
+  // conjugate of a pair; a row that does not exist (a real lambda's im) contributes 0.
+  const auto re_row = [&](Eigen::Index a, Eigen::Index i) { return a * nr + rows.re[i]; };
+  const auto im_row = [&](Eigen::Index a, Eigen::Index i) {
+    return rows.im[i] < 0 ? Eigen::Index{-1} : a * nr + rows.im[i];
+  };
+  const auto entry = [](const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c) {
+    return r < 0 || c < 0 ? 0.0 : M(r, c);
+  };
+  const Eigen::MatrixXcd K = Cm.adjoint() * Cm;
+  Eigen::MatrixXcd modal_ww(w, w);
+  Eigen::VectorXcd zy(w);
+  Eigen::MatrixXcd Pc(w, m);
+  for (Eigen::Index a = 0; a <= m; ++a)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index ra = re_row(a, i), ia = im_row(a, i);
+      const double sa = rows.sign[i];
+      for (Eigen::Index a2 = 0; a2 <= m; ++a2)
+        for (Eigen::Index j = 0; j < n; ++j) {
+          // sum conj(z_a) z_b = (re re + sa sb im im) + i (sb re_a im_b - sa im_a re_b).
+          const Eigen::Index rb = re_row(a2, j), ib = im_row(a2, j);
+          const double sb = rows.sign[j];
+          const std::complex<double> sum(S(ra, rb) + sa * sb * entry(S, ia, ib),
+                                         sb * entry(S, ra, ib) - sa * entry(S, ia, rb));
+          modal_ww(a * n + i, a2 * n + j) = K(i, j) * sum;
+        }
+      // sum conj(z) h_i over real rows: (re hr + im hi) + i (re hi - im hr), conjugated for a
+      // pair's second member (its z and h are both the representative's conjugates).
+      const Eigen::Index hr = rows.re[i], hi = rows.im[i];
+      const std::complex<double> zh(Zh(ra, hr) + entry(Zh, ia, hi),
+                                    entry(Zh, ra, hi) - entry(Zh, ia, hr));
+      zy(a * n + i) = sa > 0 ? zh : std::conj(zh);
+      for (Eigen::Index b = 0; b < m; ++b)
+        Pc(a * n + i, b) = std::complex<double>(P(ra, b), -sa * entry(P, ia, b));
+    }
+  // J = I_{1+m} kron V^{-1} maps (x0, vec B) to the modal unknowns; J^H X J block by block.
+  const Eigen::MatrixXcd& Vi = basis.V_inverse;
+  const Eigen::MatrixXcd Vi_h = Vi.adjoint();
+  sums.WW.resize(w, w);
+  sums.Wy.resize(w);
+  for (Eigen::Index a = 0; a <= m; ++a) {
+    for (Eigen::Index a2 = 0; a2 <= m; ++a2)
+      sums.WW.block(a * n, a2 * n, n, n) = (Vi_h * modal_ww.block(a * n, a2 * n, n, n) * Vi).real();
+    sums.Wy.segment(a * n, n) = (Vi_h * zy.segment(a * n, n)).real();
+  }
+  if (with_d) {
+    // Column b p + c: sum conj(z_(a,i)) conj(C~_ci) u_b.
+    sums.WD.resize(w, p * m);
+    const Eigen::MatrixXcd Cm_h = Cm.adjoint();
+    for (Eigen::Index a = 0; a <= m; ++a)
+      for (Eigen::Index b = 0; b < m; ++b)
+        sums.WD.block(a * n, b * p, n, p) =
+            (Vi_h * Pc.col(b).segment(a * n, n).asDiagonal() * Cm_h).real();
+  }
+  return sums;
+}
+
+}  // namespace locoid::detail
