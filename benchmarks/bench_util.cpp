@@ -8,10 +8,10 @@
 #include <random>
 #include <string>
 
+#include "reference/ident/blas_threads.hpp"
 #include "synthetic/random_system.hpp"
 
 extern "C" {
-int openblas_get_num_threads(void);  // OpenBLAS's own API (no header in Debian's -dev)
 void dgemm_(const char* transa,
             const char* transb,
             const int* m,
@@ -102,8 +102,6 @@ double bd_flops(double samples, double n, double m, double p) {
   return samples * (w * w + 2 * w * m + 2 * w * n + 2 * p * n + 6 * w);
 }
 double gemm_flops(double n) { return 2 * n * n * n; }
-
-int blas_threads() { return openblas_get_num_threads(); }
 
 double load_average() {
   std::ifstream in("/proc/loadavg");

@@ -53,8 +53,6 @@ double bd_flops(double samples, double n, double m, double p);
 /// DGEMM of n x n by n x n: 2 n^3.
 double gemm_flops(double n);
 
-/// OpenBLAS's thread count (openblas_get_num_threads()).
-int blas_threads();
 /// The one-minute load average (/proc/loadavg), -1 if unreadable.
 double load_average();
 

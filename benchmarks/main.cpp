@@ -10,6 +10,7 @@
 
 #include "benchmarks/bench_util.hpp"
 #include "benchmarks/benchmarks.hpp"
+#include "reference/ident/blas_threads.hpp"
 
 int main(int argc, char** argv) {
   // Fixed mmap threshold: every block above 128 KiB is mmapped and returned to the system on
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   lb::register_scaling_benchmarks(full);
   const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
   benchmark::AddCustomContext("OPENBLAS_NUM_THREADS", threads ? threads : "unset");
-  benchmark::AddCustomContext("openblas_get_num_threads", std::to_string(lb::blas_threads()));
+  benchmark::AddCustomContext("openblas_get_num_threads", std::to_string(locoid::blas_threads()));
   benchmark::AddCustomContext("rfactor_threads",
                               "BM_r_factor*: in the name (threads:k); identify(): 1");
   benchmark::AddCustomContext("LOCOID_BENCH_FULL", full ? "1" : "0");

@@ -19,6 +19,7 @@
 #include "cli/suite_command.hpp"
 #include "cli/synth_command.hpp"
 #include "cli/walk_command.hpp"
+#include "reference/ident/blas_threads.hpp"
 #include "suite/runner.hpp"
 
 namespace {
@@ -34,6 +35,7 @@ std::string one_line(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  locoid::use_one_blas_thread_unless_chosen();  // why: reference/ident/blas_threads.hpp
   CLI::App app{"locoid: multi-dataset PO-MOESP identification and its validation suite", "locoid"};
   app.require_subcommand(1);
   locoid::cli::add_suite_command(app);

@@ -5,6 +5,7 @@ find_library(CSDP_LIBRARY sdp REQUIRED)  # Debian libsdp-dev; needs BLAS/LAPACK
 
 locoid_add_library(ident
   SOURCES
+    blas_threads.cpp
     hankel.cpp
     hankel_gram.cpp
     huge_pages.cpp

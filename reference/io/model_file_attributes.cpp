@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/blas_threads.hpp"
+
 namespace locoid::io {
 ModelFile make_model_file(const IdentifyResult& result,
                           const IdentifyOptions& options,
@@ -50,6 +52,7 @@ ModelFile make_model_file(const IdentifyResult& result,
       {"stability_requested", std::string(to_string(options.stability))},
       {"stability_margin", options.stability_margin},
       {"threads", static_cast<std::int64_t>(options.threads)},
+      {"blas_threads", static_cast<std::int64_t>(blas_threads())},
       {"stability_changed", static_cast<std::int64_t>(result.stability.changed ? 1 : 0)},
       {"stability_success", static_cast<std::int64_t>(result.stability.success ? 1 : 0)},
       {"stability_solver", result.stability.solver},
