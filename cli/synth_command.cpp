@@ -66,6 +66,10 @@ SynthLti synth_lti(const SynthLtiOptions& o) {
           "a positive number no larger than --pole-radius",
           format_value(o.min_pole_radius));
   require(!std::isnan(o.snr_db), "--snr", "a number in dB (or inf)", "nan");
+  require(o.gzip_level >= 0 && o.gzip_level <= 9,
+          "--gzip",
+          "a level 0..9 (0: no compression)",
+          std::to_string(o.gzip_level));
 
   synthetic::SystemSpec system;
   system.n = o.states;
@@ -128,7 +132,8 @@ void run_synth_lti(const SynthLtiOptions& o) {
       generator.header,
       static_cast<std::size_t>(o.experiments),
       [&generator](std::size_t) { return generator.next(); },
-      kDefaultChunkSamples);
+      kDefaultChunkSamples,
+      o.gzip_level);
 }
 
 struct SynthWalkOptions {
@@ -254,6 +259,8 @@ void add_synth_command(CLI::App& app) {
   lti->add_option("--seed", o->seed, "seed of the std::mt19937_64 generator")
       ->capture_default_str();
   lti->add_option("--input", o->input, "white|prbs|multisine|lowpass")->capture_default_str();
+  lti->add_option("--gzip", o->gzip_level, "gzip level of u and y, 1-9 (0: not compressed)")
+      ->capture_default_str();
   lti->add_option("-o,--output", o->output, "the dataset file to write (.h5)")->required();
   lti->callback([o] { run_synth_lti(*o); });
   CLI::App* walk = synth->add_subcommand(

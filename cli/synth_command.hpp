@@ -25,6 +25,7 @@ struct SynthLtiOptions {
   bool no_feedthrough = false;
   std::uint64_t seed = 1;
   std::string input = "white";
+  int gzip_level = 0;  // 0: u and y not compressed
   std::string output;
 };
 

@@ -527,7 +527,8 @@ SampleArray create_samples(const Hdf5Node& parent,
                            const std::string& name,
                            Eigen::Index samples,
                            Eigen::Index channels,
-                           Eigen::Index chunk_rows) {
+                           Eigen::Index chunk_rows,
+                           int gzip_level) {
   const std::string where = parent.child_path(name);
   const hsize_t dims[2] = {static_cast<hsize_t>(samples), static_cast<hsize_t>(channels)};
   const Hdf5Handle space = dataspace_handle(H5Screate_simple(2, dims, nullptr));
@@ -540,6 +541,11 @@ SampleArray create_samples(const Hdf5Node& parent,
         static_cast<hsize_t>(channels)};
     if (H5Pset_chunk(dcpl.get(), 2, chunk) < 0)
       fail(parent, where, "could not set the chunk shape" + hdf5_message());
+    if (gzip_level > 0 && H5Pset_deflate(dcpl.get(), static_cast<unsigned>(gzip_level)) < 0)
+      fail(parent,
+           where,
+           "could not set gzip compression" + hdf5_message(),
+           "this HDF5 library may lack the deflate filter: write without compression");
   }
   SampleArray array{dataset_handle(H5Dcreate2(parent.handle.get(),
                                               name.c_str(),

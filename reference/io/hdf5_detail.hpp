@@ -143,12 +143,14 @@ Hdf5Node create_group(const Hdf5Node& parent, const std::string& name);
 /// Writes a channels x N matrix as the float64 dataset (N, channels) parent/name.
 void write_samples(const Hdf5Node& parent, const std::string& name, const Eigen::MatrixXd& samples);
 /// Creates the float64 dataset parent/name of shape (samples, channels), HDF5-chunked by
-/// chunk_rows rows (clamped to [1, samples]), to be filled by write_sample_rows.
+/// chunk_rows rows (clamped to [1, samples]) and gzip-compressed at gzip_level (1-9; 0: not
+/// compressed), to be filled by write_sample_rows.
 SampleArray create_samples(const Hdf5Node& parent,
                            const std::string& name,
                            Eigen::Index samples,
                            Eigen::Index channels,
-                           Eigen::Index chunk_rows);
+                           Eigen::Index chunk_rows,
+                           int gzip_level);
 /// Writes the channels x count matrix rows as rows first .. first + count - 1 of `array`.
 void write_sample_rows(const Hdf5Node& parent,
                        const std::string& name,

@@ -304,7 +304,11 @@ void write_dataset_by_experiment(const fs::path& file,
                                  const DatasetFile& header,
                                  std::size_t count,
                                  const std::function<ExperimentRecord(std::size_t)>& make,
-                                 Eigen::Index chunk_rows) {
+                                 Eigen::Index chunk_rows,
+                                 int gzip_level) {
+  if (gzip_level < 0 || gzip_level > 9)
+    throw std::invalid_argument("write_dataset_by_experiment: gzip_level " +
+                                std::to_string(gzip_level) + " outside 0..9 (bug in the caller)");
   if (count == 0)
     fail(file,
          "/experiments",
@@ -331,8 +335,8 @@ void write_dataset_by_experiment(const fs::path& file,
       const Hdf5Node group = detail::create_group(experiments, index_name(j));
       for (const auto& [name, samples] :
            {std::pair{"u", &one.experiments[0].u}, std::pair{"y", &one.experiments[0].y}}) {
-        const detail::SampleArray array =
-            detail::create_samples(group, name, samples->cols(), samples->rows(), chunk_rows);
+        const detail::SampleArray array = detail::create_samples(
+            group, name, samples->cols(), samples->rows(), chunk_rows, gzip_level);
         detail::write_sample_rows(group, name, array, 0, *samples);
       }
       if (one.x0[0]) detail::write_vector(group, "x0", *one.x0[0]);

@@ -77,13 +77,15 @@ struct ExperimentRecord {
 /// Writes a dataset file holding `count` experiments, asking make(j) for each in turn, so that
 /// only one experiment is in memory at a time; `header` gives dt, truth and its attributes (its
 /// experiments and x0 are ignored). u and y are HDF5-chunked by chunk_rows samples, so that
-/// DatasetReader's hyperslabs touch only the chunks they need. The same checks as write_dataset
-/// (each experiment against the first's m and p, and against the truth), the same atomic write.
+/// DatasetReader's hyperslabs touch only the chunks they need, and gzip-compressed at gzip_level
+/// (1-9; 0: not compressed). The same checks as write_dataset (each experiment against the
+/// first's m and p, and against the truth), the same atomic write.
 void write_dataset_by_experiment(const std::filesystem::path& file,
                                  const DatasetFile& header,
                                  std::size_t count,
                                  const std::function<ExperimentRecord(std::size_t)>& make,
-                                 Eigen::Index chunk_rows);
+                                 Eigen::Index chunk_rows,
+                                 int gzip_level = 0);
 
 ModelFile read_model(const std::filesystem::path& file);
 void write_model(const std::filesystem::path& file, const ModelFile& model);

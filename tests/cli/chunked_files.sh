@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Chunked reading end to end (docs/scale.md): the same samples stored contiguous and HDF5-chunked
 # with gzip (written by h5py) identify to the same model with any --chunk-samples and score the
-# same with any --chunk-samples, `synth lti` writes chunked files, and a bad chunk length is one
+# same with any --chunk-samples, `synth lti` writes chunked files (gzip-compressed with --gzip, to
+# the same samples and model), and a bad chunk length or gzip level is one
 # clear error.
 source "$(dirname "$0")/lib.sh" "$1"
 
@@ -32,6 +33,10 @@ PY
     --rfactor stream
 "$LOCOID" synth lti --states 2 --inputs 1 --outputs 2 --experiments 2 --samples 300 --seed 3 \
     -o synth.h5
+"$LOCOID" synth lti --states 2 --inputs 1 --outputs 2 --experiments 2 --samples 300 --seed 3 \
+    --gzip 6 -o synth_gzip.h5
+"$LOCOID" identify synth.h5 -o synth_model.h5 --order 2
+"$LOCOID" identify synth_gzip.h5 -o synth_gzip_model.h5 --order 2 --chunk-samples 37
 
 "$PY" - <<'PY'
 import h5py, numpy as np
@@ -51,6 +56,17 @@ with h5py.File("synth.h5") as f:
     for name in ["u", "y"]:
         assert f["experiments/000/" + name].chunks is not None, name
     print("synth lti chunks", f["experiments/000/y"].chunks)
+# --gzip: the same samples, compressed; identified (in chunks of 37) to the same model.
+with h5py.File("synth.h5") as plain, h5py.File("synth_gzip.h5") as packed:
+    for j in ["000", "001"]:
+        for name in ["u", "y"]:
+            d = packed[f"experiments/{j}/{name}"]
+            assert d.compression == "gzip" and d.compression_opts == 6, (j, name, d.compression)
+            assert plain[f"experiments/{j}/{name}"].compression is None, (j, name)
+            assert np.array_equal(d[()], plain[f"experiments/{j}/{name}"][()]), (j, name)
+d = np.linalg.norm(markov("synth_gzip_model.h5") - markov("synth_model.h5"))
+assert d < 1e-10 * np.linalg.norm(markov("synth_model.h5")), d
+print("synth lti --gzip 6: same samples, same model", d)
 PY
 
 "$LOCOID" score contiguous.h5 whole.h5 >score_whole.json
@@ -66,4 +82,5 @@ PY
 
 expect_error 1 bad.h5 -- identify contiguous.h5 -o bad.h5 --chunk-samples 0
 expect_error 1 "" -- score contiguous.h5 whole.h5 --chunk-samples 0
+expect_error 1 bad.h5 -- synth lti --samples 100 --gzip 10 -o bad.h5
 finish
