@@ -13,9 +13,13 @@
 /// mapped back by J = I_{1+m} kron V^{-1}: sum W^T ... W = J^H (modal sums) J.
 ///
 /// Rounding: the modal sums carry N eps relative errors as the structured ones do, and the map
-/// back multiplies them by at most cond(V)^2; below kModalMaxCondition that is two digits at
-/// most (cond(V) is 2 to 4 for the SLICOT case's identified A and for every sub-model learnt
-/// from the Bandai walks of ../shared/data).
+/// back multiplies them by up to cond(V)^2. Measured against the Gram of the folded rows (400
+/// random models, A made non-normal by a random similarity, N = 1000, n 2-15), the largest
+/// relative errors per half decade of cond(V) were, modal against structured: 7e-15 / 2e-15 at
+/// 1, 5e-14 / 5e-15 at 10, 3e-13 / 2e-13 at 100, 1e-10 / 1e-11 at 1000 (the structured recursion
+/// degrades too: non-normal A^t grows before it decays). cond(V) is 2 to 4 for the SLICOT case's
+/// identified A, 2 to 4 for the sub-models learnt from the Bandai walks of ../shared/data, and 3
+/// to 13 for the seven models of the paper's benchmark workload.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,10 +32,10 @@
 namespace locoid::detail {
 
 /// Largest 2-norm condition number of the unit-column eigenvector matrix V for which the modal
-/// recursion is used: its cond(V)^2 = 100 bound on the error growth keeps the Gram within 1e-13
-/// relative for N = 1e3 (the structured recursion's N eps), far inside the normal equations'
-/// 10-digit budget (input_matrices.cpp).
-constexpr double kModalMaxCondition = 10;
+/// recursion is used: up to 100 it was as accurate as the structured recursion (3e-13 against
+/// 2e-13, above), a digit of the normal equations' 10-digit budget at most (input_matrices.cpp);
+/// at 1000 it lost a digit more than the structured one.
+constexpr double kModalMaxCondition = 100;
 
 /// A = V diag(lambda) V^{-1} with unit columns in V.
 struct ModalBasis {

@@ -44,9 +44,8 @@ Eigen::MatrixXd folded_gram(const RegressionCase& c, detail::RegressorUnknowns u
 }
 
 // Both sides sum O(N) products of O(1) terms in different orders: rounding of ~N eps relative to
-// the Gram's largest entry, times up to cond(V)^2 <= 100 for the modal recursion
-// (modal_gram.hpp); 1e-11 leaves 2.5x margin over that at N <= 200 (and 250x for the structured
-// one).
+// the Gram's largest entry, for the modal recursion (cond(V) <= 100) up to 3e-13 at N = 1000
+// (modal_gram.hpp); 1e-11 leaves 30x over that and 250x over N eps at N <= 600.
 constexpr double kRelativeTolerance = 1e-11;
 
 Eigen::MatrixXd gram(const RegressionCase& c, detail::RegressorUnknowns unknowns, bool modal) {
