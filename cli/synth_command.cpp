@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -29,6 +31,34 @@ std::string format_value(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
+}
+
+// The system's available memory (MemAvailable of /proc/meminfo), or nullopt where it cannot be
+// read.
+std::optional<double> available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key, unit;
+  double kib = 0;
+  while (in >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return std::nullopt;
+}
+
+// The generator makes one experiment at a time in memory (its input is normalized over the whole
+// record and its noise level set from the whole clean output): u, the clean y and the noisy y,
+// (m + 2p) doubles a sample (measured: 1.61 GB peak for one experiment of 4e6 samples, m = 3, p =
+// 24). An experiment that cannot fit is refused before anything is drawn, not killed midway.
+void require_experiment_fits(Eigen::Index m, Eigen::Index p, Eigen::Index samples_max) {
+  const std::optional<double> available = available_memory_bytes();
+  if (!available) return;
+  const double needed = static_cast<double>(m + 2 * p) * static_cast<double>(samples_max) * 8.0;
+  if (needed > *available)
+    throw std::invalid_argument(
+        "--samples: one experiment of " + std::to_string(samples_max) + " samples needs " +
+        format_value(std::round(needed / 1e8) / 10) + " GB in memory (u, clean and noisy y), " +
+        "more than the " + format_value(std::round(*available / 1e8) / 10) +
+        " GB available (hint: split the record into more --experiments; a file of many "
+        "experiments is written one experiment at a time)");
 }
 
 /// The truth and the experiments' generator of `synth lti`: experiments are drawn one at a time
@@ -70,6 +100,7 @@ SynthLti synth_lti(const SynthLtiOptions& o) {
           "--gzip",
           "a level 0..9 (0: no compression)",
           std::to_string(o.gzip_level));
+  require_experiment_fits(o.inputs, o.outputs, samples_max);
 
   synthetic::SystemSpec system;
   system.n = o.states;

@@ -87,6 +87,8 @@ expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments
 expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100 --pole-radius -1 -o d.h5
 expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100 --snr nan -o d.h5
 expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100 --input pink -o d.h5
+# one experiment larger than the memory: refused up front (1e11 samples x 3 doubles = 2.4 TB)
+expect_error 1 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 --samples 100000000000 -o d.h5
 expect_error 2 d.h5 -- synth lti --states two --inputs 1 --outputs 1 --experiments 1 --samples 100 -o d.h5
 expect_error 2 d.h5 -- synth lti --states 2 --inputs 1 --outputs 1 --experiments 1 -o d.h5
 
