@@ -12,8 +12,8 @@
 namespace locoid::detail {
 namespace {
 
-// Samples per dsyrk: 256 columns of the 2w-row block keep OpenBLAS in its level-3 regime (the
-// block is 2w x 256, 80 KiB for w = 40) while the recursions' state stays in registers and L1.
+// Samples per dsyrk: 256 columns of the w-row block keep OpenBLAS in its level-3 regime (the
+// block is w x 256, 80 KiB for w = 40) while the recursions' state stays in registers and L1.
 constexpr Eigen::Index kBlockSamples = 256;
 
 // |z| below this is set to 0 between blocks: its products are below 1e-200 of the t = 0 term
