@@ -73,6 +73,36 @@ RC_GTEST_PROP(OutputGram, EqualsTheGramOfTheFoldedRows, ()) {
   RC_ASSERT((got - expected).norm() <= kRelativeTolerance * expected.norm());
 }
 
+// A made non-normal by a random similarity T = I + scale (random strictly upper part), so that
+// cond(V) spreads over 1 .. 1e3 and beyond: wherever the modal recursion is chosen (cond(V) <=
+// 100) it must be as exact as on a normal A. (Beyond the bound the folded rows themselves lose
+// digits to A^t's transient growth, so they are no reference there.) N = 1000 as in the SLICOT
+// case's records.
+RC_GTEST_PROP(OutputGram, ModalIsExactForNonNormalAUpToItsBound, ()) {
+  const Eigen::Index n = *rc::gen::inRange(2, 13), m = *rc::gen::inRange(1, 4),
+                     p = *rc::gen::inRange(1, 13);
+  const double scale = *rc::gen::inRange(0, 12) / 10.0;
+  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+  RegressionCase c = random_case(n, m, p, 1000, seed);
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
+  std::mt19937 rng(seed ^ 0x9e3779b9u);
+  std::normal_distribution<double> normal;
+  for (Eigen::Index j = 1; j < n; ++j)
+    for (Eigen::Index i = 0; i < j; ++i) T(i, j) = scale * normal(rng);
+  c.model.A = T * c.model.A * T.inverse();
+  const auto unknowns = detail::RegressorUnknowns::kX0BD;
+  const detail::OutputRegressionGram chosen(c.model, unknowns);
+  RC_PRE(chosen.modal());
+  const std::optional<detail::ModalBasis> basis =
+      detail::modal_basis(c.model.A, detail::kModalMaxCondition);
+  RC_TAG(basis->condition < 10 ? "cond(V) < 10" : "cond(V) 10 .. 100");
+  const Eigen::MatrixXd expected = folded_gram(c, unknowns);
+  const MemorySource one({&c.experiment, 1});
+  const Eigen::MatrixXd got = chosen(one, 0, kDefaultChunkSamples);
+  // Measured up to 3e-13 at cond(V) = 100 (modal_gram.hpp); 1e-11 leaves 30x.
+  RC_ASSERT((got - expected).norm() <= kRelativeTolerance * expected.norm());
+}
+
 TEST(OutputGram, ModalRecursionWhereTheEigenvectorsAreWellConditioned) {
   RegressionCase c = random_case(5, 2, 4, 300, 3);
   // A normal A (cond(V) = 1), with a complex pair: the modal recursion.
