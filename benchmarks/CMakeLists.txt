@@ -12,7 +12,7 @@ add_executable(locoid_benchmarks
   scaling_benchmark.cpp
 )
 target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
-# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_, openblas_get_num_threads(). SLICOT comes
+# LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_ (the DGEMM reference rate). SLICOT comes
 # through locoid::slicot (peers/slicot).
 target_link_libraries(locoid_benchmarks PRIVATE
   locoid::ident locoid::synthetic locoid::locomotion locoid::slicot benchmark::benchmark PkgConfig::LAPACKE

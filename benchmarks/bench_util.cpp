@@ -44,10 +44,12 @@ double status_bytes(const char* field) {
 
 }  // namespace
 
-bool full_suite() {
-  const char* full = std::getenv("LOCOID_BENCH_FULL");
-  return full != nullptr && std::string(full) == "1";
+bool env_flag(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && std::string(value) == "1";
 }
+
+bool full_suite() { return env_flag("LOCOID_BENCH_FULL"); }
 
 Experiment random_experiment(Eigen::Index m, Eigen::Index p, Eigen::Index N, std::uint64_t seed) {
   // xorshift64*: about a nanosecond a value, so 1e7 x 27 values take well under a second.

@@ -14,6 +14,8 @@
 
 namespace locoid::bench {
 
+/// Whether environment variable `name` is set to "1".
+bool env_flag(const char* name);
 /// True when LOCOID_BENCH_FULL=1: registers the big sizes (N = 1e6, 1e7).
 bool full_suite();
 

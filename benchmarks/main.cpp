@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("rfactor_threads",
                               "BM_r_factor*: in the name (threads:k); identify(): 1");
   benchmark::AddCustomContext("LOCOID_BENCH_FULL", full ? "1" : "0");
+  benchmark::AddCustomContext("LOCOID_BENCH_1E8", lb::env_flag("LOCOID_BENCH_1E8") ? "1" : "0");
   benchmark::AddCustomContext("load1_at_start", std::to_string(lb::load_average()));
   benchmark::AddCustomContext("dgemm_gflops_startup", std::to_string(lb::dgemm_gflops()));
   benchmark::AddCustomContext("peak_memory",

@@ -10,7 +10,6 @@
 /// passes over the data, 65 GB read in all; a file of it would take 21.6 GB of a CI disk).
 
 #include <cstdint>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -61,8 +60,7 @@ void BM_identify_scaling(benchmark::State& state, Eigen::Index samples) {
 void register_scaling_benchmarks(bool full) {
   std::vector<Eigen::Index> sizes = {10'000, 100'000};
   if (full) sizes.insert(sizes.end(), {1'000'000, 10'000'000});
-  const char* huge = std::getenv("LOCOID_BENCH_1E8");
-  if (full && huge != nullptr && std::string(huge) == "1") sizes.push_back(100'000'000);
+  if (full && env_flag("LOCOID_BENCH_1E8")) sizes.push_back(100'000'000);
   for (const Eigen::Index N : sizes)
     benchmark::RegisterBenchmark(
         ("BM_identify_scaling/streamed/N:" + std::to_string(N) + "/s:20/30dB").c_str(),

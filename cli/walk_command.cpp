@@ -40,6 +40,10 @@ void check_walk_args(const WalkArgs& a, bool along_path) {
     throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
   if (a.pelvis_from.empty() && !a.pelvis_window.empty())
     throw std::invalid_argument("walk: --pelvis-window applies to --pelvis-from only");
+  if (!a.pelvis_window.empty() && a.pelvis_window.size() != 2)
+    throw std::invalid_argument(
+        "walk: --pelvis-window: expected START END (two times in seconds), got " +
+        std::to_string(a.pelvis_window.size()) + " values");
 }
 
 // The --pelvis-from capture, cut to --pelvis-window when given.

@@ -46,7 +46,7 @@ CaptureEvaluation evaluate_capture(const LocomotionModel& model,
     return evaluate_motion(model, truth, walk_motion(model, w), params, floor_m);
   };
   r.model = score(replay.walk);
-  r.model_foot_locked = score(foot_lock(model, replay.walk));
+  r.model_foot_locked = score(foot_lock(model, replay.walk, floor_m));
   r.baseline_mean_pose = score(mean);
   r.baseline_nearest_trial = score(nearest);
   r.captured_footskate =

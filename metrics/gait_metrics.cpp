@@ -280,11 +280,18 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
   return m;
 }
 
+double worse_stance_speed_cm_s(const GaitMetrics& g) {
+  return std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s);
+}
+
+double worse_still_fraction(const GaitMetrics& g) {
+  return std::min(g.right.still_fraction, g.left.still_fraction);
+}
+
 std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g) {
   return {
-      {"stance_speed_median_cm_s",
-       std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s)},
-      {"still_fraction", std::min(g.right.still_fraction, g.left.still_fraction)},
+      {"stance_speed_median_cm_s", worse_stance_speed_cm_s(g)},
+      {"still_fraction", worse_still_fraction(g)},
       {"penetration_cm", std::max(g.right.penetration_cm, g.left.penetration_cm)},
       {"cadence_steps_min", g.cadence_steps_min},
       {"step_length_m", g.step_length_m},

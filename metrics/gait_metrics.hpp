@@ -96,5 +96,9 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
 /// walk and `locoid eval` reports per motion. NaN where a figure is undefined (no stance frame,
 /// fewer than 2 steps, no turn).
 std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g);
+/// The worse foot's stance-toe median speed (cm/s) and still fraction, as gait_summary names
+/// them stance_speed_median_cm_s and still_fraction.
+double worse_stance_speed_cm_s(const GaitMetrics& g);
+double worse_still_fraction(const GaitMetrics& g);
 
 }  // namespace locoid::metrics

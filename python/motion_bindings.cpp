@@ -126,6 +126,7 @@ py::dict walk(const WalkModel& self, py::handle path, const py::kwargs& kwargs) 
   k.take("fps", a.fps);
   k.take("start_pose", a.start_pose);
   k.take("pelvis_from", a.pelvis_from);
+  k.take("pelvis_window", a.pelvis_window);
   k.take("foot_lock", foot_lock);
   k.take("out", out);
   k.finish();

@@ -13,11 +13,10 @@ namespace locoid {
 
 int blas_threads() { return openblas_get_num_threads(); }
 
-int use_one_blas_thread_unless_chosen() {
+void use_one_blas_thread_unless_chosen() {
   const bool chosen = std::getenv("OPENBLAS_NUM_THREADS") || std::getenv("GOTO_NUM_THREADS") ||
                       std::getenv("OMP_NUM_THREADS");
   if (!chosen) openblas_set_num_threads(1);
-  return blas_threads();
 }
 
 }  // namespace locoid

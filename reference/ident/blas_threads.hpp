@@ -13,7 +13,7 @@ int blas_threads();
 
 /// Sets the BLAS to one thread unless the user chose a count (OPENBLAS_NUM_THREADS,
 /// GOTO_NUM_THREADS or OMP_NUM_THREADS set in the environment, which OpenBLAS reads when it is
-/// loaded and which then stands). Returns blas_threads() afterwards.
-int use_one_blas_thread_unless_chosen();
+/// loaded and which then stands).
+void use_one_blas_thread_unless_chosen();
 
 }  // namespace locoid

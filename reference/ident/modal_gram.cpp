@@ -1,13 +1,13 @@
 #include "reference/ident/detail/modal_gram.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <complex>
 #include <vector>
 
 #include "reference/ident/detail/lapack.hpp"
+#include "reference/ident/eigenvalues.hpp"
+#include "reference/ident/singular_values.hpp"
 
 namespace locoid::detail {
 namespace {
@@ -16,37 +16,29 @@ namespace {
 // block is w x 256, 80 KiB for w = 40) while the recursions' state stays in registers and L1.
 constexpr Eigen::Index kBlockSamples = 256;
 
-// |z| below this is set to 0 between blocks: its products are below 1e-200 of the t = 0 term
-// (|z| = 1), far under eps, and decaying modes (lambda^t of |lambda| = 0.3 reaches it after 190
-// samples) would otherwise reach subnormal numbers, which the FPU handles ~100x slower.
+// |z| below this is set to 0 between blocks. For the x0 sequences (|z| = 1 at t = 0) their
+// products are below 1e-200 of the largest, far under eps; an input-driven sequence only gets
+// there where the input has been 0 for long (or is itself of that size, no physical unit's).
+// Decaying modes (lambda^t of |lambda| = 0.3 reaches it after 190 samples) would otherwise reach
+// subnormal numbers, which the FPU handles ~100x slower.
 constexpr double kNegligible = 1e-100;
 
 void flush_negligible(Eigen::Ref<Eigen::ArrayXXcd> z) {
   z = (z.abs() < kNegligible).select(std::complex<double>(0, 0), z);
 }
 
-// A real input gives real sequences for a real lambda and conjugate ones for the two members of
-// a complex pair (whose eigenvectors are conjugate), so only one member of each pair, its real
-// and imaginary parts, needs recursing: n real rows per type of sequence instead of 2n.
-struct RealRows {
-  std::vector<Eigen::Index> representatives;  // the indices recursed
-  std::vector<Eigen::Index> re, im;           // per index: its representative's rows (im -1: real)
-  std::vector<double> sign;                   // -1: the conjugate of its representative
-  Eigen::Index count = 0;                     // rows per type of sequence
-};
-
-RealRows real_rows(const ModalBasis& basis) {
-  const Eigen::Index n = basis.lambda.size();
+RealRows real_rows(const Eigen::VectorXcd& lambdas, const Eigen::MatrixXcd& V) {
+  const Eigen::Index n = lambdas.size();
   RealRows rows{{},
                 std::vector<Eigen::Index>(n),
                 std::vector<Eigen::Index>(n, -1),
                 std::vector<double>(n, 1.0),
                 0};
   for (Eigen::Index i = 0; i < n; ++i) {
-    const std::complex<double> lambda = basis.lambda(i);
+    const std::complex<double> lambda = lambdas(i);
     const bool second_of_pair = i > 0 && lambda.imag() != 0 &&
-                                lambda == std::conj(basis.lambda(i - 1)) &&
-                                basis.V.col(i) == basis.V.col(i - 1).conjugate();
+                                lambda == std::conj(lambdas(i - 1)) &&
+                                V.col(i) == V.col(i - 1).conjugate();
     if (second_of_pair) {
       rows.re[i] = rows.re[i - 1];
       rows.im[i] = rows.im[i - 1];
@@ -62,41 +54,39 @@ RealRows real_rows(const ModalBasis& basis) {
 
 }  // namespace
 
-std::optional<ModalBasis> modal_basis(const Eigen::MatrixXd& A, double max_condition) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> eig(A, true);
-  if (eig.info() != Eigen::Success) return std::nullopt;
-  ModalBasis basis{eig.eigenvalues(), eig.eigenvectors(), {}, 0};
-  basis.V.colwise().normalize();
-  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(basis.V);
-  const Eigen::VectorXd& sigma = svd.singularValues();
+std::optional<ModalRecursion> ModalRecursion::of(const Eigen::MatrixXd& A,
+                                                 const Eigen::MatrixXd& C) {
+  const EigenDecomposition eig = eigen_decomposition(A);  // unit-length columns
+  if (!eig.converged) return std::nullopt;
+  const Eigen::VectorXd sigma = singular_values(eig.vectors);
   if (!(sigma(sigma.size() - 1) > 0)) return std::nullopt;
-  basis.condition = sigma(0) / sigma(sigma.size() - 1);
-  if (!(basis.condition <= max_condition)) return std::nullopt;
-  basis.V_inverse = basis.V.partialPivLu().inverse();
-  return basis;
+  ModalRecursion r;
+  r.condition_ = sigma(0) / sigma(sigma.size() - 1);
+  if (!(r.condition_ <= kModalMaxCondition)) return std::nullopt;
+  r.V_inverse_ = eig.vectors.partialPivLu().inverse();
+  r.C_modal_ = C * eig.vectors;
+  r.weights_ = r.C_modal_.adjoint() * r.C_modal_;
+  r.rows_ = real_rows(eig.values, eig.vectors);
+  const auto nrep = static_cast<Eigen::Index>(r.rows_.representatives.size());
+  r.lambda_.resize(nrep);
+  r.h_basis_ = Eigen::MatrixXd::Zero(C.rows(), r.rows_.count);
+  for (Eigen::Index k = 0; k < nrep; ++k) {
+    const Eigen::Index i = r.rows_.representatives[static_cast<std::size_t>(k)];
+    r.lambda_(k) = eig.values(i);
+    r.h_basis_.col(r.rows_.re[i]) = r.C_modal_.col(i).real();
+    if (r.rows_.im[i] >= 0) r.h_basis_.col(r.rows_.im[i]) = -r.C_modal_.col(i).imag();
+  }
+  return r;
 }
 
-RegressionSums modal_regression_sums(const ModalBasis& basis,
-                                     const Eigen::MatrixXd& C,
-                                     const SampleSource& source,
-                                     std::size_t experiment,
-                                     Eigen::Index chunk_samples,
-                                     bool with_d) {
-  const Eigen::Index n = basis.lambda.size(), m = source.inputs(), p = C.rows();
+RegressionSums ModalRecursion::sums(const SampleSource& source,
+                                    std::size_t experiment,
+                                    Eigen::Index chunk_samples,
+                                    bool with_d) const {
+  const Eigen::Index n = C_modal_.cols(), m = source.inputs(), p = C_modal_.rows();
   const Eigen::Index w = n + n * m;  // sequence (a, i) at a n + i: a = 0 lambda_i^t, 1 + b xi_bi
-  const Eigen::MatrixXcd Cm = C * basis.V;  // C~
-  const RealRows rows = real_rows(basis);
-  const Eigen::Index nr = rows.count, nrep = static_cast<Eigen::Index>(rows.representatives.size());
-  Eigen::ArrayXcd lambda(nrep);
-  // h_r = c~_r^H y = Re(c~_r)^T y - i Im(c~_r)^T y, as the real rows of z.
-  Eigen::MatrixXd h_basis = Eigen::MatrixXd::Zero(p, nr);
-  for (Eigen::Index k = 0; k < nrep; ++k) {
-    const Eigen::Index i = rows.representatives[static_cast<std::size_t>(k)];
-    lambda(k) = basis.lambda(i);
-    h_basis.col(rows.re[i]) = Cm.col(i).real();
-    if (rows.im[i] >= 0) h_basis.col(rows.im[i]) = -Cm.col(i).imag();
-  }
-
+  const RealRows& rows = rows_;
+  const Eigen::Index nr = rows.count, nrep = lambda_.size();
   Eigen::ArrayXXcd z(nrep, 1 + m);  // the representatives' sequences at the current sample
   z.col(0).setOnes();
   z.rightCols(m).setZero();
@@ -127,14 +117,14 @@ RegressionSums modal_regression_sums(const ModalBasis& basis,
                 if (rows.im[i] >= 0) block(a * nr + rows.im[i], k) = z(r, a).imag();
               }
             // z(t + 1): lambda^{t+1} = lambda lambda^t, xi_b(t + 1) = lambda xi_b(t) + u_b(t).
-            z.colwise() *= lambda;
+            z.colwise() *= lambda_;
             for (Eigen::Index b = 0; b < m; ++b) z.col(1 + b) += u(b, k);
           }
           flush_negligible(z);
           const auto used = block.leftCols(T);
           h.leftCols(T).setZero();
           add_product(
-              Op::kTransposed, h_basis, Op::kPlain, piece.y.middleCols(t0, T), h.leftCols(T));
+              Op::kTransposed, h_basis_, Op::kPlain, piece.y.middleCols(t0, T), h.leftCols(T));
           add_gram_upper(used, S, Op::kPlain);
           add_product(Op::kPlain, used, Op::kTransposed, u, P);
           add_product(Op::kPlain, used, Op::kTransposed, h.leftCols(T), Zh);
@@ -152,7 +142,7 @@ RegressionSums modal_regression_sums(const ModalBasis& basis,
   const auto entry = [](const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c) {
     return r < 0 || c < 0 ? 0.0 : M(r, c);
   };
-  const Eigen::MatrixXcd K = Cm.adjoint() * Cm;
+  const Eigen::MatrixXcd& K = weights_;
   Eigen::MatrixXcd modal_ww(w, w);
   Eigen::VectorXcd zy(w);
   Eigen::MatrixXcd Pc(w, m);
@@ -179,8 +169,8 @@ RegressionSums modal_regression_sums(const ModalBasis& basis,
         Pc(a * n + i, b) = std::complex<double>(P(ra, b), -sa * entry(P, ia, b));
     }
   // J = I_{1+m} kron V^{-1} maps (x0, vec B) to the modal unknowns; J^H X J block by block.
-  const Eigen::MatrixXcd& Vi = basis.V_inverse;
-  const Eigen::MatrixXcd Vi_h = Vi.adjoint();
+  const Eigen::MatrixXcd& Vi = V_inverse_;
+  const auto Vi_h = Vi.adjoint();
   sums.WW.resize(w, w);
   sums.Wy.resize(w);
   for (Eigen::Index a = 0; a <= m; ++a) {
@@ -191,7 +181,7 @@ RegressionSums modal_regression_sums(const ModalBasis& basis,
   if (with_d) {
     // Column b p + c: sum conj(z_(a,i)) conj(C~_ci) u_b.
     sums.WD.resize(w, p * m);
-    const Eigen::MatrixXcd Cm_h = Cm.adjoint();
+    const auto Cm_h = C_modal_.adjoint();
     for (Eigen::Index a = 0; a <= m; ++a)
       for (Eigen::Index b = 0; b < m; ++b)
         sums.WD.block(a * n, b * p, n, p) =

@@ -139,8 +139,8 @@ OutputRegressionGram::OutputRegressionGram(const StateSpaceModel& model,
                                            bool allow_modal)
     : model_(model), unknowns_(unknowns) {
   if (unknowns == RegressorUnknowns::kX0)
-    throw std::logic_error("output_regression_gram: B must be unknown (bug in locoid)");
-  if (allow_modal) modal_ = modal_basis(model.A, kModalMaxCondition);
+    throw std::logic_error("OutputRegressionGram: B must be unknown (bug in locoid)");
+  if (allow_modal) modal_ = ModalRecursion::of(model.A, model.C);
 }
 
 Eigen::MatrixXd OutputRegressionGram::operator()(const SampleSource& source,
@@ -148,17 +148,10 @@ Eigen::MatrixXd OutputRegressionGram::operator()(const SampleSource& source,
                                                  Eigen::Index chunk_samples) const {
   const bool with_d = unknowns_ == RegressorUnknowns::kX0BD;
   const RegressionSums sums =
-      modal_ ? modal_regression_sums(*modal_, model_.C, source, experiment, chunk_samples, with_d)
+      modal_ ? modal_->sums(source, experiment, chunk_samples, with_d)
              : structured_regression_sums(model_, source, experiment, chunk_samples, with_d);
   return assemble_regression_gram(
       sums, model_.states(), source.inputs(), model_.outputs(), unknowns_);
-}
-
-Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
-                                       const Experiment& experiment,
-                                       RegressorUnknowns unknowns) {
-  const MemorySource one({&experiment, 1});
-  return OutputRegressionGram(model, unknowns)(one, 0, kDefaultChunkSamples);
 }
 
 }  // namespace locoid::detail

@@ -165,7 +165,7 @@ struct FootTrack {
   std::vector<Eigen::Vector3d> toe;
   std::vector<double> speed;   // horizontal, central differences (m/s)
   std::vector<bool> contact;   // within contact height and slow (FootLockOptions)
-  std::vector<bool> on_floor;  // within floor contact height, at most the floor speed
+  std::vector<bool> on_floor;  // within floor contact height, slower than the floor speed
 };
 
 FootTrack foot_track(const std::vector<LegPose>& poses,
@@ -238,11 +238,17 @@ double training_floor_m(const LocomotionModel& model) {
 }
 
 Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOptions& o) {
+  return foot_lock(model, walk, training_floor_m(model), o);
+}
+
+Walk foot_lock(const LocomotionModel& model,
+               const Walk& walk,
+               double floor_m,
+               const FootLockOptions& o) {
   const Skeleton& sk = model.skeleton;
   const double mpu = model.meters_per_unit, dt = model.frame_time_s;
   const Eigen::Index N = walk.pelvis_position.cols();
   if (N < 3) return walk;
-  const double floor_m = training_floor_m(model);
   const double speed = std::max(mean_horizontal_speed(walk.pelvis_position, dt), 0.1);
   const std::array<Chain, 2> legs = {Chain::kRightLeg, Chain::kLeftLeg};
   const std::pair<int, int> hip_line = {model.chains.chain(Chain::kRightLeg).front(),

@@ -85,5 +85,11 @@ double training_floor_m(const LocomotionModel& model);
 /// the ankle's local rotation gives the foot its turned orientation. Pelvis, spine and arms
 /// unchanged.
 Walk foot_lock(const LocomotionModel& model, const Walk& walk, const FootLockOptions& options = {});
+/// The same on a floor the caller already has (training_floor_m(model): it composes every
+/// training trial, so a caller that needs it too computes it once).
+Walk foot_lock(const LocomotionModel& model,
+               const Walk& walk,
+               double floor_m,
+               const FootLockOptions& options = {});
 
 }  // namespace locoid

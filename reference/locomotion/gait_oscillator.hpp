@@ -23,9 +23,10 @@ double step_frequency_at(double speed_m_s, double reference_m_s, double referenc
 /// in the inverted-pendulum model of walking (Kuo 2007, "The six determinants of gait and the
 /// inverted pendulum analogy", Hum. Mov. Sci. 26:617-656) the pelvis rises over a step of length
 /// s by L (1 - cos theta) ~ s^2 / (8 L) for a leg of length L, so the bob grows as (s / s_ref)^2.
-/// The Bandai walks agree within their speed range: 2.9-3.1 cm peak to peak at 1.08-1.13 m/s,
-/// 3.8-4.1 at 1.19-1.29 (docs/locomotion.md). Throws std::invalid_argument unless both lengths
-/// are positive and finite.
+/// The Bandai walks' bobs grow faster than that with speed: 2.9-3.1 cm peak to peak at 1.08-1.13
+/// m/s, 3.8-4.1 at 1.19-1.29 (docs/locomotion.md), 1.32x where step lengths scaled as
+/// step_frequency_at predicts (s ~ v^0.42) give 1.10x, so the scaling errs on the small side.
+/// Throws std::invalid_argument unless both lengths are positive and finite.
 double bob_amplitude_ratio(double step_m, double reference_step_m);
 
 /// The output-only model with its gait modes sustained and retimed; A = V diag(lambda) V^-1

@@ -237,15 +237,16 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
     };
     search(kTrialStepBand.first, kTrialStepBand.second, kTrialStepCoarse);
     search(best_ratio - kTrialStepCoarse, best_ratio + kTrialStepCoarse, kTrialStepFine);
+    const double speed_ratio = ratio(speed);
     zigzag = simulate_free(
-        sustained_oscillator(pre.model, stride_rad, ratio(speed)), z0, smooth_path.cols());
+        sustained_oscillator(pre.model, stride_rad, speed_ratio), z0, smooth_path.cols());
     // The bob follows the step length (bob_amplitude_ratio), from the trial's own step (its
     // speed over its fitted step frequency) to the commanded one. The sway does not: scaled as
     // a linear inverted pendulum's, (1 - sech(omega / 2 f)) (Hof et al. 2005; 1.25 at 0.8 m/s,
     // 0.76 at 1.6 on Bandai), PS took the sway for another step and the stance toes slid
     // (Bandai 0.8 / 1.6 m/s lines: 61 / 83 cm/s against 0, step x cadence 0.69 of the speed at
     // 1.6).
-    const double f = f0 * ratio(speed), f_trial = f0 * best_ratio;
+    const double f = f0 * speed_ratio, f_trial = f0 * best_ratio;
     zigzag.row(1) *= bob_amplitude_ratio(speed / f, trial.speed_m_s / f_trial);
   } else {
     // The output-only model of eq. (20): X_tilde_t = C A^t z0 + y_mean.

@@ -32,7 +32,7 @@ ExtendedTrajectory reflected_past(const Eigen::Matrix3Xd& X,
 /// x `stride_frames` minimizing the mean squared difference of PS's inputs (heading-frame
 /// velocity and height, pelvis_motion_inputs) between frames j and j + T, j < T. 0 when the
 /// trajectory is shorter than two of the shortest lags. Step lengths and cadence differ between
-/// walks (Bandai: 0.97-1.16 m/s at 106-112 steps/min), so the stride is measured on the walk,
+/// walks (Bandai: 1.03-1.25 m/s at 106-112 steps/min), so the stride is measured on the walk,
 /// not taken from the model.
 Eigen::Index repeating_lag(const Eigen::Matrix3Xd& X,
                            const Eigen::VectorXd& theta,

@@ -116,10 +116,11 @@ CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
     // The gait metrics' stance figures (worse foot) of what `walk --pelvis-from` writes and of
     // the capture: reported, not judged (the replayed turns' outer feet slide).
     for (const auto& [prefix, gait] :
-         {std::pair{"foot_locked_", &e.model_foot_locked.gait}, {"captured_", &e.captured_gait}})
-      for (const auto& [name, value] : metrics::gait_summary(*gait))
-        if (name == "stance_speed_median_cm_s" || name == "still_fraction")
-          add(prefix + name, value);
+         {std::pair{"foot_locked_", &e.model_foot_locked.gait}, {"captured_", &e.captured_gait}}) {
+      add(std::string(prefix) + "stance_speed_median_cm_s",
+          metrics::worse_stance_speed_cm_s(*gait));
+      add(std::string(prefix) + "still_fraction", metrics::worse_still_fraction(*gait));
+    }
     evaluations.push_back(e);
   }
   outcome.scores["model_over_mean_pose"] = outcome.scores["model_joint_angle_mean_deg"] /

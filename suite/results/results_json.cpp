@@ -8,6 +8,7 @@
 #include <ctime>
 #include <thread>
 
+#include "reference/ident/blas_threads.hpp"
 #include "suite/results/score_json.hpp"
 
 namespace locoid::suite {
@@ -131,6 +132,7 @@ nlohmann::json machine_json() {
   return {{"hostname", std::string(host.data())},
           {"nproc", std::thread::hardware_concurrency()},
           {"openblas_num_threads", threads ? nlohmann::json(threads) : nlohmann::json(nullptr)},
+          {"blas_threads", blas_threads()},
           {"date_utc", std::string(date.data())},
           {"compiler", __VERSION__}};
 }

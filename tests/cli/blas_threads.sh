@@ -2,6 +2,12 @@
 # locoid runs the BLAS on one thread unless the user chose a count (reference/ident/blas_threads.hpp):
 # the model file's blas_threads attribute says what identify ran with.
 source "$(dirname "$0")/lib.sh" "$1"
+# OpenBLAS's own default is one thread a core and it caps a request at the cores: on one core
+# neither case can be told apart.
+if [[ $(nproc) -lt 2 ]]; then
+  echo "SKIP: needs 2 cores (has $(nproc))"
+  exit 77
+fi
 
 "$LOCOID" synth lti --states 2 --inputs 1 --outputs 2 --experiments 2 --samples 300 --seed 3 \
     -o data.h5

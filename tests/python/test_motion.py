@@ -71,3 +71,14 @@ def test_motion_errors(walk_model, tmp_path):
         walk_model.walk({"segments": []}, sped=1)
     with pytest.raises(locoid.FileError):
         locoid.read_bvh(tmp_path / "missing.bvh")
+
+
+def test_pelvis_window_is_the_commands(walk_model, walks, tmp_path, run_cli):
+    walk_model.save(tmp_path / "walk.h5")
+    code, _, err = run_cli("walk", tmp_path / "walk.h5", "--pelvis-from", walks[4],
+                           "--pelvis-window", 0.5, 3.0, "-o", tmp_path / "cli.bvh")
+    assert code == 0, err
+    mine = walk_model.walk(None, pelvis_from=str(walks[4]), pelvis_window=[0.5, 3.0])
+    np.testing.assert_array_equal(locoid.read_bvh(tmp_path / "cli.bvh")["frames"], mine["frames"])
+    with pytest.raises(locoid.DataError, match="two times in seconds"):
+        walk_model.walk(None, pelvis_from=str(walks[4]), pelvis_window=[0.5])

@@ -9,7 +9,8 @@
 /// is one Gram per block of samples of the real rows of z: a real lambda's z is real, and the
 /// two members of a complex pair have conjugate z (u is real), so one member's real and imaginary
 /// parts carry both: w real rows, w^2 flops per sample against the structured recursion's
-/// min(p, n) w^2 + O(T n w) (output_gram.cpp; 13.5 against 3.4 ms on the SLICOT case). The sums are
+/// min(p, n) w^2 + O(T n w) (output_gram.cpp; on the SLICOT case BM_bd_x0 takes 3.4 ms against
+/// the structured recursion's 13.5). The sums are
 /// mapped back by J = I_{1+m} kron V^{-1}: sum W^T ... W = J^H (modal sums) J.
 ///
 /// Rounding: the modal sums carry N eps relative errors as the structured ones do, and the map
@@ -25,6 +26,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "reference/ident/detail/regression_sums.hpp"
 #include "reference/ident/sample_source.hpp"
@@ -37,23 +39,39 @@ namespace locoid::detail {
 /// at 1000 it lost a digit more than the structured one.
 constexpr double kModalMaxCondition = 100;
 
-/// A = V diag(lambda) V^{-1} with unit columns in V.
-struct ModalBasis {
-  Eigen::VectorXcd lambda;
-  Eigen::MatrixXcd V, V_inverse;
-  double condition = 0;  ///< cond_2(V)
+/// Which real rows carry sequence i: a real lambda's sequences are real, and the two members of
+/// a complex pair (conjugate eigenvectors) have conjugate sequences for a real input, so only one
+/// member of each pair, its real and imaginary parts, is recursed.
+struct RealRows {
+  std::vector<Eigen::Index> representatives;  ///< the indices recursed
+  std::vector<Eigen::Index> re, im;  ///< per index: its representative's rows (im -1: real)
+  std::vector<double> sign;          ///< -1: the conjugate of its representative
+  Eigen::Index count = 0;            ///< rows per type of sequence (n for exact pairs)
 };
 
-/// A's eigenvector basis, or nullopt where A has none with cond(V) <= max_condition (a defective
-/// or nearly defective A: repeated poles, Jordan blocks) or the eigen-decomposition failed.
-std::optional<ModalBasis> modal_basis(const Eigen::MatrixXd& A, double max_condition);
+/// The modal recursion for one (A, C): everything that depends on the model only (A's
+/// eigenvectors, C V, the real rows, the map back) is computed once, then sums() per experiment.
+class ModalRecursion {
+ public:
+  /// nullopt where A has no eigenvector basis with cond(V) <= kModalMaxCondition (a defective or
+  /// nearly defective A: repeated poles, Jordan blocks) or the eigen-decomposition failed.
+  static std::optional<ModalRecursion> of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C);
+  double eigenvector_condition() const { return condition_; }
+  /// Every sum of experiment `experiment` (WD, uu, yu only with_d), read chunk_samples at a time.
+  RegressionSums sums(const SampleSource& source,
+                      std::size_t experiment,
+                      Eigen::Index chunk_samples,
+                      bool with_d) const;
 
-/// Every sum of experiment `experiment` (WD, uu, yu only with_d), read chunk_samples at a time.
-RegressionSums modal_regression_sums(const ModalBasis& basis,
-                                     const Eigen::MatrixXd& C,
-                                     const SampleSource& source,
-                                     std::size_t experiment,
-                                     Eigen::Index chunk_samples,
-                                     bool with_d);
+ private:
+  ModalRecursion() = default;
+  Eigen::ArrayXcd lambda_;      // the representatives' eigenvalues
+  Eigen::MatrixXcd C_modal_;    // C~ = C V
+  Eigen::MatrixXcd weights_;    // C~^H C~
+  Eigen::MatrixXcd V_inverse_;  // J's block
+  RealRows rows_;
+  Eigen::MatrixXd h_basis_;  // p x rows: h = C~^H y as real rows (Re c~_r, -Im c~_r)
+  double condition_ = 0;     // cond_2(V), V with unit columns
+};
 
 }  // namespace locoid::detail

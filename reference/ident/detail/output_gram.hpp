@@ -33,7 +33,8 @@ class OutputRegressionGram {
   OutputRegressionGram(const StateSpaceModel& model,
                        RegressorUnknowns unknowns,
                        bool allow_modal = true);
-  bool modal() const { return modal_.has_value(); }
+  /// The modal recursion in use, nullptr where the structured one is.
+  const ModalRecursion* modal() const { return modal_ ? &*modal_ : nullptr; }
   /// Experiment `experiment` of `source`, read chunk_samples at a time: memory
   /// O(q^2 + (m+p) chunk) whatever the record's length.
   Eigen::MatrixXd operator()(const SampleSource& source,
@@ -43,12 +44,7 @@ class OutputRegressionGram {
  private:
   StateSpaceModel model_;
   RegressorUnknowns unknowns_;
-  std::optional<ModalBasis> modal_;
+  std::optional<ModalRecursion> modal_;
 };
-
-/// The Gram of one experiment in memory (OutputRegressionGram's choice of recursion).
-Eigen::MatrixXd output_regression_gram(const StateSpaceModel& model,
-                                       const Experiment& experiment,
-                                       RegressorUnknowns unknowns);
 
 }  // namespace locoid::detail

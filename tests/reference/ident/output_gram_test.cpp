@@ -1,4 +1,5 @@
-// The structured Gram of the output regression against the Gram of its folded rows.
+// The output regression's Gram, by the modal and the structured recursions, against the Gram of
+// its folded rows.
 #include "reference/ident/detail/output_gram.hpp"
 
 #include <gtest/gtest.h>
@@ -45,7 +46,7 @@ Eigen::MatrixXd folded_gram(const RegressionCase& c, detail::RegressorUnknowns u
 
 // Both sides sum O(N) products of O(1) terms in different orders: rounding of ~N eps relative to
 // the Gram's largest entry, for the modal recursion (cond(V) <= 100) up to 3e-13 at N = 1000
-// (modal_gram.hpp); 1e-11 leaves 30x over that and 250x over N eps at N <= 600.
+// (modal_gram.hpp); 1e-11 leaves 30x over that and 75x over N eps at N <= 600.
 constexpr double kRelativeTolerance = 1e-11;
 
 Eigen::MatrixXd gram(const RegressionCase& c, detail::RegressorUnknowns unknowns, bool modal) {
@@ -92,10 +93,9 @@ RC_GTEST_PROP(OutputGram, ModalIsExactForNonNormalAUpToItsBound, ()) {
   c.model.A = T * c.model.A * T.inverse();
   const auto unknowns = detail::RegressorUnknowns::kX0BD;
   const detail::OutputRegressionGram chosen(c.model, unknowns);
-  RC_PRE(chosen.modal());
-  const std::optional<detail::ModalBasis> basis =
-      detail::modal_basis(c.model.A, detail::kModalMaxCondition);
-  RC_TAG(basis->condition < 10 ? "cond(V) < 10" : "cond(V) 10 .. 100");
+  const bool modal = chosen.modal() != nullptr;  // rapidcheck cannot show a null pointer
+  RC_PRE(modal);
+  RC_TAG(chosen.modal()->eigenvector_condition() < 10 ? "cond(V) < 10" : "cond(V) 10 .. 100");
   const Eigen::MatrixXd expected = folded_gram(c, unknowns);
   const MemorySource one({&c.experiment, 1});
   const Eigen::MatrixXd got = chosen(one, 0, kDefaultChunkSamples);
@@ -111,23 +111,24 @@ TEST(OutputGram, ModalRecursionWhereTheEigenvectorsAreWellConditioned) {
   A.diagonal().tail(3) << 0.5, -0.2, 0.95;
   c.model.A = A;
   const auto unknowns = detail::RegressorUnknowns::kX0BD;
-  EXPECT_TRUE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  EXPECT_NE(detail::OutputRegressionGram(c.model, unknowns).modal(), nullptr);
   const Eigen::MatrixXd expected = folded_gram(c, unknowns);
   EXPECT_LE((gram(c, unknowns, true) - expected).norm(), kRelativeTolerance * expected.norm());
   // A Jordan block has no eigenvector basis: the structured recursion, just as exact.
   c.model.A.topLeftCorner(2, 2) << 0.8, 1.0, 0.0, 0.8;
-  EXPECT_FALSE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  EXPECT_EQ(detail::OutputRegressionGram(c.model, unknowns).modal(), nullptr);
   const Eigen::MatrixXd jordan = folded_gram(c, unknowns);
   EXPECT_LE((gram(c, unknowns, true) - jordan).norm(), kRelativeTolerance * jordan.norm());
 }
 
-// Long records reach lambda^t below the subnormal range (|lambda| = 0.3 after ~590 samples);
-// the modal recursion flushes such terms and must stay exact.
-TEST(OutputGram, ModalRecursionOverALongRecordWithFastModes) {
+// Long records take lambda^t of fast modes below 1e-100, where the modal recursion flushes them
+// to 0 (against subnormal slowdowns, which only the benchmarks can see): the Gram must stay
+// exact across the flush.
+TEST(OutputGram, ModalRecursionStaysExactWhereFastModesAreFlushed) {
   RegressionCase c = random_case(3, 1, 2, 5000, 4);
   c.model.A = Eigen::Vector3d(0.3, -0.25, 0.9).asDiagonal();
   const auto unknowns = detail::RegressorUnknowns::kX0BNoFeedthrough;
-  ASSERT_TRUE(detail::OutputRegressionGram(c.model, unknowns).modal());
+  ASSERT_NE(detail::OutputRegressionGram(c.model, unknowns).modal(), nullptr);
   const Eigen::MatrixXd expected = folded_gram(c, unknowns);
   // N = 5000: N eps = 1e-12 relative; 1e-10 leaves 100x for the order of the sums.
   EXPECT_LE((gram(c, unknowns, true) - expected).norm(), 1e-10 * expected.norm());
@@ -152,9 +153,8 @@ TEST(OutputGram, JointLeastSquaresIsTheSameOnTwoThreads) {
 
 TEST(OutputGram, RejectsARegressionWithoutUnknownB) {
   const RegressionCase c = random_case(2, 1, 2, 20, 1);
-  EXPECT_THROW(
-      detail::output_regression_gram(c.model, c.experiment, detail::RegressorUnknowns::kX0),
-      std::logic_error);
+  EXPECT_THROW(detail::OutputRegressionGram(c.model, detail::RegressorUnknowns::kX0),
+               std::logic_error);
 }
 
 }  // namespace

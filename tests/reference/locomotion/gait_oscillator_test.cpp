@@ -105,7 +105,8 @@ TEST(GaitOscillator, BobGrowsAsTheSquareOfTheStepLength) {
     const auto middle = y.segment(n / 4, n / 2);  // away from the warm-up's and the end's frames
     return middle.maxCoeff() - middle.minCoeff();
   };
-  // Tolerance: the peaks are sampled at 30 fps over about 20 bob cycles, within 1 %.
+  // Tolerance: the peaks are sampled at 30 fps over about 20 bob cycles, within 1 % each; 0.02
+  // on the ratio (about 1.2) is under 2 %.
   EXPECT_NEAR(bob(0.75) / bob(0.6), std::pow(0.75 / 0.6, 0.84), 0.02);
 }
 

@@ -135,7 +135,15 @@ TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
   io::BvhFile f = io::read_bvh(file);
   const Capture cmu{"131_01.bvh", std::move(f.skeleton), std::move(f.motion)};
   const LocomotionModel model = learn_locomotion(captures, {});
-  EXPECT_THROW(synthesize_from_pelvis(model, pelvis_drive(model, cmu)), std::runtime_error);
+  try {
+    synthesize_from_pelvis(model, pelvis_drive(model, cmu));
+    FAIL() << "walked the whole of 131_01";
+  } catch (const std::runtime_error& e) {
+    // Named at the frame where it leaves the range, in seconds, with the window as the hint.
+    const std::string message = e.what();
+    EXPECT_NE(message.find("(1.90 s)"), std::string::npos) << message;
+    EXPECT_NE(message.find("--pelvis-window"), std::string::npos) << message;
+  }
   const Capture walking{cmu.name, cmu.skeleton, time_window(cmu.motion, 3.8, 7.0)};
   const PelvisDrive drive = pelvis_drive(model, walking);
   const Motion m = synthesize_from_pelvis(model, drive);

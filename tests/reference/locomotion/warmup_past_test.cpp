@@ -83,7 +83,7 @@ TEST(WarmupPast, ACaptureThatStartsAtRestStandsBeforeIt) {
   EXPECT_EQ(e.position.rightCols(N), X);
 }
 
-TEST(WarmupPast, AWalkTooShortForOneLagIsReflected) {
+TEST(WarmupPast, AWalkTooShortForTwoLagsIsReflected) {
   const RepeatingWalk walk{2.0, 1.1, 0.02, 0.03, 0.5, 33};
   const Eigen::Index N = 40, stride = 33;  // shorter than two lags of 0.7 strides (2 x 23)
   const Eigen::Matrix3Xd X = walk.positions(0, N);
