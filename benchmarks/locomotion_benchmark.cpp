@@ -8,9 +8,10 @@
 #include <vector>
 
 #include "reference/locomotion/foot_lock.hpp"
+#include "reference/locomotion/initial_states.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "synthetic/walker.hpp"
 
 namespace locoid::bench {
@@ -35,13 +36,13 @@ void run_kilometre(benchmark::State& state, const InitialStates& x0, Synthesize 
   const LocomotionModel& model = procedural_model();
   Path path;
   path.segments.push_back(LineSegment{1000.0});
-  const SmoothPath smooth =
+  const PelvisTrajectory smooth =
       sample_path_walk(path, model.mean_speed_m_s, model.frame_time_s, model.pelvis_height_m);
   for (auto _ : state) {
     Walk w = synthesize(model, smooth, x0);
-    benchmark::DoNotOptimize(w.chains[4].data());
+    benchmark::DoNotOptimize(w.chains[Chain::kLeftArm].data());
   }
-  const double frames = static_cast<double>(smooth.points.cols());
+  const double frames = static_cast<double>(smooth.frames());
   state.counters["frames"] = frames;
   state.counters["frames_per_second"] =
       benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
@@ -51,8 +52,8 @@ void run_kilometre(benchmark::State& state, const InitialStates& x0, Synthesize 
 void BM_LocomotionCascade(benchmark::State& state) {
   run_kilometre(state,
                 zero_initial_states(procedural_model()),
-                [](const LocomotionModel& m, const SmoothPath& p, const InitialStates& x0) {
-                  return walk_along_smooth_path(m, p.points, p.heading_rad, x0);
+                [](const LocomotionModel& m, const PelvisTrajectory& p, const InitialStates& x0) {
+                  return walk_along_smooth_path(m, p, x0, 0);
                 });
 }
 BENCHMARK(BM_LocomotionCascade)->Unit(benchmark::kMillisecond);
@@ -62,9 +63,9 @@ BENCHMARK(BM_LocomotionCascade)->Unit(benchmark::kMillisecond);
 void BM_LocomotionCascadeFootLock(benchmark::State& state) {
   const LocomotionModel& model = procedural_model();
   run_kilometre(state,
-                nearest_trial_initial_states(model, model.mean_speed_m_s),
-                [](const LocomotionModel& m, const SmoothPath& p, const InitialStates& x0) {
-                  return foot_lock(m, walk_along_smooth_path(m, p.points, p.heading_rad, x0));
+                trial_initial_states(model, nearest_trial(model, model.mean_speed_m_s)),
+                [](const LocomotionModel& m, const PelvisTrajectory& p, const InitialStates& x0) {
+                  return foot_lock(m, walk_along_smooth_path(m, p, x0, 0));
                 });
 }
 BENCHMARK(BM_LocomotionCascadeFootLock)->Unit(benchmark::kMillisecond);

@@ -15,6 +15,7 @@
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/tuning.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -65,7 +66,8 @@ LocomotionModel learn_from_files(const LearnArgs& a, Communicator& comm) {
           "--state-memory",
           "a time > 0 s",
           std::to_string(a.state_memory_s));
-  options.state_memory_s = a.state_memory_s;
+  options.tuning.gait.state_memory_s = a.state_memory_s;
+  apply_tuning(options.tuning, a.tune, false, "learn");
   std::vector<Capture> captures;
   for (const std::string& file : a.captures) {
     io::BvhFile f = io::read_bvh(file);
@@ -119,6 +121,10 @@ void add_learn_command(CLI::App& app) {
   cmd->add_option("--state-memory",
                   args->state_memory_s,
                   "PS and S1..S5 get rho(A) <= exp(-frame time / this) (seconds)");
+  cmd->add_option("--tune",
+                  args->tune,
+                  "NAME=VALUE: set a tuning value, recorded in the model, e.g. "
+                  "turn.min_explained=0.4 (docs/locomotion.md, \"Tuning\"; repeatable)");
   cmd->callback(
       [args] { run_on_ranks("learn", [&](Communicator& comm) { learn_and_write(*args, comm); }); });
 }

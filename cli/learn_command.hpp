@@ -20,7 +20,8 @@ struct LearnArgs {
   std::string orders = "10,10,15,15,10,10,10";
   std::string block_rows = "0";
   double fps = 30;  // 1 / kModelFrameTimeS; 0 keeps the captures' own rate
-  double state_memory_s = 0.15;
+  double state_memory_s = GaitTuning{}.state_memory_s;
+  std::vector<std::string> tune;  // NAME=VALUE tuning values (tuning.hpp), applied in order
 };
 
 /// The locomotion model `locoid learn` writes, from the captures' files. Throws

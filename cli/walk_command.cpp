@@ -13,8 +13,10 @@
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
 #include "reference/io/path_json.hpp"
-#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/capture.hpp"
+#include "reference/locomotion/model_signals.hpp"
 #include "reference/locomotion/synthesize.hpp"
+#include "reference/locomotion/tuning.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 
 namespace locoid::cli {
@@ -60,11 +62,18 @@ Capture pelvis_capture(const WalkArgs& a) {
 
 }  // namespace
 
-WalkResult synthesize_walk(const LocomotionModel& model,
+WalkResult synthesize_walk(const LocomotionModel& learned,
                            const WalkArgs& a,
                            const std::optional<Path>& given_path) {
   const bool along_path = given_path || !a.path.empty();
   check_walk_args(a, along_path);
+  // --tune overrides the walk-time values the model recorded, on a copy.
+  std::optional<LocomotionModel> tuned;
+  if (!a.tune.empty()) {
+    tuned = learned;
+    apply_tuning(tuned->tuning, a.tune, true, "walk");
+  }
+  const LocomotionModel& model = tuned ? *tuned : learned;
   std::optional<GaitSignals> start_pose;
   if (!a.start_pose.empty()) start_pose = model_signals(model, read_capture(a.start_pose));
   const SynthesisOptions options{.speed_m_s = a.speed,
@@ -128,6 +137,10 @@ void add_walk_command(CLI::App& app) {
   cmd->add_option(
       "--speed", args->speed, "walking speed along --path, m/s (default: training mean)");
   cmd->add_option("--fps", args->fps, "output frame rate (default: the model's)");
+  cmd->add_option("--tune",
+                  args->tune,
+                  "NAME=VALUE: override a walk-time tuning value the model recorded, e.g. "
+                  "foot_lock.contact_height_m=0.04 (docs/locomotion.md, \"Tuning\"; repeatable)");
   cmd->add_flag("--no-foot-lock",
                 args->no_foot_lock,
                 "write the raw model output, without the foot-contact cleanup");

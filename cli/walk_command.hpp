@@ -1,7 +1,7 @@
 /// @file
 /// `locoid walk WALK.h5 --path PATH.json -o OUT.bvh [--speed V] [--fps F] [--start-pose BVH]`
 /// and `locoid walk WALK.h5 --pelvis-from CAPTURE.bvh -o OUT.bvh`: synthesis with a learned
-/// locomotion model (reference/locomotion/synthesis.hpp), written as BVH on the learned skeleton.
+/// locomotion model (reference/locomotion/synthesize.hpp), written as BVH on the learned skeleton.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -22,6 +22,7 @@ struct WalkArgs {
   double fps = 0;    // 0: the model's frame rate
   bool no_foot_lock = false;
   std::vector<double> pelvis_window;  // {START, END} seconds of --pelvis-from; empty: all of it
+  std::vector<std::string> tune;      // NAME=VALUE walk-time tuning overrides (tuning.hpp)
 };
 
 /// The motion `locoid walk` writes, on the model's skeleton, how its initial states were

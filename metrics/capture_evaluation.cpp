@@ -2,7 +2,7 @@
 
 #include "reference/locomotion/baselines.hpp"
 #include "reference/locomotion/foot_lock.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -41,12 +41,11 @@ CaptureEvaluation evaluate_capture(const LocomotionModel& model,
                                           r.speed_m_s,
                                           &r.nearest_trial);
   const Walk mean = mean_pose_walk(model, g.pelvis_position, g.path.heading_rad);
-  const double floor_m = training_floor_m(model);  // what foot_lock keeps the feet on
   const auto score = [&](const Walk& w) {
-    return evaluate_motion(model, truth, walk_motion(model, w), params, floor_m);
+    return evaluate_motion(model, truth, walk_motion(model, w), params, model.floor_m);
   };
   r.model = score(replay.walk);
-  r.model_foot_locked = score(foot_lock(model, replay.walk, floor_m));
+  r.model_foot_locked = score(foot_lock(model, replay.walk));
   r.baseline_mean_pose = score(mean);
   r.baseline_nearest_trial = score(nearest);
   r.captured_footskate =

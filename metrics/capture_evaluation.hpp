@@ -10,7 +10,8 @@
 #include "metrics/footskate.hpp"
 #include "metrics/gait_metrics.hpp"
 #include "metrics/motion_scores.hpp"
-#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/capture.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid::metrics {
 
@@ -20,7 +21,8 @@ struct MotionEvaluation {
   double position_error_mm = 0;  ///< root-relative mean joint position error
   Footskate footskate;           ///< of this motion (footskate.hpp)
   /// Gait metrics of this motion (gait_metrics.hpp): the model's and the baselines' on the
-  /// model's floor (training_floor_m), the capture's on its own (each foot's stance height).
+  /// model's floor (LocomotionModel::floor_m), the capture's on its own (each foot's stance
+  /// height).
   GaitMetrics gait;
 };
 
@@ -37,12 +39,12 @@ struct CaptureEvaluation {
   GaitMetrics captured_gait;                ///< likewise
 };
 
-/// Evaluates `model` on `capture`. The model starts from the default initial states (the
-/// training trial nearest the capture's speed): no frame of the capture's joint angles is given
-/// to the model or to the baselines. The model's walk is scored raw (the cascade's output, the
-/// paper's) and after foot_lock (what `locoid walk` writes by default). Throws
-/// std::invalid_argument when the capture does not fit the model's skeleton (the checks of
-/// replay_capture and joint_angle_error).
+/// Evaluates `model` on `capture`: the capture's own pelvis drives the model from zero initial
+/// states, warmed up on the pelvis's own past (replay_capture): no frame of the capture's joint
+/// angles is given to the model or to the baselines. The model's walk is scored raw (the
+/// cascade's output, the paper's) and after foot_lock (what `locoid walk` writes by default).
+/// Throws std::invalid_argument when the capture does not fit the model's skeleton (the checks
+/// of replay_capture and joint_angle_error).
 CaptureEvaluation evaluate_capture(const LocomotionModel& model,
                                    const Capture& capture,
                                    const FootskateParams& params);

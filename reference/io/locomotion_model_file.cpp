@@ -5,6 +5,7 @@
 #include <string>
 
 #include "reference/io/hdf5_detail.hpp"
+#include "reference/locomotion/contacts.hpp"
 
 namespace locoid::io {
 namespace {
@@ -48,6 +49,25 @@ double required_number(const Hdf5Node& node, const std::string& name) {
   const std::optional<double> v = detail::read_number_attribute(node, name);
   if (!v) detail::fail(node, node.attribute_where(name), "missing; expected a number");
   return *v;
+}
+
+// /tuning: one number attribute per tuning value, by its name (tuning_fields).
+void write_tuning(const Hdf5Node& root, LocomotionTuning tuning) {
+  const Hdf5Node g = detail::create_group(root, "tuning");
+  for (const TuningField& f : tuning_fields())
+    detail::write_attribute(g, std::string(f.name), f.value(tuning));
+}
+
+// A file without /tuning (written before it) was made with the defaults; a file that lacks a
+// value (written before that value existed) has its default.
+LocomotionTuning read_tuning(const Hdf5Node& root) {
+  LocomotionTuning tuning;
+  const std::optional<Hdf5Node> g = detail::open_optional_group(root, "tuning");
+  if (!g) return tuning;
+  for (const TuningField& f : tuning_fields())
+    if (const std::optional<AttributeValue> v = detail::read_attribute(*g, std::string(f.name)))
+      f.value(tuning) = required_number(*g, std::string(f.name));
+  return tuning;
 }
 
 void write_sub_model(const Hdf5Node& root, SubModelId id, const SubModel& s) {
@@ -144,6 +164,8 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
     detail::write_attribute(root, "pelvis_height_m", m.pelvis_height_m);
     detail::write_attribute(root, "mean_speed_m_s", m.mean_speed_m_s);
     detail::write_attribute(root, "lower_neck", static_cast<std::int64_t>(m.lower_neck));
+    detail::write_attribute(root, "floor_m", m.floor_m);
+    write_tuning(root, m.tuning);
     const Hdf5Node joints = detail::create_group(detail::create_group(root, "skeleton"), "joints");
     for (int j = 0; j < m.skeleton.size(); ++j) {
       const Joint& joint = m.skeleton.joint(j);
@@ -168,8 +190,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
       detail::write_attribute(g, "speed_m_s", t.speed_m_s);
       detail::write_samples(g, "zigzag_local", t.zigzag_local);
       detail::write_samples(g, "pelvis_rotation", t.pelvis_rotation);
-      for (Chain c : kAllChains)
-        detail::write_samples(g, std::string(to_string(c)), t.chains[static_cast<std::size_t>(c)]);
+      for (Chain c : kAllChains) detail::write_samples(g, std::string(to_string(c)), t.chains[c]);
     }
   });
 }
@@ -220,6 +241,7 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
     }
   }
   m.template_frame = detail::read_vector(root, "template_frame", "(channels,)");
+  m.tuning = read_tuning(root);
   // Optional: files written before the turn response walk curves as PS alone does (zero).
   if (detail::has_member(root, "turn_gain")) {
     const Eigen::MatrixXd g = detail::read_matrix(root, "turn_gain", "(3, 2)");
@@ -257,13 +279,16 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
       if (t.zigzag_local.rows() != 3 || t.pelvis_rotation.rows() != 3)
         detail::fail(g, g.path, "expected zigzag_local and pelvis_rotation of shape (N, 3)");
       for (Chain c : kAllChains)
-        t.chains[static_cast<std::size_t>(c)] =
-            detail::read_samples(g, std::string(to_string(c)), "(N, 3 joints)");
+        t.chains[c] = detail::read_samples(g, std::string(to_string(c)), "(N, 3 joints)");
       m.trials.push_back(std::move(t));
     }
   }
+  // A file written before the floor was stored: the floor its learn would have stored.
+  const std::optional<double> floor = detail::read_number_attribute(root, "floor_m");
   try {
+    if (floor) m.floor_m = *floor;
     validate_locomotion_model(m);
+    if (!floor) m.floor_m = training_floor_m(m);  // on a model known to be consistent
   } catch (const std::invalid_argument& e) {
     throw FileError(file, "contents", e.what(), "the file does not describe one consistent model");
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/locomotion/initial_states.hpp"
+
 namespace locoid {
 
 Walk mean_pose_walk(const LocomotionModel& model,
@@ -13,10 +15,11 @@ Walk mean_pose_walk(const LocomotionModel& model,
   Walk w;
   w.pelvis_position = pelvis_position;
   w.heading_rad = heading_rad;
-  w.pelvis_rotation = model.sub(SubModelId::kPs).operating_point.y_mean.replicate(1, N);
-  for (std::size_t c = 0; c < 5; ++c)
-    w.chains[c] = model.models[static_cast<std::size_t>(SubModelId::kS1) + c]
-                      .operating_point.y_mean.replicate(1, N);
+  for (const CascadeLink& link : kCascade) {
+    const Eigen::MatrixXd mean = model.sub(link.id).operating_point.y_mean.replicate(1, N);
+    if (link.output == CascadeOutput::kPelvisRotation) w.pelvis_rotation = mean;
+    if (link.output == CascadeOutput::kChain) w.chains[link.chain] = mean;
+  }
   return w;
 }
 
@@ -26,9 +29,7 @@ Walk nearest_trial_walk(const LocomotionModel& model,
                         const Eigen::Matrix3Xd& zigzag_local,
                         double speed_m_s,
                         std::string* trial_name) {
-  std::size_t index = 0;
-  nearest_trial_initial_states(model, speed_m_s, &index);
-  const TrainingTrial& trial = model.trials[index];
+  const TrainingTrial& trial = model.trials[nearest_trial(model, speed_m_s)];
   if (trial_name != nullptr) *trial_name = trial.name;
   const Eigen::Index N = pelvis_position.cols(), M = trial.frames();
   // Phase: the offset k maximizing the correlation of the lateral and vertical zig-zags over
@@ -51,7 +52,7 @@ Walk nearest_trial_walk(const LocomotionModel& model,
   w.pelvis_position = pelvis_position;
   w.heading_rad = heading_rad;
   w.pelvis_rotation.resize(3, N);
-  for (std::size_t c = 0; c < 5; ++c) w.chains[c].resize(trial.chains[c].rows(), N);
+  for (Chain c : kAllChains) w.chains[c].resize(trial.chains[c].rows(), N);
   for (Eigen::Index t = 0; t < N; ++t) {
     Eigen::Index j = best_k + t;
     if (j >= M) {
@@ -59,7 +60,7 @@ Walk nearest_trial_walk(const LocomotionModel& model,
       j = std::max<Eigen::Index>(0, j - back);  // 0 only for a trial shorter than a stride
     }
     w.pelvis_rotation.col(t) = trial.pelvis_rotation.col(j);
-    for (std::size_t c = 0; c < 5; ++c) w.chains[c].col(t) = trial.chains[c].col(j);
+    for (Chain c : kAllChains) w.chains[c].col(t) = trial.chains[c].col(j);
   }
   return w;
 }

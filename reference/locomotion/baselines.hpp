@@ -7,7 +7,8 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/cascade.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid {
 

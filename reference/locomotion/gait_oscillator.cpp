@@ -12,13 +12,16 @@
 
 namespace locoid {
 
-double step_frequency_at(double speed_m_s, double reference_m_s, double reference_hz) {
+double step_frequency_at(double speed_m_s,
+                         double reference_m_s,
+                         double reference_hz,
+                         double exponent) {
   for (const double v : {speed_m_s, reference_m_s, reference_hz})
     if (!(std::isfinite(v) && v > 0))
       throw std::invalid_argument(
           "step_frequency_at: expected positive speeds and frequency, got " + std::to_string(v) +
           " (hint: a model learned from walks)");
-  return reference_hz * std::pow(speed_m_s / reference_m_s, kStepFrequencySpeedExponent);
+  return reference_hz * std::pow(speed_m_s / reference_m_s, exponent);
 }
 
 double bob_amplitude_ratio(double step_m, double reference_step_m) {

@@ -15,9 +15,12 @@ namespace locoid {
 inline constexpr double kStepFrequencySpeedExponent = 0.58;
 
 /// The step frequency at speed_m_s of a walker who steps at reference_hz at reference_m_s:
-/// reference_hz (speed / reference)^0.58. Throws std::invalid_argument unless all three are
-/// positive and finite.
-double step_frequency_at(double speed_m_s, double reference_m_s, double reference_hz);
+/// reference_hz (speed / reference)^exponent (OscillatorTuning::step_frequency_speed_exponent).
+/// Throws std::invalid_argument unless all three are positive and finite.
+double step_frequency_at(double speed_m_s,
+                         double reference_m_s,
+                         double reference_hz,
+                         double exponent = kStepFrequencySpeedExponent);
 
 /// How much larger the pelvis bob of a gait is than that of a reference gait of the same walker:
 /// in the inverted-pendulum model of walking (Kuo 2007, "The six determinants of gait and the

@@ -165,17 +165,29 @@ GaitSignals extract_gait_signals(const Skeleton& skeleton,
                                  double cutoff_hz,
                                  const std::string& who,
                                  const ExpMapReference* reference) {
+  return extract_gait_signals(pose_pelvis({who, skeleton, motion}, chains.pelvis),
+                              chains,
+                              meters_per_unit,
+                              cutoff_hz,
+                              who,
+                              reference);
+}
+
+GaitSignals extract_gait_signals(const PreparedCapture& capture,
+                                 const ChainAssignment& chains,
+                                 double meters_per_unit,
+                                 double cutoff_hz,
+                                 const std::string& who,
+                                 const ExpMapReference* reference) {
+  const Skeleton& skeleton = capture.capture.skeleton;
+  const Motion& motion = capture.capture.motion;
   const int N = motion.frames();
   GaitSignals g;
-  g.pelvis_position.resize(3, N);
-  std::vector<Eigen::Quaterniond> pelvis_q(static_cast<std::size_t>(N));
+  g.pelvis_position = capture.pelvis_position * meters_per_unit;
+  std::vector<Eigen::Quaterniond> pelvis_q = capture.pelvis_rotation;
   std::vector<std::vector<Eigen::Quaterniond>> local_q(static_cast<std::size_t>(skeleton.size()));
   for (auto& q : local_q) q.resize(static_cast<std::size_t>(N));
   for (int t = 0; t < N; ++t) {
-    const Pose pose = forward_kinematics(skeleton, motion, t);
-    g.pelvis_position.col(t) =
-        pose.world_p[static_cast<std::size_t>(chains.pelvis)] * meters_per_unit;
-    pelvis_q[static_cast<std::size_t>(t)] = pose.world_q[static_cast<std::size_t>(chains.pelvis)];
     const std::vector<Eigen::Quaterniond> local =
         local_rotations(skeleton, motion.values.row(t).transpose());
     for (std::size_t j = 0; j < local.size(); ++j)
@@ -189,13 +201,12 @@ GaitSignals extract_gait_signals(const Skeleton& skeleton,
   g.pelvis_rotation = exp_map_signal(pelvis_q, reference ? &reference->pelvis : nullptr);
   for (Chain c : kAllChains) {
     const std::vector<int>& joints = chains.chain(c);
-    Eigen::MatrixXd& s = g.chains[static_cast<std::size_t>(c)];
+    Eigen::MatrixXd& s = g.chains[c];
     s.resize(3 * static_cast<Eigen::Index>(joints.size()), N);
     for (std::size_t i = 0; i < joints.size(); ++i) {
       const auto row = 3 * static_cast<Eigen::Index>(i);
       Eigen::Vector3d ref = Eigen::Vector3d::Zero();
-      if (reference != nullptr)
-        ref = reference->chains[static_cast<std::size_t>(c)].segment<3>(row);
+      if (reference != nullptr) ref = reference->chains[c].segment<3>(row);
       s.middleRows(row, 3) =
           exp_map_signal(local_q[static_cast<std::size_t>(joints[i])], reference ? &ref : nullptr);
     }
@@ -211,7 +222,7 @@ Motion compose_motion(const Skeleton& skeleton,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,
                       const Eigen::Matrix3Xd& pelvis_rotation,
-                      const std::array<Eigen::MatrixXd, 5>& chain_signals) {
+                      const ChainSignals& chain_signals) {
   const Eigen::Index N = pelvis_position.cols();
   Motion motion;
   motion.frame_time_s = frame_time_s;
@@ -250,7 +261,7 @@ Motion compose_motion(const Skeleton& skeleton,
   for (Chain c : kAllChains) {
     const std::vector<int>& joints = chains.chain(c);
     for (std::size_t i = 0; i < joints.size(); ++i) {
-      limbs.emplace_back(driven(joints[i]), &chain_signals[static_cast<std::size_t>(c)]);
+      limbs.emplace_back(driven(joints[i]), &chain_signals[c]);
       limb_rows.push_back(3 * static_cast<Eigen::Index>(i));
     }
   }

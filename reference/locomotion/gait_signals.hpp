@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "reference/locomotion/capture.hpp"
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
@@ -52,13 +53,15 @@ Eigen::MatrixXd pelvis_motion_inputs(const Eigen::Matrix3Xd& X,
 /// And its inverse, world_R_pelvis = R_y(theta) exp(v).
 Eigen::Quaterniond pelvis_world_rotation(double theta_rad, const Eigen::Vector3d& exp_map);
 
+/// Per chain: 3 rows per joint (the exp-map of its local rotation), one column per frame.
+using ChainSignals = PerChain<Eigen::MatrixXd>;
+
 /// All signals of one capture.
 struct GaitSignals {
   Eigen::Matrix3Xd pelvis_position;  ///< X, world metres
   PathSplit path;
   Eigen::Matrix3Xd pelvis_rotation;  ///< exp-map without heading (3 x N), continuous
-  std::array<Eigen::MatrixXd, 5>
-      chains;  ///< per chain: 3 rows per joint (exp-map of its local rotation), continuous
+  ChainSignals chains;               ///< continuous
 };
 
 /// Index, within the spine chain, of the lower neck: the spine joint whose parent is the joint
@@ -78,7 +81,7 @@ void check_drivable(const Skeleton& skeleton,
 /// would give the linear models signals far apart for the same pose.
 struct ExpMapReference {
   Eigen::Vector3d pelvis = Eigen::Vector3d::Zero();
-  std::array<Eigen::VectorXd, 5> chains;  ///< 3 entries per chain joint
+  PerChain<Eigen::VectorXd> chains;  ///< 3 entries per chain joint
 };
 
 /// The signals of a motion. Every rotation goes through make_sign_continuous and
@@ -86,6 +89,13 @@ struct ExpMapReference {
 /// 2 pi jumps; with a `reference`, each signal's first frame is then moved to its 2 pi-equivalent
 /// nearest the reference (unwrap_exp_map) and the rest unwrapped from there. Positions are
 /// scaled by meters_per_unit.
+GaitSignals extract_gait_signals(const PreparedCapture& capture,
+                                 const ChainAssignment& chains,
+                                 double meters_per_unit,
+                                 double cutoff_hz,
+                                 const std::string& who,
+                                 const ExpMapReference* reference = nullptr);
+/// The same on a motion whose pelvis is not posed yet.
 GaitSignals extract_gait_signals(const Skeleton& skeleton,
                                  const ChainAssignment& chains,
                                  const Motion& motion,
@@ -108,6 +118,6 @@ Motion compose_motion(const Skeleton& skeleton,
                       const Eigen::Matrix3Xd& pelvis_position,
                       const Eigen::VectorXd& heading_rad,
                       const Eigen::Matrix3Xd& pelvis_rotation,
-                      const std::array<Eigen::MatrixXd, 5>& chain_signals);
+                      const ChainSignals& chain_signals);
 
 }  // namespace locoid

@@ -42,7 +42,7 @@ LegKinematics::LegKinematics(const LocomotionModel& model, const Walk& walk)
       const std::vector<int>& chain = model.chains.chain(c);
       const auto at = std::find(chain.begin(), chain.end(), j);
       if (at != chain.end()) {
-        link.signal = &walk.chains[static_cast<std::size_t>(c)];
+        link.signal = &walk.chains[c];
         link.row = 3 * static_cast<Eigen::Index>(at - chain.begin());
       }
     }

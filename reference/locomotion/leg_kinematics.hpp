@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "reference/locomotion/cascade.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
-#include "reference/locomotion/synthesis.hpp"
 
 namespace locoid {
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/locomotion/cascade.hpp"
+
 namespace locoid {
 namespace {
 
@@ -21,34 +23,10 @@ void check_finite(const std::string& field, const Eigen::MatrixXd& M) {
   if (!M.allFinite()) fail(field, "expected finite values, found NaN or Inf");
 }
 
-// Inputs and outputs each sub-model must have for this skeleton.
-std::pair<Eigen::Index, Eigen::Index> expected_sizes(const LocomotionModel& m, SubModelId id) {
-  const auto joints = [&](Chain c) {
-    return 3 * static_cast<Eigen::Index>(m.chains.chain(c).size());
-  };
-  switch (id) {
-    case SubModelId::kPreprocessing:
-      return {0, 3};
-    case SubModelId::kPs:
-      return {4, 3};
-    case SubModelId::kS1:
-      return {3, joints(Chain::kRightLeg)};
-    case SubModelId::kS2:
-      return {3, joints(Chain::kLeftLeg)};
-    case SubModelId::kS3:
-      return {3, joints(Chain::kSpine)};
-    case SubModelId::kS4:
-      return {3, joints(Chain::kRightArm)};
-    case SubModelId::kS5:
-      return {3, joints(Chain::kLeftArm)};
-  }
-  return {0, 0};
-}
-
 void check_sub_model(const LocomotionModel& m, SubModelId id) {
   const SubModel& s = m.sub(id);
   const std::string g = std::string("/") + to_string(id);
-  const auto [inputs, outputs] = expected_sizes(m, id);
+  const auto [inputs, outputs] = cascade_sizes(m.chains, id);
   validate_model(s.model, g);
   const Eigen::Index n = s.model.states();
   if (s.model.inputs() != inputs)
@@ -92,6 +70,10 @@ Eigen::Index stride_frames(const LocomotionModel& model) {
 }
 
 void validate_locomotion_model(const LocomotionModel& m) {
+  const std::string tuning = tuning_error(m.tuning);
+  if (!tuning.empty()) fail("/tuning", tuning, "write it with this version's locoid learn");
+  if (!std::isfinite(m.floor_m))
+    fail("attribute floor_m of /", "expected a finite height, found " + std::to_string(m.floor_m));
   check_finite("/turn_gain", m.turn_gain);
   if (!(m.turn_input_limit.array() >= 0).all())
     fail("/turn_input_limit", "expected two values >= 0 (or Inf: unclamped), found NaN or < 0");
@@ -143,7 +125,7 @@ void validate_locomotion_model(const LocomotionModel& m) {
       fail(g + "/pelvis_rotation",
            "expected " + str(N) + " samples (as zigzag), found " + str(t.pelvis_rotation.cols()));
     for (Chain c : kAllChains) {
-      const Eigen::MatrixXd& s = t.chains[static_cast<std::size_t>(c)];
+      const Eigen::MatrixXd& s = t.chains[c];
       const Eigen::Index rows = 3 * static_cast<Eigen::Index>(m.chains.chain(c).size());
       if (s.rows() != rows || s.cols() != N)
         fail(g + "/" + std::string(to_string(c)),

@@ -13,6 +13,8 @@
 
 #include "reference/enum_names.hpp"
 #include "reference/ident/identify.hpp"
+#include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/tuning.hpp"
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
@@ -50,11 +52,11 @@ struct SubModel {
 
 /// What the baselines need from one training capture (all sampled at the model's frame time).
 struct TrainingTrial {
-  std::string name;                       ///< the capture's file name
-  double speed_m_s = 0;                   ///< mean horizontal speed of the smooth pelvis path X_bar
-  Eigen::Matrix3Xd zigzag_local;          ///< X_tilde in the heading frame (phase alignment)
-  Eigen::Matrix3Xd pelvis_rotation;       ///< exp-map without heading
-  std::array<Eigen::MatrixXd, 5> chains;  ///< exp-maps of the chain joints
+  std::string name;                  ///< the capture's file name
+  double speed_m_s = 0;              ///< mean horizontal speed of the smooth pelvis path X_bar
+  Eigen::Matrix3Xd zigzag_local;     ///< X_tilde in the heading frame (phase alignment)
+  Eigen::Matrix3Xd pelvis_rotation;  ///< exp-map without heading
+  ChainSignals chains;               ///< exp-maps of the chain joints
 
   Eigen::Index frames() const { return zigzag_local.cols(); }
 };
@@ -71,6 +73,11 @@ struct LocomotionModel {
   double pelvis_height_m = 0;      ///< mean height of X_bar (artificial paths are at this height)
   double mean_speed_m_s = 0;       ///< mean of the trials' speeds (default --speed)
   int lower_neck = -1;             ///< position of the lower neck in the spine chain
+  /// The floor the toe joints stand on (Y, metres; training_floor_m at learn time): foot_lock
+  /// keeps the feet on it and the metrics judge the walks against it.
+  double floor_m = 0;
+  /// Every tuning value learn used (and walk uses unless `walk --tune` overrides one).
+  LocomotionTuning tuning;
   /// PS's feedthrough from the turn inputs (turn_response.hpp): pelvis rotation += G [omega; v
   /// omega]. Zero: the paper's PS, which walks a curve like a line.
   Eigen::Matrix<double, 3, 2> turn_gain = Eigen::Matrix<double, 3, 2>::Zero();
@@ -96,7 +103,8 @@ inline constexpr double kCutoffPerStepFrequency = 0.25;
 Eigen::Index stride_frames(const LocomotionModel& model);
 
 /// Checks the whole model for consistency (shapes of every sub-model against the skeleton and
-/// chains, operating points, x0 per trial, finite values, positive frame time and units).
+/// chains by the cascade table, operating points, x0 per trial, finite values, positive frame
+/// time and units, a finite floor, valid tuning).
 /// Throws std::invalid_argument naming the field, what was expected and what was found.
 void validate_locomotion_model(const LocomotionModel& model);
 

@@ -9,10 +9,10 @@
 
 namespace locoid {
 
-SmoothPath sample_path_walk(const Path& path,
-                            double speed_m_s,
-                            double frame_time_s,
-                            double height_m) {
+PelvisTrajectory sample_path_walk(const Path& path,
+                                  double speed_m_s,
+                                  double frame_time_s,
+                                  double height_m) {
   if (!(std::isfinite(speed_m_s) && speed_m_s > 0))
     throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s, got " +
                                 std::to_string(speed_m_s));
@@ -28,12 +28,12 @@ SmoothPath sample_path_walk(const Path& path,
   const double steps = std::max(1.0, std::round(length / (speed_m_s * frame_time_s)));
   std::vector<double> s;
   for (double k = 0; k <= steps; ++k) s.push_back(length * k / steps);
-  SmoothPath out;
-  out.points.resize(3, static_cast<Eigen::Index>(s.size()));
+  PelvisTrajectory out;
+  out.position.resize(3, static_cast<Eigen::Index>(s.size()));
   out.heading_rad.resize(static_cast<Eigen::Index>(s.size()));
   for (std::size_t t = 0; t < s.size(); ++t) {
     const PathPose pose = sampled.at(s[t]);
-    out.points.col(static_cast<Eigen::Index>(t)) = world_from_path(pose.position, height_m);
+    out.position.col(static_cast<Eigen::Index>(t)) = world_from_path(pose.position, height_m);
     out.heading_rad(static_cast<Eigen::Index>(t)) = pose.heading_rad + std::numbers::pi / 2;
   }
   return out;

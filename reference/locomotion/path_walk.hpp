@@ -1,27 +1,23 @@
 /// @file
 /// An artificial path as the smooth pelvis path X_bar of a walk: the path walked at a constant
-/// speed, one point per frame, at the learned pelvis height (the input of
-/// walk_along_smooth_path in synthesis.hpp).
+/// speed, one point per frame, at the learned pelvis height (then the zig-zags: zigzag.hpp).
 #pragma once
 
 #include <Eigen/Core>
 
 #include "reference/locomotion/path.hpp"
+#include "reference/locomotion/trajectory.hpp"
 
 namespace locoid {
 
-struct SmoothPath {
-  Eigen::Matrix3Xd points;      ///< X_bar, world metres (ground (a, b) -> (a, height, -b))
-  Eigen::VectorXd heading_rad;  ///< theta = psi + pi / 2 (facing_rotation), unwrapped
-};
-
-/// Frames t = 0 .. K at arc length s = length t / K, K = round(length / (speed dt)) (at least 1):
-/// equal steps, the speed within half a frame's step of speed_m_s, the last frame on the path's
-/// end. Throws std::invalid_argument for a speed
-/// or frame time that is not positive and finite, or a path of zero length.
-SmoothPath sample_path_walk(const Path& path,
-                            double speed_m_s,
-                            double frame_time_s,
-                            double height_m);
+/// X_bar (world metres: ground (a, b) -> (a, height, -b)) and theta = psi + pi / 2
+/// (facing_rotation), unwrapped, at frames t = 0 .. K at arc length s = length t / K, K =
+/// round(length / (speed dt)) (at least 1): equal steps, the speed within half a frame's step of
+/// speed_m_s, the last frame on the path's end. Throws std::invalid_argument for a speed or frame
+/// time that is not positive and finite, or a path of zero length.
+PelvisTrajectory sample_path_walk(const Path& path,
+                                  double speed_m_s,
+                                  double frame_time_s,
+                                  double height_m);
 
 }  // namespace locoid

@@ -6,8 +6,6 @@
 
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/skeleton/chains.hpp"
-#include "reference/skeleton/motion_ops.hpp"
-#include "reference/skeleton/skeleton.hpp"
 
 namespace locoid {
 
@@ -16,29 +14,24 @@ PelvisDrive pelvis_drive(const LocomotionModel& model, const Capture& capture) {
   const ChainAssignment chains = assign_chains(capture.skeleton, &capture.motion);
   const double meters_per_unit =
       estimate_units(capture.skeleton, capture.motion, chains).meters_per_unit;
-  Motion motion = capture.motion;
-  if (std::abs(motion.frame_time_s - model.frame_time_s) > kFrameTimeToleranceS)
-    motion = resample(capture.skeleton, motion, model.frame_time_s);
-  if (motion.frames() < 2)
+  const Capture at_rate = at_frame_time(capture, model.frame_time_s);
+  if (at_rate.motion.frames() < 2)
     throw std::invalid_argument(who + ": expected a walk of many frames, got " +
-                                std::to_string(motion.frames()) +
+                                std::to_string(at_rate.motion.frames()) +
                                 " (hint: the capture is shorter than one model frame)");
   PelvisDrive drive;
-  drive.position.resize(3, motion.frames());
-  for (int t = 0; t < motion.frames(); ++t)
-    drive.position.col(t) = forward_kinematics(capture.skeleton, motion, t)
-                                .world_p[static_cast<std::size_t>(chains.pelvis)] *
-                            meters_per_unit;
-  const double height = drive.position.row(1).mean();
+  Eigen::Matrix3Xd& X = drive.trajectory.position;
+  X = pose_pelvis(at_rate, chains.pelvis).pelvis_position * meters_per_unit;
+  const double height = X.row(1).mean();
   if (!(height > 0 && std::isfinite(height)))
     throw std::invalid_argument(who + ": expected the pelvis above the floor (mean height > 0 m)" +
                                 ", got " + std::to_string(height) +
                                 " m (hint: BVH captures are Y up with the floor at Y = 0)");
   drive.scale = model.pelvis_height_m / height;
-  const Eigen::Vector3d ground(drive.position(0, 0), 0, drive.position(2, 0));
-  drive.position = ((drive.position.colwise() - ground) * drive.scale).colwise() + ground;
-  drive.heading_rad =
-      split_pelvis_path(drive.position, model.cutoff_hz, model.frame_time_s, who).heading_rad;
+  const Eigen::Vector3d ground(X(0, 0), 0, X(2, 0));
+  X = ((X.colwise() - ground) * drive.scale).colwise() + ground;
+  drive.trajectory.heading_rad =
+      split_pelvis_path(X, model.cutoff_hz, model.frame_time_s, who).heading_rad;
   return drive;
 }
 

@@ -5,16 +5,16 @@
 
 #include <Eigen/Core>
 
-#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/capture.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
+#include "reference/locomotion/trajectory.hpp"
 
 namespace locoid {
 
 /// What PS is driven by: the pelvis position (world metres, Y up) and the heading of its smooth
 /// path, one column per model frame.
 struct PelvisDrive {
-  Eigen::Matrix3Xd position;
-  Eigen::VectorXd heading_rad;
+  PelvisTrajectory trajectory;
   double scale = 1;  ///< the capture's metres were multiplied by this (see pelvis_drive)
 };
 

@@ -1,70 +1,121 @@
 #include "reference/locomotion/synthesize.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 #include "reference/locomotion/foot_lock.hpp"
+#include "reference/locomotion/initial_states.hpp"
+#include "reference/locomotion/model_signals.hpp"
 #include "reference/locomotion/path_walk.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/walk_check.hpp"
+#include "reference/locomotion/warmup_past.hpp"
 
 namespace locoid {
 namespace {
 
-// Zero states (the operating point) for PS and S1..S5 unless a start pose gives eq. (16) ones.
-// Zero states are warmed up on the reflected start (one stride along a path, two behind a
-// captured pelvis: pelvis_warmup_frames); eq. (16) states are for frame 0.
+// A warm-up of at most N - 1 frames (frame 0 must stay).
+Eigen::Index capped(Eigen::Index warmup, const PelvisTrajectory& t) {
+  return std::max<Eigen::Index>(0, std::min(warmup, t.frames() - 1));
+}
+
 InitialStates initial_states(const LocomotionModel& model, const SynthesisOptions& options) {
   return options.start_pose ? start_pose_initial_states(model, *options.start_pose)
                             : zero_initial_states(model);
 }
 
-Eigen::Index warmup_frames(const LocomotionModel& model,
-                           const SynthesisOptions& options,
-                           WalkDriver driver) {
-  if (options.start_pose) return 0;
-  return driver == WalkDriver::kCapturedPelvis ? pelvis_warmup_frames(model) : stride_frames(model);
+Eigen::Index warmup(const LocomotionModel& model,
+                    const SynthesisOptions& options,
+                    WalkDriver driver) {
+  return options.start_pose ? 0 : warmup_frames(model, driver);
 }
 
-Motion clean_up(const LocomotionModel& model,
-                Walk walk,
-                const SynthesisOptions& options,
-                WalkDriver driver) {
+// The walk checked, cleaned up (foot_lock) and checked again, as a motion.
+Motion finish(const LocomotionModel& model,
+              Walk walk,
+              const Eigen::Matrix3Xd* smooth_path,
+              const SynthesisOptions& options,
+              WalkDriver driver) {
+  const TrainingRanges ranges = training_ranges(model);
+  check_walk(model, ranges, walk, smooth_path, driver);
   if (options.foot_lock) {
-    walk = foot_lock(model, walk);
-    check_walk(model, walk, nullptr, driver);
+    walk = foot_lock(model, ranges, walk);
+    check_walk(model, ranges, walk, nullptr, driver);
   }
   return walk_motion(model, walk);
 }
 
 }  // namespace
 
+Walk walk_along_smooth_path(const LocomotionModel& model,
+                            const PelvisTrajectory& smooth,
+                            const InitialStates& x0,
+                            Eigen::Index warmup,
+                            ZigzagOscillator oscillator) {
+  check_initial_states(model, x0);
+  check_trajectory(smooth, "walk");
+  const Eigen::Index k = capped(warmup, smooth);
+  const PelvisTrajectory past =
+      k > 0 ? reflected_past(smooth.position, smooth.heading_rad, k) : smooth;
+  const double speed = mean_horizontal_speed(past.position, model.frame_time_s);
+  const Eigen::Matrix3Xd zigzag =
+      oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()
+          ? synthesize_zigzag(model, speed, past.frames(), model.tuning.oscillator)
+          : free_zigzag(
+                model, x0.x0[static_cast<std::size_t>(SubModelId::kPreprocessing)], past.frames());
+  return drop_start(run_cascade(model, add_zigzag(past, zigzag), x0), k);
+}
+
+Walk walk_from_pelvis(const LocomotionModel& model,
+                      const PelvisTrajectory& pelvis,
+                      const InitialStates& x0,
+                      Eigen::Index warmup) {
+  check_trajectory(pelvis, "walk");
+  const Eigen::Index k = capped(warmup, pelvis);
+  const PelvisTrajectory past = k > 0 ? captured_past(pelvis.position,
+                                                      pelvis.heading_rad,
+                                                      k,
+                                                      model.frame_time_s,
+                                                      stride_frames(model),
+                                                      model.tuning.warmup)
+                                      : pelvis;
+  return drop_start(run_cascade(model, past, x0), k);
+}
+
 Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
                              const SynthesisOptions& options) {
+  if (!(std::isfinite(options.speed_m_s) && options.speed_m_s >= 0))
+    throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s (0: the training mean " +
+                                std::to_string(model.mean_speed_m_s) + " m/s), got " +
+                                std::to_string(options.speed_m_s));
   const double speed = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
-  const SmoothPath smooth =
+  const PelvisTrajectory smooth =
       sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
-  InitialStates x0 = initial_states(model, options);
-  // The zig-zag oscillator would stay at zero from a zero state: it starts from the training
-  // trial nearest in speed.
-  const auto pre = static_cast<std::size_t>(SubModelId::kPreprocessing);
-  if (!options.start_pose) x0.x0[pre] = nearest_trial_initial_states(model, speed).x0[pre];
-  const Walk walk = walk_along_smooth_path(model,
-                                           smooth.points,
-                                           smooth.heading_rad,
-                                           x0,
-                                           warmup_frames(model, options, WalkDriver::kPath));
-  check_walk(model, walk, &smooth.points);
-  return clean_up(model, walk, options, WalkDriver::kPath);
+  const Walk walk = walk_along_smooth_path(
+      model, smooth, initial_states(model, options), warmup(model, options, WalkDriver::kPath));
+  return finish(model, walk, &smooth.position, options, WalkDriver::kPath);
 }
 
 Motion synthesize_from_pelvis(const LocomotionModel& model,
                               const PelvisDrive& pelvis,
                               const SynthesisOptions& options) {
   const Walk walk = walk_from_pelvis(model,
-                                     pelvis.position,
-                                     pelvis.heading_rad,
+                                     pelvis.trajectory,
                                      initial_states(model, options),
-                                     warmup_frames(model, options, WalkDriver::kCapturedPelvis));
-  check_walk(model, walk, nullptr, WalkDriver::kCapturedPelvis);
-  return clean_up(model, walk, options, WalkDriver::kCapturedPelvis);
+                                     warmup(model, options, WalkDriver::kCapturedPelvis));
+  return finish(model, walk, nullptr, options, WalkDriver::kCapturedPelvis);
+}
+
+Replay replay_capture(const LocomotionModel& model, const Capture& capture) {
+  Replay r;
+  r.signals = model_signals(model, capture, &r.truth);
+  r.walk = walk_from_pelvis(model,
+                            {r.signals.pelvis_position, r.signals.path.heading_rad},
+                            zero_initial_states(model),
+                            warmup_frames(model, WalkDriver::kCapturedPelvis));
+  return r;
 }
 
 }  // namespace locoid

@@ -1,30 +1,53 @@
 /// @file
-/// The whole synthesis a user asks for (`locoid walk`, the suite's synthesis cases): a path or a
-/// captured pelvis trajectory through the cascade, checked, the feet cleaned up, as a motion on
-/// the learned skeleton.
+/// Synthesis, the one orchestrator of the walk stages (docs/locomotion.md, "Pipeline"):
+///
+///     path -> sample_path_walk -> reflected_past -> synthesize_zigzag, add_zigzag  (trajectory)
+///     captured pelvis -> pelvis_drive -> captured_past                             (trajectory)
+///       -> run_cascade -> drop_start (the warm-up)                                 (cascade)
+///       -> check_walk -> foot_lock -> check_walk                                   (cleanup)
+///       -> walk_motion                                                             (motion)
 #pragma once
 
+#include "reference/locomotion/capture.hpp"
+#include "reference/locomotion/cascade.hpp"
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/path.hpp"
 #include "reference/locomotion/pelvis_drive.hpp"
+#include "reference/locomotion/zigzag.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
 namespace locoid {
 
 struct SynthesisOptions {
-  double speed_m_s = 0;  ///< along a path; 0: the model's mean training speed
-  /// Initial states by eq. (16) from this clip's first frames (on the learned skeleton); null:
-  /// zero states warmed up (one stride along a path, two behind a captured pelvis:
-  /// pelvis_warmup_frames), the zig-zag oscillator fitted to the training trial nearest in speed.
+  double speed_m_s = 0;  ///< along a path, >= 0; 0: the model's mean training speed
+  /// Initial states by eq. (16) from this clip's first frames (on the learned skeleton), no
+  /// warm-up; null: zero states warmed up (warmup_frames).
   const GaitSignals* start_pose = nullptr;
   bool foot_lock = true;  ///< the foot-contact cleanup (foot_lock.hpp); false: the raw cascade
 };
 
+/// The cascade along an artificial smooth path X_bar (sample_path_walk) from x0, warmed up on
+/// `warmup` frames of its reflected past (reflected_past, at most N - 1), the zig-zags added
+/// (add_zigzag: synthesize_zigzag at the mean speed of the extended path, or with kFreeResponse
+/// or a model without trials free_zigzag from x0's preprocessing state); the warm-up dropped.
+Walk walk_along_smooth_path(const LocomotionModel& model,
+                            const PelvisTrajectory& smooth,
+                            const InitialStates& x0,
+                            Eigen::Index warmup,
+                            ZigzagOscillator oscillator = ZigzagOscillator::kSustained);
+
+/// The cascade behind a pelvis trajectory (a capture's, pelvis_drive) from x0, warmed up on
+/// `warmup` frames of its own past (captured_past, at most N - 1); the warm-up dropped.
+Walk walk_from_pelvis(const LocomotionModel& model,
+                      const PelvisTrajectory& pelvis,
+                      const InitialStates& x0,
+                      Eigen::Index warmup);
+
 /// A walk along `path` (walk_along_smooth_path on sample_path_walk at the model's pelvis
-/// height), checked by check_walk (the pelvis within kPelvisPathToleranceM of the path) before
-/// and after the cleanup. Throws std::runtime_error (one line) for a walk that diverges and
-/// std::invalid_argument for a bad speed or path.
+/// height), checked by check_walk (the pelvis near the path) before and after the cleanup.
+/// Throws std::runtime_error (one line) for a walk that diverges and std::invalid_argument for a
+/// bad speed or path.
 Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
                              const SynthesisOptions& options = {});
@@ -35,5 +58,16 @@ Motion synthesize_along_path(const LocomotionModel& model,
 Motion synthesize_from_pelvis(const LocomotionModel& model,
                               const PelvisDrive& pelvis,
                               const SynthesisOptions& options = {});
+
+/// A capture replayed through the model: its own pelvis trajectory (model_signals) drives
+/// walk_from_pelvis from zero initial states warmed up as behind a captured pelvis; neither
+/// checked nor cleaned up. What `locoid eval`, the suite's locomotion cases and the tests compare
+/// with the capture (`truth`, resampled).
+struct Replay {
+  GaitSignals signals;
+  Motion truth;
+  Walk walk;
+};
+Replay replay_capture(const LocomotionModel& model, const Capture& capture);
 
 }  // namespace locoid

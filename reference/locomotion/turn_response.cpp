@@ -60,7 +60,8 @@ Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Ve
 }
 
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
-                                          const std::vector<Eigen::MatrixXd>& inputs) {
+                                          const std::vector<Eigen::MatrixXd>& inputs,
+                                          const TurnTuning& tuning) {
   if (residuals.size() != inputs.size())
     throw std::invalid_argument("fit_turn_gain: expected one input per residual, got " +
                                 std::to_string(inputs.size()) + " for " +
@@ -86,10 +87,10 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
   const double radius = std::hypot(0.5 * (gram(0, 0) - gram(1, 1)), gram(0, 1));
   if (!(mid + radius > 0) || mid - radius < 1e-8 * (mid + radius))
     return Eigen::Matrix<double, 3, 2>::Zero();
-  if (std::min(left, right) < kTurnBalance * (left + right))
+  if (std::min(left, right) < tuning.balance * (left + right))
     return Eigen::Matrix<double, 3, 2>::Zero();
   Eigen::Matrix<double, 3, 2> gain = gram.ldlt().solve(cross.transpose()).transpose();
-  // Each row (pitch, yaw, roll) is kept where it explains kTurnMinExplained of the residual's
+  // Each row (pitch, yaw, roll) is kept where it explains tuning.min_explained of the residual's
   // variance about its mean over all frames: 1 - SSE / SST >= the bound.
   Eigen::Vector3d sse = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero(),
                   sum_sq = Eigen::Vector3d::Zero();
@@ -102,14 +103,14 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
   }
   const Eigen::Vector3d sst = sum_sq - sum.cwiseAbs2() / frames;
   for (Eigen::Index r = 0; r < 3; ++r)
-    if (!(sse(r) <= (1 - kTurnMinExplained) * sst(r))) gain.row(r).setZero();
+    if (!(sse(r) <= (1 - tuning.min_explained) * sst(r))) gain.row(r).setZero();
   return gain;
 }
 
 void turn_hips_back(const LocomotionModel& model,
                     const Eigen::MatrixXd& ps_rotation,
                     const Eigen::MatrixXd& turned_rotation,
-                    std::array<Eigen::MatrixXd, 5>& chains) {
+                    ChainSignals& chains) {
   const Pose rest = forward_kinematics(model.skeleton, model.template_frame);
   const auto at = [](int j) { return static_cast<std::size_t>(j); };
   for (Chain leg : {Chain::kRightLeg, Chain::kLeftLeg}) {
@@ -118,7 +119,7 @@ void turn_hips_back(const LocomotionModel& model,
     const int parent = model.skeleton.joint(joints.front()).parent;
     const Eigen::Quaterniond M =
         rest.world_q[at(model.chains.pelvis)].conjugate() * rest.world_q[at(parent)];
-    Eigen::MatrixXd& chain = chains[static_cast<std::size_t>(leg)];
+    Eigen::MatrixXd& chain = chains[leg];
     for (Eigen::Index t = 0; t < chain.cols(); ++t) {
       const Eigen::Vector3d hip = chain.block<3, 1>(0, t);
       const Eigen::Quaterniond back = exp_map(Eigen::Vector3d(turned_rotation.col(t))).conjugate() *

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "reference/locomotion/locomotion_model.hpp"
+#include "reference/locomotion/tuning.hpp"
 
 namespace locoid {
 
@@ -36,30 +37,25 @@ Eigen::Vector2d turn_input_limit(const std::vector<Eigen::MatrixXd>& inputs);
 /// was zero; clamped, it walks with the pelvis 7.8 degrees into the turn.
 Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Vector2d& limit);
 
-/// How much of the training's turning (sum of omega^2) each direction must hold for the turn
-/// response to be fitted. Why: learned from turns of one direction only it is an extrapolation to
-/// the other, and measured as one: leave-one-out on the Bandai walks (one turn of each direction),
-/// a model whose training had only the left turn scored the held-out right turn 8.12 degrees with
-/// it and 7.62 without (left turn held out: 8.38 against 7.25).
-inline constexpr double kTurnBalance = 0.2;
-
-/// The share of PS's residual variance (its slow part, below the preprocessing cutoff: learn.cpp)
-/// a row of G must explain to be kept (coefficient of determination). Why: a walker without a
-/// turn response of its own still gives a G, fitted to chance correlations, and it made the
-/// walks worse. Measured (`locoid learn` on `locoid synth walk --trials 8 --seed 11 --fps 30`
-/// and on the Bandai walks), rows pitch / yaw / roll: the procedural walker with its turn
-/// response turned off 1 / 23 / 3 %, with it 1 / 57 / 35 %, the Bandai walks 48 / 52 / 57 %. The
-/// bound sits between chance and the smallest real response.
-inline constexpr double kTurnMinExplained = 0.3;
-
 /// G minimizing sum_j ||residual_j - G inputs_j||_F^2 over the trials (residual_j 3 x N_j,
 /// inputs_j 2 x N_j). Zero when the inputs do not excite both regressors (their Gram matrix has a
 /// reciprocal condition number below 1e-8, e.g. captures without turns) or when one turn
-/// direction holds less than kTurnBalance of the turning; a row that explains less than
-/// kTurnMinExplained of the residual's variance is zero. Throws std::invalid_argument for
-/// mismatched shapes.
+/// direction holds less than tuning.balance of the turning (sum of omega^2); a row that
+/// explains less than tuning.min_explained of the residual's variance (its coefficient of
+/// determination) is zero. Throws std::invalid_argument for mismatched shapes.
+///
+/// Why the balance: learned from turns of one direction only G is an extrapolation to the
+/// other, and measured as one: leave-one-out on the Bandai walks (one turn of each direction),
+/// a model whose training had only the left turn scored the held-out right turn 8.12 degrees
+/// with it and 7.62 without (left turn held out: 8.38 against 7.25). Why the explained share:
+/// a walker without a turn response of its own still gives a G, fitted to chance correlations,
+/// and it made the walks worse. Measured (`locoid learn` on `locoid synth walk --trials 8 --seed
+/// 11 --fps 30` and on the Bandai walks), rows pitch / yaw / roll: the procedural walker with
+/// its turn response turned off 1 / 23 / 3 %, with it 1 / 57 / 35 %, the Bandai walks 48 / 52 /
+/// 57 %. The bound sits between chance and the smallest real response.
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
-                                          const std::vector<Eigen::MatrixXd>& inputs);
+                                          const std::vector<Eigen::MatrixXd>& inputs,
+                                          const TurnTuning& tuning = {});
 
 /// The leg chains' hips turned back by the turn response: each leg's first exp-map row block
 /// re-solved so that the hip keeps the world orientation it has under `ps_rotation` (PS alone)
@@ -72,6 +68,6 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
 void turn_hips_back(const LocomotionModel& model,
                     const Eigen::MatrixXd& ps_rotation,
                     const Eigen::MatrixXd& turned_rotation,
-                    std::array<Eigen::MatrixXd, 5>& chains);
+                    ChainSignals& chains);
 
 }  // namespace locoid

@@ -5,36 +5,32 @@
 #include <limits>
 
 #include "reference/locomotion/gait_signals.hpp"
-#include "reference/locomotion/learn.hpp"
 
 namespace locoid {
 namespace {
 
 // Room for k frames of past in front of the trajectory, the trajectory itself at index k.
-ExtendedTrajectory with_room(const Eigen::Matrix3Xd& X,
-                             const Eigen::VectorXd& theta,
-                             Eigen::Index k) {
-  ExtendedTrajectory e{Eigen::Matrix3Xd(3, X.cols() + k), Eigen::VectorXd(theta.size() + k)};
+PelvisTrajectory with_room(const Eigen::Matrix3Xd& X,
+                           const Eigen::VectorXd& theta,
+                           Eigen::Index k) {
+  PelvisTrajectory e{Eigen::Matrix3Xd(3, X.cols() + k), Eigen::VectorXd(theta.size() + k)};
   e.position.rightCols(X.cols()) = X;
   e.heading_rad.tail(theta.size()) = theta;
   return e;
 }
 
-// The shortest and longest lags repeating_lag tries, in strides: cadence varies by about 10 %
-// between normal walks at one speed and by 30 % over 0.7-1.8 m/s (docs/locomotion.md), so a
-// walk's stride lies well inside; half a stride would match the bob, which repeats every step.
-constexpr double kShortestLagStrides = 0.7;
-constexpr double kLongestLagStrides = 1.4;
-
-// The time over which a capture counts as starting at rest.
-constexpr double kStartWindowS = 0.1;
-
 }  // namespace
 
-ExtendedTrajectory reflected_past(const Eigen::Matrix3Xd& X,
-                                  const Eigen::VectorXd& theta,
-                                  Eigen::Index k) {
-  ExtendedTrajectory e = with_room(X, theta, k);
+Eigen::Index warmup_frames(const LocomotionModel& model, WalkDriver driver) {
+  const WarmupTuning& w = model.tuning.warmup;
+  const double strides = driver == WalkDriver::kCapturedPelvis ? w.pelvis_strides : w.path_strides;
+  return std::lround(strides * static_cast<double>(stride_frames(model)));
+}
+
+PelvisTrajectory reflected_past(const Eigen::Matrix3Xd& X,
+                                const Eigen::VectorXd& theta,
+                                Eigen::Index k) {
+  PelvisTrajectory e = with_room(X, theta, k);
   for (Eigen::Index j = 0; j < k; ++j) {
     e.position.col(j) = 2 * X.col(0) - X.col(k - j);
     e.position(1, j) = X(1, k - j);
@@ -46,12 +42,14 @@ ExtendedTrajectory reflected_past(const Eigen::Matrix3Xd& X,
 Eigen::Index repeating_lag(const Eigen::Matrix3Xd& X,
                            const Eigen::VectorXd& theta,
                            double frame_time_s,
-                           Eigen::Index stride_frames) {
+                           Eigen::Index stride_frames,
+                           const WarmupTuning& tuning) {
   const Eigen::MatrixXd u = pelvis_motion_inputs(X, theta, frame_time_s);
   const Eigen::Index N = u.cols();
-  const Eigen::Index shortest =
-      std::max<Eigen::Index>(2, std::lround(kShortestLagStrides * stride_frames));
-  const Eigen::Index longest = std::lround(kLongestLagStrides * stride_frames);
+  const Eigen::Index shortest = std::max<Eigen::Index>(
+      2, std::lround(tuning.shortest_lag_strides * static_cast<double>(stride_frames)));
+  const Eigen::Index longest =
+      std::lround(tuning.longest_lag_strides * static_cast<double>(stride_frames));
   Eigen::Index best = 0;
   double best_cost = std::numeric_limits<double>::infinity();
   for (Eigen::Index T = shortest; T <= longest && 2 * T <= N; ++T) {
@@ -64,11 +62,11 @@ Eigen::Index repeating_lag(const Eigen::Matrix3Xd& X,
   return best;
 }
 
-ExtendedTrajectory periodic_past(const Eigen::Matrix3Xd& X,
-                                 const Eigen::VectorXd& theta,
-                                 Eigen::Index k,
-                                 Eigen::Index T) {
-  ExtendedTrajectory e = with_room(X, theta, k);
+PelvisTrajectory periodic_past(const Eigen::Matrix3Xd& X,
+                               const Eigen::VectorXd& theta,
+                               Eigen::Index k,
+                               Eigen::Index T) {
+  PelvisTrajectory e = with_room(X, theta, k);
   const double turn = theta(0) - theta(T);
   const Eigen::Matrix3d yaw = heading_rotation(turn);
   // g maps frame i onto frame i - T for every i, so frame -j is g of frame T - j, which is either
@@ -81,25 +79,26 @@ ExtendedTrajectory periodic_past(const Eigen::Matrix3Xd& X,
   return e;
 }
 
-ExtendedTrajectory standing_past(const Eigen::Matrix3Xd& X,
-                                 const Eigen::VectorXd& theta,
-                                 Eigen::Index k) {
-  ExtendedTrajectory e = with_room(X, theta, k);
+PelvisTrajectory standing_past(const Eigen::Matrix3Xd& X,
+                               const Eigen::VectorXd& theta,
+                               Eigen::Index k) {
+  PelvisTrajectory e = with_room(X, theta, k);
   e.position.leftCols(k).colwise() = X.col(0);
   e.heading_rad.head(k).setConstant(theta(0));
   return e;
 }
 
-ExtendedTrajectory captured_past(const Eigen::Matrix3Xd& X,
-                                 const Eigen::VectorXd& theta,
-                                 Eigen::Index k,
-                                 double frame_time_s,
-                                 Eigen::Index stride_frames) {
-  const Eigen::Index start_frames = std::lround(kStartWindowS / frame_time_s) + 1;
+PelvisTrajectory captured_past(const Eigen::Matrix3Xd& X,
+                               const Eigen::VectorXd& theta,
+                               Eigen::Index k,
+                               double frame_time_s,
+                               Eigen::Index stride_frames,
+                               const WarmupTuning& tuning) {
+  const Eigen::Index start_frames = std::lround(tuning.start_window_s / frame_time_s) + 1;
   if (X.cols() > 1 && mean_horizontal_speed(X.leftCols(std::min(start_frames, X.cols())),
                                             frame_time_s) < kHeadingMinSpeed)
     return standing_past(X, theta, k);
-  const Eigen::Index T = repeating_lag(X, theta, frame_time_s, stride_frames);
+  const Eigen::Index T = repeating_lag(X, theta, frame_time_s, stride_frames, tuning);
   return T > 0 ? periodic_past(X, theta, k, T) : reflected_past(X, theta, k);
 }
 

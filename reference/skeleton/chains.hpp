@@ -18,6 +18,25 @@ namespace locoid {
 enum class Chain { kRightLeg = 0, kLeftLeg = 1, kSpine = 2, kRightArm = 3, kLeftArm = 4 };
 inline constexpr std::array<Chain, 5> kAllChains = {
     Chain::kRightLeg, Chain::kLeftLeg, Chain::kSpine, Chain::kRightArm, Chain::kLeftArm};
+inline constexpr std::size_t kChainCount = kAllChains.size();
+
+/// One value per chain (its signals, its range, ...), indexed by Chain only, never by number:
+/// which chain a sub-model drives is the cascade table's (reference/locomotion/cascade.hpp).
+template <typename T>
+class PerChain {
+ public:
+  T& operator[](Chain c) { return values_[static_cast<std::size_t>(c)]; }
+  const T& operator[](Chain c) const { return values_[static_cast<std::size_t>(c)]; }
+  /// In kAllChains order.
+  auto begin() { return values_.begin(); }
+  auto end() { return values_.end(); }
+  auto begin() const { return values_.begin(); }
+  auto end() const { return values_.end(); }
+
+ private:
+  std::array<T, kChainCount> values_{};
+};
+
 /// The one spelling of each chain: the model file's chain attributes and datasets, eval's JSON,
 /// messages.
 constexpr std::array<EnumName<Chain>, 5> enum_names(Chain) {

@@ -7,7 +7,8 @@
 
 #include "metrics/capture_evaluation.hpp"
 #include "reference/io/bvh.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
 #include "suite/results/score_json.hpp"
@@ -43,7 +44,7 @@ json locomotion_plot(const LocomotionModel& model,
   const Walk& walk = replay.walk;
   json curves = json::array();
   for (const Curve& c : kCurves) {
-    const auto k = static_cast<std::size_t>(c.chain);
+    const Chain k = c.chain;
     const std::vector<int>& joints = model.chains.chain(c.chain);
     if (c.joint >= static_cast<int>(joints.size())) continue;
     const Eigen::Index row = 3 * c.joint + c.component;

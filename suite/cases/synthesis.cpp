@@ -132,7 +132,7 @@ WalkResult walk_and_measure(const LocomotionModel& model,
   const Motion motion =
       synthesize_along_path(model, path, {.speed_m_s = w.speed_m_s, .start_pose = nullptr});
   metrics::GaitParams params;
-  params.floor_m = training_floor_m(model);
+  params.floor_m = model.floor_m;
   WalkResult r;
   r.gait =
       metrics::gait_metrics(model.skeleton, model.chains, motion, model.meters_per_unit, params);

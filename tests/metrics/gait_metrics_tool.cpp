@@ -3,7 +3,7 @@
 //   gait_metrics_tool [--floor-from CAPTURE.bvh | --floor-of MODEL.h5] FILE.bvh...
 // --floor-from: the toe joints' floor is that capture's stance height (the median height of
 // its still toe frames) instead of each file's own; --floor-of: the locomotion model's training
-// floor (training_floor_m), the floor the foot lock and the synthesis suite cases use.
+// floor (LocomotionModel::floor_m), the floor the foot lock and the synthesis suite cases use.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         const GaitMetrics m = measure(argv[++i], params);
         params.floor_m = 0.5 * (m.left.floor_m + m.right.floor_m);
       } else if (a == "--floor-of" && i + 1 < argc) {
-        params.floor_m = locoid::training_floor_m(locoid::io::read_locomotion_model(argv[++i]));
+        params.floor_m = locoid::io::read_locomotion_model(argv[++i]).floor_m;
       } else {
         files.push_back(a);
       }

@@ -1,4 +1,6 @@
-// The 11 real captures in LOCOID_DATA_DIR/mocap (see ../shared/data/PROVENANCE.md): every one
+// The 11 real captures of LOCOID_DATA_DIR/mocap/bandai_namco_dataset2 and cmu_subject131_bvh11
+// (see ../shared/data/PROVENANCE.md; the other folders, more walks of other sets, are the
+// generality cases' and the locomotion tests'): every one
 // parses, maps onto the pelvis and five chains, survives read -> write -> read, and its forward
 // kinematics matches an independent computation. Skipped when the data folder is absent.
 #include <gtest/gtest.h>
@@ -17,10 +19,12 @@ namespace {
 
 std::vector<std::filesystem::path> captures() {
   std::vector<std::filesystem::path> files;
-  const std::filesystem::path dir = std::filesystem::path(LOCOID_DATA_DIR) / "mocap";
-  if (!std::filesystem::is_directory(dir)) return files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.path().extension() == ".bvh") files.push_back(e.path());
+  for (const char* folder : {"bandai_namco_dataset2", "cmu_subject131_bvh11"}) {
+    const std::filesystem::path dir = std::filesystem::path(LOCOID_DATA_DIR) / "mocap" / folder;
+    if (!std::filesystem::is_directory(dir)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".bvh") files.push_back(e.path());
+  }
   std::sort(files.begin(), files.end());
   return files;
 }

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "reference/io/hdf5_files.hpp"
+#include "reference/locomotion/contacts.hpp"
+#include "reference/locomotion/tuning.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {
@@ -72,7 +74,7 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.models[k].block_rows, m.models[k].block_rows);
   }
   ASSERT_EQ(r.trials.size(), m.trials.size());
-  EXPECT_EQ(r.trials[0].chains[2], m.trials[0].chains[2]);
+  EXPECT_EQ(r.trials[0].chains[Chain::kSpine], m.trials[0].chains[Chain::kSpine]);
 }
 
 TEST(LocomotionModelFile, TheTurnResponseIsKeptAndOptional) {
@@ -95,6 +97,36 @@ TEST(LocomotionModelFile, TheTurnResponseIsKeptAndOptional) {
   EXPECT_TRUE(std::isinf(io::read_locomotion_model(file).turn_input_limit.minCoeff()));
   remove("turn_gain");
   EXPECT_TRUE(io::read_locomotion_model(file).turn_gain.isZero());
+  fs::remove(file);
+}
+
+TEST(LocomotionModelFile, TheTuningAndTheFloorAreRecorded) {
+  LocomotionModel m = small_model();
+  m.tuning.foot_lock.swing_clearance_m = 0.12;
+  m.tuning.turn.balance = 0.25;
+  const fs::path file = temp_file("tuning.h5");
+  io::write_locomotion_model(file, m);
+  LocomotionModel r = io::read_locomotion_model(file);
+  EXPECT_EQ(r.floor_m, m.floor_m);
+  for (const TuningField& f : tuning_fields()) EXPECT_EQ(f.value(r.tuning), f.value(m.tuning));
+  // A file written before them: the defaults, and the floor its learn would have stored.
+  const auto remove = [&file](const char* name) {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, name, H5P_DEFAULT), 0);
+    H5Fclose(f);
+  };
+  remove("tuning");
+  const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(h, 0);
+  ASSERT_GE(H5Adelete(h, "floor_m"), 0);
+  H5Fclose(h);
+  r = io::read_locomotion_model(file);
+  EXPECT_EQ(r.tuning.foot_lock.swing_clearance_m, FootLockTuning{}.swing_clearance_m);
+  EXPECT_DOUBLE_EQ(r.floor_m, training_floor_m(r));
+  // A recorded value out of its range is refused, naming it.
+  m.tuning.foot_lock.toe_pivot = 3;
+  EXPECT_THROW(io::write_locomotion_model(file, m), std::exception);
   fs::remove(file);
 }
 

@@ -3,6 +3,9 @@
 # path model. The learning tests also read the Bandai captures (skipped when absent).
 add_executable(locomotion_tests
   baselines_test.cpp
+  capture_test.cpp
+  cascade_test.cpp
+  contacts_test.cpp
   foot_lock_test.cpp
   gait_oscillator_test.cpp
   gait_signals_test.cpp
@@ -13,8 +16,12 @@ add_executable(locomotion_tests
   path_test.cpp
   pelvis_drive_test.cpp
   synthesis_test.cpp
+  synthesize_test.cpp
+  tuning_test.cpp
   turn_response_test.cpp
+  walk_check_test.cpp
   warmup_past_test.cpp
+  zigzag_test.cpp
 )
 target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics

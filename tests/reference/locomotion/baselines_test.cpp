@@ -40,7 +40,7 @@ LocomotionModel model_with_trials() {
       frame_id(f) = 1000.0 * j + static_cast<double>(f);
     trial.pelvis_rotation = frame_id.replicate(3, 1);
     for (std::size_t c = 0; c < 5; ++c)
-      trial.chains[c] = frame_id.replicate(3 * test::kTinyChainJoints[c], 1);
+      trial.chains[kAllChains[c]] = frame_id.replicate(3 * test::kTinyChainJoints[c], 1);
     m.trials.push_back(trial);
     // One identified initial state per trial and sub-model, as a learned model has.
     for (SubModel& sub : m.models) sub.x0.push_back(Eigen::VectorXd::Zero(sub.model.states()));
@@ -59,9 +59,8 @@ TEST(MeanPoseWalk, HoldsEveryOutputAtItsOperatingPoint) {
   for (Eigen::Index t = 0; t < 15; ++t) {
     EXPECT_EQ(Eigen::Vector3d(w.pelvis_rotation.col(t)),
               m.sub(SubModelId::kPs).operating_point.y_mean);
-    for (std::size_t c = 0; c < 5; ++c)
-      EXPECT_EQ(Eigen::VectorXd(w.chains[c].col(t)),
-                m.models[static_cast<std::size_t>(SubModelId::kS1) + c].operating_point.y_mean);
+    for (Chain c : kAllChains)
+      EXPECT_EQ(Eigen::VectorXd(w.chains[c].col(t)), m.sub(chain_model(c)).operating_point.y_mean);
   }
 }
 
@@ -80,8 +79,9 @@ TEST(NearestTrialWalk, ReplaysTheNearestTrialInPhase) {
     const double expected = 1000.0 + static_cast<double>(offset + t);
     EXPECT_EQ(w.pelvis_rotation(0, t), expected) << t;
     for (std::size_t c = 0; c < 5; ++c) {
-      ASSERT_EQ(w.chains[c].rows(), 3 * test::kTinyChainJoints[c]);
-      EXPECT_EQ(w.chains[c](w.chains[c].rows() - 1, t), expected) << "chain " << c << " " << t;
+      const Eigen::MatrixXd& chain = w.chains[kAllChains[c]];
+      ASSERT_EQ(chain.rows(), 3 * test::kTinyChainJoints[c]);
+      EXPECT_EQ(chain(chain.rows() - 1, t), expected) << "chain " << c << " " << t;
     }
   }
 }

@@ -14,6 +14,8 @@
 #include "metrics/motion_scores.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
+#include "reference/locomotion/synthesize.hpp"
+#include "reference/locomotion/walk_check.hpp"
 #include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
@@ -29,7 +31,7 @@ TEST(FootLock, PlantsTheFeetOfAWalkAlongAPath) {
   const LocomotionModel model = learn_locomotion(test::procedural_captures(8, 5), {});
   const Walk raw = test::walk_line(model, 12, 1.3).walk;
   metrics::GaitParams params;
-  params.floor_m = training_floor_m(model);
+  params.floor_m = model.floor_m;
   const auto measure = [&](const Walk& w) {
     return metrics::gait_metrics(model.skeleton, model.chains, walk_motion(model, w), 1.0, params);
   };
@@ -48,12 +50,12 @@ TEST(CheckWalk, RefusesWhatDiverges) {
   // each fail with one line naming what.
   const LocomotionModel model = learn_locomotion(test::procedural_captures(6, 7), {});
   const auto [p, good] = test::walk_line(model, 6, 1.3);
-  EXPECT_NO_THROW(check_walk(model, good, &p.points));
-  EXPECT_NO_THROW(check_walk(model, foot_lock(model, good), &p.points));
-  const auto* path = &p.points;  // a structured binding cannot be captured before clang 16
+  EXPECT_NO_THROW(check_walk(model, training_ranges(model), good, &p.position));
+  EXPECT_NO_THROW(check_walk(model, training_ranges(model), foot_lock(model, good), &p.position));
+  const auto* path = &p.position;  // a structured binding cannot be captured before clang 16
   const auto fails = [&](Walk w, const std::string& what) {
     try {
-      check_walk(model, w, path);
+      check_walk(model, training_ranges(model), w, path);
       ADD_FAILURE() << "accepted " << what;
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
@@ -61,13 +63,13 @@ TEST(CheckWalk, RefusesWhatDiverges) {
     }
   };
   Walk nan = good;
-  nan.chains[2](4, 20) = std::nan("");
+  nan.chains[Chain::kSpine](4, 20) = std::nan("");
   fails(nan, "NaN");
   Walk off = good;
   off.pelvis_position.row(0).array() += 1.0;
   fails(off, "from the path");
   Walk wild = good;
-  wild.chains[0](3, 30) += 3.0;
+  wild.chains[Chain::kRightLeg](3, 30) += 3.0;
   fails(wild, "right_leg exp-map component 3, frame 30");
 }
 
@@ -105,16 +107,18 @@ TEST(FootLock, PlantsTheOuterFootOfAHeldOutTurn) {
   const LocomotionModel model = learn_locomotion(captures, {});
   const Walk raw = replay_capture(model, turn).walk;
   metrics::GaitParams params;
-  params.floor_m = training_floor_m(model);
-  const auto measure = [&](const FootLockOptions& o) {
+  params.floor_m = model.floor_m;
+  const auto measure = [&](const FootLockTuning& o) {
+    LocomotionModel tuned = model;
+    tuned.tuning.foot_lock = o;
     return metrics::gait_metrics(model.skeleton,
                                  model.chains,
-                                 walk_motion(model, foot_lock(model, raw, o)),
+                                 walk_motion(model, foot_lock(tuned, raw)),
                                  model.meters_per_unit,
                                  params);
   };
-  FootLockOptions no_support;
-  no_support.support_swing_speed_fraction = std::numeric_limits<double>::infinity();
+  FootLockTuning no_support;
+  no_support.support_swing_speed_fraction = 1e9;  // no foot swings this fast: the rule is off
   const metrics::GaitMetrics with = measure({}), without = measure(no_support);
   EXPECT_LE(with.right.stance_speed_median_cm_s, 5);
   EXPECT_LE(with.left.stance_speed_median_cm_s, 25);

@@ -11,7 +11,7 @@
 #include "metrics/gait_metrics.hpp"
 #include "reference/ident/eigenvalues.hpp"
 #include "reference/locomotion/path_walk.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
 namespace locoid {

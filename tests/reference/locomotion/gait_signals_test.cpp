@@ -204,8 +204,7 @@ TEST(GaitSignals, ComposeMotionGivesTheCaptureBack) {
   ASSERT_EQ(g.pelvis_position.cols(), N);
   ASSERT_EQ(g.pelvis_rotation.cols(), N);
   for (Chain c : kAllChains)
-    ASSERT_EQ(g.chains[static_cast<std::size_t>(c)].rows(),
-              3 * static_cast<Eigen::Index>(chains.chain(c).size()));
+    ASSERT_EQ(g.chains[c].rows(), 3 * static_cast<Eigen::Index>(chains.chain(c).size()));
   const Motion back = compose_motion(sk,
                                      chains,
                                      trial.motion.values.row(0).transpose(),
@@ -249,8 +248,7 @@ TEST(GaitSignals, ExpMapReferenceMovesTheFirstFrameToTheNearestBranch) {
   ExpMapReference reference;
   const Eigen::Vector3d v0 = g.pelvis_rotation.col(0);
   reference.pelvis = v0 + 2 * kPi * v0.normalized();
-  for (Chain c : kAllChains)
-    reference.chains[static_cast<std::size_t>(c)] = g.chains[static_cast<std::size_t>(c)].col(0);
+  for (Chain c : kAllChains) reference.chains[c] = g.chains[c].col(0);
   const GaitSignals r = extract_gait_signals(
       trial.skeleton, chains, trial.motion, 1.0, kCutoffHz, "walker", &reference);
   EXPECT_GT(r.pelvis_rotation.col(0).norm(), kPi);
@@ -259,11 +257,7 @@ TEST(GaitSignals, ExpMapReferenceMovesTheFirstFrameToTheNearestBranch) {
                              exp_map(Eigen::Vector3d(g.pelvis_rotation.col(t)))),
               1e-12)
         << t;
-  for (Chain c : kAllChains)
-    EXPECT_LT((r.chains[static_cast<std::size_t>(c)] - g.chains[static_cast<std::size_t>(c)])
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-12);
+  for (Chain c : kAllChains) EXPECT_LT((r.chains[c] - g.chains[c]).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

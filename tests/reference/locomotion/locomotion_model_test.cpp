@@ -12,7 +12,7 @@
 #include "reference/locomotion/baselines.hpp"
 #include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 #include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"

@@ -11,6 +11,7 @@
 
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/model_signals.hpp"
 #include "reference/locomotion/synthesize.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 #include "tests/reference/locomotion/bandai_captures.hpp"
@@ -41,14 +42,14 @@ TEST_F(PelvisDriveTest, ATrainingCaptureKeepsItsPathScaledToTheTrainingPelvisHei
   const Capture& c = (*captures_)[2];
   const PelvisDrive d = pelvis_drive(*model_, c);
   const GaitSignals g = model_signals(*model_, c);
-  ASSERT_EQ(d.position.cols(), g.pelvis_position.cols());
+  ASSERT_EQ(d.trajectory.position.cols(), g.pelvis_position.cols());
   // 1e-12: one division and a mean of ~300 heights near 1 m.
   EXPECT_NEAR(d.scale, model_->pelvis_height_m / g.pelvis_position.row(1).mean(), 1e-12);
-  EXPECT_NEAR(d.position.row(1).mean(), model_->pelvis_height_m, 1e-12);
+  EXPECT_NEAR(d.trajectory.position.row(1).mean(), model_->pelvis_height_m, 1e-12);
   // A uniform scale about the first ground point: the start stays, the heading is the same.
-  EXPECT_NEAR(d.position(0, 0), g.pelvis_position(0, 0), 1e-12);
-  EXPECT_NEAR(d.position(2, 0), g.pelvis_position(2, 0), 1e-12);
-  EXPECT_NEAR((d.heading_rad - g.path.heading_rad).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR(d.trajectory.position(0, 0), g.pelvis_position(0, 0), 1e-12);
+  EXPECT_NEAR(d.trajectory.position(2, 0), g.pelvis_position(2, 0), 1e-12);
+  EXPECT_NEAR((d.trajectory.heading_rad - g.path.heading_rad).cwiseAbs().maxCoeff(), 0.0, 1e-9);
 }
 
 TEST_F(PelvisDriveTest, AnotherSkeletonUnitAndFrameRateWalkTheSame) {
@@ -71,10 +72,10 @@ TEST_F(PelvisDriveTest, AnotherSkeletonUnitAndFrameRateWalkTheSame) {
   other.motion = resample(other.skeleton, other.motion, c.motion.frame_time_s / 4);
   const PelvisDrive a = pelvis_drive(*model_, c);
   const PelvisDrive b = pelvis_drive(*model_, other);
-  ASSERT_EQ(b.position.cols(), a.position.cols());
+  ASSERT_EQ(b.trajectory.position.cols(), a.trajectory.position.cols());
   EXPECT_NEAR(b.scale, a.scale, 1e-9);
   // 1e-9 m: the inch's 1/0.0254 and back, and the interpolation at the original sample times.
-  EXPECT_NEAR((a.position - b.position).cwiseAbs().maxCoeff(), 0, 1e-9);
+  EXPECT_NEAR((a.trajectory.position - b.trajectory.position).cwiseAbs().maxCoeff(), 0, 1e-9);
   const Motion wa = synthesize_from_pelvis(*model_, a);
   const Motion wb = synthesize_from_pelvis(*model_, b);
   ASSERT_EQ(wa.frames(), wb.frames());
@@ -108,13 +109,13 @@ TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
   const Capture cmu{"131_01.bvh", std::move(f.skeleton), std::move(f.motion)};
   const PelvisDrive d = pelvis_drive(*model_, cmu);
   const double seconds = cmu.motion.frame_time_s * (cmu.motion.frames() - 1);
-  EXPECT_NEAR(static_cast<double>(d.position.cols() - 1) * model_->frame_time_s,
+  EXPECT_NEAR(static_cast<double>(d.trajectory.position.cols() - 1) * model_->frame_time_s,
               seconds,
               model_->frame_time_s);
   // An adult's pelvis against the walker's: within a factor 1.5 either way.
   EXPECT_GT(d.scale, 1 / 1.5);
   EXPECT_LT(d.scale, 1.5);
-  EXPECT_LT(d.position.row(1).minCoeff(), 0.7 * model_->pelvis_height_m);  // the crouch
+  EXPECT_LT(d.trajectory.position.row(1).minCoeff(), 0.7 * model_->pelvis_height_m);  // the crouch
   try {
     synthesize_from_pelvis(*model_, d);
     FAIL() << "walked the crouch";
@@ -148,14 +149,14 @@ TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
   const PelvisDrive drive = pelvis_drive(model, walking);
   const Motion m = synthesize_from_pelvis(model, drive);
   EXPECT_NEAR(static_cast<double>(m.frames()) * model.frame_time_s, 3.2, 0.05);  // 3.2 s
-  EXPECT_EQ(m.frames(), drive.position.cols());
+  EXPECT_EQ(m.frames(), drive.trajectory.position.cols());
   EXPECT_EQ(m.values.cols(), model.skeleton.channel_count());
 }
 
 TEST(PelvisDrive, EveryHeldOutBandaiWalkIsWalkedFromItsFirstFrame) {
   // Learned on the other 9, walk 002's pelvis drives the model from frame 0. Warmed up on one
   // stride it was refused there: the zero state's transient left the right arm at 0.81 rad
-  // against the training's 1.17-1.31 +- 0.35 (pelvis_warmup_frames: two strides).
+  // against the training's 1.17-1.31 +- 0.35 (warmup_frames: two strides).
   std::vector<Capture> captures = test::bandai_captures();
   if (captures.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
   const auto held = std::find_if(captures.begin(), captures.end(), [](const Capture& c) {

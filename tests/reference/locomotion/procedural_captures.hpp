@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "reference/locomotion/initial_states.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/path_walk.hpp"
-#include "reference/locomotion/synthesis.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "synthetic/walker.hpp"
 
 namespace locoid::test {
@@ -29,7 +30,7 @@ inline std::vector<Capture> procedural_captures(int count,
 /// A walk along a straight line of length_m at speed_m_s, from the nearest trial's states warmed
 /// up on one stride (as `locoid walk` starts), and the smooth path it walked.
 struct LineWalk {
-  SmoothPath path;
+  PelvisTrajectory path;
   Walk walk;
 };
 inline LineWalk walk_line(const LocomotionModel& model,
@@ -41,9 +42,8 @@ inline LineWalk walk_line(const LocomotionModel& model,
   LineWalk w;
   w.path = sample_path_walk(line, speed_m_s, model.frame_time_s, model.pelvis_height_m);
   w.walk = walk_along_smooth_path(model,
-                                  w.path.points,
-                                  w.path.heading_rad,
-                                  nearest_trial_initial_states(model, speed_m_s),
+                                  w.path,
+                                  trial_initial_states(model, nearest_trial(model, speed_m_s)),
                                   stride_frames(model),
                                   oscillator);
   return w;

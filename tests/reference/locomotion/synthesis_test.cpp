@@ -1,15 +1,17 @@
-// Synthesis (reference/locomotion/synthesis.hpp) on a hand-made model with a closed-form cascade
-// output (tiny_model.hpp): the wiring PS -> S1, S2, S3 -> lower neck -> S4, S5, the operating
-// points, the warm-up, the zig-zags added back, initial states, determinism, shapes, errors.
-#include "reference/locomotion/synthesis.hpp"
-
+// Synthesis (reference/locomotion/synthesize.hpp, cascade.hpp, initial_states.hpp) on a hand-made
+// model with a closed-form cascade output (tiny_model.hpp): the wiring PS -> S1, S2, S3 -> lower
+// neck -> S4, S5, the operating points, the warm-up, the zig-zags added back, initial states,
+// determinism, shapes, errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
+#include "reference/locomotion/cascade.hpp"
 #include "reference/locomotion/gait_signals.hpp"
+#include "reference/locomotion/initial_states.hpp"
+#include "reference/locomotion/synthesize.hpp"
 #include "tests/reference/locomotion/tiny_model.hpp"
 
 namespace locoid {
@@ -37,7 +39,7 @@ InitialStates some_states() {
 // the start of the states (the warm-up runs the cascade that many frames earlier).
 struct Expected {
   Eigen::Matrix3Xd pelvis_rotation;
-  std::array<Eigen::MatrixXd, 5> chains;
+  ChainSignals chains;
 };
 Expected closed_form(const InitialStates& x0,
                      Eigen::Index frames,
@@ -45,7 +47,8 @@ Expected closed_form(const InitialStates& x0,
                      Eigen::Index shift = 0) {
   Expected e;
   e.pelvis_rotation.resize(3, frames);
-  for (std::size_t c = 0; c < 5; ++c) e.chains[c].resize(3 * kTinyChainJoints[c], frames);
+  for (std::size_t c = 0; c < 5; ++c)
+    e.chains[kAllChains[c]].resize(3 * kTinyChainJoints[c], frames);
   for (Eigen::Index t = 0; t < frames; ++t) {
     const double k = static_cast<double>(t + shift);
     const double a_t = std::pow(kTinyPsPole, k);
@@ -54,16 +57,17 @@ Expected closed_form(const InitialStates& x0,
     e.pelvis_rotation.col(t) << x + 0.01, 0.02, 0.1 * (height - test::kTinyHeightMean) + 0.03;
     for (std::size_t c = 0; c < 3; ++c) {
       const double s = std::pow(kTinyChainPole, k) * x0.x0[2 + c](0);
-      for (Eigen::Index r = 0; r < e.chains[c].rows(); ++r)
-        e.chains[c](r, t) = 0.5 * s +
-                            (0.1 * static_cast<double>(r + 1) + 0.01 * static_cast<double>(c)) *
-                                e.pelvis_rotation(0, t) +
-                            0.001 * static_cast<double>(r);
+      for (Eigen::Index r = 0; r < e.chains[kAllChains[c]].rows(); ++r)
+        e.chains[kAllChains[c]](r, t) =
+            0.5 * s +
+            (0.1 * static_cast<double>(r + 1) + 0.01 * static_cast<double>(c)) *
+                e.pelvis_rotation(0, t) +
+            0.001 * static_cast<double>(r);
     }
-    const Eigen::Vector3d neck = e.chains[2].block<3, 1>(3 * test::kTinyLowerNeck, t);
+    const Eigen::Vector3d neck = e.chains[Chain::kSpine].block<3, 1>(3 * test::kTinyLowerNeck, t);
     for (std::size_t c = 3; c < 5; ++c) {
       const double s = std::pow(kTinyChainPole, k) * x0.x0[2 + c](0);
-      e.chains[c].col(t) << (neck.array() + 0.5 * s), (2 * neck.array() + 0.5 * s);
+      e.chains[kAllChains[c]].col(t) << (neck.array() + 0.5 * s), (2 * neck.array() + 0.5 * s);
     }
   }
   return e;
@@ -71,10 +75,10 @@ Expected closed_form(const InitialStates& x0,
 
 void expect_walk_is(const Walk& w, const Expected& e) {
   EXPECT_LT((w.pelvis_rotation - e.pelvis_rotation).cwiseAbs().maxCoeff(), kTol);
-  for (std::size_t c = 0; c < 5; ++c) {
-    ASSERT_EQ(w.chains[c].rows(), e.chains[c].rows()) << "chain " << c;
-    ASSERT_EQ(w.chains[c].cols(), e.chains[c].cols()) << "chain " << c;
-    EXPECT_LT((w.chains[c] - e.chains[c]).cwiseAbs().maxCoeff(), kTol) << "chain " << c;
+  for (Chain c : kAllChains) {
+    ASSERT_EQ(w.chains[c].rows(), e.chains[c].rows()) << to_string(c);
+    ASSERT_EQ(w.chains[c].cols(), e.chains[c].cols()) << to_string(c);
+    EXPECT_LT((w.chains[c] - e.chains[c]).cwiseAbs().maxCoeff(), kTol) << to_string(c);
   }
 }
 
@@ -103,7 +107,7 @@ TEST(WalkFromPelvis, CascadeOutputIsTheClosedForm) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd X = test::straight_path(40, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(40, kTheta);
-  const Walk w = walk_from_pelvis(m, X, theta, x0);
+  const Walk w = walk_from_pelvis(m, {X, theta}, x0, 0);
   EXPECT_EQ(w.pelvis_position, X);
   EXPECT_EQ(w.heading_rad, theta);
   expect_walk_is(w, closed_form(x0, 40, kHeight));
@@ -117,12 +121,12 @@ TEST(WalkFromPelvis, WarmUpStartsTheCascadeEarlierOnTheWalksOwnPast) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd X = test::straight_path(40, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(40, kTheta);
-  const Walk w = walk_from_pelvis(m, X, theta, x0, 12);
+  const Walk w = walk_from_pelvis(m, {X, theta}, x0, 12);
   EXPECT_EQ(w.pelvis_position.cols(), 40);
   EXPECT_LT((w.pelvis_position - X).norm(), kTol);
   expect_walk_is(w, closed_form(x0, 40, kHeight, 12));
   // The warm-up is capped at N - 1 frames.
-  const Walk capped = walk_from_pelvis(m, X.leftCols(5), theta.head(5), x0, 100);
+  const Walk capped = walk_from_pelvis(m, {X.leftCols(5), theta.head(5)}, x0, 100);
   expect_walk_is(capped, closed_form(x0, 5, kHeight, 4));
 }
 
@@ -130,13 +134,14 @@ TEST(WalkFromPelvis, IsDeterministicAndKeepsShapes) {
   const LocomotionModel m = test::tiny_model();
   const Eigen::Matrix3Xd X = test::straight_path(25, 0.3, 1.1, 0.9);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(25, 0.3);
-  const Walk a = walk_from_pelvis(m, X, theta, zero_initial_states(m), 7);
-  const Walk b = walk_from_pelvis(m, X, theta, zero_initial_states(m), 7);
+  const Walk a = walk_from_pelvis(m, {X, theta}, zero_initial_states(m), 7);
+  const Walk b = walk_from_pelvis(m, {X, theta}, zero_initial_states(m), 7);
   EXPECT_EQ(a.pelvis_rotation, b.pelvis_rotation);
   for (std::size_t c = 0; c < 5; ++c) {
-    EXPECT_EQ(a.chains[c], b.chains[c]);
-    EXPECT_EQ(a.chains[c].rows(), 3 * kTinyChainJoints[c]);
-    EXPECT_EQ(a.chains[c].cols(), 25);
+    const Chain k = kAllChains[c];
+    EXPECT_EQ(a.chains[k], b.chains[k]);
+    EXPECT_EQ(a.chains[k].rows(), 3 * kTinyChainJoints[c]);
+    EXPECT_EQ(a.chains[k].cols(), 25);
   }
   EXPECT_EQ(a.pelvis_rotation.cols(), 25);
 }
@@ -146,14 +151,15 @@ TEST(WalkFromPelvis, RejectsMismatchedStatesAndHeadings) {
   const Eigen::Matrix3Xd X = test::straight_path(10, 0, 1, 0.9);
   InitialStates bad = zero_initial_states(m);
   bad.x0[static_cast<std::size_t>(SubModelId::kS4)] = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(walk_from_pelvis(m, X, Eigen::VectorXd::Zero(10), bad), std::invalid_argument);
-  EXPECT_THROW(walk_from_pelvis(m, X, Eigen::VectorXd::Zero(9), zero_initial_states(m)),
+  EXPECT_THROW(walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0), std::invalid_argument);
+  EXPECT_THROW(walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(9)}, zero_initial_states(m), 0),
                std::invalid_argument);
-  EXPECT_THROW(walk_along_smooth_path(m, X, Eigen::VectorXd::Zero(10), bad), std::invalid_argument);
-  EXPECT_THROW(walk_along_smooth_path(m, X, Eigen::VectorXd::Zero(11), zero_initial_states(m)),
+  EXPECT_THROW(walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0),
+               std::invalid_argument);
+  EXPECT_THROW(walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(11)}, zero_initial_states(m), 0),
                std::invalid_argument);
   try {
-    walk_from_pelvis(m, X, Eigen::VectorXd::Zero(10), bad);
+    walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0);
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("s4"), std::string::npos) << e.what();
   }
@@ -167,7 +173,7 @@ TEST(WalkAlongSmoothPath, AddsTheZigZagsInTheHeadingFrame) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd smooth = test::straight_path(40, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(40, kTheta);
-  const Walk w = walk_along_smooth_path(m, smooth, theta, x0);
+  const Walk w = walk_along_smooth_path(m, {smooth, theta}, x0, 0);
   for (Eigen::Index t = 0; t < 40; ++t) {
     const double lateral = 0.04 * std::cos(test::kTinyZigzagRad * static_cast<double>(t));
     EXPECT_NEAR(w.pelvis_position(0, t), smooth(0, t), kTol) << t;
@@ -193,14 +199,11 @@ TEST(InitialStates, ZeroAndNearestTrial) {
     for (std::size_t j = 0; j < 3; ++j)
       m.models[k].x0.push_back(
           Eigen::VectorXd::Constant(m.models[k].model.states(), static_cast<double>(10 * k + j)));
-  std::size_t trial = 99;
-  const InitialStates x0 = nearest_trial_initial_states(m, 1.3, &trial);
-  EXPECT_EQ(trial, 1u);
+  EXPECT_EQ(nearest_trial(m, 1.3), 1u);
+  const InitialStates x0 = trial_initial_states(m, 1);
   for (std::size_t k = 0; k < kSubModelCount; ++k) EXPECT_EQ(x0.x0[k], m.models[k].x0[1]);
-  nearest_trial_initial_states(m, 0.1, &trial);
-  EXPECT_EQ(trial, 0u);
-  nearest_trial_initial_states(m, 5.0, &trial);
-  EXPECT_EQ(trial, 2u);
+  EXPECT_EQ(nearest_trial(m, 0.1), 0u);
+  EXPECT_EQ(nearest_trial(m, 5.0), 2u);
 }
 
 // A clip as extract_gait_signals would give it for the walk w along `smooth`.
@@ -225,7 +228,7 @@ TEST(InitialStates, StartPoseRecoversTheStatesThatMadeTheClip) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd smooth = test::straight_path(20, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(20, kTheta);
-  const GaitSignals clip = clip_of(walk_along_smooth_path(m, smooth, theta, x0), smooth);
+  const GaitSignals clip = clip_of(walk_along_smooth_path(m, {smooth, theta}, x0, 0), smooth);
   const InitialStates back = start_pose_initial_states(m, clip);
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     EXPECT_LT((back.x0[k] - x0.x0[k]).norm(), 1e-9)
@@ -236,12 +239,12 @@ TEST(InitialStates, StartPoseNeedsBlockRowsFrames) {
   const LocomotionModel m = test::tiny_model();
   const Eigen::Matrix3Xd smooth = test::straight_path(20, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(20, kTheta);
-  const Walk w = walk_along_smooth_path(m, smooth, theta, zero_initial_states(m));
+  const Walk w = walk_along_smooth_path(m, {smooth, theta}, zero_initial_states(m), 0);
   Walk cut = w;
   cut.pelvis_position = w.pelvis_position.leftCols(2);
   cut.heading_rad = w.heading_rad.head(2);
   cut.pelvis_rotation = w.pelvis_rotation.leftCols(2);
-  for (std::size_t c = 0; c < 5; ++c) cut.chains[c] = w.chains[c].leftCols(2);
+  for (Chain c : kAllChains) cut.chains[c] = w.chains[c].leftCols(2);
   EXPECT_THROW(start_pose_initial_states(m, clip_of(cut, smooth.leftCols(2))),
                std::invalid_argument);
 }

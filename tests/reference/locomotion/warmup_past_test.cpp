@@ -61,8 +61,8 @@ RC_GTEST_PROP(WarmupPastProperty, ARepeatingWalkGetsItsTruePastBack, ()) {
   const Eigen::Index N = 3 * walk.period, k = 2 * stride;
   const Eigen::Matrix3Xd X = walk.positions(0, N);
   const Eigen::VectorXd theta = walk.headings(0, N);
-  RC_ASSERT(repeating_lag(X, theta, kFrameTime, stride) == walk.period);
-  const ExtendedTrajectory e = captured_past(X, theta, k, kFrameTime, stride);
+  RC_ASSERT(repeating_lag(X, theta, kFrameTime, stride, WarmupTuning{}) == walk.period);
+  const PelvisTrajectory e = captured_past(X, theta, k, kFrameTime, stride, WarmupTuning{});
   RC_ASSERT(e.position.cols() == N + k);
   RC_ASSERT((e.position - walk.positions(-k, N + k)).cwiseAbs().maxCoeff() < kTol);
   RC_ASSERT((e.heading_rad - walk.headings(-k, N + k)).cwiseAbs().maxCoeff() < kTol);
@@ -75,7 +75,7 @@ TEST(WarmupPast, ACaptureThatStartsAtRestStandsBeforeIt) {
   X.leftCols(still).colwise() = walk.at(0);
   X.rightCols(N - still) = walk.positions(0, N - still);
   const Eigen::VectorXd theta = walk.headings(0, N);
-  const ExtendedTrajectory e = captured_past(X, theta, k, kFrameTime, 33);
+  const PelvisTrajectory e = captured_past(X, theta, k, kFrameTime, 33, WarmupTuning{});
   for (Eigen::Index j = 0; j < k; ++j) {
     EXPECT_EQ(e.position.col(j), X.col(0)) << "past frame " << j;
     EXPECT_EQ(e.heading_rad(j), theta(0));
@@ -88,9 +88,9 @@ TEST(WarmupPast, AWalkTooShortForTwoLagsIsReflected) {
   const Eigen::Index N = 40, stride = 33;  // shorter than two lags of 0.7 strides (2 x 23)
   const Eigen::Matrix3Xd X = walk.positions(0, N);
   const Eigen::VectorXd theta = walk.headings(0, N);
-  EXPECT_EQ(repeating_lag(X, theta, kFrameTime, stride), 0);
-  const ExtendedTrajectory e = captured_past(X, theta, 20, kFrameTime, stride);
-  const ExtendedTrajectory r = reflected_past(X, theta, 20);
+  EXPECT_EQ(repeating_lag(X, theta, kFrameTime, stride, WarmupTuning{}), 0);
+  const PelvisTrajectory e = captured_past(X, theta, 20, kFrameTime, stride, WarmupTuning{});
+  const PelvisTrajectory r = reflected_past(X, theta, 20);
   EXPECT_EQ(e.position, r.position);
   EXPECT_EQ(e.heading_rad, r.heading_rad);
 }
@@ -100,7 +100,7 @@ TEST(WarmupPast, ReflectionIsOddHorizontallyAndEvenInHeightAndHeading) {
   const Eigen::Matrix3Xd X = walk.positions(0, 30);
   const Eigen::VectorXd theta = walk.headings(0, 30);
   const Eigen::Index k = 12;
-  const ExtendedTrajectory e = reflected_past(X, theta, k);
+  const PelvisTrajectory e = reflected_past(X, theta, k);
   for (Eigen::Index j = 1; j <= k; ++j) {
     EXPECT_NEAR(e.position(0, k - j), 2 * X(0, 0) - X(0, j), kTol);
     EXPECT_NEAR(e.position(2, k - j), 2 * X(2, 0) - X(2, j), kTol);
