@@ -1,7 +1,6 @@
-# The `locoid` command: main.cpp, one file per command, option parsing. The suite engine is
-# locoid_suite (suite/). Everything but main.cpp is a library so tests/cli can link the pieces.
+# The `locoid` command: main.cpp and one thin file per command (flags -> app/ request -> printing;
+# the work is in locoid_app, app/). Everything but main.cpp is a library so tests can link it.
 add_library(locoid_cli STATIC
-  option_values.cpp
   synth_command.cpp
   identify_command.cpp
   mpi_launch.cpp
@@ -19,8 +18,7 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)
 endif()
 target_link_libraries(locoid_cli
-  PUBLIC locoid::suite locoid::ident locoid::synthetic locoid::metrics
-         locoid::io locoid::skeleton locoid::rotation nlohmann_json::nlohmann_json
+  PUBLIC locoid::app
   PRIVATE locoid_warnings)
 # `mpirun -np P locoid identify` splits the work between ranks only in a build with MPI.
 if(LOCOID_MPI)

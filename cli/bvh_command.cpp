@@ -8,26 +8,16 @@
 #include <stdexcept>
 #include <string>
 
-#include "reference/io/bvh.hpp"
-#include "reference/rotation/euler.hpp"
-#include "reference/skeleton/chains.hpp"
-#include "reference/skeleton/motion_ops.hpp"
+#include "app/bvh.hpp"
 
 namespace locoid::cli {
 
 namespace {
 
-struct InfoArgs {
-  std::string file;
-  double scale = 1.0;
-};
-
-struct ConvertArgs {
-  std::string in, out;
-  double fps = 0;
+/// `bvh convert`'s flags: the request's fields, and the order as spelled.
+struct ConvertFlags {
+  app::BvhConvertRequest request;
   std::string order;
-  int precision = -1;
-  double scale = 1.0;
 };
 
 std::string joint_list(const Skeleton& s,
@@ -43,15 +33,15 @@ std::string joint_list(const Skeleton& s,
   return r;
 }
 
-void run_info(const InfoArgs& a) {
-  io::BvhReadOptions options;
-  options.scale = a.scale;
-  const io::BvhFile f = io::read_bvh(a.file, options);
+void run_info(const app::BvhInfoRequest& request) {
+  const app::BvhInfoResult info = app::run_bvh_info(request);
+  const io::BvhFile& f = info.bvh;
   const Skeleton& s = f.skeleton;
-  const ChainAssignment ch = assign_chains(s, &f.motion);
-  const UnitsEstimate u = estimate_units(s, f.motion, ch);
+  const ChainAssignment& ch = info.chains;
+  const UnitsEstimate& u = info.units;
+  const double scale = request.read.scale;
   std::ostream& out = std::cout;
-  out << "file: " << a.file << "\n";
+  out << "file: " << request.file << "\n";
   out << "joints: " << s.size() << " (" << s.channel_count() << " channels)\n";
   for (int j = 0; j < s.size(); ++j) {
     const Joint& joint = s.joint(j);
@@ -77,8 +67,7 @@ void run_info(const InfoArgs& a) {
   if (u.meters_per_unit > 0)
     out << " (" << u.meters_per_unit << " m), hip height " << std::setprecision(3)
         << u.hip_height * u.meters_per_unit << " m" << std::setprecision(6);
-  out << (a.scale != 1.0 ? " (after --scale " + std::to_string(a.scale) + ")" : std::string())
-      << "\n";
+  out << (scale != 1.0 ? " (after --scale " + std::to_string(scale) + ")" : std::string()) << "\n";
   out << "naming: " << ch.naming << "\n";
   out << "pelvis: " << s.joint(ch.pelvis).name << "\n";
   out << "chains:\n";
@@ -91,28 +80,19 @@ void run_info(const InfoArgs& a) {
   for (const std::string& w : ch.warnings) out << "warning: " << w << "\n";
 }
 
-void run_convert(const ConvertArgs& a) {
-  io::BvhReadOptions options;
-  options.scale = a.scale;
-  io::BvhFile f = io::read_bvh(a.in, options);
-  if (!a.order.empty()) {
-    const auto order = parse_euler_order(a.order);
-    if (!order)
+void run_convert(const ConvertFlags& flags) {
+  app::BvhConvertRequest request = flags.request;
+  if (!flags.order.empty()) {
+    request.order = parse_euler_order(flags.order);
+    if (!request.order)
       throw std::invalid_argument(
-          "bvh convert: --order: expected one of XYZ XZY YXZ YZX ZXY ZYX, got '" + a.order + "'");
-    set_rotation_order(f.skeleton, f.motion, *order);
+          "bvh convert: --order: expected one of XYZ XZY YXZ YZX ZXY ZYX, got '" + flags.order +
+          "'");
   }
-  if (a.fps != 0) {
-    if (!(std::isfinite(a.fps) && a.fps > 0))
-      throw std::invalid_argument("bvh convert: --fps: expected a rate > 0, got " +
-                                  std::to_string(a.fps));
-    f.motion = resample(f.skeleton, f.motion, 1.0 / a.fps);
-  }
-  io::BvhWriteOptions w;
-  w.precision = a.precision;
-  io::write_bvh_file(a.out, f.skeleton, f.motion, w);
-  std::cerr << "locoid: wrote " << a.out << " (" << f.motion.frames() << " frames at "
-            << 1.0 / f.motion.frame_time_s << " fps)\n";
+  const app::BvhConvertResult result = app::run_bvh_convert(request);
+  const Motion& motion = result.bvh.motion;
+  std::cerr << "locoid: wrote " << request.output << " (" << motion.frames() << " frames at "
+            << 1.0 / motion.frame_time_s << " fps)\n";
 }
 
 }  // namespace
@@ -121,27 +101,28 @@ void add_bvh_command(CLI::App& app) {
   CLI::App* bvh = app.add_subcommand("bvh", "BVH motion capture files: inspect and convert");
   bvh->require_subcommand(1);
 
-  auto info_args = std::make_shared<InfoArgs>();
+  auto info_args = std::make_shared<app::BvhInfoRequest>();
   CLI::App* info = bvh->add_subcommand(
       "info", "List joints, chains (pelvis + five), frames, frame time and estimated units");
   info->add_option("FILE", info_args->file, "BVH file")->required();
-  info->add_option("--scale", info_args->scale, "Multiply all lengths by this factor");
+  info->add_option("--scale", info_args->read.scale, "Multiply all lengths by this factor");
   info->callback([info_args] { run_info(*info_args); });
 
-  auto conv_args = std::make_shared<ConvertArgs>();
+  auto conv_args = std::make_shared<ConvertFlags>();
+  app::BvhConvertRequest& convert_request = conv_args->request;
   CLI::App* convert = bvh->add_subcommand(
       "convert", "Rewrite a BVH file, optionally at another frame rate or rotation order");
-  convert->add_option("IN", conv_args->in, "input BVH file")->required();
-  convert->add_option("-o,--output", conv_args->out, "output BVH file (written atomically)")
+  convert->add_option("IN", convert_request.input, "input BVH file")->required();
+  convert->add_option("-o,--output", convert_request.output, "output BVH file (written atomically)")
       ->required();
-  convert->add_option("--fps", conv_args->fps, "resample to this frame rate (slerp)");
+  convert->add_option("--fps", convert_request.fps, "resample to this frame rate (slerp)");
   convert->add_option("--order",
                       conv_args->order,
                       "rotation channel order for every 3-axis joint: XYZ XZY YXZ YZX ZXY ZYX");
   convert->add_option("--precision",
-                      conv_args->precision,
+                      convert_request.write.precision,
                       "digits after the decimal point (default: shortest exact round trip)");
-  convert->add_option("--scale", conv_args->scale, "multiply all lengths by this factor");
+  convert->add_option("--scale", convert_request.read.scale, "multiply all lengths by this factor");
   convert->callback([conv_args] { run_convert(*conv_args); });
 }
 

@@ -1,99 +1,77 @@
 #include "cli/identify_command.hpp"
 
-#include <chrono>
-#include <cstdint>
-#include <ctime>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
+#include "app/identify.hpp"
+#include "app/option_values.hpp"
 #include "cli/mpi_launch.hpp"
-#include "cli/option_values.hpp"
-#include "reference/ident/communicator.hpp"
-#include "reference/io/dataset_reader.hpp"
-#include "reference/io/model_file_attributes.hpp"
 
 namespace locoid::cli {
-
-IdentifyOptions to_identify_options(const IdentifyCommandOptions& o) {
-  IdentifyOptions options;
-  options.order = parse_order(o.order, "--order");
-  options.block_rows = parse_block_rows(o.block_rows, "--block-rows");
-  if (options.order > 0 && options.block_rows > 0 && options.order >= options.block_rows)
-    throw std::invalid_argument(
-        "--order " + std::to_string(options.order) + " must be smaller than --block-rows " +
-        std::to_string(options.block_rows) + " (hint: raise --block-rows or leave it auto)");
-  options.order_rule = parse_order_rule(o.order_rule);
-  options.bd = parse_bd_method(o.bd);
-  options.x0 = parse_x0_method(o.x0);
-  options.rfactor = parse_rfactor(o.rfactor);
-  options.stability = parse_stability(o.stability);
-  if (!(o.stability_margin >= 0 && o.stability_margin < 1))
-    throw std::invalid_argument("--stability-margin: expected a number in [0, 1), got " +
-                                std::to_string(o.stability_margin));
-  options.stability_margin = o.stability_margin;
-  if (o.threads < 1 || o.threads > 256)
-    throw std::invalid_argument("--threads: expected an integer in [1, 256], got " +
-                                std::to_string(o.threads) + " (hint: one per core)");
-  options.threads = o.threads;
-  check_chunk_samples(o.chunk_samples);
-  options.chunk_samples = o.chunk_samples;
-  options.feedthrough = !o.no_feedthrough;
-  options.remove_operating_point = o.remove_mean;
-  return options;
-}
-
 namespace {
 
+/// The flags as given (strings where the flag takes a spelling or "auto").
+struct IdentifyFlags {
+  std::string dataset, output;
+  std::string order = "auto", block_rows = "auto";
+  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "auto";
+  std::string stability = "auto";
+  double stability_margin = 1e-3;
+  int threads = 1;
+  Eigen::Index chunk_samples = kDefaultChunkSamples;
+  bool no_feedthrough = false, remove_mean = false, verbose = false;
+};
+
+app::IdentifyRequest to_request(const IdentifyFlags& f) {
+  app::IdentifyRequest r;
+  r.dataset = f.dataset;
+  r.output = f.output;
+  r.measure_traffic = f.verbose;
+  IdentifyOptions& o = r.options;
+  o.order = app::parse_order(f.order, "--order");
+  o.block_rows = app::parse_block_rows(f.block_rows, "--block-rows");
+  o.order_rule = app::parse_order_rule(f.order_rule);
+  o.bd = app::parse_bd_method(f.bd);
+  o.x0 = app::parse_x0_method(f.x0);
+  o.rfactor = app::parse_rfactor(f.rfactor);
+  o.stability = app::parse_stability(f.stability);
+  o.stability_margin = f.stability_margin;
+  o.threads = f.threads;
+  o.chunk_samples = f.chunk_samples;
+  o.feedthrough = !f.no_feedthrough;
+  o.remove_operating_point = f.remove_mean;
+  return r;
+}
+
 // Per rank: samples read, bytes sent to the other ranks, wall and CPU time (the CPU time says how
-// the work was split even on a loaded machine), gathered on rank 0 (each rank fills its own column
-// of the sum) and printed there, one line per rank.
-void report_traffic(Communicator& comm, std::uint64_t bytes_read, double wall, double cpu) {
-  Eigen::MatrixXd columns = Eigen::MatrixXd::Zero(4, comm.size());
-  columns.col(comm.rank()) << static_cast<double>(bytes_read),
-      static_cast<double>(comm.bytes_sent()), wall, cpu;
-  reduce_sum(comm, columns);
-  if (!comm.root()) return;
-  for (int k = 0; k < comm.size(); ++k)
-    std::cerr << "locoid: rank " << k << " of " << comm.size() << ": read "
-              << static_cast<std::uint64_t>(columns(0, k)) << " bytes of samples, sent "
-              << static_cast<std::uint64_t>(columns(1, k)) << " bytes to other ranks, "
-              << columns(2, k) << " s wall, " << columns(3, k) << " s CPU\n";
+// the work was split even on a loaded machine), one line per rank.
+void print_traffic(const std::vector<app::RankTraffic>& traffic) {
+  const std::size_t ranks = traffic.size();
+  for (std::size_t k = 0; k < ranks; ++k)
+    std::cerr << "locoid: rank " << k << " of " << ranks << ": read " << traffic[k].bytes_read
+              << " bytes of samples, sent " << traffic[k].bytes_sent << " bytes to other ranks, "
+              << traffic[k].wall_s << " s wall, " << traffic[k].cpu_s << " s CPU\n";
 }
 
-// Identifies on the ranks of comm (one: SerialCommunicator); rank 0 writes the model.
-void identify_and_write(const IdentifyCommandOptions& o,
-                        const IdentifyOptions& options,
-                        Communicator& comm) {
-  // The samples are read chunk by chunk while identifying: memory does not grow with N. Every
-  // rank opens the file (its structure only) and reads just its share of the samples.
-  const io::DatasetReader dataset(o.dataset);
-  const auto start = std::chrono::steady_clock::now();
-  const std::clock_t cpu_start = std::clock();  // this process's CPU time, all threads
-  const IdentifyResult result = identify(dataset, options, comm);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  if (o.verbose) report_traffic(comm, dataset.bytes_read(), wall, cpu);
-  if (!comm.root()) return;
-  io::ModelFile model = io::make_model_file(result, options, wall);
-  io::write_model(o.output, model);
-  if (result.status != IdentifyStatus::kSuccess)
-    std::cerr << "locoid: warning: " << o.output << " written with status "
-              << to_string(result.status) << ": " << result.message << '\n';
-}
-
-void run_identify(const IdentifyCommandOptions& o) {
-  const IdentifyOptions options = to_identify_options(o);  // validate before reading anything
-  run_on_ranks("identify", [&](Communicator& comm) { identify_and_write(o, options, comm); });
+void run_identify(const IdentifyFlags& flags) {
+  const app::IdentifyRequest request = to_request(flags);
+  app::check_identify_options(request.options);  // before mpirun's ranks read anything
+  run_on_ranks("identify", [&](Communicator& comm) {
+    const app::IdentifyResult result = app::run_identify(request, comm);
+    if (!comm.root()) return;
+    print_traffic(result.traffic);
+    if (result.status != IdentifyStatus::kSuccess)
+      std::cerr << "locoid: warning: " << request.output << " written with status "
+                << to_string(result.status) << ": " << result.message << '\n';
+  });
 }
 
 }  // namespace
 
 void add_identify_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("identify", "Identify one LTI model from a dataset file");
-  auto o = std::make_shared<IdentifyCommandOptions>();
+  auto o = std::make_shared<IdentifyFlags>();
   cmd->add_option("dataset", o->dataset, "the dataset file (.h5)")->required();
   cmd->add_option("-o,--output", o->output, "the model file to write (.h5)")->required();
   cmd->add_option("--order", o->order, "n, a positive integer, or auto")->capture_default_str();

@@ -1,88 +1,36 @@
 #include "cli/learn_command.hpp"
 
-#include <array>
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "app/learn.hpp"
+#include "app/option_values.hpp"
 #include "cli/mpi_launch.hpp"
-#include "cli/option_values.hpp"
-#include "reference/io/bvh.hpp"
-#include "reference/io/locomotion_model_file.hpp"
-#include "reference/locomotion/learn.hpp"
 
 namespace locoid::cli {
 namespace {
 
-// "a,b,c,...": kSubModelCount integers >= min_value, or one that applies to all.
-std::array<Eigen::Index, kSubModelCount> parse_list(const std::string& text,
-                                                    const std::string& option,
-                                                    Eigen::Index min_value) {
-  std::vector<Eigen::Index> values;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    std::size_t used = 0;
-    long long v = -1;
-    try {
-      v = std::stoll(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    require(used == item.size() && !item.empty() && v >= min_value,
-            option,
-            "comma-separated integers >= " + std::to_string(min_value),
-            text);
-    values.push_back(static_cast<Eigen::Index>(v));
-  }
-  require(values.size() == kSubModelCount || values.size() == 1,
-          option,
-          "7 values (preprocessing, ps, s1, s2, s3, s4, s5) or one for all",
-          text);
-  std::array<Eigen::Index, kSubModelCount> out{};
-  for (std::size_t k = 0; k < kSubModelCount; ++k) out[k] = values[values.size() == 1 ? 0 : k];
-  return out;
+/// The flags as given (the per-sub-model lists and the rate as the user spells them).
+struct LearnFlags {
+  app::LearnRequest request;
+  std::string orders = "10,10,15,15,10,10,10";
+  std::string block_rows = "0";
+  double fps = 30;  // 1 / kModelFrameTimeS; 0 keeps the captures' own rate
+};
+
+app::LearnRequest to_request(const LearnFlags& f) {
+  app::LearnRequest r = f.request;
+  r.options.orders = app::parse_sub_model_values(f.orders, "--orders", 1);
+  r.options.block_rows = app::parse_sub_model_values(f.block_rows, "--block-rows", 0);
+  r.options.frame_time_s = app::frame_time_of_rate(f.fps, "--fps");
+  return r;
 }
 
-}  // namespace
-
-LocomotionModel learn_from_files(const LearnArgs& a) {
-  SerialCommunicator one;
-  return learn_from_files(a, one);
-}
-
-LocomotionModel learn_from_files(const LearnArgs& a, Communicator& comm) {
-  LearnOptions options;
-  options.orders = parse_list(a.orders, "--orders", 1);
-  options.block_rows = parse_list(a.block_rows, "--block-rows", 0);
-  require(std::isfinite(a.fps) && a.fps >= 0, "--fps", "a frame rate > 0", std::to_string(a.fps));
-  options.frame_time_s = a.fps > 0 ? 1.0 / a.fps : 0.0;
-  require(std::isfinite(a.state_memory_s) && a.state_memory_s > 0,
-          "--state-memory",
-          "a time > 0 s",
-          std::to_string(a.state_memory_s));
-  options.state_memory_s = a.state_memory_s;
-  std::vector<Capture> captures;
-  for (const std::string& file : a.captures) {
-    io::BvhFile f = io::read_bvh(file);
-    captures.push_back({file, std::move(f.skeleton), std::move(f.motion)});
-  }
-  return learn_locomotion(captures, options, comm);
-}
-
-namespace {
-
-// Learns on the ranks of comm (each reads every capture, identifies its share of the sub-models
-// and receives the others'); rank 0 writes the model.
-void learn_and_write(const LearnArgs& a, Communicator& comm) {
-  const LocomotionModel model = learn_from_files(a, comm);
-  if (!comm.root()) return;
-  io::write_locomotion_model(a.out, model);
-  std::cerr << "locoid: wrote " << a.out << " (" << a.captures.size() << " captures, "
+void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
+  std::cerr << "locoid: wrote " << r.output << " (" << r.captures.size() << " captures, "
             << 1.0 / model.frame_time_s << " fps, unit " << model.unit << ", step "
             << std::setprecision(3) << model.step_frequency_hz << " Hz, cutoff " << model.cutoff_hz
             << " Hz, mean speed " << model.mean_speed_m_s << " m/s)\n";
@@ -97,30 +45,40 @@ void learn_and_write(const LearnArgs& a, Communicator& comm) {
   }
 }
 
+// Learns on the ranks mpirun started (each reads every capture, identifies its share of the
+// sub-models and receives the others'); rank 0 writes the model and prints.
+void run_learn(const LearnFlags& flags) {
+  const app::LearnRequest request = to_request(flags);
+  run_on_ranks("learn", [&](Communicator& comm) {
+    const app::LearnResult result = app::run_learn(request, comm);
+    if (comm.root()) print_summary(request, result.model);
+  });
+}
+
 }  // namespace
 
 void add_learn_command(CLI::App& app) {
-  auto args = std::make_shared<LearnArgs>();
+  auto f = std::make_shared<LearnFlags>();
   CLI::App* cmd = app.add_subcommand(
       "learn", "Learn the locomotion model (preprocessing, PS, S1..S5) from BVH captures");
-  cmd->add_option("BVH", args->captures, "training captures (one skeleton)")->required();
-  cmd->add_option("-o,--output", args->out, "locomotion model file (HDF5, written atomically)")
+  cmd->add_option("BVH", f->request.captures, "training captures (one skeleton)")->required();
+  cmd->add_option(
+         "-o,--output", f->request.output, "locomotion model file (HDF5, written atomically)")
       ->required();
   cmd->add_option("--orders",
-                  args->orders,
+                  f->orders,
                   "orders of preprocessing, ps, s1, s2, s3, s4, s5 (default the paper's)");
   cmd->add_option("--block-rows",
-                  args->block_rows,
+                  f->block_rows,
                   "block rows per sub-model (7 values or one; 0 = identify's default)");
   cmd->add_option("--fps",
-                  args->fps,
+                  f->fps,
                   "the models' frame rate: every capture is resampled to it first (default 30; 0 "
                   "keeps the captures' own, which must then agree)");
   cmd->add_option("--state-memory",
-                  args->state_memory_s,
+                  f->request.options.state_memory_s,
                   "PS and S1..S5 get rho(A) <= exp(-frame time / this) (seconds)");
-  cmd->callback(
-      [args] { run_on_ranks("learn", [&](Communicator& comm) { learn_and_write(*args, comm); }); });
+  cmd->callback([f] { run_learn(*f); });
 }
 
 }  // namespace locoid::cli

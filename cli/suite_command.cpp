@@ -3,14 +3,14 @@
 #include <memory>
 #include <stdexcept>
 
-#include "suite/run.hpp"
+#include "app/suite.hpp"
 
 namespace locoid::cli {
 namespace {
 
 // main.cpp turns these into the exit code: runtime_error 1, logic_error 3.
 void run_suite_command(const suite::SuiteOptions& options) {
-  const suite::SuiteRunResult result = suite::run(options);
+  const app::SuiteResult result = app::run_suite({options});
   switch (result.verdict) {
     case suite::SuiteVerdict::kPassed:
       return;

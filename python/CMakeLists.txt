@@ -10,6 +10,7 @@ pybind11_add_module(locoid_python MODULE NO_EXTRAS  # no LTO (a slow link on 2 c
   module.cpp
   errors.cpp
   arrays.cpp
+  json_values.cpp
   model_bindings.cpp
   data_bindings.cpp
   suite_bindings.cpp
@@ -17,7 +18,7 @@ pybind11_add_module(locoid_python MODULE NO_EXTRAS  # no LTO (a slow link on 2 c
 )
 # The pybind11 headers are SYSTEM includes (pybind11_add_module marks them so): -Wall -Wextra
 # -Wpedantic apply to our sources only.
-target_link_libraries(locoid_python PRIVATE locoid_cli locoid_warnings)
+target_link_libraries(locoid_python PRIVATE locoid::app locoid_warnings)  # no cli/, no CLI11
 
 # The module links the project's static libraries into a shared object, so they are compiled
 # -fPIC (PIE objects cannot be: thread-local variables, preemptible symbols), and, because GCC's

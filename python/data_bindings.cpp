@@ -1,13 +1,14 @@
 /// @file
-/// locoid.Dataset, read_dataset, write_dataset and synth_lti (the `locoid synth lti` code,
-/// cli/synth_command.hpp).
+/// locoid.Dataset, read_dataset, write_dataset and synth_lti (app::run_synth_lti, what
+/// `locoid synth lti` runs).
 
 #include <pybind11/stl.h>
 
 #include <limits>
 #include <optional>
 
-#include "cli/synth_command.hpp"
+#include "app/option_values.hpp"
+#include "app/synth.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
 #include "python/keywords.hpp"
@@ -54,25 +55,26 @@ py::object truth_model(const Dataset& self) {
 }
 
 Dataset synth_lti(const py::kwargs& kwargs) {
-  cli::SynthLtiOptions o;
+  app::SynthLtiRequest r;  // no output: the dataset in memory
+  bool no_feedthrough = false;
+  std::string input = "white";
   Keywords k(kwargs, "synth.lti()");
-  k.take("states", o.states);
-  k.take("inputs", o.inputs);
-  k.take("outputs", o.outputs);
-  k.take("experiments", o.experiments);
-  k.take("samples", o.samples);
-  k.take("samples_max", o.samples_max);
-  k.take("pole_radius", o.pole_radius);
-  k.take("min_pole_radius", o.min_pole_radius);
-  k.take("snr", o.snr_db);
-  k.take("no_feedthrough", o.no_feedthrough);
-  k.take("seed", o.seed);
-  k.take("input", o.input);
+  k.take("states", r.system.n);
+  k.take("inputs", r.system.m);
+  k.take("outputs", r.system.p);
+  k.take("experiments", r.experiments.experiments);
+  k.take("samples", r.experiments.samples_min);
+  k.take("samples_max", r.experiments.samples_max);
+  k.take("pole_radius", r.system.max_pole_radius);
+  k.take("min_pole_radius", r.system.min_pole_radius);
+  k.take("snr", r.experiments.snr_db);
+  k.take("no_feedthrough", no_feedthrough);
+  k.take("seed", r.seed);
+  k.take("input", input);
   k.finish();
-  Dataset out;
-  py::gil_scoped_release release;
-  out.file = cli::synth_lti_dataset(o);
-  return out;
+  r.system.feedthrough = !no_feedthrough;
+  r.experiments.input = app::parse_input_kind(input);
+  return Dataset{without_gil([&] { return app::run_synth_lti(r).dataset; })};
 }
 
 }  // namespace

@@ -1,16 +1,19 @@
 /// @file
-/// Keyword arguments onto the C++ option structs the commands fill (cli/*_command.hpp), so that
-/// a Python keyword and the command's flag are checked by the same code and fail with the same
+/// Keyword arguments onto the fields of the app/ requests the commands fill too, so that a Python
+/// keyword and the command's flag are checked by the same code (app/) and fail with the same
 /// message. A keyword of the wrong Python type, or one the function does not know, is a
 /// TypeError naming it and the accepted ones.
 #pragma once
 
 #include <pybind11/pybind11.h>
 
+#include <Eigen/Core>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "app/option_values.hpp"
 
 namespace locoid::python {
 
@@ -32,8 +35,9 @@ class Keywords {
     }
   }
 
-  /// A positive integer, "auto" or None (auto) as the command's spelling of --order/--block-rows.
-  void take_count(const char* name, std::string& field) {
+  /// A positive integer, "auto" or None (auto: 0), checked as the flag `option` (--order,
+  /// --block-rows) is (app/option_values.hpp).
+  void take_count(const char* name, const std::string& option, Eigen::Index& field) {
     accepted_.push_back(name);
     if (!kwargs_.contains(name) || kwargs_[name].is_none()) return;
     const pybind11::object value = kwargs_[name];
@@ -43,7 +47,14 @@ class Keywords {
       throw pybind11::type_error(function_ + ": " + name +
                                  ": expected a positive int, 'auto' or None, got " +
                                  held_type(name));
-    field = pybind11::str(value);
+    if (pybind11::isinstance<pybind11::int_>(value)) {
+      try {
+        field = app::positive_count(value.cast<long long>(), option);
+        return;
+      } catch (const pybind11::cast_error&) {  // too large for a long long: as its spelling
+      }
+    }
+    field = app::parse_order(pybind11::str(value), option);  // "auto" or a count's spelling
   }
 
   /// Throws TypeError for any keyword that no take() asked for.

@@ -1,20 +1,20 @@
 /// @file
-/// locoid.Model, identify, load_model, score (the `locoid identify` and `locoid score` commands'
-/// code: cli/identify_command.hpp, cli/score_command.hpp).
+/// locoid.Model, identify, load_model, score (app::run_identify and app::run_score, what
+/// `locoid identify` and `locoid score` run).
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <chrono>
 #include <utility>
 
-#include "cli/identify_command.hpp"
-#include "cli/score_command.hpp"
+#include "app/identify.hpp"
+#include "app/option_values.hpp"
+#include "app/score.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
+#include "python/json_values.hpp"
 #include "python/keywords.hpp"
 #include "python/objects.hpp"
-#include "reference/io/model_file_attributes.hpp"
 
 namespace py = pybind11;
 
@@ -43,32 +43,34 @@ py::object member(py::handle object, const char* name) {
 }
 
 Model identify_experiments(py::handle experiments, const py::kwargs& kwargs) {
-  cli::IdentifyCommandOptions flags;
+  app::IdentifyRequest r;  // no output: the model in memory
+  IdentifyOptions& o = r.options;
+  std::string order_rule = "noise-floor", bd = "ls", x0 = "ls", rfactor = "auto";
+  std::string stability = "auto";
+  bool no_feedthrough = false, remove_mean = false;
   Keywords k(kwargs, "identify()");
-  k.take_count("order", flags.order);
-  k.take_count("block_rows", flags.block_rows);
-  k.take("order_rule", flags.order_rule);
-  k.take("bd", flags.bd);
-  k.take("x0", flags.x0);
-  k.take("rfactor", flags.rfactor);
-  k.take("stability", flags.stability);
-  k.take("stability_margin", flags.stability_margin);
-  k.take("threads", flags.threads);
-  k.take("no_feedthrough", flags.no_feedthrough);
-  k.take("remove_mean", flags.remove_mean);
+  k.take_count("order", "--order", o.order);
+  k.take_count("block_rows", "--block-rows", o.block_rows);
+  k.take("order_rule", order_rule);
+  k.take("bd", bd);
+  k.take("x0", x0);
+  k.take("rfactor", rfactor);
+  k.take("stability", stability);
+  k.take("stability_margin", o.stability_margin);
+  k.take("threads", o.threads);
+  k.take("no_feedthrough", no_feedthrough);
+  k.take("remove_mean", remove_mean);
   k.finish();
-  const IdentifyOptions options = cli::to_identify_options(flags);  // before the data, as the CLI
-  const std::vector<Experiment> data = experiments_from_python(experiments);
-  Model out;
-  {
-    py::gil_scoped_release release;
-    const auto start = std::chrono::steady_clock::now();
-    const IdentifyResult result = identify(data, options);
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.file = io::make_model_file(result, options, wall);
-  }
-  return out;
+  o.order_rule = app::parse_order_rule(order_rule);
+  o.bd = app::parse_bd_method(bd);
+  o.x0 = app::parse_x0_method(x0);
+  o.rfactor = app::parse_rfactor(rfactor);
+  o.stability = app::parse_stability(stability);
+  o.feedthrough = !no_feedthrough;
+  o.remove_operating_point = remove_mean;
+  app::check_identify_options(o);  // before the data, as the command
+  r.dataset = experiments_from_python(experiments);
+  return Model{without_gil([&] { return app::run_identify(r).model; })};
 }
 
 py::array simulate_model(const Model& self, py::handle u, py::handle x0) {
@@ -262,18 +264,17 @@ void bind_models(py::module_& m) {
          py::handle dataset,
          const std::string& model_name,
          const std::string& dataset_name) {
-        const Model mine = model_from_python(model, "score(): model");
+        app::ScoreRequest r;  // both in memory
+        r.model = model_from_python(model, "score(): model").file;
         io::DatasetFile data;
         if (py::isinstance<Dataset>(dataset))
           data = dataset.cast<const Dataset&>().file;
         else
           data.experiments = experiments_from_python(dataset);
-        std::string text;
-        {
-          py::gil_scoped_release release;
-          text = cli::score_json(data, mine.file, dataset_name, model_name).dump();
-        }
-        return py::module_::import("json").attr("loads")(text);
+        r.dataset = std::move(data);
+        r.model_name = model_name;
+        r.dataset_name = dataset_name;
+        return to_python(without_gil([&] { return app::run_score(r); }).to_json());
       },
       py::arg("model"),
       py::arg("dataset"),

@@ -1,16 +1,20 @@
 /// @file
 /// Motion capture and the locomotion model: read_bvh (reference/io/bvh.hpp), and learn, walk and
-/// eval, the code of `locoid learn`, `locoid walk` and `locoid eval` (cli/*_command.hpp) with
-/// Python values in place of the files.
+/// eval (app::run_learn, app::run_walk, app::run_eval: what `locoid learn`, `locoid walk` and
+/// `locoid eval` run) with Python values in place of the files.
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "cli/eval_command.hpp"
-#include "cli/learn_command.hpp"
-#include "cli/walk_command.hpp"
+#include <memory>
+
+#include "app/eval.hpp"
+#include "app/learn.hpp"
+#include "app/option_values.hpp"
+#include "app/walk.hpp"
 #include "python/arrays.hpp"
 #include "python/bindings.hpp"
+#include "python/json_values.hpp"
 #include "python/keywords.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
@@ -21,8 +25,9 @@ namespace py = pybind11;
 namespace locoid::python {
 namespace {
 
+/// locoid.WalkModel: shared with the requests that walk it, never copied.
 struct WalkModel {
-  LocomotionModel model;
+  std::shared_ptr<const LocomotionModel> model;
 };
 
 /// {"names", "parents", "offsets" (J, 3), "channels" (per joint, BVH spellings), "end_sites"}.
@@ -74,36 +79,42 @@ py::dict read_bvh_file(const std::string& path) {
   return motion_dict(file.skeleton, file.motion);
 }
 
-/// "a,b,..." for `--orders` / `--block-rows` from an int, a list of ints or the string itself.
-std::string integer_list(py::handle value, const char* what) {
-  if (py::isinstance<py::str>(value)) return py::str(value);
-  if (py::isinstance<py::int_>(value)) return py::str(value);
-  std::string text;
+/// `--orders` / `--block-rows` from an int (one for all), a list of ints or the flag's text.
+std::array<Eigen::Index, kSubModelCount> sub_model_values(py::handle value,
+                                                          const char* what,
+                                                          const std::string& option,
+                                                          Eigen::Index min_value) {
+  if (py::isinstance<py::str>(value))
+    return app::parse_sub_model_values(py::str(value), option, min_value);
+  std::vector<long long> values;
   try {
-    for (const py::handle v : py::iter(value))
-      text += (text.empty() ? "" : ",") + std::to_string(v.cast<long long>());
+    if (py::isinstance<py::int_>(value))
+      values.push_back(value.cast<long long>());
+    else
+      for (const py::handle v : py::iter(value)) values.push_back(v.cast<long long>());
   } catch (const py::cast_error&) {
     throw py::type_error(std::string("learn(): ") + what + ": expected an int or a list of ints");
   }
-  return text;
+  return app::sub_model_values(values, option, min_value);
 }
 
 WalkModel learn_files(const std::vector<std::string>& paths, const py::kwargs& kwargs) {
-  cli::LearnArgs a;
-  a.captures = paths;
+  app::LearnRequest r;  // no output: the model in memory
+  r.captures = paths;
   py::object orders = py::none(), block_rows = py::none();
+  double fps = 30;  // the flag's default: kModelFrameTimeS
   Keywords k(kwargs, "learn()");
   k.take("orders", orders);
   k.take("block_rows", block_rows);
-  k.take("fps", a.fps);
-  k.take("state_memory", a.state_memory_s);
+  k.take("fps", fps);
+  k.take("state_memory", r.options.state_memory_s);
   k.finish();
-  if (!orders.is_none()) a.orders = integer_list(orders, "orders");
-  if (!block_rows.is_none()) a.block_rows = integer_list(block_rows, "block_rows");
-  WalkModel out;
-  py::gil_scoped_release release;
-  out.model = cli::learn_from_files(a);
-  return out;
+  if (!orders.is_none()) r.options.orders = sub_model_values(orders, "orders", "--orders", 1);
+  if (!block_rows.is_none())
+    r.options.block_rows = sub_model_values(block_rows, "block_rows", "--block-rows", 0);
+  r.options.frame_time_s = app::frame_time_of_rate(fps, "--fps");
+  return WalkModel{without_gil(
+      [&] { return std::make_shared<const LocomotionModel>(app::run_learn(r).model); })};
 }
 
 /// A path given as a dict (the path file's JSON object), JSON text, or a file name.
@@ -118,28 +129,22 @@ Path path_from_python(py::handle path) {
 }
 
 py::dict walk(const WalkModel& self, py::handle path, const py::kwargs& kwargs) {
-  cli::WalkArgs a;
-  bool foot_lock = true;
+  app::WalkRequest r;
+  r.model = self.model;
   std::filesystem::path out;
   Keywords k(kwargs, "walk()");
-  k.take("speed", a.speed);
-  k.take("fps", a.fps);
-  k.take("start_pose", a.start_pose);
-  k.take("pelvis_from", a.pelvis_from);
-  k.take("pelvis_window", a.pelvis_window);
-  k.take("foot_lock", foot_lock);
+  k.take("speed", r.synthesis.speed_m_s);
+  k.take("fps", r.fps);
+  k.take("start_pose", r.start_pose);
+  k.take("pelvis_from", r.pelvis_from);
+  k.take("pelvis_window", r.pelvis_window);
+  k.take("foot_lock", r.synthesis.foot_lock);
   k.take("out", out);
   k.finish();
-  a.no_foot_lock = !foot_lock;
-  std::optional<Path> given;
-  if (!path.is_none()) given = path_from_python(path);
-  cli::WalkResult result;
-  {
-    py::gil_scoped_release release;
-    result = cli::synthesize_walk(self.model, a, given);
-    if (!out.empty()) io::write_bvh_file(out, self.model.skeleton, result.motion);
-  }
-  py::dict motion = motion_dict(self.model.skeleton, result.motion);
+  r.output = out.string();
+  if (!path.is_none()) r.path = path_from_python(path);
+  const app::WalkResult result = without_gil([&] { return app::run_walk(r); });
+  py::dict motion = motion_dict(self.model->skeleton, result.motion);
   motion["initial_states"] = result.initial;
   return motion;
 }
@@ -147,18 +152,15 @@ py::dict walk(const WalkModel& self, py::handle path, const py::kwargs& kwargs) 
 py::object evaluate(const WalkModel& self,
                     const std::vector<std::string>& captures,
                     const py::kwargs& kwargs) {
-  metrics::FootskateParams params;
+  app::EvalRequest r;
+  r.model = self.model;
+  r.captures = captures;
   Keywords k(kwargs, "eval()");
-  k.take("contact_height", params.contact_height_m);
-  k.take("skate_speed", params.skate_speed_m_s);
-  k.take("average_frames", params.moving_average_frames);
+  k.take("contact_height", r.params.contact_height_m);
+  k.take("skate_speed", r.params.skate_speed_m_s);
+  k.take("average_frames", r.params.moving_average_frames);
   k.finish();
-  std::string text;
-  {
-    py::gil_scoped_release release;
-    text = cli::evaluate_captures_json(self.model, captures, params).dump();
-  }
-  return py::module_::import("json").attr("loads")(text);
+  return to_python(without_gil([&] { return app::run_eval(r); }).to_json());
 }
 
 }  // namespace
@@ -177,20 +179,22 @@ void bind_motion(py::module_& m) {
       .def(
           "save",
           [](const WalkModel& self, const std::filesystem::path& path) {
-            without_gil([&] { io::write_locomotion_model(path, self.model); });
+            without_gil([&] { io::write_locomotion_model(path, *self.model); });
           },
           py::arg("path"))
       .def_property_readonly("frame_time_s",
-                             [](const WalkModel& self) { return self.model.frame_time_s; })
+                             [](const WalkModel& self) { return self.model->frame_time_s; })
       .def_property_readonly("mean_speed_m_s",
-                             [](const WalkModel& self) { return self.model.mean_speed_m_s; })
+                             [](const WalkModel& self) { return self.model->mean_speed_m_s; })
       .def_property_readonly(
-          "skeleton", [](const WalkModel& self) { return skeleton_dict(self.model.skeleton); });
+          "skeleton", [](const WalkModel& self) { return skeleton_dict(self.model->skeleton); });
   m.def("learn", &learn_files, py::arg("paths"));
   m.def(
       "load_walk_model",
       [](const std::string& path) {
-        return WalkModel{without_gil([&] { return io::read_locomotion_model(path); })};
+        return WalkModel{without_gil([&] {
+          return std::make_shared<const LocomotionModel>(io::read_locomotion_model(path));
+        })};
       },
       py::arg("path"));
   m.def("evaluate", &evaluate, py::arg("model"), py::arg("captures"));

@@ -1,5 +1,5 @@
 /// @file
-/// suite_run: `locoid suite` (suite::run) with Python functions as in-process implementations
+/// suite_run: `locoid suite` (app::run_suite) with Python functions as in-process implementations
 /// (suite/implementations/in_process.hpp). The suite runs with the GIL released; each call of a
 /// function takes it back for the call only.
 
@@ -8,10 +8,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "app/suite.hpp"
 #include "python/bindings.hpp"
 #include "python/objects.hpp"
 #include "suite/implementations/in_process.hpp"
-#include "suite/run.hpp"
 
 namespace py = pybind11;
 
@@ -57,16 +57,15 @@ py::tuple suite_run(const py::dict& functions, const suite::SuiteOptions& base) 
         python_function(text, py::reinterpret_borrow<py::object>(function)),
         options.impl_timeout));
   }
-  suite::SuiteRunResult result;
+  app::SuiteRequest request{std::move(options)};
+  app::SuiteResult result;
   {
     py::gil_scoped_release release;
-    result = suite::run(options);
-    options.in_process.clear();  // the functions' last owners, dropped where the GIL is taken
+    result = app::run_suite(request);
+    request.options.in_process
+        .clear();  // the functions' last owners, dropped where the GIL is taken
   }
-  const char* verdict = result.verdict == suite::SuiteVerdict::kPassed   ? "passed"
-                        : result.verdict == suite::SuiteVerdict::kFailed ? "failed"
-                                                                         : "internal_error";
-  return py::make_tuple(verdict, result.message);
+  return py::make_tuple(result.status(), result.message);
 }
 
 }  // namespace

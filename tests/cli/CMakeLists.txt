@@ -1,9 +1,6 @@
-# tests/cli: unit tests of the command's option parsing (gtest) and end-to-end runs of the
-# `locoid` executable (shell scripts; h5py via Debian's /usr/bin/python3). The suite engine's
-# unit tests are in tests/suite.
-add_executable(cli_tests option_values_test.cpp)
-target_link_libraries(cli_tests PRIVATE locoid_cli locoid_test_support)
-gtest_discover_tests(cli_tests)
+# tests/cli: end-to-end runs of the `locoid` executable (shell scripts; h5py via Debian's
+# /usr/bin/python3). The option parsing and the commands' work are tested in tests/app, the
+# suite engine in tests/suite.
 
 foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli
     suite_baseline suite_judge learn_short_trials chunked_files blas_threads)

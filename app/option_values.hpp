@@ -1,6 +1,8 @@
 /// @file
-/// Parsing of the option values that CLI11 takes as strings, with one-line messages that say what
-/// was expected and what was given. Every function throws std::invalid_argument on bad input.
+/// The spellings of option values that both front ends accept (the `locoid` flags, the Python
+/// keywords): "auto" or a positive count, the enum names, a frame rate. Every function throws
+/// std::invalid_argument with a one-line message naming the flag, what was expected and what was
+/// given, so that a flag and its keyword fail alike.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,13 +11,17 @@
 #include "reference/ident/identify.hpp"
 #include "synthetic/random_system.hpp"
 
-namespace locoid::cli {
+namespace locoid::app {
 
 /// "auto" gives 0 (identify chooses); otherwise a positive integer. `option` names the flag.
 Eigen::Index parse_order(const std::string& value, const std::string& option);
 
 /// "auto" gives 0; otherwise a positive integer.
 Eigen::Index parse_block_rows(const std::string& value, const std::string& option);
+
+/// A count given as a number (the Python keyword's int): itself when positive, else the message
+/// of parse_order for its spelling.
+Eigen::Index positive_count(long long value, const std::string& option);
 
 /// The option parsers: the spellings of each enum's table (reference/enum_names.hpp), whose
 /// to_string is their inverse; anything else throws "<option>: expected one of ..., got '...'".
@@ -30,7 +36,11 @@ synthetic::InputKind parse_input_kind(const std::string& value);  ///< "white", 
 /// --chunk-samples (identify, score): throws unless it is a positive number of samples.
 void check_chunk_samples(Eigen::Index chunk_samples);
 
+/// The frame time of a frame rate flag (`learn --fps`): 1 / fps, or 0 for fps 0 (the captures'
+/// own rate). Throws unless fps is finite and >= 0.
+double frame_time_of_rate(double fps, const std::string& option);
+
 /// Throws std::invalid_argument("<option>: expected <what>, got <value>") unless `ok`.
 void require(bool ok, const std::string& option, const std::string& what, const std::string& got);
 
-}  // namespace locoid::cli
+}  // namespace locoid::app

@@ -1,20 +1,21 @@
-#include "cli/option_values.hpp"
+#include "app/option_values.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
-namespace locoid::cli {
+namespace locoid::app {
 namespace {
+
+constexpr const char* kCountOrAuto = "a positive integer or 'auto'";
 
 Eigen::Index parse_positive_or_auto(const std::string& value, const std::string& option) {
   if (value == "auto") return 0;
   long long parsed = 0;
   const char* end = value.data() + value.size();
   const auto [ptr, error] = std::from_chars(value.data(), end, parsed);
-  require(error == std::errc() && ptr == end && parsed > 0,
-          option,
-          "a positive integer or 'auto'",
-          "'" + value + "'");
+  require(
+      error == std::errc() && ptr == end && parsed > 0, option, kCountOrAuto, "'" + value + "'");
   return static_cast<Eigen::Index>(parsed);
 }
 
@@ -39,6 +40,20 @@ Eigen::Index parse_block_rows(const std::string& value, const std::string& optio
   return parse_positive_or_auto(value, option);
 }
 
+Eigen::Index positive_count(long long value, const std::string& option) {
+  // Appended piecewise: "'" + std::to_string(...) trips GCC 12's -Wrestrict false positive.
+  std::string got = "'";
+  got += std::to_string(value);
+  got += '\'';
+  require(value > 0, option, kCountOrAuto, got);
+  return static_cast<Eigen::Index>(value);
+}
+
+double frame_time_of_rate(double fps, const std::string& option) {
+  require(std::isfinite(fps) && fps >= 0, option, "a frame rate > 0", std::to_string(fps));
+  return fps > 0 ? 1.0 / fps : 0.0;
+}
+
 BdMethod parse_bd_method(const std::string& value) { return parse_enum<BdMethod>(value, "--bd"); }
 
 X0Method parse_x0_method(const std::string& value) { return parse_enum<X0Method>(value, "--x0"); }
@@ -59,4 +74,4 @@ synthetic::InputKind parse_input_kind(const std::string& value) {
   return parse_enum<synthetic::InputKind>(value, "--input");
 }
 
-}  // namespace locoid::cli
+}  // namespace locoid::app

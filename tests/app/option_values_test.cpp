@@ -1,10 +1,12 @@
-#include "cli/option_values.hpp"
+#include "app/option_values.hpp"
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
+#include <string>
 
-namespace locoid::cli {
+namespace locoid::app {
 namespace {
 
 TEST(ParseOrder, AcceptsAutoAndPositiveIntegers) {
@@ -22,6 +24,33 @@ TEST(ParseOrder, RejectsEverythingElseWithTheOptionName) {
       EXPECT_NE(std::string(e.what()).find("--order"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(PositiveCount, FailsAsTheSpelledCountDoes) {
+  EXPECT_EQ(positive_count(7, "--order"), 7);
+  for (long long bad : {0LL, -2LL}) {
+    std::string as_number, as_text;
+    try {
+      positive_count(bad, "--order");
+    } catch (const std::invalid_argument& e) {
+      as_number = e.what();
+    }
+    try {
+      parse_order(std::to_string(bad), "--order");
+    } catch (const std::invalid_argument& e) {
+      as_text = e.what();
+    }
+    EXPECT_FALSE(as_number.empty());
+    EXPECT_EQ(as_number, as_text);  // a keyword's int and a flag's text fail alike
+  }
+}
+
+TEST(FrameTimeOfRate, IsTheInverseOrZero) {
+  EXPECT_DOUBLE_EQ(frame_time_of_rate(30, "--fps"), 1.0 / 30);
+  EXPECT_EQ(frame_time_of_rate(0, "--fps"), 0.0);  // 0: the captures' own rate
+  EXPECT_THROW(frame_time_of_rate(-1, "--fps"), std::invalid_argument);
+  EXPECT_THROW(frame_time_of_rate(std::numeric_limits<double>::infinity(), "--fps"),
+               std::invalid_argument);
 }
 
 TEST(ParseChoices, RoundTripThroughTheirNames) {
@@ -58,4 +87,4 @@ TEST(ParseChoices, RejectUnknownNames) {
 }
 
 }  // namespace
-}  // namespace locoid::cli
+}  // namespace locoid::app

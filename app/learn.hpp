@@ -1,0 +1,49 @@
+/// @file
+/// `learn`: the whole locomotion model from motion capture files (reference/locomotion/learn.hpp),
+/// written as one HDF5 locomotion-model file when asked. What `locoid learn` (cli/) and
+/// locoid.learn (python/) run.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "reference/ident/communicator.hpp"
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
+
+namespace locoid::app {
+
+struct LearnRequest {
+  std::vector<std::string> captures = {};  ///< BVH files on one skeleton
+  LearnOptions options = {};
+  std::string output = {};  ///< the locomotion model file to write; empty: none is written
+};
+
+struct LearnResult {
+  LocomotionModel model = {};
+};
+
+/// The per-sub-model values of `--orders` / `--block-rows` (preprocessing, PS, S1..S5) from a
+/// list: kSubModelCount values >= min_value, or one for all. Throws std::invalid_argument naming
+/// `option` and the list as given.
+std::array<Eigen::Index, kSubModelCount> sub_model_values(std::span<const long long> values,
+                                                          const std::string& option,
+                                                          Eigen::Index min_value);
+
+/// The same from the flag's text "a,b,c,...".
+std::array<Eigen::Index, kSubModelCount> parse_sub_model_values(const std::string& text,
+                                                                const std::string& option,
+                                                                Eigen::Index min_value);
+
+/// Checks the options (--state-memory), reads the captures, learns and writes `output` (when
+/// given, atomically). Throws std::invalid_argument naming the flag for a bad value or the
+/// capture for bad data, io::FileError for a bad capture file.
+LearnResult run_learn(const LearnRequest& request);
+
+/// The same on the ranks of `comm` (`mpirun -np P locoid learn`): every rank reads every capture
+/// and returns the model; rank 0 writes it.
+LearnResult run_learn(const LearnRequest& request, Communicator& comm);
+
+}  // namespace locoid::app

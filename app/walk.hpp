@@ -1,0 +1,56 @@
+/// @file
+/// `walk`: synthesis with a learned locomotion model (reference/locomotion/synthesize.hpp) along a
+/// path or driven by a captured pelvis trajectory, as motion on the learned skeleton, written as
+/// BVH when asked. What `locoid walk` (cli/) and locoid.WalkModel.walk (python/) run.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "reference/locomotion/locomotion_model.hpp"
+#include "reference/locomotion/path.hpp"
+#include "reference/locomotion/synthesize.hpp"
+
+namespace locoid::app {
+
+/// A locomotion model file (from `locoid learn`) or a model in memory.
+using LocomotionModelSource = std::variant<std::string, std::shared_ptr<const LocomotionModel>>;
+
+/// The model of `source`, read when it is a file.
+std::shared_ptr<const LocomotionModel> load(const LocomotionModelSource& source);
+
+struct WalkRequest {
+  LocomotionModelSource model = {};
+  /// Along a path: given in memory, or path_file (a path JSON); else driven by the pelvis of
+  /// pelvis_from. Exactly one of the three.
+  std::optional<Path> path = {};
+  std::string path_file = {};
+  std::string pelvis_from = {};  ///< a BVH capture of any skeleton, unit and frame rate
+  std::vector<double> pelvis_window =
+      {};                       ///< {START, END} seconds of pelvis_from; empty: all of it
+  std::string start_pose = {};  ///< a BVH clip: initial states by eq. (16); empty: none
+  /// Speed along the path (0: the training mean) and the foot lock; its start_pose is set from
+  /// the start_pose file.
+  SynthesisOptions synthesis = {};
+  double fps = 0;           ///< the output's frame rate; 0: the model's
+  std::string output = {};  ///< the BVH file to write; empty: none is written
+};
+
+struct WalkResult {
+  std::shared_ptr<const LocomotionModel> model =
+      {};  ///< the model walked (its skeleton is the motion's)
+  Motion motion = {};
+  std::string initial = {};  ///< how the initial states were chosen (the command's message)
+  double pelvis_scale = 1;   ///< with pelvis_from, the scale the capture's pelvis was given
+};
+
+/// Checks the request (std::invalid_argument naming the flag: exactly one of --path and
+/// --pelvis-from, --speed, --fps, --pelvis-window) before reading anything, reads the model and
+/// the files, walks and writes `output` (when given, atomically). Throws std::runtime_error for a
+/// walk that diverges or a capture unlike the training's walking, io::FileError for a bad file.
+WalkResult run_walk(const WalkRequest& request);
+
+}  // namespace locoid::app
