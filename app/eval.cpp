@@ -101,7 +101,7 @@ json EvalResult::to_json() const {
 
 EvalResult run_eval(const EvalRequest& request) {
   check_params(request.params);  // before reading anything
-  const std::shared_ptr<const LocomotionModel> model = load(request.model);
+  const std::shared_ptr<const LocomotionModel> model = load_locomotion_model(request.model);
   EvalResult out;
   for (const std::string& file : request.captures) {
     io::BvhFile f = io::read_bvh(file);

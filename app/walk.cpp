@@ -57,18 +57,19 @@ Capture pelvis_capture(const WalkRequest& r) {
 
 }  // namespace
 
-std::shared_ptr<const LocomotionModel> load(const LocomotionModelSource& source) {
+std::shared_ptr<const LocomotionModel> load_locomotion_model(const LocomotionModelSource& source) {
   if (const auto* file = std::get_if<std::string>(&source))
     return std::make_shared<const LocomotionModel>(io::read_locomotion_model(*file));
   const auto& model = std::get<std::shared_ptr<const LocomotionModel>>(source);
-  if (!model) throw std::logic_error("app::load: no locomotion model given (bug in locoid)");
+  if (!model)
+    throw std::logic_error("app::load_locomotion_model: no locomotion model given (bug in locoid)");
   return model;
 }
 
 WalkResult run_walk(const WalkRequest& request) {
   check_walk_request(request);
   WalkResult out;
-  out.model = load(request.model);
+  out.model = load_locomotion_model(request.model);
   const LocomotionModel& model = *out.model;
   std::optional<GaitSignals> start_pose;
   if (!request.start_pose.empty())

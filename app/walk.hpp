@@ -20,7 +20,7 @@ namespace locoid::app {
 using LocomotionModelSource = std::variant<std::string, std::shared_ptr<const LocomotionModel>>;
 
 /// The model of `source`, read when it is a file.
-std::shared_ptr<const LocomotionModel> load(const LocomotionModelSource& source);
+std::shared_ptr<const LocomotionModel> load_locomotion_model(const LocomotionModelSource& source);
 
 struct WalkRequest {
   LocomotionModelSource model = {};

@@ -1,10 +1,8 @@
 #include "cli/bvh_command.hpp"
 
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
