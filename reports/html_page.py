@@ -18,6 +18,10 @@ th.reported { background: #f8f8f8; color: #555; }
 table.kv th { width: 12em; }
 td.ok { background: #e6f4e6; }
 td.miss { background: #fbe3e3; }
+td.nc { background: #eeeeee; color: #555; }
+td.nr { background: #f0f0f0; }
+.notrun { color: #666; font-weight: bold; }
+p.judged { margin: 0.2em 0; font-size: 1.1em; }
 tr.detail td { background: #fffaf0; }
 .pass { color: #1a7f1a; font-weight: bold; }
 .fail { color: #c0392b; font-weight: bold; }

@@ -6,6 +6,8 @@ import json
 import math
 from html import escape
 
+from .html_verdicts import case_verdict, headline, impl_verdict, not_run_verdict
+
 
 def number(value):
     """A score for a table cell: 6 significant digits (enough to tell 0.99999 from a bound of 1),
@@ -54,22 +56,6 @@ def missed_scores(case, impl):
     }
 
 
-def verdict(passed):
-    return '<span class="pass">PASS</span>' if passed else '<span class="fail">FAIL</span>'
-
-
-def impl_verdict(impl):
-    """PASS, FAIL (a missed threshold) or ERROR (a run or the case gave no model: impl.end),
-    marked as a comparison when the implementation was not judged (--judge)."""
-    if impl.passed:
-        text = '<span class="pass">PASS</span>'
-    elif impl.end != "completed":
-        text = f'<span class="fail">ERROR</span> <small>{escape(impl.end)}</small>'
-    else:
-        text = '<span class="fail">FAIL</span> <small>missed</small>'
-    return text if impl.judged else f"{text} <small>(comparison)</small>"
-
-
 def case_anchor(index):
     return f"case-{index}"
 
@@ -101,12 +87,8 @@ def run_info(results):
                 for i in value
             )
         run_rows.append((key, value))
-    failed_class = "fail" if summary.failed else "pass"
     return (
-        '<div class="summary">'
-        f'<span class="big">{summary.cases} cases</span> '
-        f'<span class="big pass">{summary.passed} passed</span> '
-        f'<span class="big {failed_class}">{summary.failed} failed</span></div>'
+        f"{headline(summary)}"
         '<div class="columns"><div><h3>Machine</h3>'
         f"{key_value_table(machine.items())}</div>"
         f"<div><h3>Run</h3>{key_value_table(run_rows)}</div></div>"
@@ -148,14 +130,12 @@ def overview(results, implementation_names):
     head = "".join(f"<th>{escape(n)}</th>" for n in implementation_names)
     rows = []
     for i, case in enumerate(results.cases):
-        by_name = {impl.implementation: impl for impl in case.implementations}
-        cells = "".join(
-            f"<td>{impl_verdict(by_name[n]) if n in by_name else '&ndash;'}</td>"
-            for n in implementation_names
-        )
+        by_name = {impl.implementation: impl_verdict(impl) for impl in case.implementations}
+        by_name.update({n.implementation: not_run_verdict(n) for n in case.not_run})
+        cells = "".join(f"<td>{by_name.get(n, '&ndash;')}</td>" for n in implementation_names)
         rows.append(
             f'<tr><td><a href="#{case_anchor(i)}">{escape(case.name)}</a></td>'
-            f"<td>{escape(case.group)}</td><td>{verdict(case.passed)}</td>{cells}</tr>"
+            f"<td>{escape(case.group)}</td><td>{case_verdict(case)}</td>{cells}</tr>"
         )
     return (
         f"<table><thead><tr><th>case</th><th>group</th><th>result</th>{head}</tr></thead>"
@@ -169,6 +149,11 @@ def _implementation_rows(case, impl):
     judged = []
     for t in case.thresholds:
         value = scores.get(t.score)
+        why = impl.not_comparable.get(t.score)
+        if why is not None:  # another quantity: shown, not judged
+            judged.append(f'<td class="nc" title="{escape(why)}">{number(value)}<br>'
+                          "<small>not comparable</small></td>")
+            continue
         css = "miss" if t.score in missed else "ok"
         judged.append(f'<td class="{css}">{number(value)}</td>')
     reported = "".join(f"<td>{number(scores.get(name))}</td>" for name in case.reported)
@@ -185,6 +170,8 @@ def _implementation_rows(case, impl):
     if not impl.passed and unlisted:
         items = "".join(f"<li>{escape(line)}</li>" for line in unlisted)
         details.append(f"<ul class=\"failures\">{items}</ul>")
+    for score, why in impl.not_comparable.items():
+        details.append(f'<p class="note">{escape(score)} not comparable: {escape(why)}</p>')
     if impl.stderr:
         details.append(f"<p>stderr:</p><pre>{escape(impl.stderr)}</pre>")
     if details:
@@ -194,7 +181,7 @@ def _implementation_rows(case, impl):
 
 
 RUN_COLUMNS = ("label", "samples", "snr_db", "order", "block_rows", "end", "status",
-               "status_source", "seconds_source", "wall_seconds")
+               "status_source", "seconds_source", "wall_seconds", "singular_values_of", "method")
 
 
 def _run_cell(run, column):
@@ -239,12 +226,19 @@ def case_section(index, case):
         for n in case.reported
     )
     rows = "".join(_implementation_rows(case, impl) for impl in case.implementations)
+    width = 3 + len(case.thresholds) + len(case.reported)
+    rows += "".join(
+        f"<tr><td>{escape(n.implementation)}</td><td colspan=\"{width - 1}\">"
+        f"{not_run_verdict(n)}: {escape(n.reason)}</td></tr>" for n in case.not_run)
+    measures = "".join(f"<li><code>{escape(score)}</code>: {escape(what)}</li>"
+                       for score, what in case.measures.items())
+    measures = f'<ul class="measures">{measures}</ul>' if measures else ""
     runs = "".join(_runs_table(impl) for impl in case.implementations if impl.runs)
     return (
         f'<section class="case" id="{case_anchor(index)}">'
-        f"<h3>{escape(case.name)} {verdict(case.passed)}</h3>"
+        f"<h3>{escape(case.name)} {case_verdict(case)}</h3>"
         f"<p>{escape(case.group)}: {escape(case.description)}</p>"
         '<div class="wide"><table><thead><tr><th>implementation</th><th>result</th>'
         f"<th>seconds</th>{judged_head}{reported_head}</tr></thead><tbody>{rows}</tbody></table>"
-        f"</div>{runs}</section>"
+        f"</div>{measures}{runs}</section>"
     )

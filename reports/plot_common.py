@@ -55,11 +55,13 @@ class ImplementationColors:
     """The same colour for an implementation in every figure (matplotlib's tab10 cycle)."""
 
     def __init__(self, results):
-        names = []
+        # Every implementation of the run, also one that ran no case (its column says "not run").
+        names = [c.name for c in results.summary.implementations]
         for case in results.cases:
-            for impl in case.implementations:
-                if impl.implementation not in names:
-                    names.append(impl.implementation)
+            for name in [i.implementation for i in case.implementations] + [
+                    n.implementation for n in case.not_run]:
+                if name not in names:
+                    names.append(name)
         cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
         self._colors = {name: cycle[i % len(cycle)] for i, name in enumerate(names)}
         self.names = names

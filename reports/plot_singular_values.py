@@ -20,7 +20,8 @@ SHOWS = (
     "Per case, the singular values sigma_i that the order was read from (log scale), for each "
     "implementation's first run; the dashed line sits between sigma_n and sigma_n+1, where n is "
     "the order that run chose. A clear drop at the line is a well-determined order. For real "
-    "data with published results (DaISy), the published singular values are dotted."
+    "data with published results (DaISy), the published singular values are dotted. Those of "
+    "another matrix than PO-MOESP's (a model file's singular_values_of) are dashed and labelled."
 )
 
 
@@ -48,7 +49,11 @@ def render(results, out_dir, colors):
         for name, run in picked:
             values = [v if v is not None and v > 0 else math.nan for v in run.singular_values]
             index = range(1, len(values) + 1)
-            ax.plot(index, values, "o-", ms=3, lw=1, color=colors(name), label=name)
+            # Singular values of another matrix (singular_values_of) are another quantity: their
+            # line is dashed and its label says what they are of.
+            other = run.singular_values_of != "po-moesp"
+            ax.plot(index, values, "o--" if other else "o-", ms=3, lw=1, color=colors(name),
+                    label=f"{name} ({run.singular_values_of})" if other else name)
             if (run.order or 0) > 0:
                 ax.axvline(run.order + 0.5, ls="--", lw=1, color=colors(name))
         published = _published(case)

@@ -22,8 +22,12 @@ SCHEMA_NAME = "locoid-suite-results"
 # plots/stderr per implementation, all optional, so both are read by the same code.
 # Version 3 added, all optional: per run end, status_source, seconds, seconds_source,
 # wall_seconds, kept_dir, rerun_command; per implementation judged, end, errors.
-SUPPORTED_VERSIONS = (1, 2, 3)
+# Version 4 added, all optional: per run singular_values_of, method and stage_seconds that may
+# be null; per implementation verdict and not_comparable; per case verdict, not_run and
+# measures; summary.not_run and summary.implementations (the four counts of each).
+SUPPORTED_VERSIONS = (1, 2, 3, 4)
 RUN_ENDS = ("completed", "failed", "timed_out", "internal_error")
+VERDICTS = ("passed", "missed", "errored", "not_run")
 
 
 class ResultsError(Exception):
@@ -183,6 +187,9 @@ class Run:
     wall_seconds: float | None = None
     kept_dir: str | None = None
     rerun_command: str | None = None
+    # Version 4: what the singular values are of, and the method the implementation names.
+    singular_values_of: str = "po-moesp"
+    method: str = ""
 
 
 @dataclass(frozen=True)
@@ -237,6 +244,15 @@ class Implementation:
     judged: bool = True  # version 3: False for a comparison implementation
     end: str = "completed"
     errors: tuple = ()
+    verdict: str = "passed"  # version 4 (older files: from passed and end)
+    not_comparable: dict = field(default_factory=dict)  # score -> why it is not judged
+
+
+@dataclass(frozen=True)
+class NotRun:
+    implementation: str
+    judged: bool
+    reason: str
 
 
 @dataclass(frozen=True)
@@ -248,6 +264,19 @@ class Case:
     thresholds: tuple
     reported: tuple
     implementations: tuple
+    verdict: str = "passed"  # the judged implementations' (version 4; older: from passed)
+    not_run: tuple = ()  # NotRun records (version 4)
+    measures: dict = field(default_factory=dict)  # score -> what it measures
+
+
+@dataclass(frozen=True)
+class VerdictCounts:
+    name: str
+    judged: bool
+    passed: int
+    missed: int
+    errored: int
+    not_run: int
 
 
 @dataclass(frozen=True)
@@ -273,6 +302,8 @@ class Summary:
     cases: int
     passed: int
     failed: int
+    not_run: int = 0
+    implementations: tuple = ()  # VerdictCounts, the run's order (version 4)
 
 
 @dataclass(frozen=True)
@@ -321,7 +352,7 @@ def _check_run(c, run, path):
         if key in run:
             fields[key] = c.integer(run[key], f"{path}.{key}", minimum=0)
     for key in ("status", "message", "status_source", "seconds_source", "kept_dir",
-                "rerun_command"):
+                "rerun_command", "singular_values_of", "method"):
         if key in run:
             fields[key] = c.string(run[key], f"{path}.{key}")
     for key in ("seconds", "wall_seconds"):
@@ -334,7 +365,8 @@ def _check_run(c, run, path):
     if "stage_seconds" in run:
         stages = c.object(run["stage_seconds"], f"{path}.stage_seconds")
         for stage, seconds in stages.items():
-            c.number(seconds, f"{path}.stage_seconds.{stage}")
+            c.number_or_null(seconds, f"{path}.stage_seconds.{stage}",
+                             "null: the implementation does not report this stage")
         fields["stage_seconds"] = dict(stages)
     if run.get("scores") is not None:
         c.object(run["scores"], f"{path}.scores")
@@ -475,7 +507,31 @@ def _check_implementation(c, impl, path, case):
                            for i, run in enumerate(c.array(impl.get("runs", []), f"{path}.runs")))
     fields["plots"] = _check_plots(c, impl.get("plots", {}), f"{path}.plots", case,
                                    fields["implementation"])
+    fields["verdict"] = _check_verdict(
+        c, impl, path, "passed" if fields["passed"]
+        else "missed" if fields["end"] == "completed" else "errored")
+    not_comparable = c.object(impl.get("not_comparable", {}), f"{path}.not_comparable")
+    for score, why in not_comparable.items():
+        c.string(why, f"{path}.not_comparable.{score}")
+    fields["not_comparable"] = dict(not_comparable)
     return Implementation(**fields)
+
+
+def _check_verdict(c, obj, path, default):
+    """`verdict` (version 4), or `default` (what older files' passed and end say)."""
+    verdict = c.string(obj.get("verdict", default), f"{path}.verdict")
+    if verdict not in VERDICTS:
+        c.fail(f"{path}.verdict", " or ".join(f'"{v}"' for v in VERDICTS), verdict,
+               "passed, missed, errored or not run (docs/results_schema.md)")
+    return verdict
+
+
+def _check_not_run(c, value, path):
+    c.object(value, path)
+    return NotRun(
+        implementation=c.string(c.require(value, "implementation", path), f"{path}.implementation"),
+        judged=c.boolean(value.get("judged", True), f"{path}.judged"),
+        reason=c.string(c.require(value, "reason", path), f"{path}.reason"))
 
 
 def _check_threshold(c, t, path):
@@ -500,7 +556,32 @@ def _check_case(c, case, path):
     impls = c.array(c.require(case, "implementations", path), f"{path}.implementations")
     implementations = tuple(_check_implementation(c, impl, f"{path}.implementations[{i}]", name)
                             for i, impl in enumerate(impls))
-    return Case(name, group, description, passed, thresholds, reported, implementations)
+    verdict = _check_verdict(c, case, path, "passed" if passed else "missed")
+    if (verdict == "passed") != passed:
+        c.fail(f"{path}.verdict", f'"passed" exactly when passed is true ({passed})', verdict,
+               "the file was edited; rerun `locoid suite`")
+    not_run = tuple(_check_not_run(c, n, f"{path}.not_run[{i}]")
+                    for i, n in enumerate(c.array(case.get("not_run", []), f"{path}.not_run")))
+    measures = c.object(case.get("measures", {}), f"{path}.measures")
+    for score, what in measures.items():
+        c.string(what, f"{path}.measures.{score}")
+    return Case(name, group, description, passed, thresholds, reported, implementations,
+                verdict, not_run, dict(measures))
+
+
+def _check_counts(c, summary):
+    """summary.implementations (version 4): each implementation's four counts."""
+    counts = []
+    for i, entry in enumerate(c.array(summary.get("implementations", []),
+                                      "summary.implementations")):
+        path = f"summary.implementations[{i}]"
+        c.object(entry, path)
+        counts.append(VerdictCounts(
+            name=c.string(c.require(entry, "name", path), f"{path}.name"),
+            judged=c.boolean(c.require(entry, "judged", path), f"{path}.judged"),
+            **{key: c.integer(c.require(entry, key, path), f"{path}.{key}", minimum=0)
+               for key in ("passed", "missed", "errored", "not_run")}))
+    return tuple(counts)
 
 
 def _check_baseline(c, value):
@@ -554,17 +635,21 @@ def validate(results, file):
     summary = c.object(c.require(results, "summary", ""), "summary")
     counts = Summary(**{key: c.integer(c.require(summary, key, "summary"), f"summary.{key}",
                                        minimum=0)
-                        for key in ("cases", "passed", "failed")})
+                        for key in ("cases", "passed", "failed")},
+                     not_run=c.integer(summary.get("not_run", 0), "summary.not_run", minimum=0),
+                     implementations=_check_counts(c, summary))
     cases = tuple(_check_case(c, case, f"cases[{i}]")
                   for i, case in enumerate(c.array(c.require(results, "cases", ""), "cases")))
     # The page shows the summary beside the tables: they must tell the same story.
     if counts.cases != len(cases):
         c.fail("summary.cases", f"{len(cases)} (the length of cases)", counts.cases,
                "the file was edited or cut short; rerun `locoid suite`")
-    passed = sum(1 for case in cases if case.passed)
-    if (counts.passed, counts.failed) != (passed, len(cases) - passed):
-        c.fail("summary.passed", f"{passed} passed and {len(cases) - passed} failed "
-               "(as the cases say)", f"{counts.passed} and {counts.failed}",
+    passed = sum(1 for case in cases if case.verdict == "passed")
+    not_run = sum(1 for case in cases if case.verdict == "not_run")
+    failed = len(cases) - passed - not_run
+    if (counts.passed, counts.failed, counts.not_run) != (passed, failed, not_run):
+        c.fail("summary.passed", f"{passed} passed, {failed} failed and {not_run} not run "
+               "(as the cases say)", f"{counts.passed}, {counts.failed} and {counts.not_run}",
                "the file was edited; rerun `locoid suite`")
     generated_by = results.get("generated_by", "")
     return Results(schema, version, generated_by, machine, run, baseline, counts, cases)

@@ -27,6 +27,7 @@ add_library(locoid_suite STATIC
   cases/locomotion.cpp
   cases/synthesis.cpp
   results/baseline.cpp
+  results/verdict_counts.cpp
   results/results_json.cpp
   results/score_json.cpp
   results/summary_table.cpp

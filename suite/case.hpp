@@ -50,6 +50,17 @@ class RunError : public std::runtime_error {
   std::string kept_dir;       ///< empty unless the files were kept
 };
 
+/// Seconds per identification stage (io::kStageNames: hankel, rfactor, svd, ac, bd, x0,
+/// stability, total) as the implementation reported them: all of them for the built-ins, a model
+/// file's `seconds_<stage>` attributes for the others. A stage not reported is absent (null in
+/// results.json), never 0.
+using StageSeconds = std::map<std::string, double>;
+
+/// What singular values an implementation reports when it does not say (a model file without
+/// `singular_values_of`): those of PO-MOESP's L32 block, as the reference and SLICOT's IB01AD
+/// (METH = M) compute them, and as SLICOT's DaISy results publish them.
+inline constexpr const char* kPoMoespSingularValues = "po-moesp";
+
 /// One identification as the suite sees it: the result, and what the implementation itself said
 /// about it, which the suite keeps beside its own measurements (docs/results_schema.md).
 struct Identification {
@@ -67,6 +78,11 @@ struct Identification {
   std::optional<double> seconds;
   std::string seconds_source;          ///< "model_file" or "implementation" with `seconds`
   std::optional<double> wall_seconds;  ///< an external command's wall time, start-up included
+  StageSeconds stage_seconds;          ///< the stages the implementation timed
+  /// The matrix the singular values are of (a model file's `singular_values_of`, else
+  /// kPoMoespSingularValues) and the method the implementation names (`method`; may be empty).
+  std::string singular_values_of = kPoMoespSingularValues;
+  std::string method;
 };
 
 /// An identifier the suite can run: `reference` (locoid::identify), `slicot` (built in) and
@@ -97,7 +113,9 @@ struct RunRecord {
   RunEnd end = RunEnd::kCompleted;
   std::string rerun_command, kept_dir;  ///< a failed run whose files --keep-failed kept
   Eigen::VectorXd singular_values;
-  StageTimes seconds;
+  std::string singular_values_of = kPoMoespSingularValues;  ///< Identification's
+  std::string method;                                       ///< Identification's
+  StageSeconds stage_seconds;
   /// The identification time: Identification::seconds where the implementation gives one
   /// (seconds_source "model_file" / "implementation"), else the wall time ("wall").
   double identify_seconds = 0;
@@ -121,6 +139,10 @@ struct CaseOutcome {
   /// Files for suite::run to write beside results.json: path relative to its folder -> contents
   /// (e.g. the synthesized BVH that plots.synthesis points at).
   std::map<std::string, std::string> files;
+  /// Scores that do not measure, for this implementation, what the threshold judges (e.g.
+  /// singular values of another matrix than the published ones): score -> why. They stay in
+  /// `scores` and are shown, marked "not comparable", but their thresholds are not judged.
+  std::map<std::string, std::string> not_comparable;
 };
 
 /// score must lie in [min, max]; an absent bound is not checked. A missing or NaN score fails.
@@ -146,6 +168,9 @@ struct SuiteCase {
   nlohmann::json parameters;
   std::vector<Threshold> thresholds;
   std::vector<std::string> reported;  ///< scores shown beside the judged ones, never judged
+  /// What a score measures where its meaning depends on the implementation (which matrix's
+  /// singular values, a fit with which x0): score -> text, in results.json and the report.
+  std::map<std::string, std::string> measures;
   std::function<CaseOutcome(const Implementation&)> run;
 };
 

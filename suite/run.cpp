@@ -20,6 +20,7 @@
 #include "suite/results/baseline.hpp"
 #include "suite/results/results_json.hpp"
 #include "suite/results/summary_table.hpp"
+#include "suite/results/verdict_counts.hpp"
 #include "suite/runner.hpp"
 
 namespace locoid::suite {
@@ -184,7 +185,10 @@ SuiteRunResult run(const SuiteOptions& o) {
   io::write_text_atomic(results_file, json.dump(2) + "\n");
   if (!o.save_baseline.empty())
     io::write_text_atomic(o.save_baseline, baseline_json(json).dump(1) + "\n");
-  std::cout << summary_table(results, seconds, judged);
+  std::vector<std::string> names;
+  for (const Implementation& i : impls) names.push_back(i.name);
+  const std::vector<VerdictCounts> counts = count_verdicts(results, names, judged);
+  std::cout << summary_table(results, seconds, counts);
   for (const CaseResult& r : results)
     for (const ImplementationResult& i : r.implementations)
       for (const RunRecord& run : i.outcome.runs)
@@ -210,6 +214,14 @@ SuiteRunResult run(const SuiteOptions& o) {
     return {SuiteVerdict::kInternalError,
             std::to_string(internal) + " runs ended in an internal error (details in " +
                 results_file.string() + ")"};
+  // A judged implementation that ran nothing was not judged at all: never a pass, with or without
+  // a baseline (its cases are "not run", which no baseline can excuse).
+  const std::vector<std::string> idle = judged_that_ran_nothing(counts);
+  if (!idle.empty())
+    return {SuiteVerdict::kFailed,
+            "nothing was judged: " + join(idle) +
+                " (hint: `locoid suite --list` marks the reference-only cases; select cases it "
+                "runs, or --judge another implementation)"};
   // With a baseline, the exit status is about regressions: a case that already failed in the
   // baseline is a known failure, one that newly fails is a regression (docs/suite.md).
   if (comparison) {
@@ -220,7 +232,8 @@ SuiteRunResult run(const SuiteOptions& o) {
     return {};
   }
   std::size_t failed = 0;
-  for (const CaseResult& r : results) failed += r.passed ? 0 : 1;
+  for (const CaseResult& r : results)
+    failed += r.verdict == Verdict::kMissed || r.verdict == Verdict::kErrored ? 1 : 0;
   if (failed > 0)
     return {SuiteVerdict::kFailed,
             std::to_string(failed) + " of " + std::to_string(results.size()) +

@@ -71,6 +71,20 @@ const char* to_string(RunEnd end) {
   return "unknown";
 }
 
+const char* to_string(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kPassed:
+      return "passed";
+    case Verdict::kMissed:
+      return "missed";
+    case Verdict::kErrored:
+      return "errored";
+    case Verdict::kNotRun:
+      return "not_run";
+  }
+  return "unknown";
+}
+
 std::string run_name(const std::string& case_name, const std::string& label) {
   return "run '" + (label.empty() ? std::string("default") : label) + "' of " + case_name;
 }
@@ -80,8 +94,10 @@ bool is_internal_error(const std::exception& e) {
          dynamic_cast<const std::invalid_argument*>(&e) == nullptr;
 }
 
-bool applies(const SuiteCase& c, const Implementation& implementation) {
-  return !c.reference_only || implementation.name == "reference";
+std::string why_not_run(const SuiteCase& c, const Implementation& implementation) {
+  if (!c.reference_only || implementation.name == "reference") return "";
+  return "reference-only options (the case asks for options only the reference is given: "
+         "docs/suite.md, \"Which cases apply\")";
 }
 
 std::string trim_log(const std::string& text, std::size_t limit) {
@@ -110,10 +126,13 @@ std::vector<const SuiteCase*> select_cases(const std::vector<SuiteCase>& cases,
   return selected;
 }
 
-std::vector<std::string> check_thresholds(std::span<const Threshold> thresholds,
-                                          const std::map<std::string, double>& scores) {
+std::vector<std::string> check_thresholds(
+    std::span<const Threshold> thresholds,
+    const std::map<std::string, double>& scores,
+    const std::map<std::string, std::string>& not_comparable) {
   std::vector<std::string> failures;
   for (const Threshold& t : thresholds) {
+    if (not_comparable.count(t.score)) continue;
     const auto found = scores.find(t.score);
     if (found == scores.end()) {
       failures.push_back(t.score + " was not computed");
@@ -144,7 +163,11 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
     CaseResult result;
     result.suite_case = &c;
     for (const Implementation& implementation : implementations) {
-      if (!applies(c, implementation)) continue;
+      const std::string reason = why_not_run(c, implementation);
+      if (!reason.empty()) {
+        result.not_run.push_back({implementation.name, is_judged(implementation.name), reason});
+        continue;
+      }
       result.applies_to.push_back(implementation.name);
       if (progress)
         progress(i + 1, cases.size(), c, implementation.name, seconds_since(suite_start));
@@ -176,20 +199,33 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
       result.implementations.push_back(std::move(r));
     }
     add_reference_agreement(c, result.implementations);
-    result.passed = result.all_passed = true;
+    result.all_passed = true;
+    bool judged_ran = false, judged_missed = false, judged_errored = false;
     for (ImplementationResult& r : result.implementations) {
       // A case that threw produced nothing: its one failure says why, without a "was not
       // computed" line per threshold. After a failed run the misses are listed too: the
       // finished runs were scored.
       if (r.outcome.runs.size() > 0 || r.errors.empty()) {
-        const std::vector<std::string> missed = check_thresholds(c.thresholds, r.outcome.scores);
+        const std::vector<std::string> missed =
+            check_thresholds(c.thresholds, r.outcome.scores, r.outcome.not_comparable);
         r.failures.insert(r.failures.end(), missed.begin(), missed.end());
       }
       r.passed = r.failures.empty();
+      r.verdict = r.passed                      ? Verdict::kPassed
+                  : r.end != RunEnd::kCompleted ? Verdict::kErrored
+                                                : Verdict::kMissed;
       for (const std::string& f : r.failures) r.message += (r.message.empty() ? "" : "; ") + f;
       result.all_passed = result.all_passed && r.passed;
-      if (r.judged) result.passed = result.passed && r.passed;
+      if (!r.judged) continue;
+      judged_ran = true;
+      judged_missed = judged_missed || r.verdict == Verdict::kMissed;
+      judged_errored = judged_errored || r.verdict == Verdict::kErrored;
     }
+    result.verdict = !judged_ran      ? Verdict::kNotRun
+                     : judged_errored ? Verdict::kErrored
+                     : judged_missed  ? Verdict::kMissed
+                                      : Verdict::kPassed;
+    result.passed = result.verdict == Verdict::kPassed;
     results.push_back(std::move(result));
   }
   return results;

@@ -14,6 +14,18 @@
 
 namespace locoid::suite {
 
+/// The verdict of one implementation on one case, or of the judged ones on a case. "Not run" is
+/// never a pass: a case no judged implementation ran passes for nobody.
+enum class Verdict {
+  kPassed,   ///< every threshold held (those not comparable for it are not judged)
+  kMissed,   ///< every run gave a model, and a threshold missed
+  kErrored,  ///< a run or the case gave no model (failed, timed out, internal error)
+  kNotRun,   ///< the implementation did not run the case (NotRun::reason says why)
+};
+
+/// "passed", "missed", "errored", "not_run" (results.json's `verdict`).
+const char* to_string(Verdict verdict);
+
 /// What one implementation made of one case.
 struct ImplementationResult {
   std::string implementation;
@@ -23,6 +35,7 @@ struct ImplementationResult {
   CaseOutcome outcome;  ///< the runs that finished stay even when another one failed
   double seconds = 0;
   bool passed = false;
+  Verdict verdict = Verdict::kMissed;  ///< kPassed, kMissed or kErrored: it ran the case
   bool judged = true;  ///< its verdict counts (--judge); false: a comparison, reported only
   /// One line per error (a run that gave no model, naming the case, the run and, for a
   /// timeout, the limit), then one per missed threshold.
@@ -32,11 +45,22 @@ struct ImplementationResult {
   std::string stderr_text;          ///< an external command's output during the case, trimmed
 };
 
+/// An implementation of the run that did not run a case, and why.
+struct NotRun {
+  std::string implementation;
+  bool judged = true;
+  std::string reason;  ///< e.g. "reference-only options: ..." (why_not_run)
+};
+
 struct CaseResult {
   const SuiteCase* suite_case = nullptr;  ///< owned by the caller's case list
   std::vector<std::string> applies_to;    ///< the implementations that ran it
   std::vector<ImplementationResult> implementations;
-  bool passed = false;      ///< every judged implementation that ran it passed
+  std::vector<NotRun> not_run;  ///< every other implementation of the run
+  /// The judged implementations' verdict: kNotRun when none of them ran it; else kErrored if one
+  /// errored, kMissed if one missed, kPassed when every judged one that ran it passed.
+  Verdict verdict = Verdict::kNotRun;
+  bool passed = false;      ///< verdict == kPassed
   bool all_passed = false;  ///< every implementation that ran it passed, comparisons included
 };
 
@@ -46,17 +70,21 @@ std::vector<const SuiteCase*> select_cases(const std::vector<SuiteCase>& cases,
                                            bool quick,
                                            const std::string& pattern);
 
-/// One line per threshold that `scores` misses (absent, NaN or out of bounds).
-std::vector<std::string> check_thresholds(std::span<const Threshold> thresholds,
-                                          const std::map<std::string, double>& scores);
+/// One line per threshold that `scores` misses (absent, NaN or out of bounds). Thresholds on a
+/// score in `not_comparable` are not judged.
+std::vector<std::string> check_thresholds(
+    std::span<const Threshold> thresholds,
+    const std::map<std::string, double>& scores,
+    const std::map<std::string, std::string>& not_comparable = {});
 
 /// The project's error contract (README, "Exit codes"): std::invalid_argument is bad input; any
 /// other std::logic_error is a bug in locoid (an internal error); every other exception is a
 /// failure of the data, the files or an external command.
 bool is_internal_error(const std::exception& e);
 
-/// Whether `implementation` runs `c` (reference-only cases run on "reference" alone).
-bool applies(const SuiteCase& c, const Implementation& implementation);
+/// Why `implementation` does not run `c`, or "" when it does (reference-only cases run on
+/// "reference" alone).
+std::string why_not_run(const SuiteCase& c, const Implementation& implementation);
 
 /// Called before each implementation runs a case: (1-based case index, case count, case,
 /// implementation name, seconds since the suite started).
@@ -72,7 +100,8 @@ std::string trim_log(const std::string& text, std::size_t limit = 4096);
 /// escapes a case fails that case for that implementation only. RunEnd says which kind of
 /// failure it was. After all implementations ran a case, the compared_runs scores
 /// (markov_rel_diff_to_reference) are added, then the thresholds judged. `judged` names the
-/// implementations whose verdicts make CaseResult::passed (empty: all of them).
+/// implementations whose verdicts make CaseResult::verdict (empty: all of them); those that do not
+/// run a case are listed in its `not_run`.
 std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
                                   const SuiteProgress& progress,

@@ -1,12 +1,45 @@
 #include "reference/io/model_file_attributes.hpp"
 
+#include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "reference/ident/blas_threads.hpp"
 
 namespace locoid::io {
+
+std::vector<std::pair<std::string, double>> stage_seconds(const StageTimes& t) {
+  const double values[] = {t.hankel, t.rfactor, t.svd, t.ac, t.bd, t.x0, t.stability, t.total};
+  static_assert(std::size(values) == kStageNames.size());
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t k = 0; k < kStageNames.size(); ++k) out.emplace_back(kStageNames[k], values[k]);
+  return out;
+}
+
+std::map<std::string, double> read_stage_seconds(const Attributes& attributes) {
+  std::map<std::string, double> out;
+  for (const char* stage : kStageNames) {
+    const std::string name = std::string("seconds_") + stage;
+    const auto found = attributes.find(name);
+    if (found == attributes.end()) continue;
+    const double* value = std::get_if<double>(&found->second);
+    const std::int64_t* integer = std::get_if<std::int64_t>(&found->second);
+    const double seconds = value ? *value : integer ? static_cast<double>(*integer) : NAN;
+    if (!(std::isfinite(seconds) && seconds >= 0))
+      throw std::runtime_error("/model attribute " + name +
+                               ": expected seconds, a finite number >= 0, found " +
+                               (std::holds_alternative<std::string>(found->second)
+                                    ? "the string '" + std::get<std::string>(found->second) + "'"
+                                    : std::to_string(seconds)) +
+                               " (hint: leave out the stages the implementation does not time)");
+    out[stage] = seconds;
+  }
+  return out;
+}
+
 ModelFile make_model_file(const IdentifyResult& result,
                           const IdentifyOptions& options,
                           double wall_seconds) {
@@ -28,7 +61,6 @@ ModelFile make_model_file(const IdentifyResult& result,
   file.implementation = "reference";
   file.seconds = wall_seconds;
   file.operating_point = result.operating_point;
-  const StageTimes& t = result.seconds;
   file.attributes = {
       {"order", static_cast<std::int64_t>(result.order)},
       {"block_rows", static_cast<std::int64_t>(result.block_rows)},
@@ -37,14 +69,6 @@ ModelFile make_model_file(const IdentifyResult& result,
       {"condition_ac", result.condition.ac},
       {"condition_bd", result.condition.bd},
       {"condition_x0", result.condition.x0},
-      {"seconds_hankel", t.hankel},
-      {"seconds_rfactor", t.rfactor},
-      {"seconds_svd", t.svd},
-      {"seconds_ac", t.ac},
-      {"seconds_bd", t.bd},
-      {"seconds_x0", t.x0},
-      {"seconds_stability", t.stability},
-      {"seconds_total", t.total},
       {"rfactor", std::string(to_string(result.rfactor_used))},
       {"rfactor_requested", std::string(to_string(options.rfactor))},
       {"rfactor_note", result.rfactor_note},
@@ -79,6 +103,8 @@ ModelFile make_model_file(const IdentifyResult& result,
       {"feedthrough", static_cast<std::int64_t>(options.feedthrough ? 1 : 0)},
       {"remove_mean", static_cast<std::int64_t>(options.remove_operating_point ? 1 : 0)},
   };
+  for (const auto& [stage, seconds] : stage_seconds(result.seconds))
+    file.attributes["seconds_" + stage] = seconds;
   return file;
 }
 

@@ -146,7 +146,9 @@ RunRecord run_variant(const Implementation& implementation,
   record.identify_seconds = identification.seconds.value_or(record.wall_seconds);
   record.seconds_source = identification.seconds ? identification.seconds_source : "wall";
   record.singular_values = result.singular_values;
-  record.seconds = result.seconds;
+  record.singular_values_of = identification.singular_values_of;
+  record.method = identification.method;
+  record.stage_seconds = identification.stage_seconds;
   record.scores = s;
   record.has_fit = has_fit;
   record.samples = common_length(experiments);

@@ -99,6 +99,15 @@ SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
   c.parameters["variants"]["default"] = options_json(v.options);
   c.thresholds = {at_most("sval_rel_diff_to_published", r.max_sval_rel_diff)};
   c.reported = {"spectral_radius"};
+  c.measures["sval_rel_diff_to_published"] =
+      "max relative difference of the implementation's singular values from SLICOT's published "
+      "IB01AD (METH = M) ones: those of PO-MOESP's L32 block; judged only for an implementation "
+      "whose singular_values_of is po-moesp (the default)";
+  c.measures["fit_percent_mean"] =
+      "simulation fit (%) of the implementation's model from its own x0, mean over the outputs";
+  c.measures["published.fit_percent_mean"] =
+      "simulation fit (%) of SLICOT's published model from its published x0";
+  c.measures["fit_gain_over_published"] = "fit_percent_mean - published.fit_percent_mean";
   if (published) {
     // A model of the same order from the same data fits about as well as SLICOT's: one point of
     // fit is the margin.
@@ -117,6 +126,13 @@ SuiteCase daisy_case(const DaisyRecord& r, const fs::path& daisy_dir) {
     if (run.singular_values.size() == published_sv.size())
       outcome.scores["sval_rel_diff_to_published"] =
           (run.singular_values - published_sv).cwiseQuotient(published_sv).cwiseAbs().maxCoeff();
+    // Singular values of another matrix (ERA's Hankel matrix, N4SID's oblique projection) are
+    // another quantity: shown, not judged against PO-MOESP's.
+    if (run.end == RunEnd::kCompleted && run.singular_values_of != kPoMoespSingularValues)
+      outcome.not_comparable["sval_rel_diff_to_published"] =
+          implementation.name + "'s singular values are of '" + run.singular_values_of +
+          "' (singular_values_of" + (run.method.empty() ? "" : ", method '" + run.method + "'") +
+          "); the published ones are PO-MOESP's (IB01AD, METH = M)";
     outcome.plots["singular_values_published"] =
         std::vector<double>(published_sv.data(), published_sv.data() + published_sv.size());
     if (published) {

@@ -114,7 +114,8 @@ CaseOutcome learn_and_evaluate(const std::vector<Capture>& training,
     add("model_footskate_ratio", e.model.footskate.skate_ratio);
     add("captured_footskate_ratio", e.captured_footskate.skate_ratio);
     // The gait metrics' stance figures (worse foot) of what `walk --pelvis-from` writes and of
-    // the capture: reported, not judged (the replayed turns' outer feet slide).
+    // the capture: judged on the procedural replay only (procedural_case), not on the real
+    // captures, whose replayed turns' outer feet slide.
     for (const auto& [prefix, gait] :
          {std::pair{"foot_locked_", &e.model_foot_locked.gait}, {"captured_", &e.captured_gait}}) {
       add(std::string(prefix) + "stance_speed_median_cm_s",
@@ -146,9 +147,14 @@ SuiteCase procedural_case() {
   // The foot-contact cleanup's change of the joint-angle error is judged on the real captures
   // (locomotion/bandai); here it is reported: measured 0.53 deg (2.75 raw, 3.27 locked), the
   // procedural walker's feet being planted harder than the model's IK can follow.
+  // The foot-locked stance speed, measured 2.80 cm/s (2.49 with two BLAS threads: one contact
+  // decision of the lock differs), is held to the synthesis cases' planted-foot bound, 10 cm/s:
+  // judged by a max, its fall is no regression against a baseline and a rise may use the
+  // baseline's floor (kBoundFloor), where unjudged it had to stay within 10 % (issue 26).
   c.thresholds = {at_most("model_joint_angle_mean_deg", 4.0),
                   at_most("model_over_mean_pose", 0.5),
-                  at_most("model_footskate_ratio", 0.3)};
+                  at_most("model_footskate_ratio", 0.3),
+                  at_most("foot_locked_stance_speed_median_cm_s", 10.0)};
   c.reported = {"foot_lock_joint_angle_change_deg",
                 "foot_locked_joint_angle_mean_deg",
                 "foot_locked_footskate_ratio",

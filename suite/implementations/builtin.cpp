@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "peers/slicot/slicot_identify.hpp"
+#include "reference/io/model_file_attributes.hpp"
 
 namespace locoid::suite {
 namespace {
@@ -25,6 +26,8 @@ Identification builtin_identification(IdentifyResult result) {
   out.message = result.message;
   out.seconds = result.seconds.total;
   out.seconds_source = "implementation";
+  for (const auto& [stage, seconds] : io::stage_seconds(result.seconds))
+    out.stage_seconds[stage] = seconds;
   out.result = std::move(result);
   return out;
 }

@@ -176,11 +176,9 @@ Implementation external_implementation(const ImplementationSpec& spec,
     } catch (const std::exception& e) {
       throw fail(e.what());
     }
-    IdentifyResult& result = out.result;
     out.seconds = file.seconds;  // the format requires it: the implementation's own time
     out.seconds_source = "model_file";
     out.wall_seconds = outcome.seconds;  // the whole command, interpreter start-up included
-    result.seconds.total = file.seconds;
     return out;
   };
   i.take_stderr = [log] {

@@ -5,6 +5,8 @@
 #include <type_traits>
 #include <variant>
 
+#include "reference/io/model_file_attributes.hpp"
+
 namespace locoid::suite {
 namespace {
 
@@ -78,6 +80,14 @@ Identification foreign_identification(const io::ModelFile& file,
   out.status = status.value_or("success");
   out.status_source = status ? "model_file" : "none";
   out.message = text_attribute(file.attributes, "message").value_or("");
+  out.singular_values_of =
+      text_attribute(file.attributes, "singular_values_of").value_or(kPoMoespSingularValues);
+  out.method = text_attribute(file.attributes, "method").value_or("");
+  try {
+    out.stage_seconds = io::read_stage_seconds(file.attributes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(who + ": " + e.what());
+  }
   return out;
 }
 

@@ -17,8 +17,10 @@ namespace locoid::suite {
 /// asked for (> 0), and the x0 count (none, or one per experiment); throws std::runtime_error
 /// "<who>: <what> (hint: ...)" otherwise. The result holds the model, x0, singular values and
 /// operating point, order n and block_rows; `status` and `message` are the /model attributes of
-/// that name verbatim (status_source "model_file"), or "success" (source "none") without one.
-/// Timing is left to the caller.
+/// that name verbatim (status_source "model_file"), or "success" (source "none") without one;
+/// `singular_values_of` and `method` likewise (kPoMoespSingularValues and "" without them), and
+/// the stage times from the `seconds_<stage>` attributes present (io::read_stage_seconds; a
+/// malformed one throws). The run's own time (`seconds`) is left to the caller.
 Identification foreign_identification(const io::ModelFile& file,
                                       std::span<const Experiment> experiments,
                                       Eigen::Index order,

@@ -50,7 +50,7 @@ Implementation in_process_implementation(const std::string& name,
     if (seconds >= timeout_seconds) throw timed_out(seconds);
     Identification out = foreign_identification(file, experiments, options.order, s, name);
     if (out.status_source == "model_file") out.status_source = "implementation";
-    out.result.seconds.total = seconds;  // no `seconds` of its own: the run's wall time is used
+    // No `seconds` of its own: the run's wall time is used (seconds_source "wall").
     return out;
   };
   return i;

@@ -40,10 +40,17 @@ Bounds bounds_of(const nlohmann::json& thresholds, const std::string& score) {
 }
 
 /// How far a score may move towards a bound before it counts as a regression: kBoundShare of
-/// the baseline's distance to it (`margin`, positive while the baseline is within the bound); 0
-/// without a bound (an infinite margin) or for a baseline already past it.
-double margin_tolerance(double margin) {
-  return margin > 0 && std::isfinite(margin) ? kBoundShare * margin : 0.0;
+/// the baseline's distance to it (`margin`, positive while the baseline is within the bound), or
+/// at least `floor` but never past the bound; 0 without a bound (an infinite margin) or for a
+/// baseline already past it.
+double margin_tolerance(double margin, double floor = 0) {
+  if (!(margin > 0 && std::isfinite(margin))) return 0.0;
+  return std::min(margin, std::max(kBoundShare * margin, floor));
+}
+
+/// kBoundFloor of the size of the bound `bound` (the interval's width when `other` is finite too).
+double bound_floor(double bound, double other) {
+  return kBoundFloor * (std::isfinite(other) ? std::abs(bound - other) : std::abs(bound));
 }
 
 /// The margin rule in words: "<lead> more than 10 % of the way to <which> bound".
@@ -67,8 +74,8 @@ std::string check_score(const std::string& score,
   if (kind == MetricKind::kTime || !baseline.is_number()) return "";  // nothing to keep
   if (!current.is_number()) return "was a number, now missing or not finite";
   const double b = baseline.get<double>(), c = current.get<double>();
-  const double up = margin_tolerance(bounds.max - b), down = margin_tolerance(b - bounds.min);
-  char rule[160];
+  const double up = margin_tolerance(bounds.max - b);
+  char rule[256];
   switch (kind) {
     case MetricKind::kError: {
       if (c <= std::max(kErrorFactor * b + kErrorFloor, b + up)) return "";
@@ -89,15 +96,22 @@ std::string check_score(const std::string& score,
       // A change towards the better side of a score judged by one bound only is an improvement;
       // a change towards a bound may use kBoundShare of the way there.
       const double relative = kOtherRelative * std::abs(b) + kOtherAbsolute;
+      const double up_floor = margin_tolerance(bounds.max - b, bound_floor(bounds.max, bounds.min));
+      const double down_floor =
+          margin_tolerance(b - bounds.min, bound_floor(bounds.min, bounds.max));
       const bool only_max = std::isfinite(bounds.max) && !std::isfinite(bounds.min);
       const bool only_min = std::isfinite(bounds.min) && !std::isfinite(bounds.max);
-      const bool rose = c > b + std::max(relative, up), fell = c < b - std::max(relative, down);
+      const bool rose = c > b + std::max(relative, up_floor),
+                 fell = c < b - std::max(relative, down_floor);
       if (!(only_max ? rose : only_min ? fell : rose || fell)) return "";
-      const std::string direction = only_max   ? " upwards" + towards_bound(", and by", "its max")
-                                    : only_min ? " downwards" + towards_bound(", and by", "its min")
-                                    : std::isfinite(bounds.max) || std::isfinite(bounds.min)
-                                        ? towards_bound(", and by", "a")
-                                        : std::string();
+      const std::string floor =
+          ", and by more than " + std::to_string(int(100 * kBoundFloor)) + " % of the bound's size";
+      const std::string direction =
+          only_max   ? " upwards" + towards_bound(", and by", "its max") + floor
+          : only_min ? " downwards" + towards_bound(", and by", "its min") + floor
+          : std::isfinite(bounds.max) || std::isfinite(bounds.min)
+              ? towards_bound(", and by", "a") + floor
+              : std::string();
       std::snprintf(rule,
                     sizeof rule,
                     "changed by more than %g %% (+%g)%s",
@@ -273,7 +287,9 @@ nlohmann::json BaselineComparison::to_json() const {
             {"error_floor", kErrorFloor},
             {"fit_points", kFitPoints},
             {"other_relative", kOtherRelative},
-            {"other_absolute", kOtherAbsolute}}}};
+            {"other_absolute", kOtherAbsolute},
+            {"bound_share", kBoundShare},
+            {"bound_floor", kBoundFloor}}}};
 }
 
 }  // namespace locoid::suite

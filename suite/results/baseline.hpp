@@ -29,6 +29,13 @@ inline constexpr double kOtherAbsolute = 1e-9;  ///< ... + 1e-9
 /// 0.6 -> 1.0 cm/s of a stance-speed bound of 10 is no regression (a relative rule alone flags
 /// the noise of scores near zero), 2 -> 3.5 is.
 inline constexpr double kBoundShare = 0.1;
+/// ... and, for the scores of no error or fit kind (gait figures, ratios, slopes), by at least a
+/// fifth of the bound's size (|bound|, or max - min with both), up to the bound itself: such
+/// scores often follow a yes/no decision (a foot contact), which last-bit changes can flip. With
+/// two BLAS threads instead of one, one flipped contact moved synthesis/procedural's stance speed
+/// from 0.74 to 1.93 cm/s under its bound of 10, and the case still passes; 0.74 -> 2.9 regresses.
+/// Near a bound the share alone would allow nothing; crossing it fails the case, which regresses.
+inline constexpr double kBoundFloor = 0.2;
 
 /// One score (or pass/fail) that got worse.
 struct Regression {

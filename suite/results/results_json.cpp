@@ -9,7 +9,9 @@
 #include <thread>
 
 #include "reference/ident/blas_threads.hpp"
+#include "reference/io/model_file_attributes.hpp"
 #include "suite/results/score_json.hpp"
+#include "suite/results/verdict_counts.hpp"
 
 namespace locoid::suite {
 namespace {
@@ -18,15 +20,14 @@ nlohmann::json optional_bound(const std::optional<double>& bound) {
   return bound ? nlohmann::json(*bound) : nlohmann::json(nullptr);
 }
 
-nlohmann::json stage_json(const StageTimes& t) {
-  return {{"hankel", t.hankel},
-          {"rfactor", t.rfactor},
-          {"svd", t.svd},
-          {"ac", t.ac},
-          {"bd", t.bd},
-          {"x0", t.x0},
-          {"stability", t.stability},
-          {"total", t.total}};
+/// Every stage of io::kStageNames: its seconds, or null where the implementation reports none.
+nlohmann::json stage_json(const StageSeconds& seconds) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const char* stage : io::kStageNames) {
+    const auto found = seconds.find(stage);
+    out[stage] = found == seconds.end() ? nlohmann::json(nullptr) : nlohmann::json(found->second);
+  }
+  return out;
 }
 
 nlohmann::json poles_json(const Eigen::VectorXcd& poles) {
@@ -60,7 +61,9 @@ nlohmann::json run_json(const RunRecord& run) {
       {"seconds_source", run.seconds_source},
       {"wall_seconds", run.wall_seconds},
       {"singular_values", vector_json(run.singular_values)},
-      {"stage_seconds", stage_json(run.seconds)},
+      {"singular_values_of", run.singular_values_of},
+      {"method", run.method},
+      {"stage_seconds", stage_json(run.stage_seconds)},
       {"scores", completed ? scores_json(run.scores, run.has_fit) : nlohmann::json(nullptr)}};
   if (!run.kept_dir.empty()) {
     out["kept_dir"] = run.kept_dir;
@@ -80,8 +83,12 @@ nlohmann::json implementation_json(const ImplementationResult& r) {
   for (const auto& [name, value] : r.outcome.scores) scores[name] = number_or_null(value);
   nlohmann::json runs = nlohmann::json::array();
   for (const RunRecord& run : r.outcome.runs) runs.push_back(run_json(run));
+  nlohmann::json not_comparable = nlohmann::json::object();
+  for (const auto& [score, why] : r.outcome.not_comparable) not_comparable[score] = why;
   nlohmann::json out = {{"implementation", r.implementation},
+                        {"verdict", to_string(r.verdict)},
                         {"passed", r.passed},
+                        {"not_comparable", not_comparable},
                         {"judged", r.judged},
                         {"end", to_string(r.end)},
                         {"message", r.message},
@@ -104,6 +111,12 @@ nlohmann::json case_json(const CaseResult& result) {
   nlohmann::json implementations = nlohmann::json::array();
   for (const ImplementationResult& r : result.implementations)
     implementations.push_back(implementation_json(r));
+  nlohmann::json not_run = nlohmann::json::array();
+  for (const NotRun& n : result.not_run)
+    not_run.push_back(
+        {{"implementation", n.implementation}, {"judged", n.judged}, {"reason", n.reason}});
+  nlohmann::json measures = nlohmann::json::object();
+  for (const auto& [score, what] : c.measures) measures[score] = what;
   return {{"name", c.name},
           {"group", c.group},
           {"description", c.description},
@@ -111,11 +124,14 @@ nlohmann::json case_json(const CaseResult& result) {
           {"parameters", c.parameters},
           {"thresholds", thresholds},
           {"reported", c.reported},
+          {"measures", measures},
           {"reference_only", c.reference_only},
           {"applies_to", result.applies_to},
+          {"verdict", to_string(result.verdict)},
           {"passed", result.passed},
           {"all_passed", result.all_passed},
-          {"implementations", implementations}};
+          {"implementations", implementations},
+          {"not_run", not_run}};
 }
 
 }  // namespace
@@ -139,21 +155,34 @@ nlohmann::json machine_json() {
 
 nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteRunInfo& info) {
   nlohmann::json cases = nlohmann::json::array();
-  std::size_t passed = 0;
+  std::size_t passed = 0, not_run = 0;
   // Per comparison implementation, the cases it failed: reported, not judged.
   nlohmann::json comparison_failures = nlohmann::json::object();
   for (const CaseResult& r : results) {
     cases.push_back(case_json(r));
-    passed += r.passed ? 1 : 0;
+    passed += r.verdict == Verdict::kPassed ? 1 : 0;
+    not_run += r.verdict == Verdict::kNotRun ? 1 : 0;
     for (const ImplementationResult& i : r.implementations)
       if (!i.judged && !i.passed)
         comparison_failures[i.implementation].push_back(r.suite_case->name);
   }
   nlohmann::json implementations = nlohmann::json::array();
-  for (const Implementation& i : info.implementations)
+  std::vector<std::string> names;
+  for (const Implementation& i : info.implementations) {
+    names.push_back(i.name);
     implementations.push_back(
         {{"name", i.name},
          {"command", i.command.empty() ? nlohmann::json(nullptr) : nlohmann::json(i.command)}});
+  }
+  nlohmann::json counts = nlohmann::json::array();
+  for (const VerdictCounts& v : count_verdicts(results, names, info.judged))
+    counts.push_back({{"name", v.implementation},
+                      {"judged", v.judged},
+                      {"passed", v.passed},
+                      {"missed", v.missed},
+                      {"errored", v.errored},
+                      {"not_run", v.not_run},
+                      {"not_run_reasons", v.not_run_reasons}});
   return {
       {"schema", "locoid-suite-results"},
       {"schema_version", kResultsSchemaVersion},
@@ -174,8 +203,10 @@ nlohmann::json results_json(const std::vector<CaseResult>& results, const SuiteR
       {"summary",
        {{"cases", results.size()},
         {"passed", passed},
-        {"failed", results.size() - passed},
+        {"failed", results.size() - passed - not_run},
+        {"not_run", not_run},
         {"judged", info.judged},
+        {"implementations", counts},
         {"comparison_failures", comparison_failures}}},
       {"cases", cases}};
 }

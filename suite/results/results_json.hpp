@@ -11,7 +11,7 @@
 
 namespace locoid::suite {
 
-inline constexpr int kResultsSchemaVersion = 3;
+inline constexpr int kResultsSchemaVersion = 4;
 
 struct SuiteRunInfo {
   bool quick = false;

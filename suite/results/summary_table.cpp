@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace locoid::suite {
 namespace {
@@ -34,6 +35,7 @@ std::string judged_scores(const SuiteCase& c, const ImplementationResult& r) {
     if (!text.empty()) text += "  ";
     text += (reported ? "[" : "") + name + "=" +
             (found == r.outcome.scores.end() ? "n/a" : short_number(found->second)) +
+            (r.outcome.not_comparable.count(name) ? " (not comparable)" : "") +
             (reported ? "]" : "");
   };
   for (const Threshold& t : c.thresholds) append(t.score, false);
@@ -49,65 +51,81 @@ std::string result_text(const ImplementationResult& r) {
   return error ? "error" : "miss";
 }
 
+/// `text` left-aligned in `width` columns (never cut: a longer text pushes the row).
+std::string pad(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text : text + std::string(width - text.size(), ' ');
+}
+
+std::string seconds_text(double seconds) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%8.3f", seconds);
+  return buffer;
+}
+
+std::string join(const std::vector<std::string>& parts, const char* separator) {
+  std::string text;
+  for (const std::string& part : parts) text += (text.empty() ? "" : separator) + part;
+  return text;
+}
+
+/// "mine: 0 passed, 0 missed, 0 errored, 3 not run (3 reference-only options ...)".
+std::string counts_line(const VerdictCounts& c) {
+  std::string text = counts_text(c);
+  std::vector<std::string> reasons;
+  for (const auto& [reason, cases] : c.not_run_reasons)
+    reasons.push_back(std::to_string(cases) + " " + reason.substr(0, reason.find(" (")));
+  if (!reasons.empty()) text += " (" + join(reasons, "; ") + ")";
+  return text;
+}
+
 }  // namespace
 
 std::string summary_table(const std::vector<CaseResult>& results,
                           double seconds,
-                          const std::vector<std::string>& judged) {
-  std::size_t width = 4;
+                          const std::vector<VerdictCounts>& counts) {
+  std::size_t width = 4, impl_width = 10;
   for (const CaseResult& r : results) width = std::max(width, r.suite_case->name.size());
+  for (const VerdictCounts& c : counts) impl_width = std::max(impl_width, c.implementation.size());
   std::ostringstream out;
-  char line[256];
-  std::snprintf(line,
-                sizeof line,
-                "%-*s  %-10s %-6s %8s  %s\n",
-                static_cast<int>(width),
-                "case",
-                "impl",
-                "result",
-                "seconds",
-                "judged scores");
-  out << line;
-  std::size_t passed = 0;
+  const auto row = [&](const std::string& case_name,
+                       const std::string& impl,
+                       const std::string& result,
+                       const std::string& time,
+                       const std::string& scores) {
+    out << pad(case_name, width) << "  " << pad(impl, impl_width) << ' ' << pad(result, 7) << ' '
+        << pad(time, 8) << "  " << scores << '\n';
+  };
+  row("case", "impl", "result", " seconds", "judged scores");
   for (const CaseResult& c : results) {
-    passed += c.passed ? 1 : 0;
     for (const ImplementationResult& r : c.implementations) {
-      std::snprintf(line,
-                    sizeof line,
-                    "%-*s  %-10s %-6s %8.3f  ",
-                    static_cast<int>(width),
-                    c.suite_case->name.c_str(),
-                    r.implementation.c_str(),
-                    result_text(r).c_str(),
-                    r.seconds);
-      out << line << judged_scores(*c.suite_case, r) << '\n';
+      row(c.suite_case->name,
+          r.implementation,
+          result_text(r),
+          seconds_text(r.seconds),
+          judged_scores(*c.suite_case, r));
       if (!r.passed) out << std::string(width + 2, ' ') << "-> " << r.message << '\n';
     }
+    for (const NotRun& n : c.not_run)
+      if (n.judged) row(c.suite_case->name, n.implementation, "not run", "", "(" + n.reason + ")");
   }
-  std::string judged_text, comparisons;
-  for (const std::string& name : judged) judged_text += (judged_text.empty() ? "" : ", ") + name;
-  std::map<std::string, std::size_t> comparison_failed;  // in the order of first appearance
-  std::vector<std::string> comparison_names;
-  for (const CaseResult& c : results)
-    for (const ImplementationResult& r : c.implementations)
-      if (!r.judged) {
-        if (!comparison_failed.count(r.implementation))
-          comparison_names.push_back(r.implementation);
-        comparison_failed[r.implementation] += r.passed ? 0 : 1;
-      }
-  for (const std::string& name : comparison_names)
-    comparisons += (comparisons.empty() ? "" : ", ") + name + " failed " +
-                   std::to_string(comparison_failed[name]);
-  std::snprintf(line,
-                sizeof line,
-                "%zu of %zu cases passed for %s (judged) in %.2f s",
-                passed,
-                results.size(),
-                judged_text.c_str(),
-                seconds);
-  out << line;
-  if (!comparisons.empty()) out << "; comparisons (not judged): " << comparisons;
-  out << '\n';
+  std::vector<std::string> judged_names;
+  for (const VerdictCounts& c : counts)
+    if (c.judged) {
+      judged_names.push_back(c.implementation);
+      out << "judged      " << counts_line(c) << '\n';
+    }
+  for (const VerdictCounts& c : counts)
+    if (!c.judged) out << "comparison  " << counts_line(c) << '\n';
+  std::size_t passed = 0, not_run = 0;
+  for (const CaseResult& c : results) {
+    passed += c.verdict == Verdict::kPassed ? 1 : 0;
+    not_run += c.verdict == Verdict::kNotRun ? 1 : 0;
+  }
+  char time[32];
+  std::snprintf(time, sizeof time, "%.2f s", seconds);
+  out << results.size() << " cases in " << time << " for " << join(judged_names, ", ")
+      << " (judged): " << passed << " passed, " << results.size() - passed - not_run << " failed, "
+      << not_run << " not run by a judged implementation\n";
   return out.str();
 }
 

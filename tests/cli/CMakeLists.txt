@@ -6,7 +6,7 @@ target_link_libraries(cli_tests PRIVATE locoid_cli locoid_test_support)
 gtest_discover_tests(cli_tests)
 
 foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli
-    suite_baseline suite_judge learn_short_trials chunked_files blas_threads)
+    suite_baseline suite_judge suite_verdicts learn_short_trials chunked_files blas_threads)
   add_test(NAME cli.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1

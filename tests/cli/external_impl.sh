@@ -33,15 +33,21 @@ for case in r["cases"]:
 print("numpy_po_moesp passed", len(r["cases"]), "cases")
 PY
 
-# A reference-only case is not run by other implementations.
+# A reference-only case is not run by other implementations: "not run" for them, and the judged
+# `mine`, which then ran nothing, fails the run (tests/cli/suite_verdicts.sh has more).
+rc=0
 "$LOCOID" suite --no-data --cases 'bd-method/exact' \
   --impl mine="$PY $IMPLS/numpy_po_moesp.py {dataset} {model} {order} {block_rows}" -o refonly \
-  >/dev/null 2>&1 || fail "bd-method/exact failed"
+  >/dev/null 2>refonly.err || rc=$?
+[[ $rc -eq 1 ]] || fail "bd-method/exact with a judged --impl exited $rc, expected 1"
+grep -q 'nothing was judged: mine ran none of the 1 cases' refonly.err || fail "$(cat refonly.err)"
 "$PY" - refonly/results.json <<'PY'
 import json, sys
 c = json.load(open(sys.argv[1]))["cases"][0]
 assert c["applies_to"] == ["reference"] and c["reference_only"], c["applies_to"]
 assert [i["implementation"] for i in c["implementations"]] == ["reference"]
+assert c["verdict"] == "not_run" and not c["passed"], c["verdict"]
+assert "mine" in [n["implementation"] for n in c["not_run"]], c["not_run"]
 PY
 
 # Six broken implementations at once: each fails every case with its own clear message, the

@@ -14,7 +14,7 @@ CASES='multi-dataset/vs-concatenation'
 rc=0
 "$LOCOID" suite --no-data --cases "$CASES" -o ref >ref.txt 2>ref.err || rc=$?
 [[ $rc -eq 0 ]] || fail "reference-only run exited $rc: $(cat ref.err)"
-grep -q 'cases passed for reference (judged)' ref.txt || fail "summary: $(tail -2 ref.txt)"
+grep -q 'for reference (judged): 1 passed, 0 failed, 0 not run' ref.txt || fail "summary: $(tail -2 ref.txt)"
 N=$("$PY" - ref/results.json <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -86,8 +86,12 @@ rc=0
   --impl status="$(peer own-status)" --impl failing="$(peer fail-always)" \
   -o judged >judged.txt 2>judged.err || rc=$?
 [[ $rc -eq 0 ]] || fail "--judge reference,status exited $rc: $(cat judged.err)"
-grep -q '1 of 1 cases passed for reference, status (judged).*comparisons (not judged): slicot failed 0, slicot-moesp failed 0, slicot-n4sid failed 0, failing failed 1' judged.txt ||
+grep -q 'for reference, status (judged): 1 passed, 0 failed, 0 not run' judged.txt ||
   fail "summary: $(tail -1 judged.txt)"
+grep -q '^judged      status: 1 passed, 0 missed, 0 errored, 0 not run' judged.txt ||
+  fail "summary: $(tail -7 judged.txt)"
+grep -q '^comparison  failing: 0 passed, 0 missed, 1 errored, 0 not run' judged.txt ||
+  fail "summary: $(tail -7 judged.txt)"
 "$PY" - judged/results.json <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

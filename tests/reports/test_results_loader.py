@@ -136,13 +136,13 @@ class LoaderErrors(unittest.TestCase):
         results = fixture()
         results["schema_version"] = 99
         message = self.error_of(results)
-        self.assertIn("schema_version: expected 1 or 2 or 3, found 99", message)
+        self.assertIn("schema_version: expected 1 or 2 or 3 or 4, found 99", message)
         self.assertIn("same checkout", message)
 
     def test_version_as_string(self):
         results = fixture()
         results["schema_version"] = "2"
-        self.assertIn('schema_version: expected 1 or 2 or 3, found "2"', self.error_of(results))
+        self.assertIn('schema_version: expected 1 or 2 or 3 or 4, found "2"', self.error_of(results))
 
     def test_missing_required_field(self):
         results = fixture()
@@ -156,8 +156,8 @@ class LoaderErrors(unittest.TestCase):
                       self.error_of(results))
         results = fixture()
         results["cases"][0]["passed"] = True
-        self.assertIn("summary.passed: expected 4 passed and 0 failed (as the cases say), "
-                      'found "3 and 1"', self.error_of(results))
+        self.assertIn("summary.passed: expected 4 passed, 0 failed and 0 not run (as the cases "
+                      'say), found "3, 1 and 0"', self.error_of(results))
 
     def test_deep_path_of_a_wrong_number(self):
         results = fixture()
@@ -261,7 +261,7 @@ class Version3Fields(unittest.TestCase):
         self.assertIn("ERROR", html_tables.impl_verdict(impl))
         self.assertIn("timed_out", html_tables.impl_verdict(impl))
         self.assertIn("(comparison)", html_tables.impl_verdict(impl))
-        impl = dataclasses.replace(impl, end="completed", judged=True)
+        impl = dataclasses.replace(impl, end="completed", judged=True, verdict="missed")
         self.assertIn("FAIL", html_tables.impl_verdict(impl))
         self.assertNotIn("ERROR", html_tables.impl_verdict(impl))
         section = html_tables.case_section(0, checked.cases[0])
@@ -319,6 +319,86 @@ class RenderCommandErrors(unittest.TestCase):
             with open(index) as f:
                 self.assertEqual(f.read(), "previous page")
             self.assertEqual(sorted(os.listdir(out)), ["index.html", "results.json"])
+
+
+
+class Version4Fields(unittest.TestCase):
+    """The fields schema 4 added: the four verdicts, not-comparable scores, per-implementation
+    counts, stage times that may be null, and what the singular values are of."""
+
+    def v4(self):
+        results = fixture()
+        results["schema_version"] = 4
+        case = results["cases"][0]
+        impl = case["implementations"][0]
+        name = impl["implementation"]
+        case["verdict"] = "not_run"
+        case["passed"] = False
+        case["not_run"] = [{"implementation": "mine", "judged": True,
+                            "reason": "reference-only options (the case uses ...)"}]
+        case["measures"] = {"x": "what x measures"}
+        impl["judged"] = False
+        impl["verdict"] = "passed" if impl["passed"] else "missed"
+        impl["not_comparable"] = {"sval": "singular values of output-hankel"}
+        for run in impl["runs"]:
+            run["stage_seconds"] = {"svd": 0.5, "hankel": None}
+        impl["runs"][0]["singular_values_of"] = "output-hankel"
+        for other in results["cases"][1:]:
+            other["verdict"] = "passed" if other["passed"] else "missed"
+        passed = sum(1 for c in results["cases"] if c["verdict"] == "passed")
+        results["summary"].update(passed=passed, not_run=1,
+                                  failed=len(results["cases"]) - passed - 1)
+        results["summary"]["implementations"] = [
+            {"name": "mine", "judged": True, "passed": 0, "missed": 0, "errored": 0, "not_run": 4},
+            {"name": name, "judged": False, "passed": 3, "missed": 1, "errored": 0, "not_run": 0}]
+        return results
+
+    def test_not_run_is_shown_with_its_reason_and_never_as_a_pass(self):
+        from reports import html_tables
+
+        checked = validate(self.v4(), "r.json")
+        case = checked.cases[0]
+        self.assertEqual(case.verdict, "not_run")
+        self.assertEqual(case.not_run[0].implementation, "mine")
+        info = html_tables.run_info(checked)
+        self.assertIn("<b>mine</b> (judged): ", info)
+        self.assertIn("0 passed, 0 missed, 0 errored</span>, 4 not run", info)
+        self.assertIn("ran no case: nothing was judged", info)
+        self.assertIn("1 not run", info)
+        overview = html_tables.overview(checked, ["mine"])
+        self.assertIn("NOT RUN", overview)
+        self.assertIn("reference-only options", overview)
+        self.assertNotIn("PASS</span></td><td>", overview.split("</tr>")[1])
+        section = html_tables.case_section(0, case)
+        self.assertIn("not comparable", section)
+        self.assertIn("what x measures", section)
+        self.assertIn("output-hankel", section)
+
+    def test_a_verdict_that_contradicts_passed_is_rejected(self):
+        results = self.v4()
+        results["cases"][0]["verdict"] = "passed"
+        with self.assertRaises(ResultsError) as caught:
+            validate(results, "r.json")
+        self.assertIn('cases[0].verdict: expected "passed" exactly when passed is true',
+                      str(caught.exception))
+        results = self.v4()
+        results["cases"][0]["implementations"][0]["verdict"] = "lucky"
+        with self.assertRaises(ResultsError) as caught:
+            validate(results, "r.json")
+        self.assertIn('implementations[0].verdict: expected "passed" or "missed"',
+                      str(caught.exception))
+
+    def test_the_stage_plot_draws_every_row_on_a_log_axis(self):
+        from reports import plot_stages
+
+        checked = validate(self.v4(), "r.json")
+        bars = plot_stages._bars(checked)
+        rows = sum(len(c.implementations) for c in checked.cases)
+        self.assertEqual(len(bars), rows)
+        # The null stage is left out, not drawn as 0.
+        first = bars[0][1]
+        self.assertIn("svd", first)
+        self.assertNotIn("hankel", first)
 
 
 if __name__ == "__main__":

@@ -128,10 +128,12 @@ TEST(CompareWithBaseline, AJudgedScoreRegressesOnlyTowardsItsBound) {
             (std::vector<std::string>{"other", "stance_cm_s", "step_speed", "still_fraction"}));
 }
 
-TEST(CompareWithBaseline, AJudgedScoreMayMoveATenthOfTheWayToItsBound) {
-  // Near zero the relative rule alone flags noise: a planted foot's 0.6 cm/s becoming 1.0 is no
-  // regression against a bound of 10, 2 becoming 3.5 is (more than 0.8, a tenth of 10 - 2); an
-  // error ratio of 0.1 under a max of 0.5 may reach 0.15 by the factor and 0.14 by the margin.
+TEST(CompareWithBaseline, AJudgedScoreMayMoveATenthOfTheWayToItsBoundOrAFifthOfTheBound) {
+  // Near zero the relative rule alone flags noise: a planted foot's 0.6 cm/s becoming 1.0, or 2
+  // becoming 3.5, is no regression against a bound of 10 (within a fifth of it, kBoundFloor), 0.6
+  // becoming 2.7 is; an error ratio of 0.1 under a max of 0.5 may reach 0.15 by the factor and
+  // 0.14 by the margin (no floor for errors: they have their factor); a cadence in [90, 130] at
+  // 110 may fall by a fifth of 40 (8) or the relative 11, not to 97.
   const auto judged = [](const nlohmann::json& scores) {
     nlohmann::json r = results_with(scores);
     r["cases"][0]["thresholds"] = {{{"score", "stance_cm_s"}, {"max", 10.0}, {"min", nullptr}},
@@ -149,15 +151,15 @@ TEST(CompareWithBaseline, AJudgedScoreMayMoveATenthOfTheWayToItsBound) {
                                         {"unjudged_cm", 3e-14}});
   EXPECT_TRUE(regressed_scores(before,
                                judged({{"stance_cm_s", 1.0},
-                                       {"near_cm_s", 2.7},
+                                       {"near_cm_s", 3.5},
                                        {"lean_deg_min", 2.56},
                                        {"footskate_ratio", 0.149},
-                                       {"cadence", 108.5},
+                                       {"cadence", 99.5},
                                        {"unjudged_cm", 3.2e-14}}))
                   .empty());
   EXPECT_EQ(regressed_scores(before,
-                             judged({{"stance_cm_s", 1.6},
-                                     {"near_cm_s", 3.5},
+                             judged({{"stance_cm_s", 2.7},
+                                     {"near_cm_s", 4.1},
                                      {"lean_deg_min", 2.45},
                                      {"footskate_ratio", 0.16},
                                      {"cadence", 97.0},
@@ -168,6 +170,27 @@ TEST(CompareWithBaseline, AJudgedScoreMayMoveATenthOfTheWayToItsBound) {
                                       "near_cm_s",
                                       "stance_cm_s",
                                       "unjudged_cm"}));
+}
+
+TEST(CompareWithBaseline, AFlippedContactDecisionNearZeroIsNoRegression) {
+  // Issue 26: with OPENBLAS_NUM_THREADS=2 instead of 1, one foot-contact decision flipped and
+  // synthesis/procedural's stance speed went from 0.74 to 1.93 cm/s (bound 10); the case passed.
+  nlohmann::json before = results_with({{"line.stance_toe_cm_s", 0.74}});
+  before["cases"][0]["thresholds"] = {
+      {{"score", "line.stance_toe_cm_s"}, {"max", 10.0}, {"min", nullptr}}};
+  nlohmann::json flipped = before, worse = before, past = before;
+  flipped["cases"][0]["implementations"][0]["scores"]["line.stance_toe_cm_s"] = 1.93;
+  worse["cases"][0]["implementations"][0]["scores"]["line.stance_toe_cm_s"] = 2.9;
+  past["cases"][0]["implementations"][0]["scores"]["line.stance_toe_cm_s"] = 9.99;
+  EXPECT_TRUE(regressed_scores(before, flipped).empty());
+  EXPECT_EQ(regressed_scores(before, worse), std::vector<std::string>{"line.stance_toe_cm_s"});
+  EXPECT_EQ(regressed_scores(before, past), std::vector<std::string>{"line.stance_toe_cm_s"});
+  // Near the bound the floor allows any move that stays within it: 9.5 -> 9.99 (the case still
+  // passes), while crossing the bound is a regression by the case's verdict.
+  nlohmann::json near = before, nearer = before;
+  near["cases"][0]["implementations"][0]["scores"]["line.stance_toe_cm_s"] = 9.5;
+  nearer["cases"][0]["implementations"][0]["scores"]["line.stance_toe_cm_s"] = 9.99;
+  EXPECT_TRUE(regressed_scores(near, nearer).empty());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -110,6 +111,34 @@ TEST(ExternalImplementation, KeepsTheModelFilesStatusMessageAndSeconds) {
   const Identification plain = peer.identify(one_experiment(), block_rows(2));
   EXPECT_EQ(plain.status, "success");
   EXPECT_EQ(plain.status_source, "none");
+  EXPECT_TRUE(plain.stage_seconds.empty());  // no stage reported: none invented (0 before)
+  EXPECT_EQ(plain.singular_values_of, kPoMoespSingularValues);
+  EXPECT_EQ(plain.method, "");
+
+  // The documented seconds_<stage> attributes are the run's stage times, the others absent;
+  // singular_values_of and method are kept.
+  file.attributes = {{"seconds_svd", 0.0125},
+                     {"seconds_total", std::int64_t{2}},
+                     {"singular_values_of", std::string("era-hankel")},
+                     {"method", std::string("ERA")}};
+  io::write_model(dir / "given.h5", file);
+  const Identification timed = peer.identify(one_experiment(), block_rows(2));
+  EXPECT_EQ(timed.stage_seconds, (StageSeconds{{"svd", 0.0125}, {"total", 2.0}}));
+  EXPECT_EQ(timed.singular_values_of, "era-hankel");
+  EXPECT_EQ(timed.method, "ERA");
+
+  // A stage time that is no number >= 0 fails the run, naming the attribute.
+  file.attributes = {{"seconds_svd", std::string("fast")}};
+  io::write_model(dir / "given.h5", file);
+  try {
+    peer.identify(one_experiment(), block_rows(2));
+    ADD_FAILURE() << "a string seconds_svd was accepted";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("seconds_svd: expected seconds, a finite number >= 0, "
+                                         "found the string 'fast'"),
+              std::string::npos)
+        << e.what();
+  }
   fs::remove_all(dir);
 }
 

@@ -11,6 +11,7 @@
 #include "suite/cases/battery.hpp"
 #include "suite/implementations/builtin.hpp"
 #include "suite/results/results_json.hpp"
+#include "suite/results/verdict_counts.hpp"
 
 namespace locoid::suite {
 namespace {
@@ -268,6 +269,108 @@ TEST(RunSuite, AComparisonsFailureDoesNotFailTheCase) {
   // Judged, the same weak implementation fails the case.
   const std::vector<std::string> weak = {"weak"};
   EXPECT_FALSE(run_suite(selected, implementations, {}, weak).at(0).passed);
+}
+
+// The four verdicts: passed, missed, errored, and not run, which is never a pass. A case no judged
+// implementation ran passes for nobody (issue 26: `--impl mine` over 'order-selection/*' said "3
+// of 3 cases passed for mine"), and the counts say so for each implementation.
+TEST(RunSuite, ACaseNoJudgedImplementationRanIsNotRunNotPassed) {
+  SuiteCase shared, reference_only;
+  shared.name = "fake/shared";
+  reference_only.name = "fake/reference-only";
+  reference_only.reference_only = true;
+  for (SuiteCase* c : {&shared, &reference_only}) {
+    c->thresholds = {{"x", std::nullopt, 1.0}};
+    c->run = [](const Implementation& i) {
+      if (i.name == "erring") throw std::runtime_error("no model");
+      CaseOutcome out;
+      out.scores["x"] = i.name == "missing" ? 2.0 : 0.5;
+      return out;
+    };
+  }
+  std::vector<Implementation> impls;
+  for (const char* name : {"reference", "mine", "missing", "erring"}) {
+    Implementation i;
+    i.name = name;
+    impls.push_back(i);
+  }
+  const SuiteCase* selected[] = {&shared, &reference_only};
+  const std::vector<std::string> judged = {"mine"};
+  const std::vector<CaseResult> results = run_suite(selected, impls, {}, judged);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0].verdict, Verdict::kPassed);
+  ASSERT_EQ(results[0].implementations.size(), 4u);
+  EXPECT_EQ(results[0].implementations[1].verdict, Verdict::kPassed);
+  EXPECT_EQ(results[0].implementations[2].verdict, Verdict::kMissed);
+  EXPECT_EQ(results[0].implementations[3].verdict, Verdict::kErrored);
+  const CaseResult& idle = results[1];
+  EXPECT_EQ(idle.verdict, Verdict::kNotRun);
+  EXPECT_FALSE(idle.passed);
+  ASSERT_EQ(idle.not_run.size(), 3u);
+  EXPECT_EQ(idle.not_run[0].implementation, "mine");
+  EXPECT_TRUE(idle.not_run[0].judged);
+  EXPECT_EQ(idle.not_run[0].reason.rfind("reference-only options", 0), 0u)
+      << idle.not_run[0].reason;
+  EXPECT_FALSE(idle.not_run[1].judged);
+
+  // Judging "missing" or "erring" gives the case their verdict.
+  const std::vector<std::string> missing = {"missing"}, erring = {"mine", "erring"};
+  EXPECT_EQ(run_suite(selected, impls, {}, missing).at(0).verdict, Verdict::kMissed);
+  EXPECT_EQ(run_suite(selected, impls, {}, erring).at(0).verdict, Verdict::kErrored);
+
+  const std::vector<std::string> names = {"reference", "mine", "missing", "erring"};
+  const std::vector<VerdictCounts> counts = count_verdicts(results, names, judged);
+  ASSERT_EQ(counts.size(), 4u);
+  EXPECT_EQ(counts_text(counts[1]), "mine: 1 passed, 0 missed, 0 errored, 1 not run");
+  EXPECT_EQ(counts_text(counts[0]), "reference: 2 passed, 0 missed, 0 errored, 0 not run");
+  EXPECT_EQ(counts_text(counts[3]), "erring: 0 passed, 0 missed, 1 errored, 1 not run");
+  EXPECT_TRUE(judged_that_ran_nothing(counts).empty());
+
+  const nlohmann::json j = results_json(results, {.implementations = impls, .judged = judged});
+  EXPECT_EQ(j["summary"]["passed"], 1);
+  EXPECT_EQ(j["summary"]["failed"], 0);
+  EXPECT_EQ(j["summary"]["not_run"], 1);
+  EXPECT_EQ(j["cases"][1]["verdict"], "not_run");
+  EXPECT_EQ(j["cases"][1]["passed"], false);
+  EXPECT_EQ(j["cases"][1]["not_run"][0]["implementation"], "mine");
+  EXPECT_EQ(j["cases"][0]["implementations"][2]["verdict"], "missed");
+  EXPECT_EQ(j["summary"]["implementations"][1]["name"], "mine");
+  EXPECT_EQ(j["summary"]["implementations"][1]["not_run"], 1);
+
+  // A judged implementation that ran nothing is named, with why.
+  const SuiteCase* only_reference[] = {&reference_only};
+  const std::vector<CaseResult> none = run_suite(only_reference, impls, {}, judged);
+  const std::vector<std::string> idle_lines =
+      judged_that_ran_nothing(count_verdicts(none, names, judged));
+  ASSERT_EQ(idle_lines.size(), 1u);
+  EXPECT_EQ(idle_lines[0].rfind("mine ran none of the 1 cases (1 reference-only options", 0), 0u)
+      << idle_lines[0];
+}
+
+// A score that measures another quantity for an implementation is shown, not judged.
+TEST(RunSuite, ANotComparableScoreIsNotJudged) {
+  SuiteCase c;
+  c.name = "fake/sval";
+  c.thresholds = {{"sval_rel_diff", std::nullopt, 1e-6}, {"fit", 50.0, std::nullopt}};
+  c.run = [](const Implementation& i) {
+    CaseOutcome out;
+    out.scores = {{"sval_rel_diff", 55.9}, {"fit", i.name == "poor" ? 10.0 : 80.0}};
+    out.not_comparable["sval_rel_diff"] = "singular values of another matrix";
+    return out;
+  };
+  std::vector<Implementation> impls(2);
+  impls[0].name = "era";
+  impls[1].name = "poor";
+  const SuiteCase* selected[] = {&c};
+  const std::vector<CaseResult> results = run_suite(selected, impls, {});
+  EXPECT_EQ(results[0].implementations[0].verdict, Verdict::kPassed);
+  EXPECT_EQ(results[0].implementations[1].verdict, Verdict::kMissed);  // the fit still counts
+  ASSERT_EQ(results[0].implementations[1].failures.size(), 1u);
+  EXPECT_EQ(results[0].implementations[1].failures[0].rfind("fit = 10", 0), 0u);
+  const nlohmann::json j = results_json(results, {.implementations = impls});
+  EXPECT_EQ(j["cases"][0]["implementations"][0]["not_comparable"]["sval_rel_diff"],
+            "singular values of another matrix");
+  EXPECT_EQ(j["cases"][0]["implementations"][0]["scores"]["sval_rel_diff"], 55.9);
 }
 
 TEST(TrimLog, KeepsBothEndsAndSaysHowMuchWasCut) {
