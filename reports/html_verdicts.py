@@ -52,16 +52,18 @@ def headline(summary):
     comparisons' counts in a table below. A file older than version 4 has no per-implementation
     counts: the case counts alone."""
     failed_class = "fail" if summary.failed else "pass"
+    judged = [c for c in summary.implementations if c.judged]
+    # With per-implementation counts, say what a case's count means: a case passes only when every
+    # judged implementation that ran it passed.
+    by = ((" <small>by every judged implementation that ran them</small>",
+           " <small>by at least one judged implementation</small>",
+           " <small>by any judged implementation</small>") if judged else ("", "", ""))
     parts = ['<div class="summary">'
              f'<span class="big">{summary.cases} cases</span> '
-             f'<span class="big pass">{summary.passed} passed</span> '
-             f'<span class="big {failed_class}">{summary.failed} failed</span>']
+             f'<span class="big pass">{summary.passed} passed{by[0]}</span> '
+             f'<span class="big {failed_class}">{summary.failed} failed{by[1]}</span>']
     if summary.not_run:
-        parts.append(f'<span class="big notrun">{summary.not_run} not run</span>')
-    judged = [c for c in summary.implementations if c.judged]
-    if judged:
-        names = ", ".join(escape(c.name) for c in judged)
-        parts.append(f"<span>for the judged {names}</span>")
+        parts.append(f'<span class="big notrun">{summary.not_run} not run{by[2]}</span>')
     parts.append("</div>")
     for c in judged:
         state = "fail" if c.missed or c.errored or c.passed + c.missed + c.errored == 0 else "pass"
@@ -72,7 +74,8 @@ def headline(summary):
             f'<span class="{state}">{c.passed} passed, {c.missed} missed, {c.errored} errored'
             f"</span>, {c.not_run} not run{nothing}</p>")
     if summary.implementations:
-        rows = "".join(_counts_row(c) for c in summary.implementations)
+        ordered = judged + [c for c in summary.implementations if not c.judged]
+        rows = "".join(_counts_row(c) for c in ordered)
         parts.append("<table><thead><tr><th>implementation</th><th>role</th><th>passed</th>"
                      "<th>missed</th><th>errored</th><th>not run</th><th>ran</th></tr></thead>"
                      f"<tbody>{rows}</tbody></table>")
