@@ -123,9 +123,10 @@ std::string summary_table(const std::vector<CaseResult>& results,
   }
   char time[32];
   std::snprintf(time, sizeof time, "%.2f s", seconds);
-  out << results.size() << " cases in " << time << " for " << join(judged_names, ", ")
-      << " (judged): " << passed << " passed, " << results.size() - passed - not_run << " failed, "
-      << not_run << " not run by a judged implementation\n";
+  out << results.size() << (results.size() == 1 ? " case in " : " cases in ") << time << " for "
+      << join(judged_names, ", ") << " (judged): " << passed << " passed, "
+      << results.size() - passed - not_run << " failed, " << not_run
+      << " not run by a judged implementation\n";
   return out.str();
 }
 

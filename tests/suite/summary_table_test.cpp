@@ -83,7 +83,7 @@ TEST(SummaryTable, NamesEveryJudgedImplementationWithItsCountsWhole) {
   EXPECT_NE(text.find("comparison  reference: 1 passed, 0 missed, 0 errored, 0 not run"),
             std::string::npos)
       << text;
-  std::string last = "1 cases in 12.50 s for ";
+  std::string last = "1 case in 12.50 s for ";
   for (std::size_t k = 0; k < judged.size(); ++k) last += (k ? ", " : "") + judged[k];
   last += " (judged): 0 passed, 0 failed, 1 not run by a judged implementation\n";
   EXPECT_NE(text.find(last), std::string::npos) << text;
