@@ -3,7 +3,7 @@
 # suite engine in tests/suite.
 
 foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli
-    suite_baseline suite_judge learn_short_trials chunked_files blas_threads)
+    suite_baseline suite_judge suite_verdicts learn_short_trials chunked_files blas_threads)
   add_test(NAME cli.${script}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:locoid>)
   set_tests_properties(cli.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT OPENBLAS_NUM_THREADS=1
