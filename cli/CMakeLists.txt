@@ -12,8 +12,7 @@ add_library(locoid_cli STATIC
   walk_command.cpp
   eval_command.cpp
 )
-target_include_directories(locoid_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_cli PUBLIC cxx_std_20)
+locoid_library_usage(locoid_cli)
 # CLI11 is header-only in Debian (/usr/include/CLI), without a CMake config in some versions.
 if(TARGET CLI11::CLI11)
   target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)
@@ -21,7 +20,7 @@ endif()
 target_link_libraries(locoid_cli
   PUBLIC locoid::suite locoid::ident locoid::synthetic locoid::metrics
          locoid::io locoid::skeleton locoid::rotation nlohmann_json::nlohmann_json
-  PRIVATE locoid_warnings)
+)
 # `mpirun -np P locoid identify` splits the work between ranks only in a build with MPI.
 if(LOCOID_MPI)
   target_link_libraries(locoid_cli PUBLIC locoid::mpi)

@@ -45,8 +45,8 @@ void add_suite_command(CLI::App& app) {
                   "with a command that reruns it");
   cmd->add_option("--data",
                   o->data,
-                  "real data folder (daisy/, mocap/); default ../shared/data beside the sources "
-                  "when present");
+                  "real data folder (daisy/, mocap/); default $LOCOID_DATA, else ../shared/data "
+                  "beside the sources, else ~/.local/share/locoid/data (docs/data.md)");
   cmd->add_flag("--no-data", o->no_data, "skip the real-data cases");
   cmd->add_option("--baseline", o->baseline, "results.json to compare every score with");
   cmd->add_option("--save-baseline",

@@ -12,6 +12,7 @@ packages=(
   python3 python3-numpy python3-h5py python3-matplotlib
   clang libclang-rt-14-dev clang-format chromium libjs-three
   pybind11-dev python3-pybind11 python3-pytest python3-dev
+  curl unzip zip python3-venv python3-skbuild dpkg-dev
 )
 
 missing=()

@@ -5,6 +5,7 @@
 add_library(locoid_suite STATIC
   runner.cpp
   run.cpp
+  data_folder.cpp
   report_renderer.cpp
   implementations/builtin.cpp
   implementations/external.cpp
@@ -32,12 +33,11 @@ add_library(locoid_suite STATIC
   results/summary_table.cpp
 )
 add_library(locoid::suite ALIAS locoid_suite)
-target_include_directories(locoid_suite PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_suite PUBLIC cxx_std_20)
-# The report renderer (reports/render_report.py) and the default data folder (../shared/data)
-# are found beside the source tree the binary was built from.
+locoid_library_usage(locoid_suite)
+# The report renderer (reports/render_report.py) and the team's data folder (../shared/data,
+# data_folder.hpp) are found beside the source tree the binary was built from.
 target_compile_definitions(locoid_suite PRIVATE LOCOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(locoid_suite
   PUBLIC locoid::ident locoid::synthetic locoid::metrics locoid::io locoid::skeleton locoid::slicot
          locoid::rotation locoid::locomotion nlohmann_json::nlohmann_json
-  PRIVATE locoid_warnings)
+)

@@ -14,6 +14,7 @@
 
 #include "reference/io/atomic_file.hpp"
 #include "suite/cases/battery.hpp"
+#include "suite/data_folder.hpp"
 #include "suite/implementations/builtin.hpp"
 #include "suite/implementations/external.hpp"
 #include "suite/report_renderer.hpp"
@@ -26,9 +27,6 @@ namespace locoid::suite {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// ../shared/data beside the source tree (PROVENANCE.md), used when present.
-const fs::path kDefaultDataDir = fs::path(LOCOID_SOURCE_DIR) / "../shared/data";
 
 void list_cases(const std::vector<const SuiteCase*>& cases) {
   for (const SuiteCase* c : cases)
@@ -46,8 +44,7 @@ std::optional<fs::path> data_dir(const SuiteOptions& o) {
                                "see PROVENANCE.md; --no-data runs without real data)");
     return fs::path(o.data);
   }
-  if (fs::is_directory(kDefaultDataDir)) return fs::weakly_canonical(kDefaultDataDir);
-  return std::nullopt;
+  return find_data_folder();
 }
 
 std::string join(const std::vector<std::string>& names) {
@@ -146,8 +143,11 @@ SuiteRunResult run(const SuiteOptions& o) {
   const nlohmann::json baseline = o.baseline.empty() ? nlohmann::json() : read_baseline(o.baseline);
   const std::optional<fs::path> data = data_dir(o);
   const Battery battery = builtin_battery(data);
-  for (const std::string& note : battery.notes) std::cerr << "locoid: note: " << note << '\n';
   const std::vector<const SuiteCase*> selected = select_cases(battery.cases, o.quick, o.cases);
+  // After the selection, so that a --cases matching nothing fails with its one line; not under
+  // --no-data, which asked for the real-data cases to be left out.
+  if (!o.no_data)
+    for (const std::string& note : battery.notes) std::cerr << "locoid: note: " << note << '\n';
   if (o.list) {
     list_cases(selected);
     return {};

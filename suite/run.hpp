@@ -22,8 +22,8 @@ struct SuiteOptions {
   /// Implementations given as objects (in_process.hpp: the Python package's functions), run
   /// after the --impl ones and, like them, judged by default.
   std::vector<Implementation> in_process = {};
-  std::string data = {};  ///< real data folder; empty: ../shared/data beside the sources, if there
-  bool no_data = false;   ///< no real-data cases, whatever `data` says
+  std::string data = {};           ///< real data folder; empty: data_folder.hpp's search order
+  bool no_data = false;            ///< no real-data cases, whatever `data` says
   std::string baseline = {};       ///< a results.json to compare every score with; empty: none
   std::string save_baseline = {};  ///< also write this run as a baseline there; empty: not
   double impl_timeout = 60;        ///< seconds per identification of an external implementation

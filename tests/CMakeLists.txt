@@ -1,6 +1,17 @@
 # Tests mirror the source tree; one GoogleTest executable per folder, registered with ctest.
-# Tests that read ../shared/data find it through LOCOID_DATA_DIR (they skip when it is absent).
-set(LOCOID_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real recordings (BVH, DaISy)")
+# Tests that read the real data find it through LOCOID_DATA_DIR, or $LOCOID_DATA at run time
+# (tests/data_dir.hpp), and skip when it is absent. Its default follows the suite's search order
+# (suite/data_folder.hpp, docs/data.md): $LOCOID_DATA, ../shared/data, the fetch folder.
+if(DEFINED ENV{LOCOID_DATA} AND NOT "$ENV{LOCOID_DATA}" STREQUAL "")
+  set(_locoid_data_default "$ENV{LOCOID_DATA}")
+elseif(IS_DIRECTORY "${PROJECT_SOURCE_DIR}/../shared/data" OR NOT DEFINED ENV{HOME})
+  set(_locoid_data_default "${PROJECT_SOURCE_DIR}/../shared/data")
+elseif(DEFINED ENV{XDG_DATA_HOME} AND NOT "$ENV{XDG_DATA_HOME}" STREQUAL "")
+  set(_locoid_data_default "$ENV{XDG_DATA_HOME}/locoid/data")
+else()
+  set(_locoid_data_default "$ENV{HOME}/.local/share/locoid/data")
+endif()
+set(LOCOID_DATA_DIR "${_locoid_data_default}" CACHE PATH "Real recordings (BVH, DaISy)")
 # What every test executable links: GoogleTest's main, rapidcheck's GoogleTest integration, the
 # warnings, and (with LOCOID_PRECOMPILED_HEADERS) the two frameworks' headers precompiled.
 add_library(locoid_test_support INTERFACE)
@@ -22,6 +33,7 @@ add_subdirectory(cli)
 add_subdirectory(peers)
 add_subdirectory(reports)
 add_subdirectory(python)
+add_subdirectory(scripts)
 if(LOCOID_MPI)
   add_subdirectory(mpi)
 endif()

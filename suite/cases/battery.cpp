@@ -4,6 +4,15 @@
 
 namespace locoid::suite {
 
+std::string missing_data_note(const std::string& cases,
+                              const std::string& what,
+                              const std::optional<std::filesystem::path>& data_dir,
+                              const std::filesystem::path& folder) {
+  const std::string how = " (scripts/fetch_data.sh downloads them; docs/data.md)";
+  if (!data_dir) return cases + " skipped: no data folder was found for " + what + how;
+  return cases + " skipped: " + what + " are not in " + (*data_dir / folder).string() + how;
+}
+
 Battery builtin_battery(const std::optional<std::filesystem::path>& data_dir) {
   // The battery's order: results.json, the summary table and the baselines list cases in it.
   constexpr Notes (*kGroups[])(Battery&) = {add_exactness_cases,

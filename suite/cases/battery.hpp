@@ -20,6 +20,14 @@ namespace locoid::suite {
 /// left out because its files are absent). suite::run prints them as "locoid: note: ...".
 using Notes = std::vector<std::string>;
 
+/// The note of real-data cases left out because `what` (e.g. "the Bandai walks") is not in
+/// `folder` under the data folder, or there is no data folder: one line that names the cases,
+/// says where the files were looked for and how to get them (scripts/fetch_data.sh).
+std::string missing_data_note(const std::string& cases,
+                              const std::string& what,
+                              const std::optional<std::filesystem::path>& data_dir,
+                              const std::filesystem::path& folder);
+
 /// The battery as the groups build it.
 struct Battery {
   /// The shared data folder (daisy/, mocap/); no real-data cases without it.

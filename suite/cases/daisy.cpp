@@ -173,8 +173,14 @@ SuiteCase bd_methods_case(const DaisyRecord& r, const fs::path& table) {
 }  // namespace
 
 Notes add_daisy_cases(Battery& battery) {
-  if (!battery.data_dir) return {};
-  const fs::path daisy = *battery.data_dir / "daisy";
+  const std::optional<fs::path>& data = battery.data_dir;
+  if (!data || !fs::exists(*data / "daisy" / "CD_player_arm.dat") ||
+      !fs::exists(*data / "daisy" / "powerplant.dat"))
+    return {missing_data_note("daisy/cd-player-arm, daisy/powerplant and daisy/cd-player-arm-bd",
+                              "the DaISy records",
+                              data,
+                              "daisy")};
+  const fs::path daisy = *data / "daisy";
   // CD player: the published singular values come from IB01AD's Cholesky path (ALG = C), which
   // squares cond(H) ~ 1e3: its small values carry errors ~ eps cond^2 sigma_1 / sigma_i, observed
   // up to 8e-8 against QR (tests/reference/ident/daisy_cd_player_test.cpp); 1e-6 keeps a margin
@@ -184,10 +190,8 @@ Notes add_daisy_cases(Battery& battery) {
   const DaisyRecord records[] = {
       {"cd-player-arm", "CD_player_arm.dat", "CD_player_arm_dat", 0, 2, 2, 2, 15, 8, 1e-6, true},
       {"powerplant", "powerplant.dat", "powerplant_dat", 1, 5, 6, 3, 10, 8, 1e-9, false}};
-  for (const DaisyRecord& r : records)
-    if (fs::exists(daisy / r.table)) battery.cases.push_back(daisy_case(r, daisy));
-  if (fs::exists(daisy / records[0].table))
-    battery.cases.push_back(bd_methods_case(records[0], daisy / records[0].table));
+  for (const DaisyRecord& r : records) battery.cases.push_back(daisy_case(r, daisy));
+  battery.cases.push_back(bd_methods_case(records[0], daisy / records[0].table));
   return {};
 }
 

@@ -220,8 +220,8 @@ Notes add_locomotion_cases(Battery& battery) {
     battery.cases.push_back(bandai_case(dir));
     return {};
   }
-  return {"locomotion/bandai left out: no Bandai walks under " +
-          (data ? dir.string() : std::string("(no --data folder)"))};
+  return {missing_data_note(
+      "locomotion/bandai", "the Bandai walks", data, fs::path("mocap") / "bandai_namco_dataset2")};
 }
 
 }  // namespace locoid::suite

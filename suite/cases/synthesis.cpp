@@ -297,8 +297,8 @@ Notes add_synthesis_cases(Battery& battery) {
     for (const fs::directory_entry& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".bvh") files.push_back(e.path());
   if (files.empty())
-    return {"synthesis/bandai left out: no Bandai walks under " +
-            (data ? dir.string() : std::string("(no --data folder)"))};
+    return {missing_data_note(
+        "synthesis/bandai", "the Bandai walks", data, fs::path("mocap") / "bandai_namco_dataset2")};
   std::sort(files.begin(), files.end());
   SuiteCase bandai =
       synthesis_case("synthesis/bandai",

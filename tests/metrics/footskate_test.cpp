@@ -8,6 +8,7 @@
 
 #include "reference/io/bvh.hpp"
 #include "synthetic/walker.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -135,11 +136,11 @@ TEST(Footskate, RealCapturesScoreTheirSwingingToes) {
   // left toe's 29 contact steps above 0.5 m/s move at more than 2.5 m/s, a swing speed), so the
   // ratio is far from 0 for real walking. Measured: Bandai walk 001 at 30 fps 0.294 (contact
   // speed 58 cm/s), CMU 131_01 at 120 fps 0.063 (17.6 cm/s); the bounds allow a 20 % change.
-  const std::filesystem::path data = LOCOID_DATA_DIR;
+  const std::filesystem::path data = locoid::test::data_dir();
   const auto bandai = data / "mocap/bandai_namco_dataset2/dataset-2_walk_normal_001.bvh";
   const auto cmu = data / "mocap/cmu_subject131_bvh11/131_01.bvh";
   if (!std::filesystem::exists(bandai) || !std::filesystem::exists(cmu))
-    GTEST_SKIP() << "no captures under " << data << " (set LOCOID_DATA_DIR)";
+    GTEST_SKIP() << "no captures under " << data << " (scripts/fetch_data.sh, docs/data.md)";
   struct Case {
     std::filesystem::path file;
     double ratio, speed_cm_s;

@@ -10,6 +10,7 @@
 
 #include "reference/io/bvh.hpp"
 #include "synthetic/walker.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid::metrics {
 namespace {
@@ -168,8 +169,7 @@ TEST(GaitMetrics, RealCapturesWalk) {
   // Measured (docs/locomotion_data.md): stance toe 3-8 cm/s, still 41-47 %, step x cadence
   // 0.98-1.06 of the speed, knee range 67-69 deg; turns: pelvis 4.8 / 9.8 deg into the turn,
   // lean 1.9 / 3.4 deg.
-  const std::filesystem::path dir =
-      std::filesystem::path(LOCOID_DATA_DIR) / "mocap/bandai_namco_dataset2";
+  const std::filesystem::path dir = locoid::test::data_dir() / "mocap/bandai_namco_dataset2";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no captures under " << dir;
   int files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {

@@ -12,6 +12,7 @@
 #include "metrics/model_scores.hpp"
 #include "reference/io/daisy.hpp"
 #include "synthetic/random_system.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid {
 namespace {
@@ -151,7 +152,7 @@ class SlicotCdPlayer : public ::testing::Test {
     const Eigen::MatrixXd table = io::read_numeric_table(kData / "CD_player_arm.dat");
     record_ = {{table.leftCols(2).transpose(), table.rightCols(2).transpose()}};
   }
-  const std::filesystem::path kData = LOCOID_DATA_DIR "/daisy";
+  const std::filesystem::path kData = locoid::test::data_dir() / "daisy";
   const std::filesystem::path kPublishedDir = kData / "reference_results/slicot_ib01_octave-forge";
   std::vector<Experiment> record_;
 };

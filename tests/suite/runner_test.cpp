@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -45,8 +46,8 @@ TEST(BuiltinBattery, HasUniqueNamesThresholdsAndAQuickSubset) {
   EXPECT_LT(quick, cases.size());
 }
 
-// Without a data folder the real-data groups add nothing; the locomotion group says so in a note
-// (printed by suite::run), and no group prints anything itself.
+// Without a data folder the real-data groups add nothing; each says so in one note that names
+// its cases and how to get the data (printed by suite::run), and no group prints anything itself.
 TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
   testing::internal::CaptureStderr();
   const Battery battery = builtin_battery(std::nullopt);
@@ -56,9 +57,33 @@ TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
     EXPECT_NE(c.name, "locomotion/bandai");
     EXPECT_NE(c.name, "synthesis/bandai");
   }
-  ASSERT_EQ(battery.notes.size(), 2u);
-  EXPECT_EQ(battery.notes[0].rfind("locomotion/bandai left out", 0), 0u) << battery.notes[0];
-  EXPECT_EQ(battery.notes[1].rfind("synthesis/bandai left out", 0), 0u) << battery.notes[1];
+  ASSERT_EQ(battery.notes.size(), 3u);
+  EXPECT_EQ(
+      battery.notes[0].rfind("daisy/cd-player-arm, daisy/powerplant and daisy/cd-player-arm-bd "
+                             "skipped: no data folder was found for the DaISy records",
+                             0),
+      0u)
+      << battery.notes[0];
+  EXPECT_EQ(battery.notes[1].rfind("locomotion/bandai skipped: no data folder", 0), 0u)
+      << battery.notes[1];
+  EXPECT_EQ(battery.notes[2].rfind("synthesis/bandai skipped: no data folder", 0), 0u)
+      << battery.notes[2];
+  for (const std::string& note : battery.notes) {
+    EXPECT_EQ(note.find('\n'), std::string::npos) << note;
+    EXPECT_NE(note.find("scripts/fetch_data.sh"), std::string::npos) << note;
+  }
+}
+
+// A data folder without the files: the note says where they were looked for.
+TEST(BuiltinBattery, SaysWhereTheMissingDataWasLookedFor) {
+  const std::filesystem::path empty =
+      std::filesystem::temp_directory_path() / "locoid_runner_test_no_data";
+  const Battery battery = builtin_battery(empty);
+  ASSERT_EQ(battery.notes.size(), 3u);
+  EXPECT_NE(battery.notes[1].find("the Bandai walks are not in " +
+                                  (empty / "mocap" / "bandai_namco_dataset2").string()),
+            std::string::npos)
+      << battery.notes[1];
 }
 
 TEST(SelectCases, FiltersByQuickAndGlob) {

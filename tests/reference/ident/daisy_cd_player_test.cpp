@@ -10,11 +10,12 @@
 #include "reference/ident/identify.hpp"
 #include "reference/ident/initial_state.hpp"
 #include "reference/io/daisy.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid {
 namespace {
 
-const std::filesystem::path kData = LOCOID_DATA_DIR "/daisy";
+const std::filesystem::path kData = locoid::test::data_dir() / "daisy";
 const std::filesystem::path kSlicot = kData / "reference_results/slicot_ib01_octave-forge";
 
 class DaisyCdPlayer : public ::testing::Test {
@@ -22,7 +23,7 @@ class DaisyCdPlayer : public ::testing::Test {
   void SetUp() override {
     if (!std::filesystem::exists(kData / "CD_player_arm.dat"))
       GTEST_SKIP() << "DaISy data not found under " << kData
-                   << " (tests/CMakeLists.txt: LOCOID_DATA_DIR)";
+                   << " (scripts/fetch_data.sh, docs/data.md)";
     const Eigen::MatrixXd table = io::read_numeric_table(kData / "CD_player_arm.dat");
     ASSERT_EQ(table.cols(), 4);
     // Columns 1-2: inputs, 3-4: outputs (../shared/data/PROVENANCE.md); one row per sample.

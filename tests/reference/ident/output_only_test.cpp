@@ -12,6 +12,7 @@
 #include "reference/ident/eigenvalues.hpp"
 #include "reference/ident/identify.hpp"
 #include "reference/io/daisy.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid {
 namespace {
@@ -171,7 +172,7 @@ TEST(OutputOnly, DaisyStyleFile) {
 // input, so the free response explains little of them (relative error 0.994 measured), but
 // still more than z0 = 0 (error 1). Skipped without the data.
 TEST(OutputOnly, DaisyCdPlayerOutputs) {
-  const std::filesystem::path path = LOCOID_DATA_DIR "/daisy/CD_player_arm.dat";
+  const std::filesystem::path path = locoid::test::data_dir() / "daisy/CD_player_arm.dat";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "DaISy data not found: " << path;
   const Eigen::MatrixXd table = io::read_numeric_table(path);
   const Eigen::Index half = table.rows() / 2;

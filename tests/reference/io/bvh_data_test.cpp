@@ -1,4 +1,4 @@
-// The 11 real captures in LOCOID_DATA_DIR/mocap (see ../shared/data/PROVENANCE.md): every one
+// The 11 real captures in the data folder's mocap/ (see ../shared/data/PROVENANCE.md): every one
 // parses, maps onto the pelvis and five chains, survives read -> write -> read, and its forward
 // kinematics matches an independent computation. Skipped when the data folder is absent.
 #include <gtest/gtest.h>
@@ -11,13 +11,14 @@
 #include "reference/io/bvh.hpp"
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid::io {
 namespace {
 
 std::vector<std::filesystem::path> captures() {
   std::vector<std::filesystem::path> files;
-  const std::filesystem::path dir = std::filesystem::path(LOCOID_DATA_DIR) / "mocap";
+  const std::filesystem::path dir = locoid::test::data_dir() / "mocap";
   if (!std::filesystem::is_directory(dir)) return files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     if (e.path().extension() == ".bvh") files.push_back(e.path());
@@ -25,10 +26,10 @@ std::vector<std::filesystem::path> captures() {
   return files;
 }
 
-#define SKIP_WITHOUT_DATA()                                \
-  if (captures().empty())                                  \
-  GTEST_SKIP() << "no BVH files under " << LOCOID_DATA_DIR \
-               << "/mocap (set the CMake cache variable LOCOID_DATA_DIR to ../shared/data)"
+#define SKIP_WITHOUT_DATA()                                                   \
+  if (captures().empty())                                                     \
+  GTEST_SKIP() << "no BVH files under " << locoid::test::data_dir() / "mocap" \
+               << " (scripts/fetch_data.sh, docs/data.md)"
 
 // Independent forward kinematics: homogeneous transforms built from Eigen::AngleAxis, straight
 // from the channel names, without locoid's local_rotation / forward_kinematics.

@@ -10,12 +10,13 @@
 
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid::test {
 
-/// The folder of the Bandai walks under LOCOID_DATA_DIR.
+/// The folder of the Bandai walks under the data folder (tests/data_dir.hpp).
 inline std::filesystem::path bandai_dir() {
-  return std::filesystem::path(LOCOID_DATA_DIR) / "mocap" / "bandai_namco_dataset2";
+  return locoid::test::data_dir() / "mocap" / "bandai_namco_dataset2";
 }
 
 /// Its BVH files in name order (turn-left, turn-right, then walk_normal_001 .. 008); empty where

@@ -14,6 +14,7 @@
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesis.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/data_dir.hpp"
 #include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
@@ -28,7 +29,7 @@ constexpr double kMaxExpMapStepRad = 1.0;
 
 TEST(LocomotionSignals, RealCapturesGiveExpMapsWithoutJumps) {
   const std::vector<fs::path> files = test::bandai_walk_files();
-  if (files.empty()) GTEST_SKIP() << "no Bandai captures under " << LOCOID_DATA_DIR;
+  if (files.empty()) GTEST_SKIP() << "no Bandai captures under " << locoid::test::data_dir();
   for (const fs::path& file : files) {
     const io::BvhFile f = io::read_bvh(file);
     const ChainAssignment chains = assign_chains(f.skeleton, &f.motion);

@@ -13,6 +13,7 @@
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesize.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/data_dir.hpp"
 #include "tests/reference/locomotion/bandai_captures.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
@@ -102,7 +103,7 @@ TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
   // pelvis drops to 60 % of its standing height, a crouch no training walk has, and the model's
   // legs leave their range there (a Bandai model: the knee twisted 28 deg about its long axis):
   // refused, the capture named as the cause.
-  const fs::path file = fs::path(LOCOID_DATA_DIR) / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
+  const fs::path file = locoid::test::data_dir() / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
   if (!fs::is_regular_file(file)) GTEST_SKIP() << "no CMU capture at " << file;
   io::BvhFile f = io::read_bvh(file);
   const Capture cmu{"131_01.bvh", std::move(f.skeleton), std::move(f.motion)};
@@ -129,7 +130,7 @@ TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
   // The paper's second example: CMU 131_01 refused whole by a model of the 10 Bandai walks (its
   // pelvis rotation leaves the range at 1.9 s, as the crouch begins), its walking part after
   // the crouch (`walk --pelvis-window 3.8 7`) walked on the Bandai skeleton.
-  const fs::path file = fs::path(LOCOID_DATA_DIR) / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
+  const fs::path file = locoid::test::data_dir() / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
   const std::vector<Capture> captures = test::bandai_captures();
   if (!fs::is_regular_file(file) || captures.empty()) GTEST_SKIP() << "no CMU or Bandai captures";
   io::BvhFile f = io::read_bvh(file);
