@@ -12,6 +12,7 @@ endif()
 option(LOCOID_SANITIZE "Build with ASan+UBSan" OFF)
 option(LOCOID_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(LOCOID_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(LOCOID_TESTS "Build the tests (GoogleTest, rapidcheck; off for `pip install .`)" ON)
 # Precompiled headers cut a clean build's compile time (Eigen, GoogleTest and rapidcheck are parsed
 # once per target instead of once per file; measured in README.md, "Benchmarks, CI"). Off under a
 # compiler launcher: ccache does not cache a PCH build without extra sloppiness settings.
@@ -30,9 +31,13 @@ find_package(LAPACK REQUIRED)  # LAPACK::LAPACK -> libopenblas
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)  # no CMake config in Debian
 find_package(HDF5 REQUIRED COMPONENTS C)  # hdf5::hdf5
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-find_package(rapidcheck REQUIRED)
+if(LOCOID_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+endif()
+if(LOCOID_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -70,8 +75,10 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LocoidLibrary)
 include(LocoidPython)  # LOCOID_PYTHON, the interpreter and pybind11 for python/
 
-enable_testing()
-include(GoogleTest)
+if(LOCOID_TESTS)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 add_subdirectory(reference)
 add_subdirectory(synthetic)
@@ -83,7 +90,33 @@ add_subdirectory(python)  # the Python package, option LOCOID_PYTHON (python/CMa
 if(LOCOID_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
-add_subdirectory(tests)
+if(LOCOID_TESTS)
+  add_subdirectory(tests)
+endif()
 if(LOCOID_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Install (docs/install.md): the command, the libraries of the package (one name per library:
+# locoid_install_library installs it with its headers), the CMake package, and the .deb (CPack).
+include(LocoidInstall)
+set(locoid_package_libraries rotation ident skeleton io locomotion reference synthetic metrics
+                             slicot suite)
+if(LOCOID_MPI)
+  list(APPEND locoid_package_libraries mpi)
+endif()
+foreach(library ${locoid_package_libraries})
+  locoid_install_library(${library})
+endforeach()
+locoid_install_package()
+install(TARGETS locoid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(PROGRAMS scripts/fetch_data.sh DESTINATION ${CMAKE_INSTALL_BINDIR}
+        RENAME locoid-fetch-data COMPONENT runtime)
+install(FILES scripts/data_manifest.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/locoid
+        COMPONENT runtime)
+# The report renderer, which `locoid suite` finds beside the installed command
+# (suite/report_renderer.cpp).
+install(DIRECTORY reports/ DESTINATION ${CMAKE_INSTALL_DATADIR}/locoid/reports COMPONENT runtime
+        FILES_MATCHING PATTERN "*.py" PATTERN "*.js"
+        PATTERN "baseline" EXCLUDE PATTERN "bench" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+include(LocoidPackage)

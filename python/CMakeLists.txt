@@ -67,3 +67,19 @@ file(GLOB _locoid_py_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR
 foreach(_file ${_locoid_py_files})
   configure_file(locoid/${_file} ${PROJECT_BINARY_DIR}/python/locoid/${_file} COPYONLY)
 endforeach()
+
+# Install (component python): the package folder locoid/ (the extension, the modules, the stubs)
+# into LOCOID_PYTHON_INSTALL_DIR: by default Debian's dist-packages under the prefix (the .deb:
+# /usr/lib/python3/dist-packages), "." for `pip install .` (setup.py, scikit-build), whose
+# install tree is the package root. `cmake --build B --target install-python` installs only it.
+set(LOCOID_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where the locoid package folder is installed, relative to the prefix")
+install(TARGETS locoid_python LIBRARY DESTINATION ${LOCOID_PYTHON_INSTALL_DIR}/locoid
+        COMPONENT python)
+install(DIRECTORY ${PROJECT_BINARY_DIR}/python/locoid/ DESTINATION ${LOCOID_PYTHON_INSTALL_DIR}/locoid
+        COMPONENT python FILES_MATCHING PATTERN "*.py" PATTERN "*.pyi" PATTERN "py.typed"
+        PATTERN "__pycache__" EXCLUDE)
+add_custom_target(install-python
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --component python
+  DEPENDS locoid_python
+  COMMENT "Installing the locoid Python package")

@@ -1,6 +1,8 @@
 #include "suite/report_renderer.hpp"
 
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "suite/implementations/subprocess.hpp"
 
@@ -10,13 +12,26 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kPython = "/usr/bin/python3";  // Debian's, with python3-matplotlib
-const fs::path kRenderer = fs::path(LOCOID_SOURCE_DIR) / "reports/render_report.py";
 constexpr double kRendererTimeoutSeconds = 300;
+
+/// The renderer installed beside the running program (PREFIX/bin/locoid ->
+/// PREFIX/share/locoid/reports/, cmake --install and the .deb), else the one of the source tree
+/// the binary was built from.
+fs::path renderer() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path installed =
+        exe.parent_path().parent_path() / "share" / "locoid" / "reports" / "render_report.py";
+    if (fs::exists(installed, error)) return installed;
+  }
+  return fs::path(LOCOID_SOURCE_DIR) / "reports" / "render_report.py";
+}
 
 }  // namespace
 
 std::string report_command(const fs::path& output_dir) {
-  return shell_quote(kPython.string()) + " " + shell_quote(kRenderer.string()) + " " +
+  return shell_quote(kPython.string()) + " " + shell_quote(renderer().string()) + " " +
          shell_quote(output_dir.string());
 }
 
@@ -27,7 +42,8 @@ bool render_report(const fs::path& output_dir) {
     return false;
   };
   if (!fs::exists(kPython)) return skipped(kPython.string() + " not found");
-  if (!fs::exists(kRenderer)) return skipped(kRenderer.string() + " not found");
+  if (const fs::path script = renderer(); !fs::exists(script))
+    return skipped(script.string() + " not found");
   std::cout.flush();
   const CommandOutcome outcome = run_shell_command(command, kRendererTimeoutSeconds, {});
   if (!outcome.succeeded())
