@@ -11,8 +11,7 @@ add_library(locoid_cli STATIC
   walk_command.cpp
   eval_command.cpp
 )
-target_include_directories(locoid_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_features(locoid_cli PUBLIC cxx_std_20)
+locoid_library_usage(locoid_cli)
 # CLI11 is header-only in Debian (/usr/include/CLI), without a CMake config in some versions.
 if(TARGET CLI11::CLI11)
   target_link_libraries(locoid_cli PUBLIC CLI11::CLI11)

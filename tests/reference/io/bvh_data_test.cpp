@@ -1,4 +1,4 @@
-// The 11 real captures of LOCOID_DATA_DIR/mocap/bandai_namco_dataset2 and cmu_subject131_bvh11
+// The 11 real captures of the data folder's mocap/bandai_namco_dataset2 and cmu_subject131_bvh11
 // (see ../shared/data/PROVENANCE.md; the other folders, more walks of other sets, are the
 // generality cases' and the locomotion tests'): every one
 // parses, maps onto the pelvis and five chains, survives read -> write -> read, and its forward
@@ -13,6 +13,7 @@
 #include "reference/io/bvh.hpp"
 #include "reference/skeleton/chains.hpp"
 #include "reference/skeleton/motion_ops.hpp"
+#include "tests/data_dir.hpp"
 
 namespace locoid::io {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 std::vector<std::filesystem::path> captures() {
   std::vector<std::filesystem::path> files;
   for (const char* folder : {"bandai_namco_dataset2", "cmu_subject131_bvh11"}) {
-    const std::filesystem::path dir = std::filesystem::path(LOCOID_DATA_DIR) / "mocap" / folder;
+    const std::filesystem::path dir = locoid::test::data_dir() / "mocap" / folder;
     if (!std::filesystem::is_directory(dir)) continue;
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().extension() == ".bvh") files.push_back(e.path());
@@ -29,10 +30,10 @@ std::vector<std::filesystem::path> captures() {
   return files;
 }
 
-#define SKIP_WITHOUT_DATA()                                \
-  if (captures().empty())                                  \
-  GTEST_SKIP() << "no BVH files under " << LOCOID_DATA_DIR \
-               << "/mocap (set the CMake cache variable LOCOID_DATA_DIR to ../shared/data)"
+#define SKIP_WITHOUT_DATA()                                                   \
+  if (captures().empty())                                                     \
+  GTEST_SKIP() << "no BVH files under " << locoid::test::data_dir() / "mocap" \
+               << " (scripts/fetch_data.sh, docs/data.md)"
 
 // Independent forward kinematics: homogeneous transforms built from Eigen::AngleAxis, straight
 // from the channel names, without locoid's local_rotation / forward_kinematics.
