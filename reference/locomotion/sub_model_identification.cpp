@@ -1,6 +1,9 @@
 #include "reference/locomotion/sub_model_identification.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -10,26 +13,65 @@
 namespace locoid {
 namespace {
 
+// The least block rows an automatic size goes down to: s = 3, n = 2 (one oscillatory mode).
+constexpr Eigen::Index kMinBlockRows = 3;
+
+// Whether every capture has 2s frames and all give 2s(m + p) Hankel columns (identify's checks).
+bool fits(const std::vector<Experiment>& experiments, Eigen::Index s) {
+  Eigen::Index K = 0;
+  for (const Experiment& e : experiments) {
+    if (e.samples() < 2 * s) return false;
+    K += e.samples() - 2 * s + 1;
+  }
+  const Eigen::Index width = experiments.front().u.rows() + experiments.front().y.rows();
+  return K >= 2 * s * width;
+}
+
+[[noreturn]] void too_short(SubModelId id,
+                            const std::vector<Experiment>& experiments,
+                            const LocomotionModel& model) {
+  const double dt = model.frame_time_s;
+  const Eigen::Index s = kMinBlockRows;
+  const Eigen::Index width = experiments.front().u.rows() + experiments.front().y.rows();
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << "learn: " << to_string(id)
+    << ": the captures are too short for even an order-2 model (s = " << s << " block rows): ";
+  double total = 0;
+  for (std::size_t j = 0; j < experiments.size(); ++j) {
+    const double seconds = static_cast<double>(experiments[j].samples() - 1) * dt;
+    total += seconds;
+    o << (j > 0 ? ", " : "") << model.trials[j].name << " " << seconds << " s";
+  }
+  // Every capture needs 2s frames ((2s - 1) dt long), and all together 2s(m + p) + J (2s - 1)
+  // frames, J fewer frame times.
+  const auto J = static_cast<Eigen::Index>(experiments.size());
+  const double each = static_cast<double>(2 * s - 1) * dt;
+  const double all = static_cast<double>(2 * s * width + J * (2 * s - 2)) * dt;
+  o << " (" << total << " s in all); expected each capture at least " << each << " s and " << all
+    << " s in all (hint: give more or longer walking captures; about two strides per "
+    << "capture and a few seconds in all are enough)";
+  throw std::invalid_argument(o.str());
+}
+
 SubModel identify_sub_model(SubModelId id,
                             const std::vector<Experiment>& experiments,
                             const SubModelSizes& sizes,
                             double state_memory_s,
-                            double frame_time_s) {
-  const std::size_t k = static_cast<std::size_t>(id);
+                            const LocomotionModel& model) {
+  const auto [n, s] = sub_model_size(id, experiments, sizes, model);
   IdentifyOptions o;
-  o.order = sizes.orders[k];
-  o.block_rows = sizes.block_rows[k];
+  o.order = n;
+  o.block_rows = s;
   o.remove_operating_point = true;
   if (cascade_link(id).input != CascadeInput::kNone)
-    o.stability_margin = 1.0 - std::exp(-frame_time_s / state_memory_s);
-  const Eigen::Index s = o.block_rows > 0 ? o.block_rows : block_rows_default(experiments, o.order);
+    o.stability_margin = 1.0 - std::exp(-model.frame_time_s / state_memory_s);
   for (std::size_t j = 0; j < experiments.size(); ++j)
     if (experiments[j].samples() < 2 * s)
       throw std::invalid_argument(
-          std::string("learn: ") + to_string(id) + ": capture " + std::to_string(j) + " has " +
+          std::string("learn: ") + to_string(id) + ": " + model.trials[j].name + " has " +
           std::to_string(experiments[j].samples()) + " frames, expected at least 2 s = " +
           std::to_string(2 * s) + " (s = " + std::to_string(s) +
-          " block rows) (hint: lower --orders or --block-rows, or leave the short capture out)");
+          " block rows) (hint: lower --block-rows, or leave the short capture out)");
   IdentifyResult r;
   try {
     r = identify(experiments, o);
@@ -53,10 +95,9 @@ SubModel identify_sub_model(SubModelId id,
 // each sub-model's time and B/D most of the rest, by data-dependent paths no size predicts.
 double identify_cost(SubModelId id,
                      const std::vector<Experiment>& experiments,
-                     const SubModelSizes& sizes) {
-  const std::size_t k = static_cast<std::size_t>(id);
-  const Eigen::Index s = sizes.block_rows[k] > 0 ? sizes.block_rows[k]
-                                                 : block_rows_default(experiments, sizes.orders[k]);
+                     const SubModelSizes& sizes,
+                     const LocomotionModel& model) {
+  const Eigen::Index s = sub_model_size(id, experiments, sizes, model).second;
   double samples = 0;
   for (const Experiment& e : experiments) samples += static_cast<double>(e.samples());
   const auto r =
@@ -65,6 +106,21 @@ double identify_cost(SubModelId id,
 }
 
 }  // namespace
+
+std::pair<Eigen::Index, Eigen::Index> sub_model_size(SubModelId id,
+                                                     const std::vector<Experiment>& experiments,
+                                                     const SubModelSizes& sizes,
+                                                     const LocomotionModel& model) {
+  const std::size_t k = static_cast<std::size_t>(id);
+  const Eigen::Index cap = sizes.orders[k];
+  if (sizes.block_rows[k] > 0) return {cap, sizes.block_rows[k]};
+  // identify's default (s = 2n up to its cap of 20) where the data allow it, else the largest s
+  // that fits.
+  Eigen::Index s = block_rows_default(experiments, cap);
+  while (s >= kMinBlockRows && !fits(experiments, s)) --s;
+  if (s < kMinBlockRows) too_short(id, experiments, model);
+  return {std::min(cap, s - 1), s};
+}
 
 void identify_cascade_step(int step,
                            const std::array<std::vector<Experiment>, kSubModelCount>& experiments,
@@ -78,7 +134,7 @@ void identify_cascade_step(int step,
     if (link.step == step) {
       ids.push_back(link.id);
       costs.push_back(
-          identify_cost(link.id, experiments[static_cast<std::size_t>(link.id)], sizes));
+          identify_cost(link.id, experiments[static_cast<std::size_t>(link.id)], sizes, model));
     }
   // Independent identifications: split between the ranks by their cost, each identified by one
   // rank and shared with all (every rank then holds the one-process model: the same sums in the
@@ -87,11 +143,8 @@ void identify_cascade_step(int step,
   std::vector<SubModelOutcome> outcomes(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i)
     if (owners[i] == comm.rank()) try {
-        outcomes[i].model = identify_sub_model(ids[i],
-                                               experiments[static_cast<std::size_t>(ids[i])],
-                                               sizes,
-                                               state_memory_s,
-                                               model.frame_time_s);
+        outcomes[i].model = identify_sub_model(
+            ids[i], experiments[static_cast<std::size_t>(ids[i])], sizes, state_memory_s, model);
       } catch (const std::invalid_argument& e) {
         outcomes[i].error = e.what();
       }
