@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace locoid {
 namespace {
@@ -27,16 +28,19 @@ TrainingRange training_range(const LocomotionModel& model, Signal signal) {
   return range;
 }
 
-[[noreturn]] void fail(WalkDriver driver, const std::string& what) {
+[[noreturn]] void fail(const LocomotionModel& model, WalkDriver driver, const std::string& what) {
   if (driver == WalkDriver::kCapturedPelvis)
     throw std::runtime_error(
         "walk: the capture's pelvis drives the model outside what it learned: " + what +
         " (hint: the model walks like its training captures; a crouch, a run or a jump in the "
         "capture is not in it: walk only its walking part, locoid walk --pelvis-window START "
         "END)");
-  throw std::runtime_error("walk: the synthesized walk diverges: " + what +
-                           " (hint: the model may be unstable, e.g. learned from few or short "
-                           "captures; try learn --fps 30 or more captures)");
+  std::ostringstream range;
+  range << std::fixed << std::setprecision(2) << model.mean_speed_m_s;
+  throw std::runtime_error(
+      "walk: the synthesized walk leaves what the model learned: " + what +
+      " (hint: walk nearer the training's speed, " + range.str() +
+      " m/s on average, and its turns, or learn from captures that walk this speed and turn)");
 }
 
 std::string seconds(const LocomotionModel& model, Eigen::Index t) {
@@ -45,9 +49,9 @@ std::string seconds(const LocomotionModel& model, Eigen::Index t) {
   return o.str();
 }
 
-void check_finite(const Walk& walk, WalkDriver driver) {
+void check_finite(const LocomotionModel& model, const Walk& walk, WalkDriver driver) {
   const auto finite = [&](const Eigen::MatrixXd& m, const char* name) {
-    if (!m.allFinite()) fail(driver, std::string(name) + " holds NaN or Inf");
+    if (!m.allFinite()) fail(model, driver, std::string(name) + " holds NaN or Inf");
   };
   finite(walk.pelvis_position, "the pelvis position");
   finite(walk.heading_rad, "the heading");
@@ -64,25 +68,41 @@ void check_near_path(const LocomotionModel& model,
     const double d = std::hypot(walk.pelvis_position(0, t) - smooth_path(0, t),
                                 walk.pelvis_position(2, t) - smooth_path(2, t));
     if (d > tolerance)
-      fail(driver,
+      fail(model,
+           driver,
            "frame " + std::to_string(t) + ": the pelvis is " + std::to_string(d) +
                " m from the path, expected at most " + std::to_string(tolerance) + " m");
   }
+}
+
+// "the pelvis" or "right_arm" with the joint of exp-map row r: "right_arm joint 'RightForeArm'
+// (x)".
+std::string component_name(const LocomotionModel& model,
+                           const std::string& name,
+                           const std::vector<int>* joints,
+                           Eigen::Index r) {
+  const std::string axis = std::string(" (") + "xyz"[r % 3] + ")";
+  if (joints == nullptr || static_cast<std::size_t>(r / 3) >= joints->size()) return name + axis;
+  const int joint = (*joints)[static_cast<std::size_t>(r / 3)];
+  return name + " joint '" + model.skeleton.joint(joint).name + "'" + axis;
 }
 
 void check_in_range(const LocomotionModel& model,
                     const Eigen::MatrixXd& got,
                     const TrainingRange& range,
                     const std::string& name,
+                    const std::vector<int>* joints,
                     WalkDriver driver) {
   for (Eigen::Index r = 0; r < got.rows(); ++r)
     for (Eigen::Index t = 0; t < got.cols(); ++t)
       if (got(r, t) < range.lo(r) - range.margin(r) || got(r, t) > range.hi(r) + range.margin(r))
-        fail(driver,
+        fail(model,
+             driver,
              name + " exp-map component " + std::to_string(r) + ", frame " + std::to_string(t) +
-                 " (" + seconds(model, t) + "): " + std::to_string(got(r, t)) +
-                 " rad, expected within the training range [" + std::to_string(range.lo(r)) + ", " +
-                 std::to_string(range.hi(r)) + "] +- " + std::to_string(range.margin(r)));
+                 " (" + seconds(model, t) + "), " + component_name(model, name, joints, r) + ": " +
+                 std::to_string(got(r, t)) + " rad, expected within the training range [" +
+                 std::to_string(range.lo(r)) + ", " + std::to_string(range.hi(r)) + "] +- " +
+                 std::to_string(range.margin(r)));
 }
 
 }  // namespace
@@ -102,13 +122,18 @@ void check_walk(const LocomotionModel& model,
                 const Walk& walk,
                 const Eigen::Matrix3Xd* smooth_path,
                 WalkDriver driver) {
-  check_finite(walk, driver);
+  check_finite(model, walk, driver);
   if (smooth_path != nullptr && smooth_path->cols() == walk.frames())
     check_near_path(model, walk, *smooth_path, driver);
   if (model.trials.empty()) return;
-  check_in_range(model, walk.pelvis_rotation, ranges.pelvis, "the pelvis", driver);
+  check_in_range(model, walk.pelvis_rotation, ranges.pelvis, "the pelvis", nullptr, driver);
   for (Chain c : kAllChains)
-    check_in_range(model, walk.chains[c], ranges.chains[c], std::string(to_string(c)), driver);
+    check_in_range(model,
+                   walk.chains[c],
+                   ranges.chains[c],
+                   std::string(to_string(c)),
+                   &model.chains.chain(c),
+                   driver);
 }
 
 }  // namespace locoid

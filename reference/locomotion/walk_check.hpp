@@ -24,11 +24,12 @@ struct TrainingRanges {
 /// Computed once per walk (synthesize.hpp): check_walk and foot_lock read them.
 TrainingRanges training_ranges(const LocomotionModel& model);
 
-/// Throws std::runtime_error with one line ("walk: the synthesized walk diverges: ..." or "walk:
-/// the capture's pelvis drives the model outside what it learned: ...": what, where, the value,
-/// the bound, a hint) unless every value of the walk is finite, the pelvis stays within
-/// pelvis_path_tolerance_m of `smooth_path` (horizontally; skipped when null) and every exp-map
-/// component of the pelvis rotation and the chains stays within `ranges`.
+/// Throws std::runtime_error with one line ("walk: the synthesized walk leaves what the model
+/// learned: ..." or "walk: the capture's pelvis drives the model outside what it learned: ...":
+/// what, where (frame, seconds, the chain's joint and axis), the value, the bound, a hint) unless
+/// every value of the walk is finite, the pelvis stays within pelvis_path_tolerance_m of
+/// `smooth_path` (horizontally; skipped when null) and every exp-map component of the pelvis
+/// rotation and the chains stays within `ranges`.
 void check_walk(const LocomotionModel& model,
                 const TrainingRanges& ranges,
                 const Walk& walk,
