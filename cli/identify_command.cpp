@@ -79,6 +79,8 @@ void identify_and_write(const IdentifyCommandOptions& o,
   if (!comm.root()) return;
   io::ModelFile model = io::make_model_file(result, options, wall);
   io::write_model(o.output, model);
+  for (const std::string& warning : result.warnings)
+    std::cerr << "locoid: warning: identify: " << warning << '\n';
   if (result.status != IdentifyStatus::kSuccess)
     std::cerr << "locoid: warning: " << o.output << " written with status "
               << to_string(result.status) << ": " << result.message << '\n';

@@ -36,7 +36,10 @@ Eigen::Index parse_order(const std::string& value, const std::string& option) {
 }
 
 Eigen::Index parse_block_rows(const std::string& value, const std::string& option) {
-  return parse_positive_or_auto(value, option);
+  const Eigen::Index s = parse_positive_or_auto(value, option);
+  // s = 1 leaves no past rows: the Hankel matrix needs a past and a future block.
+  require(s == 0 || s >= 2, option, "an integer >= 2 or 'auto'", "'" + value + "'");
+  return s;
 }
 
 BdMethod parse_bd_method(const std::string& value) { return parse_enum<BdMethod>(value, "--bd"); }

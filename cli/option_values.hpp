@@ -14,7 +14,7 @@ namespace locoid::cli {
 /// "auto" gives 0 (identify chooses); otherwise a positive integer. `option` names the flag.
 Eigen::Index parse_order(const std::string& value, const std::string& option);
 
-/// "auto" gives 0; otherwise a positive integer.
+/// "auto" gives 0; otherwise an integer >= 2.
 Eigen::Index parse_block_rows(const std::string& value, const std::string& option);
 
 /// The option parsers: the spellings of each enum's table (reference/enum_names.hpp), whose

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -216,6 +217,22 @@ void flag(IdentifyResult& r, IdentifyStatus status, const std::string& message) 
   r.message = message;
 }
 
+// The stability step changed A: the user learns the unconstrained radius, the enforced one and
+// what it cost in simulation fit (percentage points, 100 (1 - relative error), on the same data).
+std::string stabilized_warning(const StabilityReport& report) {
+  const double fit_change = 100.0 * (report.fit_before - report.fit_after);
+  char change[32];
+  std::snprintf(change, sizeof change, "%+.3g", fit_change);
+  const std::string before = report.rho_before >= 1
+                                 ? "unstable (rho " + detail::rho_text(report.rho_before) + ")"
+                                 : "stable but inside the margin (rho " +
+                                       detail::rho_text(report.rho_before) + " > 1 - " +
+                                       detail::number_text(report.margin) + ")";
+  return "the unconstrained estimate was " + before + "; stabilized to " +
+         detail::rho_text(report.rho_after) + " by " + to_string(report.method) + " (fit " +
+         change + " points on the estimation data)";
+}
+
 }  // namespace
 
 Eigen::Index block_rows_default(std::span<const Experiment> experiments, Eigen::Index order) {
@@ -341,6 +358,8 @@ IdentifyResult identify_checked(const SampleSource& data,
   result.condition.bd = inputs.condition_bd;
   result.condition.x0 = inputs.condition_x0;
   result.seconds.stability = clock.lap();
+  if (comm.root() && result.stability.changed && result.stability.success)
+    result.warnings.push_back(stabilized_warning(result.stability));
   if (!result.stability.success)
     flag(result,
          IdentifyStatus::kStabilityNotEnforced,
@@ -352,7 +371,7 @@ IdentifyResult identify_checked(const SampleSource& data,
     flag(result,
          IdentifyStatus::kUnstable,
          "the output-only model is unstable: rho(A) = " +
-             detail::number_text(result.stability.rho_after) +
+             detail::rho_text(result.stability.rho_after) +
              " > 1 (hint: --stability lmi, cg or pad enforces rho(A) < 1 for m = 0 too)");
 
   const double worst = std::max({result.condition.ac, result.condition.bd, result.condition.x0});
@@ -383,15 +402,22 @@ IdentifyResult identify_checked(const SampleSource& data,
 
 IdentifyResult identify(std::span<const Experiment> experiments, const IdentifyOptions& options) {
   detail::Stopwatch total;
+  detail::check_option_values(options);  // before any work: the validation rule loops over s
   detail::check_experiments(experiments);
   if (options.order == 0 && options.order_rule == OrderRule::kValidation) {
     // The order from held-out fits; then one identification of that order on all the data.
+    // Order 0 from the validation: the default rule decides on all the data.
     const OrderValidation validation = validate_orders(experiments, options);
     IdentifyOptions chosen = options;
     chosen.order = validation.order;
-    chosen.block_rows = validation.block_rows;
+    chosen.order_rule = OrderRule::kNoiseFloor;
+    if (validation.order > 0) chosen.block_rows = validation.block_rows;  // else the default's s
     IdentifyResult result = identify(experiments, chosen);
     result.validation_fit = validation.fit;
+    if (!validation.fallback.empty())
+      result.warnings.insert(result.warnings.begin(),
+                             "order rule validation: the data are too short to hold a part out (" +
+                                 validation.fallback + "); the order is noise-floor's");
     result.seconds.total = total.lap();
     return result;
   }
@@ -406,6 +432,7 @@ IdentifyResult identify(const SampleSource& source, const IdentifyOptions& optio
 IdentifyResult identify(const SampleSource& source,
                         const IdentifyOptions& options,
                         Communicator& comm) {
+  detail::check_option_values(options);
   detail::check_source(source);
   if (options.order == 0 && options.order_rule == OrderRule::kValidation) {
     if (comm.size() > 1)
@@ -419,9 +446,6 @@ IdentifyResult identify(const SampleSource& source,
   }
   const Eigen::Index s =
       options.block_rows > 0 ? options.block_rows : block_rows_default(source, options.order);
-  if (options.block_rows < 0)
-    throw std::invalid_argument("identify: expected block rows s >= 2 (or 0 = automatic), got " +
-                                std::to_string(options.block_rows));
   detail::check_dimensions(source, s, options.order);
   detail::check_options(source, options);
   try {

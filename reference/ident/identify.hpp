@@ -120,6 +120,10 @@ struct IdentifyResult {
   StabilityReport stability;  ///< method, solver, status, iterations, rho and fit before/after
   IdentifyStatus status = IdentifyStatus::kSuccess;
   std::string message;  ///< why, whenever status != kSuccess
+  /// What a user should know even on success, one line each without the "identify: " prefix
+  /// (locoid identify prints them on stderr): the stability step changed the estimate, the order
+  /// rule fell back to another.
+  std::vector<std::string> warnings;
   /// With OrderRule::kValidation and order 0: the held-out fit in percent of each order n (entry
   /// n - 1; order_validation.hpp); empty otherwise.
   Eigen::VectorXd validation_fit;

@@ -30,11 +30,15 @@ void check_source(const SampleSource& source) {
          " (hint: y is p x N)");
 }
 
-void check_options(const SampleSource& source, const IdentifyOptions& options) {
-  if (source.inputs() == 0 && options.bd == BdMethod::kEq11)
-    fail(
-        "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
-        "the default --bd ls)");
+void check_option_values(const IdentifyOptions& options) {
+  if (options.block_rows < 0 || options.block_rows == 1)
+    fail("expected block rows s >= 2 (or 0 = automatic), got " + str(options.block_rows) +
+         " (hint: s = 2 is the smallest Hankel matrix with a past and a future)");
+  if (options.order < 0) fail("expected order n >= 0 (0 = automatic), got " + str(options.order));
+  if (options.order > 0 && options.block_rows > 0 && options.order >= options.block_rows)
+    fail("order n = " + str(options.order) +
+         " needs n < s, got block rows s = " + str(options.block_rows) + " (hint: use at least " +
+         str(options.order + 1) + " block rows)");
   if (!(options.stability_margin >= 0 && options.stability_margin < 1))
     fail("expected a stability margin in [0, 1), got " + number_text(options.stability_margin) +
          " (hint: rho(A) <= 1 - margin)");
@@ -44,6 +48,14 @@ void check_options(const SampleSource& source, const IdentifyOptions& options) {
   if (options.chunk_samples < 1)
     fail("expected chunk samples >= 1, got " + str(options.chunk_samples) + " (hint: the default " +
          str(kDefaultChunkSamples) + " suits most data)");
+}
+
+void check_options(const SampleSource& source, const IdentifyOptions& options) {
+  check_option_values(options);
+  if (source.inputs() == 0 && options.bd == BdMethod::kEq11)
+    fail(
+        "B/D method eq11 needs inputs, got m = 0 (hint: an output-only model has no B or D; use "
+        "the default --bd ls)");
 }
 
 void check_dimensions(const SampleSource& source, Eigen::Index s, Eigen::Index order) {

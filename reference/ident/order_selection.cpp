@@ -15,18 +15,26 @@ constexpr double kExactRankRelative = 1e-9;
 // gaps of one decade at most.
 constexpr double kExactRankGap = 1e4;
 
-Eigen::Index largest_gap(const Eigen::Ref<const Eigen::VectorXd>& sigma) {
-  Eigen::Index best = 1;
-  double best_gap = -1;
-  for (Eigen::Index i = 0; i + 1 < sigma.size(); ++i) {
-    const double gap =
-        std::log10(std::max(sigma(i), 1e-300)) - std::log10(std::max(sigma(i + 1), 1e-300));
-    if (gap > best_gap) {
-      best_gap = gap;
-      best = i + 1;
+// SLICOT IB01OD with TOL < 0, step for step: n = s to start with (0 when sigma_1 = 0); over the
+// first s values only, n = the i with the largest log10(sigma_i / sigma_{i+1}) > 0 (the first of
+// equal gaps); an exact zero sigma_{i+1} ends the scan, and gives n = i if no gap was positive.
+Eigen::Index largest_gap(const Eigen::Ref<const Eigen::VectorXd>& sigma, Eigen::Index s) {
+  if (sigma(0) == 0) return 0;
+  const Eigen::Index scanned = std::min(s, sigma.size());
+  Eigen::Index n = s;
+  double gap = 0;
+  for (Eigen::Index i = 1; i < scanned; ++i) {  // the gap after the i-th value (1-based)
+    if (sigma(i) == 0) {
+      if (gap == 0) n = i;
+      break;
+    }
+    const double log_gap = std::log10(sigma(i - 1)) - std::log10(sigma(i));
+    if (log_gap > gap) {
+      gap = log_gap;
+      n = i;
     }
   }
-  return best;
+  return n;
 }
 
 Eigen::Index exact_rank(const Eigen::Ref<const Eigen::VectorXd>& sigma) {
@@ -72,7 +80,7 @@ Eigen::Index choose_order(const Eigen::Ref<const Eigen::VectorXd>& sigma,
   Eigen::Index n = 0;
   switch (rule) {
     case OrderRule::kLargestGap:
-      n = largest_gap(sigma);
+      n = largest_gap(sigma, max_order + 1);
       break;
     case OrderRule::kNoiseFloor:
       n = exact_rank(sigma);

@@ -9,7 +9,8 @@
 namespace locoid {
 
 /// The order chosen by `rule` from sigma (decreasing), the singular values of the rows x cols
-/// matrix L32 (rows = s p, cols = s (m + p)). The result is clamped to [1, max_order].
+/// matrix L32 (rows = s p, cols = s (m + p)), with max_order = s - 1 (identify's bound n < s).
+/// The result is clamped to [1, max_order].
 ///
 /// kNoiseFloor:
 ///  1. Exact data: if some sigma_{i+1} < 1e-9 sigma_1 follows a gap sigma_i / sigma_{i+1} > 1e4,
@@ -22,7 +23,12 @@ namespace locoid {
 ///     ends the bulk: n = i. Without such a jump n = #{sigma > tau}. Heteroscedastic output noise
 ///     stretches the bulk above tau, which the jump test tolerates and the bare threshold does not.
 ///     The median must lie in the bulk, so the rule needs n < min(rows, cols) / 2.
-/// kLargestGap: SLICOT IB01AD with TOL < 0: n = argmax_i log10(sigma_i / sigma_{i+1}).
+/// kLargestGap: SLICOT IB01OD (called by IB01AD) with TOL < 0, exactly: over the first s =
+/// max_order
+///     + 1 values only, n = argmax_{i < s} log10(sigma_i / sigma_{i+1}) among positive gaps (the
+///     first of equal ones); an exact zero sigma_{i+1} ends the scan (n = i if no gap was
+///     positive); no positive gap leaves SLICOT's n = s, clamped here to s - 1 (IB01BD needs n < s
+///     as well).
 /// kValidation is not a rule on sigma (order_validation.hpp): std::logic_error.
 Eigen::Index choose_order(const Eigen::Ref<const Eigen::VectorXd>& sigma,
                           Eigen::Index rows,

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "reference/ident/detail/identify_checks.hpp"
 #include "reference/ident/initial_state.hpp"
+#include "reference/ident/order_selection.hpp"
 
 namespace locoid {
 namespace {
@@ -18,15 +20,20 @@ struct Fold {
   std::string name;  ///< which split, for messages
 };
 
-// Leave one experiment out; a single record is split at two thirds (the last third held out).
+// Leave one experiment out. A single record gives two folds: the last third held out (trained on
+// the first two thirds) and the first third held out (trained on the last two thirds), so that
+// an order is judged on two different stretches of the record, not on one split's luck.
 std::vector<Fold> make_folds(std::span<const Experiment> experiments) {
   std::vector<Fold> folds;
   if (experiments.size() == 1) {
     const Experiment& e = experiments.front();
-    const Eigen::Index train = 2 * e.samples() / 3;
-    folds.push_back({{{e.u.leftCols(train), e.y.leftCols(train)}},
-                     {e.u.rightCols(e.samples() - train), e.y.rightCols(e.samples() - train)},
+    const Eigen::Index N = e.samples(), third = N / 3;
+    folds.push_back({{{e.u.leftCols(N - third), e.y.leftCols(N - third)}},
+                     {e.u.rightCols(third), e.y.rightCols(third)},
                      "the first two thirds of the record"});
+    folds.push_back({{{e.u.rightCols(N - third), e.y.rightCols(N - third)}},
+                     {e.u.leftCols(third), e.y.leftCols(third)},
+                     "the last two thirds of the record"});
     return folds;
   }
   for (std::size_t k = 0; k < experiments.size(); ++k) {
@@ -79,48 +86,112 @@ IdentifyResult identify_fold(const Fold& fold, const IdentifyOptions& options) {
   }
 }
 
-// The largest s all training splits allow, or the one asked for.
-Eigen::Index common_block_rows(const std::vector<Fold>& folds, const IdentifyOptions& options) {
-  if (options.block_rows > 0) return options.block_rows;
+// The s every fold can use: the one asked for, else the largest every training part allows
+// (block_rows_default) and every held-out part too (2 s samples for its Hankel windows); 0 with
+// the reason in `why` when some fold cannot be identified and scored.
+Eigen::Index common_block_rows(const std::vector<Fold>& folds,
+                               const IdentifyOptions& options,
+                               std::string& why) {
   Eigen::Index s = std::numeric_limits<Eigen::Index>::max();
-  for (const Fold& fold : folds) s = std::min(s, block_rows_default(fold.train, 0));
-  return s;
+  Eigen::Index shortest = s;
+  for (const Fold& fold : folds) {
+    shortest = std::min(shortest, fold.held_out.samples());
+    if (options.block_rows == 0) s = std::min(s, block_rows_default(fold.train, 0));
+  }
+  if (options.block_rows > 0) s = options.block_rows;
+  if (options.block_rows == 0) s = std::min(s, shortest / 2);
+  if (s >= 2 && shortest >= 2 * s) {
+    // Each training part must meet identify's own dimension checks at this s.
+    for (const Fold& fold : folds) {
+      Eigen::Index K = 0;
+      bool long_enough = true;
+      for (const Experiment& e : fold.train) {
+        long_enough = long_enough && e.samples() >= 2 * s;
+        K += std::max<Eigen::Index>(e.samples() - 2 * s + 1, 0);
+      }
+      const Eigen::Index rows = 2 * s * (fold.train.front().u.rows() + fold.train.front().y.rows());
+      if (!long_enough || K < rows) {
+        why = "the training part of " + fold.name + " is too short for s = " + std::to_string(s) +
+              " block rows";
+        return 0;
+      }
+    }
+    return s;
+  }
+  why = "a held-out part of at least 2 s = " + std::to_string(2 * std::max<Eigen::Index>(s, 2)) +
+        " samples is needed, the shortest has " + std::to_string(shortest);
+  return 0;
+}
+
+// The stability step would change this candidate: its unconstrained A has rho > 1 - margin and
+// the options enforce stability (auto enforces with inputs, not without: identify.hpp).
+bool needs_stabilizing(const IdentifyResult& r, const IdentifyOptions& options, Eigen::Index m) {
+  const bool enforcing = options.stability == StabilityMethod::kAuto
+                             ? m > 0
+                             : options.stability != StabilityMethod::kNone;
+  return enforcing && r.stability.rho_before > 1 - options.stability_margin;
 }
 
 }  // namespace
 
 OrderValidation validate_orders(std::span<const Experiment> experiments,
                                 const IdentifyOptions& options) {
+  detail::check_option_values(options);  // s = 1 would leave no candidate order
   if (experiments.empty())
     throw std::invalid_argument("order validation: expected at least one experiment, got none");
   const std::vector<Fold> folds = make_folds(experiments);
   OrderValidation out;
-  out.block_rows = common_block_rows(folds, options);
-  const Eigen::Index s = out.block_rows;
-  for (const Fold& fold : folds)
-    if (fold.held_out.samples() < 2 * s)
-      throw std::invalid_argument(
-          "order validation: expected a held-out part of at least 2 s = " + std::to_string(2 * s) +
-          " samples, got " + std::to_string(fold.held_out.samples()) +
-          " (hint: a longer record, fewer block rows, or --order-rule noise-floor)");
-  out.fit = Eigen::VectorXd::Constant(s - 1, -std::numeric_limits<double>::infinity());
+  const Eigen::Index s = common_block_rows(folds, options, out.fallback);
+  if (s == 0) return out;  // the default rule decides (order 0)
+  out.block_rows = s;
+  const Eigen::Index m = experiments.front().u.rows(), p = experiments.front().y.rows();
+  const double kRejected = -std::numeric_limits<double>::infinity();
+  const auto folds_count = static_cast<Eigen::Index>(folds.size());
+  // fits(n - 1, k): order n's held-out fit on fold k; defaults(k): the default rule's order there.
+  Eigen::MatrixXd fits = Eigen::MatrixXd::Constant(s - 1, folds_count, kRejected);
+  Eigen::VectorXd default_fit(folds_count);
+  // Candidates are identified without the stability step, and one that would need it is
+  // rejected before it is stabilized (the step is 95 % of a candidate's cost). The default
+  // order is the exception: its fit is what every other order must beat, stabilized if need be.
   IdentifyOptions candidate = options;
   candidate.block_rows = s;
-  for (Eigen::Index n = 1; n < s; ++n) {
-    candidate.order = n;
-    double sum = 0;
-    for (const Fold& fold : folds)
-      sum += held_out_fit(identify_fold(fold, candidate), fold.held_out);
-    out.fit(n - 1) = sum / static_cast<double>(folds.size());
+  candidate.stability = StabilityMethod::kNone;
+  for (Eigen::Index k = 0; k < folds_count; ++k) {
+    const Fold& fold = folds[static_cast<std::size_t>(k)];
+    Eigen::Index n_default = 0;
+    for (Eigen::Index n = 1; n < s; ++n) {
+      candidate.order = n;
+      const IdentifyResult r = identify_fold(fold, candidate);
+      if (r.status == IdentifyStatus::kNumericalFailure) continue;  // no model: rejected
+      if (n == 1)
+        n_default =
+            choose_order(r.singular_values, s * p, s * (m + p), s - 1, OrderRule::kNoiseFloor);
+      if (n == n_default && needs_stabilizing(r, options, m)) {
+        IdentifyOptions stabilized = candidate;
+        stabilized.stability = options.stability;
+        fits(n - 1, k) = held_out_fit(identify_fold(fold, stabilized), fold.held_out);
+      } else if (!needs_stabilizing(r, options, m)) {
+        fits(n - 1, k) = held_out_fit(r, fold.held_out);
+      }
+    }
+    default_fit(k) = n_default > 0 ? fits(n_default - 1, k) : kRejected;
   }
-  const double best = out.fit.maxCoeff();
-  if (!std::isfinite(best))
-    throw std::invalid_argument(
-        "order validation: no order from 1 to " + std::to_string(s - 1) +
-        " gave a finite held-out fit (hint: give the order, or check the data for constant "
-        "channels)");
-  out.order = 1;
-  while (out.fit(out.order - 1) < best - kValidationTolerance) ++out.order;
+  out.fit = fits.rowwise().mean();
+  // An order replaces the default rule's only if it beats it by more than the tolerance on
+  // every fold (its gain is larger than the fold-to-fold noise); among those, the smallest within
+  // the tolerance of the best mean fit.
+  std::vector<Eigen::Index> better;
+  for (Eigen::Index n = 1; n < s; ++n)
+    if (((fits.row(n - 1).transpose() - default_fit).array() > kValidationTolerance).all())
+      better.push_back(n);
+  if (better.empty()) return out;  // order 0: the default rule's
+  double best = kRejected;
+  for (const Eigen::Index n : better) best = std::max(best, out.fit(n - 1));
+  for (const Eigen::Index n : better)
+    if (out.fit(n - 1) >= best - kValidationTolerance) {
+      out.order = n;
+      break;
+    }
   return out;
 }
 

@@ -284,7 +284,7 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
     if (method != StabilityMethod::kNone && !(rep.rho_after < 1)) {
       rep.success = false;
       rep.message += (rep.message.empty() ? "" : "; ") + std::string("rho(A) = ") +
-                     detail::number_text(rep.rho_after) + " >= 1 after enforcement";
+                     detail::rho_text(rep.rho_after) + " >= 1 after enforcement";
     }
     return out;
   };
@@ -295,8 +295,8 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
   }
   if (rep.rho_before <= rho_bar) {
     rep.already_stable = true;
-    rep.message = "already stable (rho = " + detail::number_text(rep.rho_before) +
-                  " <= 1 - margin), unchanged";
+    rep.message =
+        "already stable (rho = " + detail::rho_text(rep.rho_before) + " <= 1 - margin), unchanged";
     return finish();
   }
   if (method == StabilityMethod::kPad) {
@@ -308,7 +308,7 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
     rep.message = "zero block-row padding";
     finish();
     if (rep.success && rep.rho_after > rho_bar)
-      rep.message += " (rho = " + detail::number_text(rep.rho_after) +
+      rep.message += " (rho = " + detail::rho_text(rep.rho_after) +
                      " > 1 - margin: padding does not honour the margin)";
     return out;
   }

@@ -5,6 +5,17 @@ add_executable(cli_tests option_values_test.cpp)
 target_link_libraries(cli_tests PRIVATE locoid_cli locoid_test_support)
 gtest_discover_tests(cli_tests)
 
+# Random option combinations through the `locoid` executable (command_options_property_test.cpp):
+# every case is a process, so few of them; a failing case prints its seed and shrunk arguments.
+add_executable(cli_option_property_tests command_options_property_test.cpp)
+target_link_libraries(cli_option_property_tests PRIVATE locoid_test_support)
+target_compile_definitions(cli_option_property_tests PRIVATE
+                           LOCOID_EXECUTABLE="$<TARGET_FILE:locoid>")
+add_dependencies(cli_option_property_tests locoid)
+gtest_discover_tests(cli_option_property_tests TEST_PREFIX "cli."
+                     PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261228"
+                     TIMEOUT 900)
+
 foreach(script acceptance malformed_inputs h5py_roundtrip h5py_foreign_attributes external_impl locomotion_cli
     suite_baseline suite_judge learn_short_trials chunked_files blas_threads)
   add_test(NAME cli.${script}

@@ -65,6 +65,10 @@ expect_error 1 m.h5 -- identify good.h5 --order 3.5 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --order 10 --block-rows 10 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --order 10 --block-rows 5 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --block-rows 0 -o m.h5
+# s = 1 with the validation rule once ended in a segmentation fault (issue 28).
+for rule in noise-floor largest-gap validation; do
+  expect_error 1 m.h5 -- identify good.h5 --order-rule "$rule" --block-rows 1 -o m.h5
+done
 expect_error 1 m.h5 -- identify good.h5 --order 3 --block-rows 200 -o m.h5  # N_j < 2s
 expect_error 1 m.h5 -- identify short.h5 --order 4 -o m.h5
 expect_error 1 m.h5 -- identify good.h5 --bd eq12 -o m.h5

@@ -24,6 +24,23 @@ TEST(ParseOrder, RejectsEverythingElseWithTheOptionName) {
   }
 }
 
+TEST(ParseBlockRows, AcceptsAutoAndTwoOrMore) {
+  EXPECT_EQ(parse_block_rows("auto", "--block-rows"), 0);
+  EXPECT_EQ(parse_block_rows("2", "--block-rows"), 2);
+  EXPECT_EQ(parse_block_rows("20", "--block-rows"), 20);
+}
+
+TEST(ParseBlockRows, RejectsOneAndEverythingElseWithTheOptionName) {
+  for (const char* bad : {"1", "0", "-2", "", "two", "2.0"}) {
+    try {
+      parse_block_rows(bad, "--block-rows");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("--block-rows"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ParseChoices, RoundTripThroughTheirNames) {
   for (BdMethod m : {BdMethod::kJointLeastSquares, BdMethod::kEq11})
     EXPECT_EQ(parse_bd_method(to_string(m)), m);

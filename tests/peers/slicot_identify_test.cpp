@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "metrics/model_scores.hpp"
+#include "reference/ident/order_selection.hpp"
 #include "reference/io/daisy.hpp"
 #include "synthetic/random_system.hpp"
 
@@ -140,6 +141,72 @@ TEST(SlicotIdentify, FailuresThrowWithAClearMessageInsteadOfStopping) {
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("IB01AD returned INFO = -"), std::string::npos)
         << error.what();
+  }
+}
+
+// --order-rule largest-gap is IB01OD's rule (TOL < 0), checked two ways: applied to SLICOT's own
+// singular values it gives SLICOT's order exactly (the rule, free of any rounding difference
+// between the two R factors), and locoid's identify with the rule picks the same n as SLICOT on
+// the same data and s (end to end; ALG = Q against locoid's R factor changes the values by
+// rounding only, and no gap here is that close to another).
+void expect_largest_gap_as_slicot(const std::vector<Experiment>& data,
+                                  Eigen::Index s,
+                                  const std::string& what) {
+  const IdentifyResult theirs = slicot::slicot_identify(data, 0, s, kPublished);
+  const Eigen::Index m = data.front().u.rows(), p = data.front().y.rows();
+  EXPECT_EQ(choose_order(theirs.singular_values, s * p, s * (m + p), s - 1, OrderRule::kLargestGap),
+            theirs.order)
+      << what << ": SLICOT's singular values " << theirs.singular_values.head(s).transpose();
+  IdentifyOptions options;
+  options.block_rows = s;
+  options.order_rule = OrderRule::kLargestGap;
+  options.stability = StabilityMethod::kNone;  // the order does not depend on it
+  EXPECT_EQ(identify(data, options).order, theirs.order) << what;
+}
+
+TEST(SlicotLargestGap, SameOrderOnRandomNoisySystems) {
+  std::mt19937_64 rng(28);
+  for (int trial = 0; trial < 24; ++trial) {
+    synthetic::SystemSpec system;
+    system.n = std::uniform_int_distribution<Eigen::Index>(1, 8)(rng);
+    system.m = std::uniform_int_distribution<Eigen::Index>(1, 3)(rng);
+    system.p = std::uniform_int_distribution<Eigen::Index>(1, 3)(rng);
+    synthetic::ExperimentSpec spec;
+    spec.experiments = std::uniform_int_distribution<Eigen::Index>(1, 3)(rng);
+    spec.samples_min = 300;
+    spec.samples_max = 1200;
+    spec.snr_db = std::uniform_real_distribution<double>(5, 60)(rng);
+    const Eigen::Index s = std::uniform_int_distribution<Eigen::Index>(system.n + 1, 15)(rng);
+    const synthetic::SyntheticData d = synthetic::random_problem(rng(), system, spec);
+    std::ostringstream what;
+    what << "trial " << trial << " (n " << system.n << ", m " << system.m << ", p " << system.p
+         << ", " << spec.snr_db << " dB, s " << s << ")";
+    expect_largest_gap_as_slicot(d.experiments, s, what.str());
+  }
+}
+
+// The five DaISy records at SLICOT's deck s (CD player 15, power plant 10) and at s = 20, 10, 5:
+// where the old rule scanned all s p values it picked 19 on records SLICOT gives 2 or 6.
+TEST(SlicotLargestGap, SameOrderOnTheDaisyRecords) {
+  const std::filesystem::path dir = LOCOID_DATA_DIR "/daisy";
+  if (!std::filesystem::exists(dir / "dryer.dat"))
+    GTEST_SKIP() << "DaISy data not found under " << dir << " (tests/CMakeLists.txt)";
+  struct Record {
+    const char* file;
+    Eigen::Index first_input, inputs, first_output, outputs;
+    std::vector<Eigen::Index> block_rows;
+  };
+  const Record records[] = {{"CD_player_arm.dat", 0, 2, 2, 2, {15, 20, 10, 5}},
+                            {"powerplant.dat", 1, 5, 6, 3, {10, 5, 3}},
+                            {"ballbeam.dat", 0, 1, 1, 1, {20, 10, 5}},
+                            {"dryer.dat", 0, 1, 1, 1, {20, 10, 5}},
+                            {"exchanger.dat", 1, 1, 2, 1, {20, 10, 5}}};
+  for (const Record& r : records) {
+    const Eigen::MatrixXd table = io::read_numeric_table(dir / r.file);
+    const std::vector<Experiment> data{{table.middleCols(r.first_input, r.inputs).transpose(),
+                                        table.middleCols(r.first_output, r.outputs).transpose()}};
+    for (const Eigen::Index s : r.block_rows)
+      expect_largest_gap_as_slicot(data, s, std::string(r.file) + " at s " + std::to_string(s));
   }
 }
 

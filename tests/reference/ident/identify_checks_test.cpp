@@ -119,13 +119,40 @@ TEST(IdentifyChecks, OrderMustBeBelowBlockRows) {
 }
 
 TEST(IdentifyChecks, TooFewBlockRows) {
-  expect_error(records(2, 1, 1, 100), with(0, 1), "identify: expected block rows s >= 2, got 1");
+  expect_error(records(2, 1, 1, 100),
+               with(0, 1),
+               "identify: expected block rows s >= 2 (or 0 = automatic), got 1 (hint: s = 2 is "
+               "the smallest Hankel matrix with a past and a future)");
 }
 
 TEST(IdentifyChecks, NegativeBlockRows) {
   expect_error(records(2, 1, 1, 100),
                with(0, -3),
-               "identify: expected block rows s >= 2 (or 0 = automatic), got -3");
+               "identify: expected block rows s >= 2 (or 0 = automatic), got -3 (hint: s = 2 is "
+               "the smallest Hankel matrix with a past and a future)");
+}
+
+// The validation rule loops over n = 1 .. s - 1 before the dimensions are checked: s = 1 once
+// reached an empty fit vector's maxCoeff (a segmentation fault from the command line).
+TEST(IdentifyChecks, TooFewBlockRowsWithTheValidationRule) {
+  for (const Eigen::Index s : {Eigen::Index{1}, Eigen::Index{-1}}) {
+    IdentifyOptions options = with(0, s);
+    options.order_rule = OrderRule::kValidation;
+    expect_error(records(2, 1, 1, 100),
+                 options,
+                 "identify: expected block rows s >= 2 (or 0 = automatic), got " +
+                     std::to_string(s) +
+                     " (hint: s = 2 is the smallest Hankel matrix with a past and a future)");
+  }
+}
+
+TEST(IdentifyChecks, OptionValuesAreCheckedBeforeTheData) {
+  IdentifyOptions options = with(0, 1);
+  options.order_rule = OrderRule::kValidation;
+  expect_error({},
+               options,
+               "identify: expected block rows s >= 2 (or 0 = automatic), got 1 (hint: s = 2 is "
+               "the smallest Hankel matrix with a past and a future)");
 }
 
 TEST(IdentifyChecks, ExperimentShorterThanTwoS) {

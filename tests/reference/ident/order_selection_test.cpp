@@ -80,6 +80,23 @@ TEST(ChooseOrder, LargestGapIsSlicotsRule) {
   EXPECT_EQ(choose_order(over_bulk, kRows, kCols, 20, OrderRule::kNoiseFloor), 3);
 }
 
+// IB01OD scans the gaps among the first s singular values only (s = max_order + 1), whatever
+// follows: a larger gap further down is never seen (once it picked 19 where SLICOT picks 2).
+TEST(ChooseOrder, LargestGapScansTheFirstSValuesOnly) {
+  // s = 4: gaps 1.0, 0.046, 0.051 among the first four; the 5.9 decades after the fourth do not
+  // count -> n = 1 (scanning all values would pick 4 and clamp it to 3).
+  const Eigen::VectorXd s = values({10, 1, 0.9, 0.8, 1e-6, 1e-7});
+  EXPECT_EQ(choose_order(s, 6, 12, 3, OrderRule::kLargestGap), 1);
+  // No positive gap among the first s: IB01OD keeps n = s, which is clamped to s - 1.
+  EXPECT_EQ(choose_order(values({2, 2, 2, 2, 1e-9}), 5, 10, 3, OrderRule::kLargestGap), 3);
+  // An exact zero ends the scan; with no positive gap before it n is the index before the zero.
+  EXPECT_EQ(choose_order(values({5, 5, 0, 0, 0}), 5, 10, 4, OrderRule::kLargestGap), 2);
+  // A zero after a positive gap keeps that gap's order.
+  EXPECT_EQ(choose_order(values({5, 2, 2, 0, 0}), 5, 10, 4, OrderRule::kLargestGap), 1);
+  // Equal gaps: the first one (strict >, as IB01OD).
+  EXPECT_EQ(choose_order(values({100, 10, 1, 0.5}), 4, 8, 3, OrderRule::kLargestGap), 1);
+}
+
 TEST(ChooseOrder, ResultIsClampedToOneAndTheMaximum) {
   const Eigen::VectorXd exact = values({10, 5, 2, 1e-13, 1e-14});
   EXPECT_EQ(choose_order(exact, 5, 10, 2, OrderRule::kNoiseFloor), 2);
