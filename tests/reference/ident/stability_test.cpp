@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "reference/ident/detail/message_text.hpp"
 #include "reference/ident/detail/sdp_solver.hpp"
 #include "reference/ident/eigenvalues.hpp"
 #include "reference/ident/identify.hpp"
@@ -160,6 +161,36 @@ TEST(Stability, DefaultIsLmiWhenUnstableAndNoneForOutputOnly) {
   EXPECT_EQ(free.stability.method, StabilityMethod::kNone);
   EXPECT_FALSE(free.stability.changed);
   EXPECT_EQ(free.model.A, none.model.A);
+}
+
+// Whenever the stability step changes A the result says so, with both radii and what it cost in
+// fit: a "success" must not hide that the unconstrained estimate was unstable.
+TEST(Stability, AChangedEstimateGivesOneWarningWithBothRadii) {
+  const auto data = marginal_records(3);
+  const IdentifyResult unconstrained = identify(data, options_for(StabilityMethod::kNone, 4));
+  ASSERT_GE(spectral_radius(unconstrained.model.A), 1);
+  EXPECT_TRUE(unconstrained.warnings.empty());
+  const IdentifyResult r = identify(data, options_for(StabilityMethod::kLmi, 4));
+  ASSERT_TRUE(r.stability.changed);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  const std::string& w = r.warnings.front();
+  EXPECT_EQ(w.rfind("the unconstrained estimate was unstable (rho " +
+                        detail::rho_text(r.stability.rho_before) + "); stabilized to " +
+                        detail::rho_text(r.stability.rho_after) + " by lmi (fit ",
+                    0),
+            0u)
+      << w;
+  EXPECT_NE(w.find(" points on the estimation data)"), std::string::npos) << w;
+}
+
+// 4 significant digits, and more where fewer would print a radius beside 1 as 1 ("1 > 1").
+TEST(Stability, RadiiPrintWithTheDigitsThatMatter) {
+  EXPECT_EQ(detail::rho_text(6.6134), "6.613");
+  EXPECT_EQ(detail::rho_text(0.999), "0.999");
+  EXPECT_EQ(detail::rho_text(1.0049), "1.005");
+  EXPECT_EQ(detail::rho_text(1.00004), "1.00004");
+  EXPECT_EQ(detail::rho_text(0.99996), "0.99996");
+  EXPECT_EQ(detail::rho_text(1.0), "1");
 }
 
 TEST(Stability, MethodNamesRoundTrip) {
