@@ -10,6 +10,7 @@ add_executable(locoid_benchmarks
   locomotion_benchmark.cpp
   streamed_source.cpp
   scaling_benchmark.cpp
+  small_record_benchmark.cpp
 )
 target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
 # LAPACK::LAPACK is OpenBLAS here (BLA_VENDOR): dgemm_ (the DGEMM reference rate). SLICOT comes
@@ -17,3 +18,10 @@ target_include_directories(locoid_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(locoid_benchmarks PRIVATE
   locoid::ident locoid::synthetic locoid::locomotion locoid::slicot benchmark::benchmark PkgConfig::LAPACKE
   LAPACK::LAPACK Threads::Threads locoid_warnings)
+
+# The order-rule table of docs/identification.md (order_rules_table.cpp; not a benchmark: it
+# prints held-out fits and the validation rule's time against the default's).
+add_executable(locoid_order_rules order_rules_table.cpp)
+target_include_directories(locoid_order_rules PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(locoid_order_rules PRIVATE
+  locoid::ident locoid::io locoid::metrics locoid::synthetic locoid_warnings)

@@ -10,5 +10,6 @@ void register_stage_benchmarks(bool full);
 void register_identify_benchmarks(bool full);
 void register_slicot_benchmarks(bool full);
 void register_scaling_benchmarks(bool full);
+void register_small_record_benchmarks(bool full);
 
 }  // namespace locoid::bench

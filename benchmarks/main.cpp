@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   lb::register_identify_benchmarks(full);
   lb::register_slicot_benchmarks(full);
   lb::register_scaling_benchmarks(full);
+  lb::register_small_record_benchmarks(full);
   const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
   benchmark::AddCustomContext("OPENBLAS_NUM_THREADS", threads ? threads : "unset");
   benchmark::AddCustomContext("openblas_get_num_threads", std::to_string(locoid::blas_threads()));
