@@ -12,6 +12,8 @@ Figures (each from ONE run, so a loaded or slower machine moves both sides of ev
                                             identify()'s hankel_s, / BM_dgemm's rate in the run
   share_<stage>                             identify()'s stage seconds / its total
   peak_extra_MiB                            identify()'s peak memory above the input data
+  and for single records of the DaISy kind (BM_small_record/..., small_record_benchmark.cpp):
+  speedup_vs_slicot_Q, speedup_vs_slicot_C  SLICOT's CPU time / locoid's on the same record
 
 usage: benchmarks/gate.py --exe build/benchmarks/locoid_benchmarks
                           [--baseline reports/bench/gate_baseline.json] [--update]
@@ -30,7 +32,14 @@ import tempfile
 IDENTIFY = "BM_identify/slicot_case/30dB/rfactor:auto/threads:1"
 SLICOT = {"Q": "BM_slicot/slicot_case/30dB/alg:Q", "C": "BM_slicot/slicot_case/30dB/alg:C"}
 DGEMM = "BM_dgemm/n:2000"
-FILTER = "^(%s|%s|%s|%s)/real_time$" % (IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM)
+# Single records: the smallest (where fixed cost shows), the issue's 534-sample SISO record, and
+# the CD player's and the exchanger's sizes (where the arithmetic dominates).
+SMALL_RECORDS = ["BM_small_record/N:38/m:5/p:2/s:2", "BM_small_record/N:534/m:1/p:1/s:20",
+                 "BM_small_record/N:2048/m:2/p:2/s:15", "BM_small_record/N:4000/m:1/p:1/s:20"]
+SMALL_IMPLS = {"locoid": "/impl:locoid", "Q": "/impl:slicot_Q", "C": "/impl:slicot_C"}
+FILTER = "^(%s)/real_time$" % "|".join(
+    [IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM] +
+    [r + impl for r in SMALL_RECORDS for impl in SMALL_IMPLS.values()])
 # The SLICOT case: K = 10 experiments of N = 1000, s = 20, m = 3, p = 24.
 K, Q_CHANNELS, R_ROWS = 10 * (1000 - 2 * 20 + 1), 27, 2 * 20 * 27
 STAGES = ["hankel", "rfactor", "svd", "ac", "bd", "stability"]
@@ -99,6 +108,16 @@ def figures(runs):
     for stage in STAGES:
         out["share_" + stage] = ident[stage + "_s"] / ident["total_s"]
     out["peak_extra_MiB"] = ident["peak_extra_MiB"]
+    small, small_times = {}, {}
+    for record in SMALL_RECORDS:
+        names = {k: record + v for k, v in SMALL_IMPLS.items()}
+        absent = [n for n in names.values() if n not in runs]
+        if absent:
+            sys.exit("gate: benchmark(s) missing from the run: " + ", ".join(absent))
+        ours = seconds(runs[names["locoid"]], "cpu_time")
+        small[record] = {"speedup_vs_slicot_" + alg: seconds(runs[names[alg]], "cpu_time") / ours
+                         for alg in ("Q", "C")}
+        small_times[record.replace("BM_small_record/", "") + " locoid_cpu_ms"] = 1e3 * ours
     times = {"identify_ms": 1e3 * seconds(ident), "identify_cpu_ms": 1e3 * seconds(ident, "cpu_time"),
              "dgemm_GFLOP/s": dgemm_rate,
              "load1": ident.get("load1", -1)}
@@ -107,7 +126,8 @@ def figures(runs):
         times["slicot_%s_cpu_ms" % alg] = 1e3 * seconds(runs[name], "cpu_time")
     for stage in STAGES:
         times[stage + "_ms"] = 1e3 * ident[stage + "_s"]
-    return out, times
+    times.update(small_times)
+    return {IDENTIFY: out, **small}, times
 
 
 def bound(name, base):
@@ -139,26 +159,32 @@ def main():
     print("      " + ", ".join("%s %.1f" % kv for kv in times.items()))
     if a.update:
         with open(a.baseline, "w") as f:
-            json.dump({"benchmarks": {IDENTIFY: now}, "note": "benchmarks/gate.py --update; "
+            json.dump({"benchmarks": now, "note": "benchmarks/gate.py --update; "
                        "median of %d repetitions, host %s" % (a.repetitions, ctx.get("host_name"))},
                       f, indent=2, sort_keys=True)
             f.write("\n")
         print("gate: baseline written to " + a.baseline)
         return 0
     with open(a.baseline) as f:
-        base = json.load(f)["benchmarks"][IDENTIFY]
+        baseline = json.load(f)["benchmarks"]
     failures = 0
-    print("%-26s %10s %10s %10s  %s" % ("figure", "baseline", "now", "bound", "verdict"))
-    for name, value in now.items():
-        limit, kind = bound(name, base[name])
-        bad = value < limit if kind == "min" else value > limit
-        failures += bad
-        print("%-26s %10.3f %10.3f %s%9.3f  %s" % (name, base[name], value,
-              ">" if kind == "min" else "<", limit, "REGRESSION" if bad else "ok"))
-        if bad:
-            print("gate: REGRESSION %s: %s = %.3f, baseline %.3f (allowed %s %.3f)"
-                  % (IDENTIFY, name, value, base[name], ">=" if kind == "min" else "<=", limit),
-                  file=sys.stderr)
+    for bench, figures_now in now.items():
+        if bench not in baseline:
+            sys.exit("gate: %s has no baseline in %s (hint: benchmarks/gate.py --update)"
+                     % (bench, a.baseline))
+        base = baseline[bench]
+        print(bench)
+        print("  %-26s %10s %10s %10s  %s" % ("figure", "baseline", "now", "bound", "verdict"))
+        for name, value in figures_now.items():
+            limit, kind = bound(name, base[name])
+            bad = value < limit if kind == "min" else value > limit
+            failures += bad
+            print("  %-26s %10.3f %10.3f %s%9.3f  %s" % (name, base[name], value,
+                  ">" if kind == "min" else "<", limit, "REGRESSION" if bad else "ok"))
+            if bad:
+                print("gate: REGRESSION %s: %s = %.3f, baseline %.3f (allowed %s %.3f)"
+                      % (bench, name, value, base[name], ">=" if kind == "min" else "<=", limit),
+                      file=sys.stderr)
     return 1 if failures else 0
 
 
