@@ -154,6 +154,13 @@ Path parse_path_json(std::string_view text, const std::filesystem::path& name) {
                     "line " + std::to_string(line) + " column " + std::to_string(column),
                     "expected JSON, got a syntax error",
                     "the file must be one JSON object");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range (1e400): nlohmann reports it as out_of_range 406, without a
+    // position (found by fuzz/path_json_fuzzer.cpp).
+    throw FileError(name,
+                    "a number",
+                    std::string("expected a number within double's range, got: ") + e.what(),
+                    "metres and degrees of a walking path are far below 1e300");
   }
   const Reader r(name);
   r.object(root, "", {"start", "segments"});

@@ -84,6 +84,19 @@ TEST(PathJson, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(error_of("[1, 2]").find("walk.json: top level: expected an object"), std::string::npos);
 }
 
+// Found by fuzz/path_json_fuzzer.cpp: a number beyond double's range escaped as nlohmann's
+// out_of_range instead of a FileError naming the file.
+TEST(PathJson, ANumberOverflowIsAFileError) {
+  try {
+    parse_path_json(R"({"segments": [{"line": {"length": 444444444e4444}}]})", "big.json");
+    FAIL() << "a number overflow was accepted";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.json: a number: expected a number within double's"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PathJson, MissingFileIsAFileError) {
   EXPECT_THROW(read_path_json("/nonexistent/walk.json"), FileError);
 }
