@@ -181,6 +181,14 @@ Path parse_path_json(std::string_view text, const std::filesystem::path& name) {
            R"(e.g. "segments": [{"line": {"length": 5.0}}])");
   for (std::size_t k = 0; k < it->size(); ++k)
     path.segments.push_back(read_segment(r, (*it)[k], "segments[" + std::to_string(k) + "]"));
+  // Finite values can still make an infinite path: a Bezier control at 1e130 m overflows the
+  // length integral (found by fuzz/path_json_fuzzer.cpp), and a walk along it has no frame count.
+  const double length_m = SampledPath(path).length_m();
+  if (!std::isfinite(length_m))
+    r.fail("segments",
+           "a path of finite length",
+           "a length of " + std::to_string(length_m) + " m",
+           "coordinates of a walking path are metres; check for a stray exponent");
   return path;
 }
 

@@ -97,6 +97,19 @@ TEST(PathJson, ANumberOverflowIsAFileError) {
   }
 }
 
+// Found by fuzz/path_json_fuzzer.cpp: finite controls whose path length overflows to inf.
+TEST(PathJson, APathOfInfiniteLengthIsAFileError) {
+  try {
+    parse_path_json(R"({"segments": [{"bezier": {"controls": [[1, 0], [2, 1], [2, 1.7e300]]}}]})",
+                    "far.json");
+    FAIL() << "an infinite path was accepted";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("far.json: segments: expected a path of finite length"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PathJson, MissingFileIsAFileError) {
   EXPECT_THROW(read_path_json("/nonexistent/walk.json"), FileError);
 }
