@@ -86,6 +86,7 @@ IdentifyResult run_identify(const IdentifyRequest& request, Communicator& comm) 
   if (!comm.root()) return out;  // its result is incomplete (identify.hpp)
   out.status = result.status;
   out.message = result.message;
+  out.warnings = result.warnings;
   out.model = io::make_model_file(result, options, wall);
   if (!request.output.empty()) io::write_model(request.output, out.model);
   return out;

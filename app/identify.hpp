@@ -36,6 +36,9 @@ struct IdentifyResult {
   io::ModelFile model = {};  ///< what the model file holds (also when nothing was written)
   IdentifyStatus status = IdentifyStatus::kSuccess;
   std::string message = {};  ///< why, when status is not kSuccess
+  /// What the user should know of a model that was written (e.g. an unstable estimate
+  /// stabilized), one line each (reference IdentifyResult::warnings).
+  std::vector<std::string> warnings = {};
   /// One entry per rank on rank 0 when measure_traffic was asked (else empty).
   std::vector<RankTraffic> traffic = {};
 };

@@ -16,7 +16,7 @@ namespace locoid::app {
 /// "auto" gives 0 (identify chooses); otherwise a positive integer. `option` names the flag.
 Eigen::Index parse_order(const std::string& value, const std::string& option);
 
-/// "auto" gives 0; otherwise a positive integer.
+/// "auto" gives 0; otherwise an integer >= 2.
 Eigen::Index parse_block_rows(const std::string& value, const std::string& option);
 
 /// A count given as a number (the Python keyword's int): itself when positive, else the message

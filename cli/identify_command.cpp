@@ -61,6 +61,8 @@ void run_identify(const IdentifyFlags& flags) {
     const app::IdentifyResult result = app::run_identify(request, comm);
     if (!comm.root()) return;
     print_traffic(result.traffic);
+    for (const std::string& warning : result.warnings)
+      std::cerr << "locoid: warning: identify: " << warning << '\n';
     if (result.status != IdentifyStatus::kSuccess)
       std::cerr << "locoid: warning: " << request.output << " written with status "
                 << to_string(result.status) << ": " << result.message << '\n';

@@ -154,6 +154,13 @@ Path parse_path_json(std::string_view text, const std::filesystem::path& name) {
                     "line " + std::to_string(line) + " column " + std::to_string(column),
                     "expected JSON, got a syntax error",
                     "the file must be one JSON object");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range (1e400): nlohmann reports it as out_of_range 406, without a
+    // position (found by fuzz/path_json_fuzzer.cpp).
+    throw FileError(name,
+                    "a number",
+                    std::string("expected a number within double's range, got: ") + e.what(),
+                    "metres and degrees of a walking path are far below 1e300");
   }
   const Reader r(name);
   r.object(root, "", {"start", "segments"});
@@ -174,6 +181,14 @@ Path parse_path_json(std::string_view text, const std::filesystem::path& name) {
            R"(e.g. "segments": [{"line": {"length": 5.0}}])");
   for (std::size_t k = 0; k < it->size(); ++k)
     path.segments.push_back(read_segment(r, (*it)[k], "segments[" + std::to_string(k) + "]"));
+  // Finite values can still make an infinite path: a Bezier control at 1e130 m overflows the
+  // length integral (found by fuzz/path_json_fuzzer.cpp), and a walk along it has no frame count.
+  const double length_m = SampledPath(path).length_m();
+  if (!std::isfinite(length_m))
+    r.fail("segments",
+           "a path of finite length",
+           "a length of " + std::to_string(length_m) + " m",
+           "coordinates of a walking path are metres; check for a stray exponent");
   return path;
 }
 
