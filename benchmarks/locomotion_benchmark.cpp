@@ -53,7 +53,7 @@ void BM_LocomotionCascade(benchmark::State& state) {
   run_kilometre(state,
                 zero_initial_states(procedural_model()),
                 [](const LocomotionModel& m, const PelvisTrajectory& p, const InitialStates& x0) {
-                  return walk_along_smooth_path(m, p, x0, 0);
+                  return walk_along_smooth_path(m, p, m.mean_speed_m_s, x0, 0);
                 });
 }
 BENCHMARK(BM_LocomotionCascade)->Unit(benchmark::kMillisecond);
@@ -65,7 +65,7 @@ void BM_LocomotionCascadeFootLock(benchmark::State& state) {
   run_kilometre(state,
                 trial_initial_states(model, nearest_trial(model, model.mean_speed_m_s)),
                 [](const LocomotionModel& m, const PelvisTrajectory& p, const InitialStates& x0) {
-                  return foot_lock(m, walk_along_smooth_path(m, p, x0, 0));
+                  return foot_lock(m, walk_along_smooth_path(m, p, m.mean_speed_m_s, x0, 0));
                 });
 }
 BENCHMARK(BM_LocomotionCascadeFootLock)->Unit(benchmark::kMillisecond);

@@ -222,14 +222,20 @@ void solve_leg_frames(const std::vector<LegPose>& poses,
 }  // namespace
 
 Walk foot_lock(const LocomotionModel& model, const Walk& walk) {
-  return foot_lock(model, training_ranges(model), walk);
+  return foot_lock(model,
+                   training_ranges(model),
+                   walk,
+                   mean_horizontal_speed(walk.pelvis_position, model.frame_time_s));
 }
 
-Walk foot_lock(const LocomotionModel& model, const TrainingRanges& ranges, const Walk& walk) {
+Walk foot_lock(const LocomotionModel& model,
+               const TrainingRanges& ranges,
+               const Walk& walk,
+               double walking_speed_m_s) {
   const FootLockTuning& o = model.tuning.foot_lock;
   const double mpu = model.meters_per_unit, dt = model.frame_time_s, floor_m = model.floor_m;
   if (walk.frames() < 3) return walk;
-  const double speed = std::max(mean_horizontal_speed(walk.pelvis_position, dt), 0.1);
+  const double speed = std::max(walking_speed_m_s, 0.1);
   const PosedLegs legs = pose_legs(model, walk);
   std::array<FootTrack, 2> feet;
   for (std::size_t k = 0; k < 2; ++k) {

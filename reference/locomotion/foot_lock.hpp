@@ -22,8 +22,14 @@ namespace locoid {
 /// hip-ankle fits (a target out of reach straightens the leg), the hip swings by the smallest
 /// rotation onto the target, the ankle's local rotation gives the foot its turned orientation.
 /// Pelvis, spine and arms unchanged.
-Walk foot_lock(const LocomotionModel& model, const TrainingRanges& ranges, const Walk& walk);
-/// The same, computing the ranges (training_ranges).
+/// The contact speeds are fractions of walking_speed_m_s (at least 0.1 m/s): along a path the
+/// commanded speed, so that the cleanup of a frame never depends on how long the walk is.
+Walk foot_lock(const LocomotionModel& model,
+               const TrainingRanges& ranges,
+               const Walk& walk,
+               double walking_speed_m_s);
+/// The same with the training ranges and the walk's own mean horizontal speed (a replayed
+/// capture, cleaned up as a whole).
 Walk foot_lock(const LocomotionModel& model, const Walk& walk);
 
 }  // namespace locoid

@@ -23,11 +23,15 @@ PelvisTrajectory sample_path_walk(const Path& path,
   const double length = sampled.length_m();
   if (!(length > 0))
     throw std::invalid_argument("walk: the path has no length (hint: give at least one segment)");
-  // Equal steps that end on the path's end: a short last step made the speed drop in the last
-  // frame, and PS answered with a kick (Bandai, 10 m line: knee 91 degrees, toe 21 cm up).
-  const double steps = std::max(1.0, std::round(length / (speed_m_s * frame_time_s)));
+  // Steps of exactly speed x frame time, the last one at or before the path's end: frame t is at
+  // arc length t v dt whatever the path's length (a walk is causal: its first seconds never
+  // depend on where the path ends; steps stretched to end on the path's end made the whole walk's
+  // speed depend on its length). No short last step: that made the speed drop in the last frame,
+  // and PS answered with a kick (Bandai, 10 m line: knee 91 degrees, toe 21 cm up).
+  const double step = speed_m_s * frame_time_s;
+  const double steps = std::max(1.0, std::floor(length / step + 1e-9));
   std::vector<double> s;
-  for (double k = 0; k <= steps; ++k) s.push_back(length * k / steps);
+  for (double k = 0; k <= steps; ++k) s.push_back(std::min(k * step, length));
   PelvisTrajectory out;
   out.position.resize(3, static_cast<Eigen::Index>(s.size()));
   out.heading_rad.resize(static_cast<Eigen::Index>(s.size()));

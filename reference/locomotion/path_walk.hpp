@@ -11,10 +11,11 @@
 namespace locoid {
 
 /// X_bar (world metres: ground (a, b) -> (a, height, -b)) and theta = psi + pi / 2
-/// (facing_rotation), unwrapped, at frames t = 0 .. K at arc length s = length t / K, K =
-/// round(length / (speed dt)) (at least 1): equal steps, the speed within half a frame's step of
-/// speed_m_s, the last frame on the path's end. Throws std::invalid_argument for a speed or frame
-/// time that is not positive and finite, or a path of zero length.
+/// (facing_rotation), unwrapped, at frames t = 0 .. K at arc length s = t v dt, K = floor(length
+/// / (v dt)) (at least 1; a path shorter than one step is walked in one): frame t does not depend
+/// on the path beyond it, and the walk stops within one step (v dt) of the path's end. Throws
+/// std::invalid_argument for a speed or frame time that is not positive and finite, or a path of
+/// zero length.
 PelvisTrajectory sample_path_walk(const Path& path,
                                   double speed_m_s,
                                   double frame_time_s,

@@ -31,16 +31,18 @@ Eigen::Index warmup(const LocomotionModel& model,
   return options.start_pose ? 0 : warmup_frames(model, driver);
 }
 
-// The walk checked, cleaned up (foot_lock) and checked again, as a motion.
+// The walk checked, cleaned up (foot_lock, its contact speeds relative to walking_speed_m_s)
+// and checked again, as a motion.
 Motion finish(const LocomotionModel& model,
               Walk walk,
               const Eigen::Matrix3Xd* smooth_path,
+              double walking_speed_m_s,
               const SynthesisOptions& options,
               WalkDriver driver) {
   const TrainingRanges ranges = training_ranges(model);
   check_walk(model, ranges, walk, smooth_path, driver);
   if (options.foot_lock) {
-    walk = foot_lock(model, ranges, walk);
+    walk = foot_lock(model, ranges, walk, walking_speed_m_s);
     check_walk(model, ranges, walk, nullptr, driver);
   }
   return walk_motion(model, walk);
@@ -50,6 +52,7 @@ Motion finish(const LocomotionModel& model,
 
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const PelvisTrajectory& smooth,
+                            double speed,
                             const InitialStates& x0,
                             Eigen::Index warmup,
                             ZigzagOscillator oscillator) {
@@ -58,7 +61,6 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   const Eigen::Index k = capped(warmup, smooth);
   const PelvisTrajectory past =
       k > 0 ? reflected_past(smooth.position, smooth.heading_rad, k) : smooth;
-  const double speed = mean_horizontal_speed(past.position, model.frame_time_s);
   const Eigen::Matrix3Xd zigzag =
       oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()
           ? synthesize_zigzag(model, speed, past.frames(), model.tuning.oscillator)
@@ -93,9 +95,12 @@ Motion synthesize_along_path(const LocomotionModel& model,
   const double speed = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
   const PelvisTrajectory smooth =
       sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
-  const Walk walk = walk_along_smooth_path(
-      model, smooth, initial_states(model, options), warmup(model, options, WalkDriver::kPath));
-  return finish(model, walk, &smooth.position, options, WalkDriver::kPath);
+  const Walk walk = walk_along_smooth_path(model,
+                                           smooth,
+                                           speed,
+                                           initial_states(model, options),
+                                           warmup(model, options, WalkDriver::kPath));
+  return finish(model, walk, &smooth.position, speed, options, WalkDriver::kPath);
 }
 
 Motion synthesize_from_pelvis(const LocomotionModel& model,
@@ -105,7 +110,9 @@ Motion synthesize_from_pelvis(const LocomotionModel& model,
                                      pelvis.trajectory,
                                      initial_states(model, options),
                                      warmup(model, options, WalkDriver::kCapturedPelvis));
-  return finish(model, walk, nullptr, options, WalkDriver::kCapturedPelvis);
+  // A captured pelvis is cleaned up as a whole, at its mean speed (a replay is judged whole).
+  const double speed = mean_horizontal_speed(walk.pelvis_position, model.frame_time_s);
+  return finish(model, walk, nullptr, speed, options, WalkDriver::kCapturedPelvis);
 }
 
 Replay replay_capture(const LocomotionModel& model, const Capture& capture) {

@@ -27,12 +27,15 @@ struct SynthesisOptions {
   bool foot_lock = true;  ///< the foot-contact cleanup (foot_lock.hpp); false: the raw cascade
 };
 
-/// The cascade along an artificial smooth path X_bar (sample_path_walk) from x0, warmed up on
-/// `warmup` frames of its reflected past (reflected_past, at most N - 1), the zig-zags added
-/// (add_zigzag: synthesize_zigzag at the mean speed of the extended path, or with kFreeResponse
-/// or a model without trials free_zigzag from x0's preprocessing state); the warm-up dropped.
+/// The cascade along an artificial smooth path X_bar (sample_path_walk at speed_m_s) from x0,
+/// warmed up on `warmup` frames of its reflected past (reflected_past, at most N - 1), the
+/// zig-zags added (add_zigzag: synthesize_zigzag at speed_m_s, or with kFreeResponse or a model
+/// without trials free_zigzag from x0's preprocessing state); the warm-up dropped. The commanded
+/// speed, not one measured on the path: the path's mean speed depends on all of it (chords are
+/// shorter than arcs), and the walk's start would depend on where the path ends.
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const PelvisTrajectory& smooth,
+                            double speed_m_s,
                             const InitialStates& x0,
                             Eigen::Index warmup,
                             ZigzagOscillator oscillator = ZigzagOscillator::kSustained);

@@ -43,6 +43,7 @@ inline LineWalk walk_line(const LocomotionModel& model,
   w.path = sample_path_walk(line, speed_m_s, model.frame_time_s, model.pelvis_height_m);
   w.walk = walk_along_smooth_path(model,
                                   w.path,
+                                  speed_m_s,
                                   trial_initial_states(model, nearest_trial(model, speed_m_s)),
                                   stride_frames(model),
                                   oscillator);

@@ -154,10 +154,11 @@ TEST(WalkFromPelvis, RejectsMismatchedStatesAndHeadings) {
   EXPECT_THROW(walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0), std::invalid_argument);
   EXPECT_THROW(walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(9)}, zero_initial_states(m), 0),
                std::invalid_argument);
-  EXPECT_THROW(walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0),
+  EXPECT_THROW(walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(10)}, 1.0, bad, 0),
                std::invalid_argument);
-  EXPECT_THROW(walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(11)}, zero_initial_states(m), 0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      walk_along_smooth_path(m, {X, Eigen::VectorXd::Zero(11)}, 1.0, zero_initial_states(m), 0),
+      std::invalid_argument);
   try {
     walk_from_pelvis(m, {X, Eigen::VectorXd::Zero(10)}, bad, 0);
   } catch (const std::invalid_argument& e) {
@@ -173,7 +174,7 @@ TEST(WalkAlongSmoothPath, AddsTheZigZagsInTheHeadingFrame) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd smooth = test::straight_path(40, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(40, kTheta);
-  const Walk w = walk_along_smooth_path(m, {smooth, theta}, x0, 0);
+  const Walk w = walk_along_smooth_path(m, {smooth, theta}, kSpeed, x0, 0);
   for (Eigen::Index t = 0; t < 40; ++t) {
     const double lateral = 0.04 * std::cos(test::kTinyZigzagRad * static_cast<double>(t));
     EXPECT_NEAR(w.pelvis_position(0, t), smooth(0, t), kTol) << t;
@@ -228,7 +229,8 @@ TEST(InitialStates, StartPoseRecoversTheStatesThatMadeTheClip) {
   const InitialStates x0 = some_states();
   const Eigen::Matrix3Xd smooth = test::straight_path(20, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(20, kTheta);
-  const GaitSignals clip = clip_of(walk_along_smooth_path(m, {smooth, theta}, x0, 0), smooth);
+  const GaitSignals clip =
+      clip_of(walk_along_smooth_path(m, {smooth, theta}, kSpeed, x0, 0), smooth);
   const InitialStates back = start_pose_initial_states(m, clip);
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     EXPECT_LT((back.x0[k] - x0.x0[k]).norm(), 1e-9)
@@ -239,7 +241,7 @@ TEST(InitialStates, StartPoseNeedsBlockRowsFrames) {
   const LocomotionModel m = test::tiny_model();
   const Eigen::Matrix3Xd smooth = test::straight_path(20, kTheta, kSpeed, kHeight);
   const Eigen::VectorXd theta = Eigen::VectorXd::Constant(20, kTheta);
-  const Walk w = walk_along_smooth_path(m, {smooth, theta}, zero_initial_states(m), 0);
+  const Walk w = walk_along_smooth_path(m, {smooth, theta}, kSpeed, zero_initial_states(m), 0);
   Walk cut = w;
   cut.pelvis_position = w.pelvis_position.leftCols(2);
   cut.heading_rad = w.heading_rad.head(2);

@@ -3,7 +3,9 @@
 #include "reference/locomotion/synthesize.hpp"
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <numbers>
 #include <stdexcept>
 
 #include "reference/locomotion/learn.hpp"
@@ -49,6 +51,39 @@ TEST(SynthesizeAlongPath, TheCleanupMovesOnlyTheLegs) {
 
 TEST(SynthesizeAlongPath, RefusesABadSpeed) {
   EXPECT_THROW(synthesize_along_path(model(), line(6), {.speed_m_s = -1}), std::invalid_argument);
+}
+
+// A walk is causal: along a path P and along P continued by more segments, the walks agree in
+// every frame but the last two strides of P's (the look-ahead of the foot-contact cleanup: a
+// contact's lock point is the mean over the contact, a swing's lift waits for the next contact,
+// and the blend reaches blend_s ahead). The cascade, the zig-zags and the warm-up look no
+// further than the frame they make.
+RC_GTEST_PROP(SynthesizeAlongPath, TheFirstFramesDoNotDependOnWhereThePathEnds, ()) {
+  const LocomotionModel& m = model();
+  Path p;
+  const int segments = *rc::gen::inRange(1, 4);
+  for (int i = 0; i < segments; ++i) {
+    if (*rc::gen::arbitrary<bool>()) {
+      p.segments.push_back(LineSegment{*rc::gen::inRange(15, 50) / 10.0});
+    } else {
+      const double angle = *rc::gen::inRange(-100, 101) * std::numbers::pi / 180.0;
+      p.segments.push_back(ArcSegment{*rc::gen::inRange(20, 41) / 10.0, angle});
+    }
+  }
+  Path longer = p;
+  longer.segments.push_back(LineSegment{*rc::gen::inRange(10, 60) / 10.0});
+  const double speed = *rc::gen::inRange(9, 15) / 10.0;
+  Motion a, b;
+  try {
+    a = synthesize_along_path(m, p, {.speed_m_s = speed});
+    b = synthesize_along_path(m, longer, {.speed_m_s = speed});
+  } catch (const std::runtime_error& e) {
+    RC_DISCARD(e.what());  // a walk the model refuses: nothing to compare
+  }
+  const Eigen::Index same = a.frames() - 2 * stride_frames(m);
+  RC_PRE(same > 0);
+  RC_ASSERT(b.frames() > a.frames());
+  RC_ASSERT((a.values.topRows(same) - b.values.topRows(same)).cwiseAbs().maxCoeff() == 0.0);
 }
 
 TEST(SynthesizeFromPelvis, ReplaysACaptureOfTheTrainingWalker) {

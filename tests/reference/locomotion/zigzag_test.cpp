@@ -17,17 +17,22 @@
 namespace locoid {
 namespace {
 
-TEST(PathWalk, EqualStepsEndOnThePathsEnd) {
+TEST(PathWalk, StepsOfTheSpeedStopWithinOneStepOfTheEnd) {
   Path line;
   line.segments = {LineSegment{10.0}};
+  const double step = 1.3 / 30.0;
   const PelvisTrajectory p = sample_path_walk(line, 1.3, 1.0 / 30.0, 0.95);
-  // K = round(10 / (1.3 / 30)) = 231 steps.
-  ASSERT_EQ(p.frames(), 232);
-  EXPECT_NEAR(
-      (p.position.col(231) - world_from_path(Eigen::Vector2d(10, 0), 0.95)).norm(), 0, 1e-12);
+  // K = floor(10 / step) = 230 steps of exactly the speed, the last 3.3 cm before the end.
+  ASSERT_EQ(p.frames(), 231);
   for (Eigen::Index t = 1; t < p.frames(); ++t)
-    EXPECT_NEAR((p.position.col(t) - p.position.col(t - 1)).norm(), 10.0 / 231, 1e-12);
-  EXPECT_NEAR(mean_horizontal_speed(p.position, 1.0 / 30.0), 1.3, 0.5 * 1.3 / 231);
+    EXPECT_NEAR((p.position.col(t) - p.position.col(t - 1)).norm(), step, 1e-12);
+  EXPECT_NEAR(p.position(0, 230), 230 * step, 1e-12);
+  EXPECT_LT(10.0 - p.position(0, 230), step);
+  // The first frames do not depend on the path's length.
+  Path longer;
+  longer.segments = {LineSegment{10.0}, ArcSegment{2.0, 1.0}};
+  const PelvisTrajectory q = sample_path_walk(longer, 1.3, 1.0 / 30.0, 0.95);
+  EXPECT_EQ(q.position.leftCols(231), p.position);
   EXPECT_THROW(sample_path_walk(line, 0, 1.0 / 30.0, 0.95), std::invalid_argument);
   EXPECT_THROW(sample_path_walk(Path{}, 1.3, 1.0 / 30.0, 0.95), std::invalid_argument);
 }
