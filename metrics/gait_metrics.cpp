@@ -92,6 +92,7 @@ Tracks read_tracks(const Skeleton& skeleton,
 
 FootGait foot_gait(const std::vector<Eigen::Vector3d>& toe,
                    const std::vector<double>& speed,
+                   double dt,
                    const GaitParams& p) {
   FootGait g;
   std::vector<double> still_heights, heights;
@@ -118,6 +119,18 @@ FootGait foot_gait(const std::vector<Eigen::Vector3d>& toe,
   g.stance_fraction = static_cast<double>(stance_speed.size()) / static_cast<double>(toe.size());
   g.stance_speed_median_cm_s = 100 * median(stance_speed);
   g.penetration_cm = 100 * (g.floor_m - lowest);
+  std::vector<double> clearance;
+  for (std::size_t t = 0; t < toe.size();) {
+    std::size_t end = t;
+    double highest = -std::numeric_limits<double>::infinity();
+    while (end < toe.size() && !(speed[end] < p.still_speed_m_s))
+      highest = std::max(highest, toe[end++].y());
+    if (static_cast<double>(end - t) * dt >= p.min_swing_s)
+      clearance.push_back(highest - g.floor_m);
+    t = end == t ? t + 1 : end;
+  }
+  g.swings = static_cast<int>(clearance.size());
+  g.swing_clearance_cm = 100 * median(clearance);
   return g;
 }
 
@@ -243,7 +256,7 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
   for (std::size_t k = 0; k < 2; ++k) {
     FootSeries& series = k == 0 ? m.right_series : m.left_series;
     series.speed_m_s = horizontal_speed(tr.toe[k], dt);
-    const FootGait foot = foot_gait(tr.toe[k], series.speed_m_s, params);
+    const FootGait foot = foot_gait(tr.toe[k], series.speed_m_s, dt, params);
     for (const Eigen::Vector3d& toe : tr.toe[k]) {
       series.toe_height_m.push_back(toe.y() - foot.floor_m);
       series.stance.push_back(series.toe_height_m.back() < params.contact_height_m);
@@ -276,12 +289,22 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
   const auto edge = std::min(n, static_cast<std::size_t>(std::lround(params.edge_window_s / dt)));
   m.start = edge_pose(tr, m, 0, edge);
   m.end = edge_pose(tr, m, n - edge, n);
+  m.middle = 2 * edge < n ? edge_pose(tr, m, edge, n - edge) : edge_pose(tr, m, 0, n);
+  std::size_t airborne = 0;
+  for (std::size_t t = 0; t < n; ++t)
+    airborne += m.right_series.stance[t] || m.left_series.stance[t] ? 0 : 1;
+  m.airborne_fraction = static_cast<double>(airborne) / static_cast<double>(n);
   turns(tr, travel, dt, params, m);
   return m;
 }
 
 double worse_stance_speed_cm_s(const GaitMetrics& g) {
   return std::max(g.right.stance_speed_median_cm_s, g.left.stance_speed_median_cm_s);
+}
+
+double swing_clearance_cm(const GaitMetrics& g) {
+  const double r = g.right.swing_clearance_cm, l = g.left.swing_clearance_cm;
+  return std::isnan(r) ? l : std::isnan(l) ? r : 0.5 * (r + l);
 }
 
 double worse_still_fraction(const GaitMetrics& g) {
@@ -304,6 +327,9 @@ std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g) {
       {"end_toe_height_max_cm", g.end.toe_height_max_cm},
       {"pelvis_into_turn_deg", g.pelvis_into_turn_deg},
       {"trunk_lean_deg", g.trunk_lean_deg},
+      {"swing_clearance_cm", swing_clearance_cm(g)},
+      {"swing_count_difference", static_cast<double>(std::abs(g.right.swings - g.left.swings))},
+      {"airborne_fraction", g.airborne_fraction},
   };
 }
 

@@ -30,6 +30,7 @@ struct GaitParams {
   double trend_window_s = 10.0;     ///< knee range of the first vs the last window
   double turn_rate_deg_s = 10.0;    ///< frames turning faster than this are in a turn
   double default_stride_s = 1.1;    ///< the knee-range window when no steps are found
+  double min_swing_s = 0.1;         ///< a shorter run of a moving toe is not a swing
 };
 
 struct FootGait {
@@ -38,6 +39,11 @@ struct FootGait {
   double stance_speed_median_cm_s = 0;  ///< median horizontal toe speed over those (NaN: none)
   double still_fraction = 0;            ///< frames with the toe slower than still_speed
   double penetration_cm = 0;            ///< how far the toe goes below the floor (>= 0)
+  /// Swings: runs of at least min_swing_s with the toe at still_speed or faster (a shuffling or
+  /// sliding foot swings too: its clearance is what tells it apart, and a foot that never stops
+  /// has one long swing).
+  int swings = 0;
+  double swing_clearance_cm = 0;  ///< median over the swings of the highest toe (NaN: none)
 };
 
 /// The largest knee flexion (either knee) and toe height above the floor (either foot) in one
@@ -74,6 +80,8 @@ struct GaitMetrics {
   double knee_range_last_deg = 0;   ///< ... and of the last one
   double knee_trend = 0;            ///< last / first
   EdgePose start, end;              ///< the first and last edge_window_s
+  EdgePose middle;                  ///< the frames between them (the whole motion if none)
+  double airborne_fraction = 0;     ///< frames with neither foot in stance (a flight or a hop)
   int turning_frames = 0;           ///< frames turning faster than turn_rate_deg_s
   /// Mean over the turning frames, signed positive towards the inside of the turn (NaN: none):
   double pelvis_into_turn_deg = 0;  ///< pelvis facing minus direction of travel
@@ -94,11 +102,14 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
 /// The walk's figures by name, the worse foot for the per-foot ones (the larger stance speed
 /// and penetration, the smaller still fraction): what the suite's synthesis cases score per
 /// walk and `locoid eval` reports per motion. NaN where a figure is undefined (no stance frame,
-/// fewer than 2 steps, no turn).
+/// fewer than 2 steps, no turn, no swing).
 std::vector<std::pair<std::string, double>> gait_summary(const GaitMetrics& g);
 /// The worse foot's stance-toe median speed (cm/s) and still fraction, as gait_summary names
 /// them stance_speed_median_cm_s and still_fraction.
 double worse_stance_speed_cm_s(const GaitMetrics& g);
 double worse_still_fraction(const GaitMetrics& g);
+/// The mean of both feet's swing clearance (cm), one foot's where the other has no swing, as
+/// gait_summary names it swing_clearance_cm.
+double swing_clearance_cm(const GaitMetrics& g);
 
 }  // namespace locoid::metrics

@@ -27,6 +27,8 @@ add_library(locoid_suite STATIC
   cases/daisy.cpp
   cases/locomotion.cpp
   cases/synthesis.cpp
+  cases/walk_records.cpp
+  cases/generality.cpp
   results/baseline.cpp
   results/verdict_counts.cpp
   results/results_json.cpp

@@ -180,6 +180,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
     detail::write_vector(root, "template_frame", m.template_frame);
     detail::write_matrix(root, "turn_gain", m.turn_gain);
     detail::write_vector(root, "turn_input_limit", m.turn_input_limit);
+    detail::write_vector(root, "turn_response_limit", m.turn_response_limit);
     for (std::size_t k = 0; k < kSubModelCount; ++k)
       write_sub_model(root, static_cast<SubModelId>(k), m.models[k]);
     const Hdf5Node training = detail::create_group(root, "training");
@@ -263,6 +264,16 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
                    "the training's largest |heading rate| (rad/s) and |centripetal acceleration| "
                    "(m/s^2)");
     m.turn_input_limit = limit;
+  }
+  // Optional: files written before it leave G's response unclamped (Inf).
+  if (detail::has_member(root, "turn_response_limit")) {
+    const Eigen::VectorXd limit = detail::read_vector(root, "turn_response_limit", "(3,)");
+    if (limit.size() != 3)
+      detail::fail(root,
+                   "/turn_response_limit",
+                   "expected shape (3,), found (" + std::to_string(limit.size()) + ",)",
+                   "the training's largest turn response of the pelvis pitch, yaw and roll (rad)");
+    m.turn_response_limit = limit;
   }
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     m.models[k] = read_sub_model(root, static_cast<SubModelId>(k));

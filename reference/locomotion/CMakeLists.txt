@@ -26,6 +26,7 @@ locoid_add_library(locomotion
     leg_kinematics.cpp
     foot_lock.cpp
     walk_check.cpp
+    speed_law.cpp
     synthesize.cpp
     baselines.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation Eigen3::Eigen)

@@ -113,10 +113,11 @@ Walk run_cascade(const LocomotionModel& model,
   run_links(model, CascadeInput::kPelvisRotation, ps_rotation, x0, w);
   w.pelvis_rotation = ps_rotation;
   if (!model.turn_gain.isZero()) {
-    w.pelvis_rotation +=
+    w.pelvis_rotation += clamp_turn_response(
         model.turn_gain *
-        clamp_turn_inputs(turn_inputs(ps_inputs, trajectory.heading_rad, model.frame_time_s),
-                          model.turn_input_limit);
+            clamp_turn_inputs(turn_inputs(ps_inputs, trajectory.heading_rad, model.frame_time_s),
+                              model.turn_input_limit),
+        model.turn_response_limit);
     turn_hips_back(model, ps_rotation, w.pelvis_rotation, w.chains);
   }
   const Eigen::MatrixXd neck =

@@ -138,7 +138,8 @@ void fit_turn_response(LocomotionModel& model, const TrainingSet& set) {
     residuals[j] = zero_phase_lowpass(residuals[j], model.cutoff_hz, model.frame_time_s);
     turns[j] = zero_phase_lowpass(turns[j], model.cutoff_hz, model.frame_time_s);
   }
-  model.turn_gain = fit_turn_gain(residuals, turns, model.tuning.turn);
+  model.turn_gain = fit_turn_gain(residuals, turns, model.frame_time_s, model.tuning.turn);
+  model.turn_response_limit = turn_response_limit(model.turn_gain, turns);
 }
 
 // Stage 5a (LearnOptions::cascade_training): the inputs of step `step`'s sub-models replaced in

@@ -77,6 +77,9 @@ void validate_locomotion_model(const LocomotionModel& m) {
   check_finite("/turn_gain", m.turn_gain);
   if (!(m.turn_input_limit.array() >= 0).all())
     fail("/turn_input_limit", "expected two values >= 0 (or Inf: unclamped), found NaN or < 0");
+  if (!(m.turn_response_limit.array() >= 0).all())
+    fail("/turn_response_limit",
+         "expected three values >= 0 (or Inf: unclamped), found NaN or < 0");
   const int joints = m.skeleton.size();
   if (joints == 0) fail("/skeleton", "expected at least one joint, found none");
   if (m.chains.pelvis < 0 || m.chains.pelvis >= joints)

@@ -85,6 +85,10 @@ struct LocomotionModel {
   /// Infinite: unclamped (model files written before the limit).
   Eigen::Vector2d turn_input_limit =
       Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  /// The largest |G u| per row on the training (turn_response_limit): G's response is clamped to
+  /// +-this. Infinite: unclamped (model files written before the limit).
+  Eigen::Vector3d turn_response_limit =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   std::array<SubModel, kSubModelCount> models;
   std::vector<TrainingTrial> trials;
 

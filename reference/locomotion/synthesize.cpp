@@ -9,6 +9,7 @@
 #include "reference/locomotion/initial_states.hpp"
 #include "reference/locomotion/model_signals.hpp"
 #include "reference/locomotion/path_walk.hpp"
+#include "reference/locomotion/speed_law.hpp"
 #include "reference/locomotion/walk_check.hpp"
 #include "reference/locomotion/warmup_past.hpp"
 
@@ -31,16 +32,18 @@ Eigen::Index warmup(const LocomotionModel& model,
   return options.start_pose ? 0 : warmup_frames(model, driver);
 }
 
-// The walk checked, cleaned up (foot_lock) and checked again, as a motion.
+// The walk checked, cleaned up (foot_lock, its contact speeds relative to walking_speed_m_s)
+// and checked again, as a motion.
 Motion finish(const LocomotionModel& model,
               Walk walk,
               const Eigen::Matrix3Xd* smooth_path,
+              double walking_speed_m_s,
               const SynthesisOptions& options,
               WalkDriver driver) {
   const TrainingRanges ranges = training_ranges(model);
   check_walk(model, ranges, walk, smooth_path, driver);
   if (options.foot_lock) {
-    walk = foot_lock(model, ranges, walk);
+    walk = foot_lock(model, ranges, walk, walking_speed_m_s);
     check_walk(model, ranges, walk, nullptr, driver);
   }
   return walk_motion(model, walk);
@@ -50,6 +53,7 @@ Motion finish(const LocomotionModel& model,
 
 Walk walk_along_smooth_path(const LocomotionModel& model,
                             const PelvisTrajectory& smooth,
+                            double speed,
                             const InitialStates& x0,
                             Eigen::Index warmup,
                             ZigzagOscillator oscillator) {
@@ -58,7 +62,6 @@ Walk walk_along_smooth_path(const LocomotionModel& model,
   const Eigen::Index k = capped(warmup, smooth);
   const PelvisTrajectory past =
       k > 0 ? reflected_past(smooth.position, smooth.heading_rad, k) : smooth;
-  const double speed = mean_horizontal_speed(past.position, model.frame_time_s);
   const Eigen::Matrix3Xd zigzag =
       oscillator == ZigzagOscillator::kSustained && speed > 0 && !model.trials.empty()
           ? synthesize_zigzag(model, speed, past.frames(), model.tuning.oscillator)
@@ -90,12 +93,30 @@ Motion synthesize_along_path(const LocomotionModel& model,
     throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s (0: the training mean " +
                                 std::to_string(model.mean_speed_m_s) + " m/s), got " +
                                 std::to_string(options.speed_m_s));
-  const double speed = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
-  const PelvisTrajectory smooth =
-      sample_path_walk(path, speed, model.frame_time_s, model.pelvis_height_m);
-  const Walk walk = walk_along_smooth_path(
-      model, smooth, initial_states(model, options), warmup(model, options, WalkDriver::kPath));
-  return finish(model, walk, &smooth.position, options, WalkDriver::kPath);
+  const double asked = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
+  const auto walk_at = [&](const Path& along, double speed) {
+    const PelvisTrajectory smooth =
+        sample_path_walk(along, speed, model.frame_time_s, model.pelvis_height_m);
+    const Walk walk = walk_along_smooth_path(model,
+                                             smooth,
+                                             speed,
+                                             initial_states(model, options),
+                                             warmup(model, options, WalkDriver::kPath));
+    return finish(model, walk, &smooth.position, speed, options, WalkDriver::kPath);
+  };
+  // Beyond the training speeds: the cascade's own walk where it walks at that speed, else the
+  // walk at the nearest training speed played at the asked one (speed_law.hpp). Whether it
+  // walks is asked of a straight probe of kSpeedProbeS, not of this path, so that the choice,
+  // and with it the walk's first frames, does not depend on where the path ends.
+  const SpeedPlan plan = plan_speed(model, asked);
+  if (plan.time_scale == 1) return walk_at(path, asked);
+  const Path probe{{}, {LineSegment{asked * kSpeedProbeS}}};
+  try {
+    if (is_walking(model, walk_at(probe, asked), asked)) return walk_at(path, asked);
+  } catch (const std::runtime_error&) {
+    // The probe was refused (it left the training's joint ranges): the law's walk instead.
+  }
+  return play_at_speed(model, walk_at(path, plan.cascade_speed_m_s), plan);
 }
 
 Motion synthesize_from_pelvis(const LocomotionModel& model,
@@ -105,7 +126,9 @@ Motion synthesize_from_pelvis(const LocomotionModel& model,
                                      pelvis.trajectory,
                                      initial_states(model, options),
                                      warmup(model, options, WalkDriver::kCapturedPelvis));
-  return finish(model, walk, nullptr, options, WalkDriver::kCapturedPelvis);
+  // A captured pelvis is cleaned up as a whole, at its mean speed (a replay is judged whole).
+  const double speed = mean_horizontal_speed(walk.pelvis_position, model.frame_time_s);
+  return finish(model, walk, nullptr, speed, options, WalkDriver::kCapturedPelvis);
 }
 
 Replay replay_capture(const LocomotionModel& model, const Capture& capture) {

@@ -52,6 +52,8 @@ const std::vector<TuningField>& tuning_fields() {
       LOCOID_TUNING(gait, state_memory_s, "s", kLearn, 0, kInf, false),
       LOCOID_TUNING(turn, balance, "", kLearn, 0, 0.5, true),
       LOCOID_TUNING(turn, min_explained, "", kLearn, 0, 1, true),
+      LOCOID_TUNING(turn, min_turn_rate_rad_s, "rad/s", kLearn, 0, kInf, true),
+      LOCOID_TUNING(turn, min_turn_s, "s", kLearn, 0, kInf, true),
       LOCOID_TUNING(oscillator, step_frequency_speed_exponent, "", kWalk, 0, 1, true),
       LOCOID_TUNING(oscillator, trial_ratio_min, "", kWalk, 0, kInf, false),
       LOCOID_TUNING(oscillator, trial_ratio_max, "", kWalk, 0, kInf, false),

@@ -39,6 +39,13 @@ struct TurnTuning {
   /// Share of PS's slow residual variance a row of G must explain to be kept (set between chance,
   /// procedural without a turn response 23 %, and the smallest real one, Bandai 48 %).
   double min_explained = 0.3;
+  /// The excitation test: G is fitted only where the training turns, each way, for at least
+  /// min_turn_s at min_turn_rate_rad_s or faster (the low-passed heading rate). 0.17 rad/s is the
+  /// gait metrics' 10 deg/s turn (a 2 m radius at 1.1 m/s turns at 0.55); straight walks' heading
+  /// wobbles below it (Bandai straight walks: at most 0.12 rad/s after the low-pass), and a
+  /// second of it is a stride of turning, not a wobble.
+  double min_turn_rate_rad_s = 0.17;
+  double min_turn_s = 1.0;
 };
 
 /// The sustained zig-zag oscillator (gait_oscillator.hpp, zigzag.hpp).

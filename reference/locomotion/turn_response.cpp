@@ -61,13 +61,15 @@ Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Ve
 
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
                                           const std::vector<Eigen::MatrixXd>& inputs,
+                                          double frame_time_s,
                                           const TurnTuning& tuning) {
   if (residuals.size() != inputs.size())
     throw std::invalid_argument("fit_turn_gain: expected one input per residual, got " +
                                 std::to_string(inputs.size()) + " for " +
                                 std::to_string(residuals.size()));
   Eigen::Matrix2d gram = Eigen::Matrix2d::Zero();
-  double left = 0, right = 0;  // sum of omega^2 over the frames turning each way
+  double left = 0, right = 0;      // sum of omega^2 over the frames turning each way
+  double left_s = 0, right_s = 0;  // seconds turning each way at min_turn_rate_rad_s or faster
   Eigen::Matrix<double, 3, 2> cross = Eigen::Matrix<double, 3, 2>::Zero();
   for (std::size_t j = 0; j < residuals.size(); ++j) {
     if (residuals[j].rows() != 3 || inputs[j].rows() != 2 ||
@@ -79,9 +81,14 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
           std::to_string(inputs[j].cols()));
     gram += inputs[j] * inputs[j].transpose();
     cross += residuals[j] * inputs[j].transpose();
-    for (Eigen::Index t = 0; t < inputs[j].cols(); ++t)
-      (inputs[j](0, t) > 0 ? left : right) += inputs[j](0, t) * inputs[j](0, t);
+    for (Eigen::Index t = 0; t < inputs[j].cols(); ++t) {
+      const double omega = inputs[j](0, t);
+      (omega > 0 ? left : right) += omega * omega;
+      if (std::abs(omega) >= tuning.min_turn_rate_rad_s)
+        (omega > 0 ? left_s : right_s) += frame_time_s;
+    }
   }
+  if (std::min(left_s, right_s) < tuning.min_turn_s) return Eigen::Matrix<double, 3, 2>::Zero();
   // The eigenvalues of the symmetric 2 x 2 [a b; b c]: (a + c) / 2 +- hypot((a - c) / 2, b).
   const double mid = 0.5 * (gram(0, 0) + gram(1, 1));
   const double radius = std::hypot(0.5 * (gram(0, 0) - gram(1, 1)), gram(0, 1));
@@ -105,6 +112,28 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
   for (Eigen::Index r = 0; r < 3; ++r)
     if (!(sse(r) <= (1 - tuning.min_explained) * sst(r))) gain.row(r).setZero();
   return gain;
+}
+
+Eigen::Vector3d turn_response_limit(const Eigen::Matrix<double, 3, 2>& gain,
+                                    const std::vector<Eigen::MatrixXd>& inputs) {
+  Eigen::Vector3d limit = Eigen::Vector3d::Zero();
+  for (const Eigen::MatrixXd& u : inputs) {
+    if (u.rows() != 2)
+      throw std::invalid_argument("turn_response_limit: expected 2 x N turn inputs, got " +
+                                  std::to_string(u.rows()) + " rows");
+    if (u.cols() > 0) limit = limit.cwiseMax((gain * u).cwiseAbs().rowwise().maxCoeff());
+  }
+  return limit;
+}
+
+Eigen::MatrixXd clamp_turn_response(const Eigen::MatrixXd& response, const Eigen::Vector3d& limit) {
+  if (response.rows() != 3)
+    throw std::invalid_argument("clamp_turn_response: expected a 3 x N response, got " +
+                                std::to_string(response.rows()) + " rows");
+  Eigen::MatrixXd out = response;
+  for (Eigen::Index r = 0; r < 3; ++r)
+    out.row(r) = out.row(r).cwiseMax(-limit(r)).cwiseMin(limit(r));
+  return out;
 }
 
 void turn_hips_back(const LocomotionModel& model,

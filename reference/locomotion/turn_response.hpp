@@ -38,8 +38,11 @@ Eigen::Vector2d turn_input_limit(const std::vector<Eigen::MatrixXd>& inputs);
 Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Vector2d& limit);
 
 /// G minimizing sum_j ||residual_j - G inputs_j||_F^2 over the trials (residual_j 3 x N_j,
-/// inputs_j 2 x N_j). Zero when the inputs do not excite both regressors (their Gram matrix has a
-/// reciprocal condition number below 1e-8, e.g. captures without turns) or when one turn
+/// inputs_j 2 x N_j, frames of frame_time_s). Zero when the training does not turn each way for
+/// tuning.min_turn_s at tuning.min_turn_rate_rad_s (the excitation test: straight walks' heading
+/// wobble fitted as a turn gave a pitch row of [-26.2, +27.0], which asked every curve for about
+/// 1 rad of pelvis pitch), when the inputs do not excite both regressors (their Gram matrix has a
+/// reciprocal condition number below 1e-8) or when one turn
 /// direction holds less than tuning.balance of the turning (sum of omega^2); a row that
 /// explains less than tuning.min_explained of the residual's variance (its coefficient of
 /// determination) is zero. Throws std::invalid_argument for mismatched shapes.
@@ -55,7 +58,19 @@ Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Ve
 /// 57 %. The bound sits between chance and the smallest real response.
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
                                           const std::vector<Eigen::MatrixXd>& inputs,
+                                          double frame_time_s,
                                           const TurnTuning& tuning = {});
+
+/// The largest |G u| of each row (pitch, yaw, roll; radians) over the training trials' turn
+/// inputs: the response the training showed. Synthesis clamps G's response to it
+/// (clamp_turn_response), so that no curve asks the pelvis to turn further than a captured turn
+/// did: clamping the two inputs each to its range is not enough, because a combination of
+/// inputs the training never showed (a fast tight turn) can add up their terms.
+Eigen::Vector3d turn_response_limit(const Eigen::Matrix<double, 3, 2>& gain,
+                                    const std::vector<Eigen::MatrixXd>& inputs);
+
+/// `response` (3 x N) with each row clamped to [-limit, limit].
+Eigen::MatrixXd clamp_turn_response(const Eigen::MatrixXd& response, const Eigen::Vector3d& limit);
 
 /// The leg chains' hips turned back by the turn response: each leg's first exp-map row block
 /// re-solved so that the hip keeps the world orientation it has under `ps_rotation` (PS alone)

@@ -57,4 +57,10 @@ Notes add_locomotion_cases(Battery& battery);
 /// CaseOutcome::plots["synthesis"] and writes its walks' BVH files (CaseOutcome::files).
 Notes add_synthesis_cases(Battery& battery);
 
+/// Learn at the defaults from each shared capture set's training split (the Bandai styles and
+/// actors, CMU 131, the procedural walker at 30/60/120 fps), walk the standard paths at the set's
+/// speeds and judge the walks against its held-out captures (generality.cpp). The real sets are
+/// left out, with one note, where their files are absent.
+Notes add_generality_cases(Battery& battery);
+
 }  // namespace locoid::suite

@@ -4,19 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "metrics/gait_metrics.hpp"
 #include "reference/io/bvh.hpp"
-#include "reference/locomotion/foot_lock.hpp"
 #include "reference/locomotion/learn.hpp"
-#include "reference/locomotion/synthesize.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
-#include "suite/results/score_json.hpp"
+#include "suite/cases/walk_records.hpp"
 #include "synthetic/walker.hpp"
 
 namespace locoid::suite {
@@ -25,167 +21,16 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kFilmstripIntervalS = 0.3;  // docs/results_schema.md, plots.synthesis
-
-/// One walk of a case: a path (or a duration on a line) at a speed.
-struct PathWalk {
-  std::string label;
-  Path path;
-  double speed_m_s;       ///< 0: the model's mean training speed
-  double duration_s = 0;  ///< > 0: `path` is a line walked for this long at the walk's speed
-};
-
-Path line(double length_m) { return {{}, {LineSegment{length_m}}}; }
-
-Path arc(double radius_m, double angle_deg) {
-  // 2 m of straight walking before and after, so that the turn is walked in a stride.
-  return {{},
-          {LineSegment{2.0},
-           ArcSegment{radius_m, angle_deg * std::numbers::pi / 180.0},
-           LineSegment{2.0}}};
-}
-
-/// Two cubic Beziers, a left and then a right bend of about 60 degrees each over 8 m.
-Path s_curve() {
-  const BezierSegment left{
-      {Eigen::Vector2d(1.5, 0), Eigen::Vector2d(2.5, 1.5), Eigen::Vector2d(4, 2)}};
-  const BezierSegment right{
-      {Eigen::Vector2d(1.5, 0), Eigen::Vector2d(2.5, -1.5), Eigen::Vector2d(4, -2)}};
-  return {{}, {left, right}};
-}
-
 /// The walks of DESIGN.md 2.7's synthesis check.
 std::vector<PathWalk> walks() {
   return {{"line-60s", Path{}, 0, 60},
-          {"line-10m-0.8", line(10), 0.8},
-          {"line-10m-1.1", line(10), 1.1},
-          {"line-10m-1.6", line(10), 1.6},
-          {"arc-90-r2", arc(2, 90), 0},
-          {"arc-180-r1", arc(1, 180), 0},
-          {"s-curve", s_curve(), 0},
-          {"short-2m", line(2), 0}};
-}
-
-/// Frames whose channel values equal the previous frame's to the last bit.
-int frozen_frames(const Motion& motion) {
-  int frozen = 0;
-  for (int f = 1; f < motion.frames(); ++f)
-    frozen += motion.values.row(f) == motion.values.row(f - 1) ? 1 : 0;
-  return frozen;
-}
-
-/// A per-frame series, NaN as null.
-json numbers_json(const std::vector<double>& values) {
-  json out = json::array();
-  for (double v : values) out.push_back(number_or_null(v));
-  return out;
-}
-
-json series_json(const metrics::FootSeries& s) {
-  json stance = json::array();
-  for (bool b : s.stance) stance.push_back(b);
-  return {{"toe_height_m", numbers_json(s.toe_height_m)},
-          {"speed_m_s", numbers_json(s.speed_m_s)},
-          {"stance", stance}};
-}
-
-json skeleton_json(const Skeleton& skeleton) {
-  json names = json::array(), parents = json::array();
-  for (const Joint& j : skeleton.joints()) {
-    names.push_back(j.name);
-    parents.push_back(j.parent);
-  }
-  return {{"joint_names", names}, {"parents", parents}};
-}
-
-/// World positions (metres, the floor at y = 0) of every joint every kFilmstripIntervalS.
-json filmstrip_json(const Skeleton& skeleton, const Motion& motion, double mpu, double floor_m) {
-  json frames = json::array();
-  const double duration = motion.frame_time_s * (motion.frames() - 1);
-  for (double t = 0; t <= duration + 1e-9; t += kFilmstripIntervalS) {
-    const int f =
-        std::min(motion.frames() - 1, static_cast<int>(std::lround(t / motion.frame_time_s)));
-    const Pose pose = forward_kinematics(skeleton, motion, f);
-    json points = json::array();
-    for (const Eigen::Vector3d& p : pose.world_p)
-      points.push_back({mpu * p.x(), mpu * p.y() - floor_m, mpu * p.z()});
-    frames.push_back(points);
-  }
-  return {{"interval_s", kFilmstripIntervalS}, {"frames", frames}};
-}
-
-/// What the case says about one walk: its scores (prefixed "<label>."), its plots.synthesis
-/// record and its BVH.
-struct WalkResult {
-  metrics::GaitMetrics gait;
-  int frozen_frames = 0;
-  json record;
-  std::string bvh;
-};
-
-WalkResult walk_and_measure(const LocomotionModel& model,
-                            const PathWalk& w,
-                            const std::string& case_name,
-                            const json& captures) {
-  const double speed = w.speed_m_s > 0 ? w.speed_m_s : model.mean_speed_m_s;
-  const Path path = w.duration_s > 0 ? line(w.duration_s * speed) : w.path;
-  const Motion motion =
-      synthesize_along_path(model, path, {.speed_m_s = w.speed_m_s, .start_pose = nullptr});
-  metrics::GaitParams params;
-  params.floor_m = model.floor_m;
-  WalkResult r;
-  r.gait =
-      metrics::gait_metrics(model.skeleton, model.chains, motion, model.meters_per_unit, params);
-  r.bvh = io::to_bvh_string(model.skeleton, motion);
-  const std::string file =
-      "synthesis/" + case_name.substr(case_name.find('/') + 1) + "/" + w.label + ".bvh";
-  r.record = {
-      {"case", case_name},
-      {"implementation", "reference"},
-      {"label", w.label},
-      {"speed_m_s", speed},
-      {"frame_time_s", motion.frame_time_s},
-      {"bvh", file},
-      {"skeleton", skeleton_json(model.skeleton)},
-      {"filmstrip", filmstrip_json(model.skeleton, motion, model.meters_per_unit, params.floor_m)},
-      {"feet",
-       {{"left", series_json(r.gait.left_series)}, {"right", series_json(r.gait.right_series)}}},
-      {"knee_flexion_deg",
-       {{"left", numbers_json(r.gait.left_series.knee_deg)},
-        {"right", numbers_json(r.gait.right_series.knee_deg)}}},
-      {"gait",
-       {{"cadence_steps_min", number_or_null(r.gait.cadence_steps_min)},
-        {"step_length_m", number_or_null(r.gait.step_length_m)}}},
-      {"captures", captures}};
-  r.frozen_frames = frozen_frames(motion);
-  return r;
-}
-
-/// The cadence and step length of each training capture, as the report plots them.
-json capture_points(const std::vector<Capture>& captures) {
-  json points = json::array();
-  for (const Capture& c : captures) {
-    const ChainAssignment chains = assign_chains(c.skeleton, &c.motion);
-    const double mpu = estimate_units(c.skeleton, c.motion, chains).meters_per_unit;
-    const metrics::GaitMetrics g = metrics::gait_metrics(c.skeleton, chains, c.motion, mpu);
-    points.push_back({{"name", c.name},
-                      {"speed_m_s", g.speed_m_s},
-                      {"cadence_steps_min", number_or_null(g.cadence_steps_min)},
-                      {"step_length_m", number_or_null(g.step_length_m)}});
-  }
-  return points;
-}
-
-/// The scores of one walk, "<label>.<score>": the worse foot for the stance figures.
-void add_scores(const std::string& label,
-                const metrics::GaitMetrics& g,
-                int frozen,
-                std::map<std::string, double>& scores) {
-  const auto score = [&](const std::string& name, double value) {
-    scores[label + "." + name] = value;
-  };
-  for (const auto& [name, value] : metrics::gait_summary(g)) score(name, value);
-  score("frozen_frames", frozen);
+          {"line-10m-0.8", line_path(10), 0.8},
+          {"line-10m-1.1", line_path(10), 1.1},
+          {"line-10m-1.6", line_path(10), 1.6},
+          {"arc-90-r2", arc_path(2, 90), 0},
+          {"arc-180-r1", arc_path(1, 180), 0},
+          {"s-curve", s_curve_path(), 0},
+          {"short-2m", line_path(2), 0}};
 }
 
 /// The bounds (issue-style figures from the captures, docs/locomotion_data.md):
@@ -196,7 +41,9 @@ void add_scores(const std::string& label,
 ///   relation docs/locomotion.md cites gives 1.49);
 /// - steps carry the body: step length x cadence within 15 % of the speed on the lines;
 /// - clean starts and ends: the largest knee flexion and toe height of the first and last second
-///   within the training captures' (Bandai: knee 22-75 deg, toe 12-15 cm; bounds 80 deg, 20 cm);
+///   within kEdgeTolerance of the training captures' range or of the walk's own middle
+///   (add_edge_scores; was 80 deg and 20 cm, Bandai's 75 deg and 15 cm with a margin, which a
+///   procedural walk at 1.6 m/s, swing toe 20 cm all along, failed at its end);
 /// - turns: the pelvis at least 1.5 deg into the 2 m arc, the trunk leaning at least 0.75 deg
 ///   (captured turns: 3-7 deg and 1.5-2.7 deg);
 /// - no foot below the ground: the toe joints at most 1 cm below the training floor (the foot
@@ -210,10 +57,8 @@ std::vector<Threshold> synthesis_thresholds(const std::vector<PathWalk>& ws) {
   for (const PathWalk& w : ws) {
     t.push_back(at_most(w.label + ".stance_speed_median_cm_s", 10.0));
     t.push_back(at_least(w.label + ".still_fraction", 0.25));
-    t.push_back(at_most(w.label + ".start_knee_max_deg", 80.0));
-    t.push_back(at_most(w.label + ".start_toe_height_max_cm", 20.0));
-    t.push_back(at_most(w.label + ".end_knee_max_deg", 80.0));
-    t.push_back(at_most(w.label + ".end_toe_height_max_cm", 20.0));
+    for (const char* edge : {"start_knee", "start_toe", "end_knee", "end_toe"})
+      t.push_back(at_most(w.label + "." + edge + "_vs_range", kEdgeTolerance));
     t.push_back(at_most(w.label + ".penetration_cm", 1.0));
     t.push_back(at_most(w.label + ".frozen_frames", 0.0));
     if (w.label.starts_with("line-"))
@@ -225,6 +70,7 @@ std::vector<Threshold> synthesis_thresholds(const std::vector<PathWalk>& ws) {
 CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capture>& training) {
   const LocomotionModel model = learn_locomotion(training, {});
   const json captures = capture_points(training);
+  const CapturedRange range = captured_range(model, training);
   CaseOutcome outcome;
   outcome.plots["synthesis"] = json::array();
   for (const PathWalk& w : walks()) {
@@ -237,7 +83,8 @@ CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capt
       outcome.plots["synthesis_errors"][w.label] = e.what();
       continue;
     }
-    add_scores(w.label, r.gait, r.frozen_frames, outcome.scores);
+    add_walk_scores(w.label, r, outcome.scores);
+    add_edge_scores(w.label, r.gait, range, outcome.scores);
     outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
     outcome.plots["synthesis"].push_back(std::move(r.record));
   }

@@ -33,6 +33,12 @@ void expect_walks(const GaitMetrics& m, const std::string& what) {
   EXPECT_LE(m.end.knee_max_deg, 80) << what;
   EXPECT_LE(m.start.toe_height_max_cm, 20) << what;
   EXPECT_LE(m.end.toe_height_max_cm, 20) << what;
+  // Alternating feet, each foot off the floor while the other stands (the generality cases'
+  // bounds, suite/cases/generality.cpp).
+  EXPECT_LE(std::abs(m.right.swings - m.left.swings), 1) << what;
+  EXPECT_GE(m.right.swings, m.steps / 2 - 1) << what;
+  EXPECT_LE(m.airborne_fraction, 0.02) << what;
+  EXPECT_GE(swing_clearance_cm(m), 6) << what;
 }
 
 struct Walk {
@@ -96,6 +102,37 @@ TEST(GaitMetrics, SlidingFeetFail) {
   EXPECT_GT(m.left.stance_speed_median_cm_s, 40);
   EXPECT_LT(m.right.still_fraction, 0.1);
   EXPECT_LT(m.step_speed_ratio, 0.7);
+  // A foot that never stops has one long swing, not one per stride.
+  EXPECT_LE(m.right.swings, 2);
+  EXPECT_LE(m.left.swings, 2);
+}
+
+TEST(GaitMetrics, OneSlidingFootMakesUnequalSwings) {
+  // The left hip wobbles +-10 degrees at 2.4 Hz: the left toe never stays still through a
+  // stance (it starts and stops five times a second), while the right foot plants and lifts as
+  // before.
+  Walk w(line(15));
+  const GaitMetrics before = w.metrics();
+  const int hip = w.channel("left_hip", 1);
+  Eigen::MatrixXd& v = w.trial.motion.values;
+  for (Eigen::Index f = 0; f < v.rows(); ++f)
+    v(f, hip) += 10.0 * std::sin(0.5 * static_cast<double>(f));
+  const GaitMetrics m = w.metrics();
+  EXPECT_EQ(before.right.swings, m.right.swings);
+  EXPECT_GT(std::abs(m.right.swings - m.left.swings), 1);
+}
+
+TEST(GaitMetrics, AHopIsAirborne) {
+  // The whole body 12 cm up for one second in the middle of the walk: neither foot is on the
+  // floor (every frame of the hop).
+  Walk w(line(10));
+  const GaitMetrics before = w.metrics();
+  const GaitParams given{.floor_m = before.right.floor_m};
+  Eigen::MatrixXd& v = w.trial.motion.values;
+  v.col(1).segment(60, 30).array() += 0.12;
+  const GaitMetrics m = w.metrics(given);
+  EXPECT_GE(m.airborne_fraction, 30.0 / static_cast<double>(v.rows()));
+  EXPECT_LT(before.airborne_fraction, 0.02);
 }
 
 TEST(GaitMetrics, FrozenPoseFails) {

@@ -17,6 +17,7 @@ add_executable(locomotion_tests
   path_test.cpp
   pelvis_drive_test.cpp
   synthesis_test.cpp
+  speed_law_test.cpp
   synthesize_test.cpp
   tuning_test.cpp
   turn_response_test.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -128,9 +129,11 @@ TEST_F(PelvisDriveTest, ACmuCaptureIsReadAndItsCrouchRefusedWithItsCause) {
 }
 
 TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
-  // The paper's second example: CMU 131_01 refused whole by a model of the 10 Bandai walks (its
-  // pelvis rotation leaves the range at 1.9 s, as the crouch begins), its walking part after
-  // the crouch (`walk --pelvis-window 3.8 7`) walked on the Bandai skeleton.
+  // The paper's second example: CMU 131_01 refused whole by a model of the 10 Bandai walks (in
+  // the crouch, 1.9-3.8 s: the pelvis rotation left the range at 1.9 s while the turn response
+  // was unbounded, the knee does at 3.0 s now that it is held to the training's,
+  // turn_response_limit), its walking part after the crouch (`walk --pelvis-window 3.8 7`)
+  // walked on the Bandai skeleton.
   const fs::path file = locoid::test::data_dir() / "mocap" / "cmu_subject131_bvh11" / "131_01.bvh";
   const std::vector<Capture> captures = test::bandai_captures();
   if (!fs::is_regular_file(file) || captures.empty()) GTEST_SKIP() << "no CMU or Bandai captures";
@@ -143,7 +146,10 @@ TEST(PelvisDrive, TheCmuCapturesWalkingPartDrivesTheBandaiModel) {
   } catch (const std::runtime_error& e) {
     // Named at the frame where it leaves the range, in seconds, with the window as the hint.
     const std::string message = e.what();
-    EXPECT_NE(message.find("(1.90 s)"), std::string::npos) << message;
+    std::smatch at;
+    ASSERT_TRUE(std::regex_search(message, at, std::regex(R"(\(([0-9.]+) s\))"))) << message;
+    EXPECT_GE(std::stod(at[1]), 1.9) << message;
+    EXPECT_LE(std::stod(at[1]), 3.8) << message;
     EXPECT_NE(message.find("--pelvis-window"), std::string::npos) << message;
   }
   const Capture walking{cmu.name, cmu.skeleton, time_window(cmu.motion, 3.8, 7.0)};

@@ -62,11 +62,11 @@ TEST(FitTurnGain, RecoversTheGainFromTurnsBothWaysAndNothingFromOneWay) {
   }
   // 1e-9: an exact linear relation; the turns are balanced (left 20, right 27 of sum omega^2)
   // and the speeds differ, so the 2 x 2 Gram is well conditioned.
-  EXPECT_NEAR((fit_turn_gain(residuals, inputs) - G).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR((fit_turn_gain(residuals, inputs, dt) - G).cwiseAbs().maxCoeff(), 0.0, 1e-9);
   // Left turns only: an extrapolation to the right ones, not fitted.
   const std::vector<Eigen::MatrixXd> left_r = {residuals[0], residuals[2]};
   const std::vector<Eigen::MatrixXd> left_u = {inputs[0], inputs[2]};
-  EXPECT_TRUE(fit_turn_gain(left_r, left_u).isZero());
+  EXPECT_TRUE(fit_turn_gain(left_r, left_u, dt).isZero());
   // A residual the turns do not explain (alternating +-1 each frame): chance correlations only,
   // below kTurnMinExplained, not fitted.
   std::vector<Eigen::MatrixXd> noise;
@@ -75,12 +75,54 @@ TEST(FitTurnGain, RecoversTheGainFromTurnsBothWaysAndNothingFromOneWay) {
     for (Eigen::Index t = 0; t < u.cols(); ++t) r.col(t).setConstant(t % 2 == 0 ? 1.0 : -1.0);
     noise.push_back(r);
   }
-  EXPECT_TRUE(fit_turn_gain(noise, inputs).isZero());
+  EXPECT_TRUE(fit_turn_gain(noise, inputs, dt).isZero());
   // No turning at all: nothing to learn.
   EXPECT_TRUE(
-      fit_turn_gain({Eigen::MatrixXd::Ones(3, 40)}, {Eigen::MatrixXd::Zero(2, 40)}).isZero());
-  EXPECT_THROW(fit_turn_gain({Eigen::MatrixXd::Zero(3, 4)}, {Eigen::MatrixXd::Zero(2, 5)}),
+      fit_turn_gain({Eigen::MatrixXd::Ones(3, 40)}, {Eigen::MatrixXd::Zero(2, 40)}, dt).isZero());
+  EXPECT_THROW(fit_turn_gain({Eigen::MatrixXd::Zero(3, 4)}, {Eigen::MatrixXd::Zero(2, 5)}, dt),
                std::invalid_argument);
+}
+
+TEST(FitTurnGain, StraightWalkingsWobbleIsNoTurn) {
+  // The heading of a straight walk wobbles +-0.1 rad/s at the stride frequency (below the
+  // excitation test's 0.17 rad/s), and the residual follows it exactly: a perfect fit of a
+  // wobble, but no turn to learn from, so the response stays neutral.
+  const double dt = 1.0 / 30;
+  std::vector<Eigen::MatrixXd> residuals, inputs;
+  for (const double v : {1.0, 1.2, 1.4}) {
+    Eigen::MatrixXd u(2, 300);
+    for (Eigen::Index t = 0; t < u.cols(); ++t) {
+      u(0, t) = 0.1 * std::sin(2 * std::numbers::pi * 0.9 * dt * static_cast<double>(t));
+      u(1, t) = v * u(0, t);
+    }
+    inputs.push_back(u);
+    residuals.push_back(Eigen::MatrixXd::Constant(3, 2, 0.3) * u);
+  }
+  EXPECT_TRUE(fit_turn_gain(residuals, inputs, dt).isZero());
+  // The same relation on real turns (0.5 rad/s for 2 s each way) is learned.
+  for (Eigen::MatrixXd& u : inputs) u *= 5;
+  for (std::size_t j = 0; j < inputs.size(); ++j)
+    residuals[j] = Eigen::MatrixXd::Constant(3, 2, 0.3) * inputs[j];
+  EXPECT_FALSE(fit_turn_gain(residuals, inputs, dt).isZero());
+}
+
+TEST(TurnResponseLimit, IsTheLargestTrainingResponseAndClampsBeyondIt) {
+  Eigen::Matrix<double, 3, 2> G;
+  G << -26.2, 27.0, 0.1, 0.0, 0.0, 0.2;  // a pitch row of two cancelling terms
+  Eigen::MatrixXd u(2, 3);
+  u << 0.5, -0.4, 0.1, 0.5, -0.45, 0.1;  // the training: v omega about omega
+  const Eigen::Vector3d limit = turn_response_limit(G, {u});
+  EXPECT_NEAR(limit(0), (G.row(0) * u).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(limit(1), 0.05, 1e-12);
+  EXPECT_NEAR(limit(2), 0.1, 1e-12);
+  // A fast tight turn the training never showed (omega 0.5, v omega 1.2): its terms no longer
+  // cancel, and the response is held at the training's.
+  Eigen::MatrixXd turn(2, 1);
+  turn << 0.5, 1.2;
+  const Eigen::MatrixXd r = clamp_turn_response(G * turn, limit);
+  EXPECT_NEAR(std::abs(r(0, 0)), limit(0), 1e-12);
+  EXPECT_GT(std::abs((G * turn)(0, 0)), 10 * limit(0));
+  EXPECT_THROW(clamp_turn_response(Eigen::MatrixXd::Zero(2, 1), limit), std::invalid_argument);
 }
 
 TEST(TurnInputLimit, IsTheTrainingRangeAndClampsBeyondIt) {

@@ -1,0 +1,83 @@
+// Walking beyond the training speeds (reference/locomotion/speed_law.hpp).
+#include "reference/locomotion/speed_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/synthesize.hpp"
+#include "tests/reference/locomotion/procedural_captures.hpp"
+
+namespace locoid {
+namespace {
+
+const LocomotionModel& model() {
+  static const LocomotionModel m = learn_locomotion(test::procedural_captures(6, 5), {});
+  return m;
+}
+
+Path line(double length_m) { return {{}, {LineSegment{length_m}}}; }
+
+TEST(SpeedLaw, TheRangeIsTheTrainingTrialsAndThePlanClampsToIt) {
+  const LocomotionModel& m = model();
+  const SpeedRange r = training_speed_range(m);
+  EXPECT_LT(r.min_m_s, m.mean_speed_m_s);
+  EXPECT_GT(r.max_m_s, m.mean_speed_m_s);
+  const SpeedPlan inside = plan_speed(m, m.mean_speed_m_s);
+  EXPECT_EQ(inside.cascade_speed_m_s, m.mean_speed_m_s);
+  EXPECT_EQ(inside.time_scale, 1);
+  const SpeedPlan fast = plan_speed(m, 2 * r.max_m_s);
+  EXPECT_EQ(fast.cascade_speed_m_s, r.max_m_s);
+  EXPECT_DOUBLE_EQ(fast.time_scale, 0.5);
+  const SpeedPlan slow = plan_speed(m, 0.5 * r.min_m_s);
+  EXPECT_EQ(slow.cascade_speed_m_s, r.min_m_s);
+  EXPECT_DOUBLE_EQ(slow.time_scale, 2);
+  EXPECT_THROW(plan_speed(m, 0), std::invalid_argument);
+  EXPECT_THROW(plan_speed(m, std::nan("")), std::invalid_argument);
+}
+
+TEST(SpeedLaw, PlayingAtSpeedScalesTheDurationAndKeepsTheFrameTime) {
+  const LocomotionModel& m = model();
+  const Motion walk = synthesize_along_path(m, line(6), {});
+  const Motion fast = play_at_speed(m, walk, {.cascade_speed_m_s = 1, .time_scale = 0.5});
+  EXPECT_DOUBLE_EQ(fast.frame_time_s, m.frame_time_s);
+  // Half the duration: (N - 1) / 2 frame times, rounded down by the resampling.
+  EXPECT_EQ(fast.frames(), (walk.frames() - 1) / 2 + 1);
+  // The first frame is the walk's (1e-9 degrees: the rounding of resample's Euler round trip).
+  EXPECT_LT((fast.values.row(0) - walk.values.row(0)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(play_at_speed(m, walk, {.cascade_speed_m_s = 1, .time_scale = 1}).values, walk.values);
+}
+
+TEST(SpeedLaw, AWalkWalksAndAFrozenOrHoppingPoseDoesNot) {
+  const LocomotionModel& m = model();
+  const Motion walk = synthesize_along_path(m, line(8), {});
+  EXPECT_TRUE(is_walking(m, walk, m.mean_speed_m_s));
+  // The first pose gliding along the walk's pelvis path: the feet slide, never in contact.
+  Motion frozen = walk;
+  const int root = m.skeleton.first_channel(m.chains.pelvis);
+  for (Eigen::Index f = 1; f < frozen.values.rows(); ++f) {
+    const Eigen::RowVectorXd first = walk.values.row(0);
+    for (Eigen::Index c = 0; c < first.size(); ++c)
+      if (c < root || c >= root + 3) frozen.values(f, c) = first(c);
+  }
+  EXPECT_FALSE(is_walking(m, frozen, m.mean_speed_m_s));
+  // The whole body lifted 15 cm over the middle second: neither foot down.
+  Motion hop = walk;
+  const Eigen::Index mid = hop.values.rows() / 2, up = root + 1;
+  hop.values.col(up).segment(mid, 30).array() += 0.15 / m.meters_per_unit;
+  EXPECT_FALSE(is_walking(m, hop, m.mean_speed_m_s));
+}
+
+TEST(SynthesizeAlongPath, BeyondTheTrainingSpeedsTheWalkStillWalks) {
+  // Twice the fastest training speed, made by the cascade at that speed or by the walk at the
+  // fastest one played twice as fast (whichever is_walking accepts): it walks, in the asked time.
+  const LocomotionModel& m = model();
+  const double speed = 2 * training_speed_range(m).max_m_s;
+  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed});
+  EXPECT_NEAR(static_cast<double>(w.frames() - 1) * w.frame_time_s, 10 / speed, 0.5);
+  EXPECT_TRUE(is_walking(m, w, speed));
+}
+
+}  // namespace
+}  // namespace locoid
