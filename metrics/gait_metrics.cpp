@@ -125,7 +125,8 @@ FootGait foot_gait(const std::vector<Eigen::Vector3d>& toe,
     double highest = -std::numeric_limits<double>::infinity();
     while (end < toe.size() && !(speed[end] < p.still_speed_m_s))
       highest = std::max(highest, toe[end++].y());
-    if (static_cast<double>(end - t) * dt >= p.min_swing_s)
+    if (static_cast<double>(end - t) * dt >= p.min_swing_s &&
+        highest - g.floor_m >= p.contact_height_m)
       clearance.push_back(highest - g.floor_m);
     t = end == t ? t + 1 : end;
   }

@@ -39,9 +39,9 @@ struct FootGait {
   double stance_speed_median_cm_s = 0;  ///< median horizontal toe speed over those (NaN: none)
   double still_fraction = 0;            ///< frames with the toe slower than still_speed
   double penetration_cm = 0;            ///< how far the toe goes below the floor (>= 0)
-  /// Swings: runs of at least min_swing_s with the toe at still_speed or faster (a shuffling or
-  /// sliding foot swings too: its clearance is what tells it apart, and a foot that never stops
-  /// has one long swing).
+  /// Swings: runs of at least min_swing_s with the toe at still_speed or faster that lift it out
+  /// of stance (contact_height above the floor). A foot that shuffles or slides on the floor, or
+  /// turns in place, makes no swing; a foot that never stops has one long swing.
   int swings = 0;
   double swing_clearance_cm = 0;  ///< median over the swings of the highest toe (NaN: none)
 };
