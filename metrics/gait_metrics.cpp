@@ -118,6 +118,22 @@ FootGait foot_gait(const std::vector<Eigen::Vector3d>& toe,
   g.stance_fraction = static_cast<double>(stance_speed.size()) / static_cast<double>(toe.size());
   g.stance_speed_median_cm_s = 100 * median(stance_speed);
   g.penetration_cm = 100 * (g.floor_m - lowest);
+  // Swings: runs of moving frames between two still ones (a run the clip cuts off is not one).
+  std::vector<double> peaks;
+  for (std::size_t t = 0; t < toe.size();) {
+    if (speed[t] < p.still_speed_m_s) {
+      ++t;
+      continue;
+    }
+    double peak = toe[t].y();
+    std::size_t end = t;
+    for (; end < toe.size() && !(speed[end] < p.still_speed_m_s); ++end)
+      peak = std::max(peak, toe[end].y());
+    if (t > 0 && end < toe.size()) peaks.push_back(100 * (peak - g.floor_m));
+    t = end;
+  }
+  g.swings = static_cast<int>(peaks.size());
+  g.swing_clearance_cm = median(peaks);
   return g;
 }
 
@@ -251,6 +267,9 @@ GaitMetrics gait_metrics(const Skeleton& skeleton,
     series.knee_deg = tr.knee_deg[k];
     (k == 0 ? m.right : m.left) = foot;
   }
+
+  for (std::size_t t = 0; t < n; ++t)
+    m.no_support_frames += m.right_series.stance[t] || m.left_series.stance[t] ? 0 : 1;
 
   // The direction of travel: the tangent of the low-passed pelvis path.
   Eigen::MatrixXd pelvis(3, static_cast<Eigen::Index>(n));

@@ -38,6 +38,11 @@ struct FootGait {
   double stance_speed_median_cm_s = 0;  ///< median horizontal toe speed over those (NaN: none)
   double still_fraction = 0;            ///< frames with the toe slower than still_speed
   double penetration_cm = 0;            ///< how far the toe goes below the floor (>= 0)
+  /// Swing toe clearance: the median over the foot's swings (runs of frames that are not still,
+  /// with still frames before and after) of the toe's highest point above the floor (NaN: no
+  /// swing).
+  double swing_clearance_cm = 0;
+  int swings = 0;  ///< the swings counted
 };
 
 /// The largest knee flexion (either knee) and toe height above the floor (either foot) in one
@@ -66,6 +71,8 @@ struct GaitMetrics {
   double step_length_m = 0;      ///< median fore-aft separation at the steps (NaN: no step)
   double step_speed_m_s = 0;     ///< step length x cadence / 60
   double step_speed_ratio = 0;   ///< step_speed_m_s / speed_m_s
+  /// Frames where neither foot is in stance (a flight phase, or both feet in the air).
+  int no_support_frames = 0;
   /// Knee flexion range (max - min, mean of both knees) in consecutive stride windows.
   std::vector<double> knee_range_per_stride_deg;
   double stride_s = 0;              ///< the window: 2 steps at the cadence (default_stride_s)

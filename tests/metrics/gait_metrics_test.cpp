@@ -73,6 +73,29 @@ TEST(GaitMetrics, ProceduralWalkWalks) {
   EXPECT_TRUE(std::isnan(m.pelvis_into_turn_deg));
 }
 
+TEST(GaitMetrics, SwingClearanceAndFramesWithNoFootDown) {
+  // The walker always has a foot down and swings each foot once per stride.
+  const Walk w(line(20));
+  const GaitMetrics m = w.metrics();
+  EXPECT_EQ(m.no_support_frames, 0);
+  for (const FootGait* f : {&m.right, &m.left}) {
+    EXPECT_NEAR(f->swings, m.steps / 2.0, 2);
+    EXPECT_GT(f->swing_clearance_cm, 2);
+    EXPECT_LT(f->swing_clearance_cm, 30);
+  }
+  // Lifted 20 cm above the floor it stood on: no foot is down in any frame, and every swing
+  // peaks 20 cm higher.
+  Walk lifted(line(20));
+  lifted.trial.motion.values.col(1).array() += 0.2;
+  GaitParams on_floor;
+  on_floor.floor_m = 0.5 * (m.right.floor_m + m.left.floor_m);
+  const GaitMetrics up = lifted.metrics(on_floor);
+  EXPECT_EQ(up.no_support_frames, lifted.trial.motion.frames());
+  const GaitMetrics same_floor = w.metrics(on_floor);
+  EXPECT_NEAR(up.left.swing_clearance_cm, same_floor.left.swing_clearance_cm + 20, 1e-6);
+  EXPECT_EQ(up.left.swings, same_floor.left.swings);
+}
+
 TEST(GaitMetrics, CadenceAndStepLengthFollowTheWalk) {
   // Same speed, shorter steps: higher cadence, step x cadence still the speed.
   const GaitMetrics a = Walk(line(15, 1.2, 0.75)).metrics();
@@ -182,6 +205,10 @@ TEST(GaitMetrics, RealCapturesWalk) {
     const std::string name = e.path().filename().string();
     expect_walks(m, name);
     EXPECT_NEAR(m.cadence_steps_min, 108, 6) << name;
+    // Measured 9.7-10.4 cm (gait_metrics_tool), one foot down in every frame.
+    EXPECT_NEAR(m.left.swing_clearance_cm, 10, 1) << name;
+    EXPECT_NEAR(m.right.swing_clearance_cm, 10, 1) << name;
+    EXPECT_EQ(m.no_support_frames, 0) << name;
     if (name.find("turn") != std::string::npos) {
       EXPECT_GT(m.turning_frames, 30) << name;
       EXPECT_GE(m.pelvis_into_turn_deg, 1.5) << name;

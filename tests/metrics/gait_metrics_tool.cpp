@@ -46,12 +46,14 @@ int main(int argc, char** argv) {
         "| file | s | speed m/s | steps | cadence /min | step m | step x cad m/s | ratio | "
         "stance toe R/L cm/s | still R/L %% | knee range deg (first/last 10 s) | "
         "penetration R/L cm | start knee deg / toe cm | end knee deg / toe cm | turn frames | "
-        "pelvis into turn deg | lean deg |\n");
+        "pelvis into turn deg | lean deg | swing toe R/L cm | no foot down frames |\n");
     for (const std::string& file : files) {
       const GaitMetrics m = measure(file, params);
       std::printf(
           "| %s | %.1f | %.2f | %d | %.0f | %.2f | %.2f | %.2f | %.0f / %.0f | %.0f / %.0f | %.0f "
-          "(%.0f / %.0f) | %.1f / %.1f | %.0f / %.0f | %.0f / %.0f | %d | %.1f | %.1f |\n",
+          "(%.0f / %.0f) | %.1f / %.1f | %.0f / %.0f | %.0f / %.0f | %d | %.1f | %.1f | %.1f / "
+          "%.1f | "
+          "%d of %zu |\n",
           file.c_str(),
           m.duration_s,
           m.speed_m_s,
@@ -75,7 +77,11 @@ int main(int argc, char** argv) {
           m.end.toe_height_max_cm,
           m.turning_frames,
           m.pelvis_into_turn_deg,
-          m.trunk_lean_deg);
+          m.trunk_lean_deg,
+          m.right.swing_clearance_cm,
+          m.left.swing_clearance_cm,
+          m.no_support_frames,
+          m.left_series.stance.size());
     }
     return 0;
   } catch (const std::exception& e) {
