@@ -31,6 +31,7 @@ add_library(locoid_suite STATIC
   results/verdict_counts.cpp
   results/results_json.cpp
   results/score_json.cpp
+  results/motion_json.cpp
   results/summary_table.cpp
 )
 add_library(locoid::suite ALIAS locoid_suite)

@@ -14,25 +14,39 @@ namespace fs = std::filesystem;
 const fs::path kPython = "/usr/bin/python3";  // Debian's, with python3-matplotlib
 constexpr double kRendererTimeoutSeconds = 300;
 
-/// The renderer installed beside the running program (PREFIX/bin/locoid ->
-/// PREFIX/share/locoid/reports/, cmake --install and the .deb), else the one of the source tree
-/// the binary was built from.
-fs::path renderer() {
+/// reports/SCRIPT installed beside the running program (PREFIX/bin/locoid ->
+/// PREFIX/share/locoid/reports/), else the one of the source tree the binary was built from.
+fs::path reports_script(const std::string& script) {
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
   if (!error) {
     const fs::path installed =
-        exe.parent_path().parent_path() / "share" / "locoid" / "reports" / "render_report.py";
+        exe.parent_path().parent_path() / "share" / "locoid" / "reports" / script;
     if (fs::exists(installed, error)) return installed;
   }
-  return fs::path(LOCOID_SOURCE_DIR) / "reports" / "render_report.py";
+  return fs::path(LOCOID_SOURCE_DIR) / "reports" / script;
 }
+
+constexpr const char* kReportScript = "render_report.py";
 
 }  // namespace
 
+std::string reports_command(const std::string& script, const std::vector<std::string>& arguments) {
+  std::string command =
+      shell_quote(kPython.string()) + " " + shell_quote(reports_script(script).string());
+  for (const std::string& a : arguments) command += " " + shell_quote(a);
+  return command;
+}
+
+std::string reports_missing(const std::string& script) {
+  if (!fs::exists(kPython)) return kPython.string() + " not found";
+  if (const fs::path file = reports_script(script); !fs::exists(file))
+    return file.string() + " not found";
+  return {};
+}
+
 std::string report_command(const fs::path& output_dir) {
-  return shell_quote(kPython.string()) + " " + shell_quote(renderer().string()) + " " +
-         shell_quote(output_dir.string());
+  return reports_command(kReportScript, {output_dir.string()});
 }
 
 bool render_report(const fs::path& output_dir) {
@@ -41,9 +55,8 @@ bool render_report(const fs::path& output_dir) {
     std::cerr << "locoid: notice: no HTML report: " << why << " (rerun: " << command << ")\n";
     return false;
   };
-  if (!fs::exists(kPython)) return skipped(kPython.string() + " not found");
-  if (const fs::path script = renderer(); !fs::exists(script))
-    return skipped(script.string() + " not found");
+  if (const std::string missing = reports_missing(kReportScript); !missing.empty())
+    return skipped(missing);
   std::cout.flush();
   const CommandOutcome outcome = run_shell_command(command, kRendererTimeoutSeconds, {});
   if (!outcome.succeeded())

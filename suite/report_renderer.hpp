@@ -6,11 +6,20 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace locoid::suite {
 
-/// The renderer's command for `output_dir` (python3 and the script from the source tree the
-/// binary was built from).
+/// The command that runs reports/SCRIPT with `arguments` (each quoted for /bin/sh): Debian's
+/// python3 and the script installed beside the running program (PREFIX/share/locoid/reports/,
+/// cmake --install and the .deb), else the one of the source tree the binary was built from.
+/// Shared by the suite's report (render_report.py) and `locoid view` (render_view.py).
+std::string reports_command(const std::string& script, const std::vector<std::string>& arguments);
+
+/// Why reports/SCRIPT cannot run here (python3 or the script missing), or "" when it can.
+std::string reports_missing(const std::string& script);
+
+/// The renderer's command for `output_dir`.
 std::string report_command(const std::filesystem::path& output_dir);
 
 /// Runs it (5 minute limit). On success prints how to open OUT/index.html on stdout; otherwise

@@ -16,6 +16,7 @@
 #include "reference/locomotion/synthesize.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
+#include "suite/results/motion_json.hpp"
 #include "suite/results/score_json.hpp"
 #include "synthetic/walker.hpp"
 
@@ -24,8 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr double kFilmstripIntervalS = 0.3;  // docs/results_schema.md, plots.synthesis
 
 /// One walk of a case: a path (or a duration on a line) at a speed.
 struct PathWalk {
@@ -74,46 +73,6 @@ int frozen_frames(const Motion& motion) {
   return frozen;
 }
 
-/// A per-frame series, NaN as null.
-json numbers_json(const std::vector<double>& values) {
-  json out = json::array();
-  for (double v : values) out.push_back(number_or_null(v));
-  return out;
-}
-
-json series_json(const metrics::FootSeries& s) {
-  json stance = json::array();
-  for (bool b : s.stance) stance.push_back(b);
-  return {{"toe_height_m", numbers_json(s.toe_height_m)},
-          {"speed_m_s", numbers_json(s.speed_m_s)},
-          {"stance", stance}};
-}
-
-json skeleton_json(const Skeleton& skeleton) {
-  json names = json::array(), parents = json::array();
-  for (const Joint& j : skeleton.joints()) {
-    names.push_back(j.name);
-    parents.push_back(j.parent);
-  }
-  return {{"joint_names", names}, {"parents", parents}};
-}
-
-/// World positions (metres, the floor at y = 0) of every joint every kFilmstripIntervalS.
-json filmstrip_json(const Skeleton& skeleton, const Motion& motion, double mpu, double floor_m) {
-  json frames = json::array();
-  const double duration = motion.frame_time_s * (motion.frames() - 1);
-  for (double t = 0; t <= duration + 1e-9; t += kFilmstripIntervalS) {
-    const int f =
-        std::min(motion.frames() - 1, static_cast<int>(std::lround(t / motion.frame_time_s)));
-    const Pose pose = forward_kinematics(skeleton, motion, f);
-    json points = json::array();
-    for (const Eigen::Vector3d& p : pose.world_p)
-      points.push_back({mpu * p.x(), mpu * p.y() - floor_m, mpu * p.z()});
-    frames.push_back(points);
-  }
-  return {{"interval_s", kFilmstripIntervalS}, {"frames", frames}};
-}
-
 /// What the case says about one walk: its scores (prefixed "<label>."), its plots.synthesis
 /// record and its BVH.
 struct WalkResult {
@@ -149,7 +108,8 @@ WalkResult walk_and_measure(const LocomotionModel& model,
       {"skeleton", skeleton_json(model.skeleton)},
       {"filmstrip", filmstrip_json(model.skeleton, motion, model.meters_per_unit, params.floor_m)},
       {"feet",
-       {{"left", series_json(r.gait.left_series)}, {"right", series_json(r.gait.right_series)}}},
+       {{"left", foot_series_json(r.gait.left_series)},
+        {"right", foot_series_json(r.gait.right_series)}}},
       {"knee_flexion_deg",
        {{"left", numbers_json(r.gait.left_series.knee_deg)},
         {"right", numbers_json(r.gait.right_series.knee_deg)}}},
