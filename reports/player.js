@@ -1,18 +1,32 @@
-// The report's 3D player (reports/synthesis_player.py copies it beside index.html as
-// player/player.js): a synthesized walk beside a captured one, as BVH, on a ground grid.
-// three.js, its BVHLoader and OrbitControls come from Debian's libjs-three, copied beside it, so
-// the page needs no network. Each walk's BVH text is in its own script player/walk-NN.js that
-// calls LocoidPlayer.walkLoaded(NN, data) when it is loaded (a <script> element, because a page
-// opened from file:// may not fetch files). Problems are shown in the page's status line.
+// The 3D player of the report (reports/synthesis_player.py copies it beside index.html as
+// player/player.js) and of `locoid view`'s page (reports/render_view.py inlines it): BVH figures
+// side by side on a ground grid, on one clock in seconds whatever each file's frame rate. The
+// first figure is the synthesized walk (orange), the others captures (blues). three.js, its
+// BVHLoader and OrbitControls come from Debian's libjs-three, copied beside it or inlined, so the
+// page needs no network. Each walk's data (its figures' BVH texts and placements) comes from
+// LocoidPlayer.walkLoaded(NN, data): in the report from its own script player/walk-NN.js, loaded
+// when the walk is chosen (a <script> element, because a page opened from file:// may not fetch
+// files); in the view page from an inline script. Problems are shown in the status line.
 (function () {
   "use strict";
 
-  var FIGURES = {
-    synthesized: {colour: 0xd9661a, left: 0x8c3b06, lateral_m: -0.75},
-    captured: {colour: 0x3b78b8, left: 0x1d466f, lateral_m: 0.75}
-  };
+  // Per figure: the synthesized walk first, then the captures in turn; left limbs darker.
+  var WALK_LOOK = {colour: 0xd9661a, left: 0x8c3b06};
+  var CAPTURE_LOOKS = [{colour: 0x3b78b8, left: 0x1d466f}, {colour: 0x2a9d8f, left: 0x15574f},
+                       {colour: 0x7b5cc4, left: 0x45307a}];
+  var SPACING_M = 1.5;  // between neighbouring figures, sideways
   var BONE_RADIUS_M = 0.022;
-  var CAMERA_OFFSET = new THREE.Vector3(2.5, 1.4, 5.0);  // from the pair, metres
+  var CAMERA_OFFSET = new THREE.Vector3(2.5, 1.4, 5.0);  // from two figures, metres
+  var FOG_M = [12, 40];
+
+  function look(index, count) {
+    var colours = index === 0 ? WALK_LOOK : CAPTURE_LOOKS[(index - 1) % CAPTURE_LOOKS.length];
+    return {colour: colours.colour, left: colours.left,
+            lateral_m: ((count - 1) / 2 - index) * SPACING_M};  // the walk nearest the camera
+  }
+
+  // Farther back for more figures side by side, so that all of them stay in view.
+  function distance(count) { return Math.max(1, ((count - 1) * SPACING_M + 1.5) / 4.5); }
 
   var state = {
     walks: {}, figures: [], t: 0, playing: true, speed: 1, duration: 0,
@@ -34,13 +48,34 @@
     }
   }
 
+  // BVHLoader adds a joint's OFFSET to its position channels; locoid (and Bandai's files, whose
+  // every joint has them) reads the channels as the translation itself: the OFFSET (the bone's
+  // rest position, where the loader starts it) is taken out of the position track again of each
+  // joint with position channels (`positioned`; the others' tracks hold the OFFSET alone).
+  function asLocoidReadsIt(result, positioned) {
+    var offsets = {};
+    result.skeleton.bones.forEach(function (bone) { offsets[bone.name] = bone.position.clone(); });
+    var mine = {};
+    positioned.forEach(function (name) { mine[name] = true; });
+    result.clip.tracks.forEach(function (track) {
+      var name = /^\.bones\[(.*)\]\.position$/.exec(track.name);
+      if (!name || !mine[name[1]]) return;
+      var offset = offsets[name[1]];
+      for (var i = 0; i < track.values.length; i += 3) {
+        track.values[i] -= offset.x;
+        track.values[i + 1] -= offset.y;
+        track.values[i + 2] -= offset.z;
+      }
+    });
+  }
+
   // One figure: the BVH's bones under a group placed by `placement` (synthesis_player.py): its
-  // start moved to the origin (`shift`, in the file's units; it also takes out the root's OFFSET,
-  // which BVHLoader adds to the root's position channels while locoid reads them as the
-  // position itself), scaled to metres, its heading turned onto +x, and moved sideways; the
-  // bones are cylinders drawn between the joints.
+  // start moved to the origin (`shift`, in the file's units), scaled to metres, its heading
+  // turned onto +x, and moved sideways; the bones are cylinders drawn between the joints, but
+  // none to a `detached` joint (one that travels below a root that stays at the origin).
   function Figure(scene, text, placement, look) {
     var result = new THREE.BVHLoader().parse(text);
+    asLocoidReadsIt(result, placement.positioned || []);
     var inner = new THREE.Group();
     inner.position.fromArray(placement.shift);
     inner.add(result.skeleton.bones[0]);
@@ -51,7 +86,6 @@
     outer.position.z = look.lateral_m;
     scene.add(outer);
     this.group = outer;
-    this.root = result.skeleton.bones[0];
     inner.skeleton = result.skeleton;  // the clip's tracks name .bones[NAME]
     this.mixer = new THREE.AnimationMixer(inner);
     this.action = this.mixer.clipAction(result.clip);
@@ -61,9 +95,13 @@
     var geometry = new THREE.CylinderBufferGeometry(BONE_RADIUS_M, BONE_RADIUS_M, 1, 8);
     var left = {};
     placement.left_joints.forEach(function (name) { left[name] = true; });
+    var detached = {};
+    (placement.detached || []).forEach(function (name) { detached[name] = true; });
     var self = this;
+    this.root = result.skeleton.bones[0];
     result.skeleton.bones.forEach(function (bone) {
-      if (!(bone.parent && bone.parent.isBone)) return;
+      if (detached[bone.name]) self.root = bone;  // the figure's travelling joint
+      if (!(bone.parent && bone.parent.isBone) || detached[bone.name]) return;
       var side = left[bone.parent.name];  // a bone is drawn from its parent joint
       var material = new THREE.MeshLambertMaterial({color: side ? look.left : look.colour});
       var mesh = new THREE.Mesh(geometry, material);
@@ -75,8 +113,9 @@
   var UP = new THREE.Vector3(0, 1, 0);
   var a = new THREE.Vector3(), b = new THREE.Vector3(), d = new THREE.Vector3();
 
+  // The pose at t seconds; a shorter file than the longest holds its last frame.
   Figure.prototype.pose = function (t) {
-    this.action.time = this.duration > 0 ? t % this.duration : 0;
+    this.action.time = Math.min(t, this.duration);
     this.mixer.update(0);
     this.group.updateMatrixWorld(true);
     this.bones.forEach(function (entry) {
@@ -129,7 +168,7 @@
     renderer.setSize(canvas.clientWidth || 960, canvas.clientHeight || 480, false);
     var scene = new THREE.Scene();
     scene.background = new THREE.Color(0xf4f4f4);
-    scene.fog = new THREE.Fog(0xf4f4f4, 12, 40);
+    scene.fog = new THREE.Fog(0xf4f4f4, FOG_M[0], FOG_M[1]);
     scene.add(new THREE.HemisphereLight(0xffffff, 0x777777, 0.9));
     var sun = new THREE.DirectionalLight(0xffffff, 0.6);
     sun.position.set(3, 6, 4);
@@ -144,7 +183,7 @@
   }
 
   function follow(view) {
-    // Keep the pair in view: move the orbit's target (and the camera with it) to the roots.
+    // Keep the figures in view: move the orbit's target (and the camera with it) to the roots.
     var centre = new THREE.Vector3(), p = new THREE.Vector3();
     state.figures.forEach(function (figure) {
       figure.root.getWorldPosition(p);
@@ -161,17 +200,18 @@
   function show(view, number) {
     var data = state.walks[number];
     state.figures.forEach(function (figure) { figure.dispose(view.scene); });
-    state.figures = [new Figure(view.scene, data.synthesized.text, data.synthesized,
-                                FIGURES.synthesized)];
-    if (data.captured) {
-      state.figures.push(new Figure(view.scene, data.captured.text, data.captured,
-                                    FIGURES.captured));
-    }
+    var count = data.figures.length;
+    state.figures = data.figures.map(function (figure, index) {
+      return new Figure(view.scene, figure.text, figure, look(index, count));
+    });
     state.duration = Math.max.apply(null, state.figures.map(function (f) { return f.duration; }));
     state.t = 0;
     state.shown = number;
+    var far = distance(count);
+    view.scene.fog.near = FOG_M[0] * far;
+    view.scene.fog.far = FOG_M[1] * far;
     view.controls.target.set(0, 0.9, 0);
-    view.camera.position.copy(CAMERA_OFFSET);
+    view.camera.position.copy(CAMERA_OFFSET).multiplyScalar(far);
     element("player-time").max = state.duration;
     status(data.description);
     draw(view, 0);  // at once: requestAnimationFrame may be slow to come (a hidden tab)

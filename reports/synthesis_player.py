@@ -16,7 +16,7 @@ from html import escape
 
 from .atomic_file import atomic_write
 from .plot_common import PlotSection, absent
-from .plot_stick_figure import root_of
+from .plot_stick_figure import drawn_parents, root_of
 from .plot_synthesis import side_of, walks
 
 ANCHOR, TITLE = "player", "3D player of the synthesized walks"
@@ -84,9 +84,28 @@ def _hierarchy(tokens, file):
     raise BvhError(f"{file}: expected a MOTION section, found none (hint: a BVH file)")
 
 
+def _positions(joints, values, channels, frame):
+    """Per joint with position channels, its (x, y, z) at `frame` as locoid reads them: the
+    channel values are the joint's translation (the OFFSET where an axis has none)."""
+    out, at = {}, frame * channels
+    for j, joint in enumerate(joints):
+        place = list(joint["offset"])
+        for k, channel in enumerate(joint["channels"]):
+            if channel.endswith("position"):
+                place["XYZ".index(channel[0])] = float(values[at + k])
+        if any(c.endswith("position") for c in joint["channels"]):
+            out[j] = place
+        at += len(joint["channels"])
+    return out
+
+
 def read_bvh(path):
     """The BVH at path: (its text, where player.js puts it without its scale, its rest leg length
-    and its root's height at the first frame, both in file units)."""
+    and its placed joint's height at the first frame, both in file units).
+
+    The figure is placed by its first joint that travels: the root, or below a root that never
+    moves (Bandai's joint_Root stays at the origin while its Hips walk) that joint, the bone to
+    it left undrawn ("detached"), as the filmstrips do (plot_stick_figure.drawn_parents)."""
     with open(path, encoding="utf-8", errors="replace") as f:
         text = f.read()
     tokens = text.split()
@@ -99,32 +118,22 @@ def read_bvh(path):
         if frames < 1 or len(values) < frames * channels:
             raise BvhError(f"{path}: expected {frames} frames of {channels} values, found "
                            f"{len(values)} values (hint: the file is cut short)")
-        first, second = ([float(v) for v in values[f * channels:f * channels + 6]]
-                         for f in (0, later))
+        first, second = (_positions(joints, values, channels, f) for f in (0, later))
     except (IndexError, ValueError, TypeError, ZeroDivisionError) as e:
         raise BvhError(f"{path}: expected a BVH file, found one it cannot read ({e})") from None
-    root = joints[root_of([j["parent"] for j in joints])]
-    offset = root["offset"]
-
-    def position(frame):
-        # locoid reads a root position channel as the position itself (the skeleton's
-        # local_translation); three.js's BVHLoader adds it to the OFFSET.
-        place = list(offset)
-        for k, channel in enumerate(root["channels"][:6]):
-            if channel.endswith("position"):
-                place["XYZ".index(channel[0])] = frame[k]
-        return place
-
-    start, then = position(first), position(second)
+    root = root_of([j["parent"] for j in joints])
+    placed = next((j for j in first if first[j] != second[j]), root)
+    start, then = first.get(placed, list(joints[placed]["offset"])), second.get(placed, [0, 0, 0])
     leg = _rest_drop(joints, sites)
     dx, dz = then[0] - start[0], then[2] - start[2]
     heading = math.atan2(dz, dx) if math.hypot(dx, dz) > 0.05 * leg else 0.0
-    # Moves the start to the origin in three.js's reading (channel + OFFSET per position axis).
-    added = [offset[k] if f"{'XYZ'[k]}position" in root["channels"] else 0.0 for k in range(3)]
-    shift = [-(start[0] + added[0]), -added[1], -(start[2] + added[2])]
+    # player.js reads position channels as locoid does (the translation itself, not added to the
+    # OFFSET as three.js's BVHLoader does), so the start moves to the origin by its own position.
     return text, {
-        "heading_rad": heading, "shift": shift,
+        "heading_rad": heading, "shift": [-start[0], 0.0, -start[2]],
         "left_joints": [j["name"] for j in joints if side_of(j["name"]) == "left"],
+        "detached": [joints[placed]["name"]] if placed != root else [],
+        "positioned": [joints[j]["name"] for j in first],
     }, leg, start[1]
 
 
@@ -141,19 +150,19 @@ def _rest_drop(joints, sites):
 def _walk_data(walk):
     """The data script's object for one walk; raises BvhError or OSError."""
     text, synthesized, leg, root_height = read_bvh(walk.bvh_file)
-    # The filmstrip's root height at t = 0 (metres) gives the synthesized file's units.
-    metres = walk.filmstrip[0, root_of(walk.parents), 1]
+    # The filmstrip's height of the placed joint at t = 0 (metres) gives the file's units.
+    metres = walk.filmstrip[0, root_of(drawn_parents(walk.filmstrip, walk.parents)), 1]
     synthesized["scale"] = metres / root_height if metres > 0 and root_height > 0 else 1.0
     data = {"description": f"{walk.case} ({walk.implementation}): {walk.label}: synthesized "
                            f"{walk.bvh} (orange)",
-            "synthesized": dict(synthesized, text=text), "captured": None}
+            "figures": [dict(synthesized, text=text)]}
     if walk.captured_bvh_file:
         captured_text, captured, captured_leg, _ = read_bvh(walk.captured_bvh_file)
         # The same units when the legs are alike; another skeleton is scaled to the same leg
         # length (as the paper normalizes a captured pelvis to the training's height).
         same = SAME_UNITS[0] <= captured_leg / leg <= SAME_UNITS[1]
         captured["scale"] = synthesized["scale"] * (1.0 if same else leg / captured_leg)
-        data["captured"] = dict(captured, text=captured_text)
+        data["figures"].append(dict(captured, text=captured_text))
         data["description"] += f" beside captured {walk.captured_bvh} (blue)"
     return data
 
@@ -177,13 +186,14 @@ def _clear(out_dir, keep):
         os.rmdir(directory)
 
 
-def _markup(options):
-    choices = "".join(f'<option value="{number}" data-src="{PLAYER_DIR}/walk-{number}.js">'
-                      f"{escape(label)}</option>" for number, label in options)
+def markup(options, scripts):
+    """The player's controls and canvas: a menu of (value, label, data script or None) walks,
+    then `scripts` (the player's script elements; render_view.py inlines them)."""
+    choices = "".join(f'<option value="{number}"'
+                      + (f' data-src="{escape(src)}"' if src else "") + f">{escape(label)}</option>"
+                      for number, label, src in options)
     speeds = "".join(f'<option value="{s:g}"{" selected" if s == 1 else ""}>{s:g} x</option>'
                      for s in SPEEDS)
-    scripts = "".join(f'<script src="{PLAYER_DIR}/{name}"></script>'
-                      for name in [n for _, n in THREE_FILES] + ["player.js"])
     return (
         '<div id="player-box"><p>'
         f'walk <select id="player-walk">{choices}</select> '
@@ -197,20 +207,29 @@ def _markup(options):
     )
 
 
+def three_missing():
+    """The first of libjs-three's files the player needs that is missing here, or None."""
+    for source, _ in THREE_FILES:
+        if not os.path.isfile(os.path.join(THREE_DIR, source)):
+            return os.path.join(THREE_DIR, source)
+    return None
+
+
+def three_note(missing):
+    return (f"The 3D player needs three.js from Debian's libjs-three, which is not installed "
+            f"here ({missing} is missing): `apt-get install libjs-three` (or "
+            "scripts/bootstrap.sh), then render again.")
+
+
 def render(results, out_dir, colors):
     entries = walks(results)
     if not entries:
         _clear(out_dir, set())
         return absent(ANCHOR, TITLE, SHOWS, "no implementation result has plots.synthesis")
-    missing = [source for source, _ in THREE_FILES
-               if not os.path.isfile(os.path.join(THREE_DIR, source))]
+    missing = three_missing()
     if missing:
         _clear(out_dir, set())
-        return PlotSection(ANCHOR, TITLE, SHOWS, None,
-                           f"The 3D player needs three.js from Debian's libjs-three, which is not "
-                           f"installed here ({os.path.join(THREE_DIR, missing[0])} is missing): "
-                           "`apt-get install libjs-three` (or scripts/bootstrap.sh), then render "
-                           "the report again.")
+        return PlotSection(ANCHOR, TITLE, SHOWS, None, three_note(missing))
     os.makedirs(os.path.join(out_dir, PLAYER_DIR), exist_ok=True)
     options, problems, written = [], [], set()
     for number, walk in enumerate(entries):
@@ -224,7 +243,8 @@ def render(results, out_dir, colors):
         _write(out_dir, name, f"LocoidPlayer.walkLoaded({json.dumps(f'{number:02d}')}, "
                               f"{json.dumps(data)});\n")
         written.add(name)
-        options.append((f"{number:02d}", f"{walk.case} ({walk.implementation}): {walk.label}"))
+        options.append((f"{number:02d}", f"{walk.case} ({walk.implementation}): {walk.label}",
+                        f"{PLAYER_DIR}/{name}"))
     note = ("Not shown: " + "; ".join(problems) + ".") if problems else ""
     if not options:
         _clear(out_dir, set())
@@ -236,4 +256,6 @@ def render(results, out_dir, colors):
     with open(PLAYER_SCRIPT, encoding="utf-8") as f:
         _write(out_dir, "player.js", f.read())
     _clear(out_dir, written | {name for _, name in THREE_FILES} | {"player.js"})
-    return PlotSection(ANCHOR, TITLE, SHOWS, None, note, html=_markup(options))
+    scripts = "".join(f'<script src="{PLAYER_DIR}/{name}"></script>'
+                      for name in [n for _, n in THREE_FILES] + ["player.js"])
+    return PlotSection(ANCHOR, TITLE, SHOWS, None, note, html=markup(options, scripts))

@@ -54,6 +54,16 @@ Frame Time: 0.5
 2 0.92 2 0 0 0 0 0 0
 """
 
+# TINY_BVH below a root that stays at the origin, as Bandai's joint_Root.
+STILL_ROOT_BVH = TINY_BVH.replace("ROOT hips\n{\n  OFFSET 0 0.9 0\n", """ROOT still
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT hips
+  {
+  OFFSET 0 0.9 0
+""").replace("}\nMOTION", "}\n}\nMOTION").replace("\n2 0.92", "\n0 0 0 0 0 0 2 0.92")
+
 
 def synthesis_results(cases):
     with open(FIXTURE, encoding="utf-8") as f:
@@ -207,11 +217,23 @@ class SynthesisPlots(unittest.TestCase):
         self.assertEqual(text, TINY_BVH)
         self.assertAlmostEqual(leg, 0.9)
         self.assertAlmostEqual(root_height, 0.92)
-        # BVHLoader puts the root at channel + OFFSET = (2, 1.82, 3): the shift takes it to
-        # (0, 0.92, 0).
-        np.testing.assert_allclose(place["shift"], [-2.0, -0.9, -3.0])
+        # player.js reads the root at its channels (2, 0.92, 3), as locoid does (BVHLoader
+        # would add the OFFSET): the shift takes it to (0, 0.92, 0).
+        np.testing.assert_allclose(place["shift"], [-2.0, 0.0, -3.0])
         self.assertAlmostEqual(place["heading_rad"], -np.pi / 2)  # along -z
         self.assertEqual(place["left_joints"], ["LeftLeg"])
+        self.assertEqual(place["detached"], [])
+        self.assertEqual(place["positioned"], ["hips"])
+        # Below a root that never moves (Bandai's joint_Root), the figure is placed by the joint
+        # that travels, and the bone to it is not drawn.
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(STILL_ROOT_BVH)
+        _, place, _, root_height = synthesis_player.read_bvh(path)
+        self.assertEqual(place["detached"], ["hips"])
+        self.assertEqual(place["positioned"], ["still", "hips"])
+        np.testing.assert_allclose(place["shift"], [-2.0, 0.0, -3.0])
+        self.assertAlmostEqual(root_height, 0.92)
+        self.assertAlmostEqual(place["heading_rad"], -np.pi / 2)
         with open(path, "w", encoding="utf-8") as f:
             f.write(TINY_BVH.replace("2 0.92 2 0 0 0 0 0 0\n", ""))
         with self.assertRaises(synthesis_player.BvhError) as caught:
@@ -236,8 +258,7 @@ class SynthesisPlots(unittest.TestCase):
             script = f.read()
         self.assertTrue(script.startswith('LocoidPlayer.walkLoaded("00", {'), script[:80])
         data = json.loads(script[len('LocoidPlayer.walkLoaded("00", '):-len(");\n")])
-        self.assertEqual(data["synthesized"]["text"], TINY_BVH)
-        self.assertIsNone(data["captured"])
+        self.assertEqual([figure["text"] for figure in data["figures"]], [TINY_BVH])
         # Rendered again without synthesis, the player's files are gone.
         synthesis_player.render(load_results(FIXTURE), self.out.name, None)
         self.assertFalse(os.path.exists(os.path.join(self.out.name, "player")))
