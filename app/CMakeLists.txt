@@ -5,6 +5,6 @@
 # libraries' exceptions. No CLI11 and no pybind11 here.
 locoid_add_library(app
   SOURCES option_values.cpp identify.cpp score.cpp synth.cpp learn.cpp walk.cpp eval.cpp
-          suite.cpp bvh.cpp
+          suite.cpp bvh.cpp view.cpp
   PUBLIC locoid::suite locoid::ident locoid::synthetic locoid::metrics locoid::locomotion
          locoid::io locoid::skeleton locoid::rotation nlohmann_json::nlohmann_json)

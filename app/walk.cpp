@@ -1,6 +1,7 @@
 #include "app/walk.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -39,6 +40,12 @@ void check_walk_request(const WalkRequest& r) {
     throw std::invalid_argument("walk: --speed applies to --path only (the capture sets its own)");
   if (r.pelvis_from.empty() && !r.pelvis_window.empty())
     throw std::invalid_argument("walk: --pelvis-window applies to --pelvis-from only");
+  if (!r.view.empty()) {
+    check_view_output(r.view, "--view");
+    if (r.output.empty())
+      throw std::invalid_argument("walk: --view " + r.view +
+                                  " needs the walk written: expected -o WALK.bvh, got none");
+  }
   if (!r.pelvis_window.empty() && r.pelvis_window.size() != 2)
     throw std::invalid_argument(
         "walk: --pelvis-window: expected START END (two times in seconds), got " +
@@ -98,6 +105,16 @@ WalkResult run_walk(const WalkRequest& request) {
                     : "zero, warmed up on one stride (zig-zag: nearest training trial)";
   if (request.fps > 0) out.motion = resample(model.skeleton, out.motion, 1.0 / request.fps);
   if (!request.output.empty()) io::write_bvh_file(request.output, model.skeleton, out.motion);
+  if (!request.view.empty()) {
+    // The trial names are the capture files as learn was given them.
+    ViewRequest view{.walk = request.output, .captures = {}, .output = request.view};
+    for (const TrainingTrial& trial : model.trials) {
+      std::error_code error;
+      (std::filesystem::is_regular_file(trial.name, error) ? view.captures : out.view_missing)
+          .push_back(trial.name);
+    }
+    out.view = run_view(view);
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "app/view.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/path.hpp"
 #include "reference/locomotion/synthesize.hpp"
@@ -39,6 +40,9 @@ struct WalkRequest {
   std::vector<std::string> tune = {};
   double fps = 0;           ///< the output's frame rate; 0: the model's
   std::string output = {};  ///< the BVH file to write; empty: none is written
+  /// An HTML page (app/view.hpp) of `output` beside the model's training captures, those of
+  /// its trial names that are files here; empty: none. Needs `output`.
+  std::string view = {};
 };
 
 struct WalkResult {
@@ -47,12 +51,15 @@ struct WalkResult {
   Motion motion = {};
   std::string initial = {};  ///< how the initial states were chosen (the command's message)
   double pelvis_scale = 1;   ///< with pelvis_from, the scale the capture's pelvis was given
+  ViewResult view = {};      ///< with `view`: the page's files (the walk, then the captures)
+  std::vector<std::string> view_missing = {};  ///< training captures not found for the page
 };
 
 /// Checks the request (std::invalid_argument naming the flag: exactly one of --path and
-/// --pelvis-from, --speed, --fps, --pelvis-window) before reading anything, reads the model and
-/// the files, walks and writes `output` (when given, atomically). Throws std::runtime_error for a
-/// walk that diverges or a capture unlike the training's walking, io::FileError for a bad file.
+/// --pelvis-from, --speed, --fps, --pelvis-window, --view) before reading anything, reads the
+/// model and the files, walks and writes `output` (when given, atomically) and the page `view`.
+/// Throws std::runtime_error for a walk that diverges or a capture unlike the training's walking,
+/// io::FileError for a bad file.
 WalkResult run_walk(const WalkRequest& request);
 
 }  // namespace locoid::app

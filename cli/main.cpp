@@ -18,6 +18,7 @@
 #include "cli/score_command.hpp"
 #include "cli/suite_command.hpp"
 #include "cli/synth_command.hpp"
+#include "cli/view_command.hpp"
 #include "cli/walk_command.hpp"
 #include "reference/ident/blas_threads.hpp"
 #include "suite/runner.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   locoid::cli::add_learn_command(app);
   locoid::cli::add_walk_command(app);
   locoid::cli::add_eval_command(app);
+  locoid::cli::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help

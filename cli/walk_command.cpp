@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/walk.hpp"
+#include "cli/view_command.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -30,6 +31,11 @@ void run_walk(const WalkFlags& f) {
     std::cerr << ", " << request.pelvis_from << "'s pelvis trajectory scaled by "
               << result.pelvis_scale;
   std::cerr << ")\n";
+  if (request.view.empty()) return;
+  for (const std::string& missing : result.view_missing)
+    std::cerr << "locoid: notice: the page leaves out training capture " << missing
+              << ": no such file here (the model records the paths learn was given)\n";
+  print_view(std::cerr, result.view);
 }
 
 }  // namespace
@@ -58,6 +64,10 @@ void add_walk_command(CLI::App& app) {
   cmd->add_option(
       "--speed", r.synthesis.speed_m_s, "walking speed along --path, m/s (default: training mean)");
   cmd->add_option("--fps", r.fps, "output frame rate (default: the model's)");
+  cmd->add_option("--view",
+                  r.view,
+                  "PAGE.html: also write a page (as locoid view) of the walk beside the model's "
+                  "training captures, where their files are");
   cmd->add_option("--tune",
                   r.tune,
                   "NAME=VALUE: override a walk-time tuning value the model recorded, e.g. "

@@ -138,6 +138,33 @@ def _series_panels(fig, grid, walk):
                 ax.legend(loc="upper right", ncol=2)
 
 
+def side_view_rows(strip, parents):
+    """The unrolled side view (unrolled_side_view) cut into rows of ROW_M: [(along, up, sample
+    indices)] per row, and whether rows in the middle were left out."""
+    along, up, walked = unrolled_side_view(strip, parents)
+    along, up = hide_still_joints(strip, along, up)
+    rows, cut = strip_rows(walked)
+    return [(along[r], up[r], r) for r in rows], cut
+
+
+def row_height_in(ys):
+    """A filmstrip row's height in inches: to the scale of ROW_M across STRIP_WIDTH_IN."""
+    return max(0.6, np.ptp(extent(ys)) * STRIP_WIDTH_IN / ROW_M)
+
+
+def draw_strip_row(ax, xs, ys, parents, colours, title, ylabel, xlabel):
+    """One filmstrip row: the skeletons (samples x joints coordinates xs, ys) to scale, at least
+    ROW_M across, so every row of every figure has the same metres per inch."""
+    draw_skeletons(ax, xs, ys, parents, colours)
+    low, high = extent(xs)
+    ax.set_xlim(low, max(high, low + ROW_M))
+    ax.set_ylim(*extent(ys))
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_ylabel(ylabel)
+    ax.set_xlabel(xlabel, labelpad=1)
+    ax.set_title(title, loc="left")
+
+
 def _filmstrip_axes(strip, parents, joint_names):
     """Per shown row: (top-view coordinates, side-view coordinates, sample indices)."""
     along_top, sideways, _, _ = strip_coordinates(strip, parents)
@@ -152,9 +179,7 @@ def _filmstrip_axes(strip, parents, joint_names):
 def _walk_figure(walk, out_dir, number):
     parents = drawn_parents(walk.filmstrip, walk.parents)
     rows, cut, colours = _filmstrip_axes(walk.filmstrip, parents, walk.joint_names)
-    scale = STRIP_WIDTH_IN / ROW_M  # inches per metre, the same in every strip
-    heights = [max(0.6, np.ptp(extent(ys)) * scale)
-               for _, top_y, _, side_y, _ in rows for ys in (top_y, side_y)]
+    heights = [row_height_in(ys) for _, top_y, _, side_y, _ in rows for ys in (top_y, side_y)]
     windows = len(time_windows(walk.times_s[-1]))
     left, right, top, bottom, gap, series_gap, block_gap = 1.6, 0.2, 0.8, 0.45, 0.45, 0.1, 0.6
     film_height = sum(heights) + gap * len(heights)
@@ -173,15 +198,8 @@ def _walk_figure(walk, out_dir, number):
         for k, (xs, ys, view, ylabel, xlabel) in enumerate((
                 (top_x, top_y, "from above", "to the left (m)", "along the walk (m)"),
                 (side_x, side_y, "from the side", "height (m)", "distance walked (m)"))):
-            ax = fig.add_subplot(film[2 * i + k, 0])
-            draw_skeletons(ax, xs, ys, parents, colours)
-            low, high = extent(xs)
-            ax.set_xlim(low, max(high, low + ROW_M))
-            ax.set_ylim(*extent(ys))
-            ax.set_aspect("equal", adjustable="datalim")
-            ax.set_ylabel(ylabel)
-            ax.set_xlabel(xlabel, labelpad=1)
-            ax.set_title(f"{view}, {t0:.1f}-{t1:.1f} s", loc="left")
+            draw_strip_row(fig.add_subplot(film[2 * i + k, 0]), xs, ys, parents, colours,
+                           f"{view}, {t0:.1f}-{t1:.1f} s", ylabel, xlabel)
     series = outer[1].subgridspec(SERIES_ROWS, windows, hspace=series_gap / SERIES_HEIGHT_IN,
                                   wspace=0.08)
     _series_panels(fig, series, walk)

@@ -6,6 +6,7 @@ add_executable(app_tests
   synth_test.cpp
   locomotion_test.cpp
   bvh_test.cpp
+  view_test.cpp
 )
 target_link_libraries(app_tests PRIVATE locoid::app locoid_test_support)
 gtest_discover_tests(app_tests)

@@ -94,6 +94,32 @@ TEST_F(Locomotion, WalkChecksItsFlagsBeforeReading) {
             std::string::npos);
 }
 
+TEST_F(Locomotion, WalkViewShowsTheWalkBesideTheTrainingCapturesItFinds) {
+  Path path;
+  path.segments = {LineSegment{3.0}};
+  WalkRequest r{.model = model_, .path = path, .output = *dir_ / "viewed.bvh"};
+  r.view = *dir_ / "viewed.html";
+  const WalkResult walked = run_walk(r);
+  ASSERT_EQ(walked.view.files.size(), trials_.size());  // the walk and the 5 training captures
+  EXPECT_EQ(walked.view.files[0].file, r.output);
+  EXPECT_EQ(walked.view.files[0].frames, walked.motion.frames());
+  EXPECT_EQ(walked.view.files[1].file, trials_[0]);
+  EXPECT_TRUE(walked.view_missing.empty());
+  EXPECT_TRUE(std::filesystem::exists(r.view));
+  // A model whose captures are not here: the page shows the walk alone and says which.
+  auto moved = std::make_shared<LocomotionModel>(*model_);
+  for (TrainingTrial& t : moved->trials) t.name = *dir_ / ("moved/" + t.name);
+  r.model = moved;
+  const WalkResult alone = run_walk(r);
+  EXPECT_EQ(alone.view.files.size(), 1u);
+  EXPECT_EQ(alone.view_missing.size(), moved->trials.size());
+  // --view is checked before the walk: it needs -o and a page name.
+  EXPECT_NE(invalid_argument_of([&] {
+              run_walk({.model = *dir_ / "missing.h5", .path = path, .view = "page.html"});
+            }).find("needs the walk written: expected -o WALK.bvh"),
+            std::string::npos);
+}
+
 TEST_F(Locomotion, EvalGivesOneObjectPerCapture) {
   const EvalResult one = run_eval({.model = model_, .captures = {trials_.back()}});
   ASSERT_EQ(one.evaluations.size(), 1u);

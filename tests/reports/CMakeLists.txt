@@ -21,6 +21,7 @@ locoid_report_test(fixture_page tests.reports.test_report_page.RenderedPages.tes
                    tests.reports.test_report_page.RenderedPages.test_results_without_optional_sections)
 locoid_report_test(synthesis_plots tests.reports.test_synthesis.SynthesisPlots
                    tests.reports.test_synthesis.PlayerChecker)
+locoid_report_test(view_renderer tests.reports.test_view.RenderViewErrors)
 
 if(TARGET locoid)
   locoid_report_test(quick_suite_page tests.reports.test_report_page.RenderedPages.test_quick_suite_report)
@@ -30,5 +31,9 @@ if(TARGET locoid)
   # in report-synthesis/ (screenshot-canvas.png: the player's canvas as read back).
   locoid_report_test(synthesis_player_page tests.reports.test_synthesis.SynthesisPage)
   set_tests_properties(reports.synthesis_player_page PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_SOURCE_DIR};LOCOID_EXE=$<TARGET_FILE:locoid>")
+  # `locoid view`'s page in headless Chromium, as the report's player; it stays in view-page/.
+  locoid_report_test(view_page tests.reports.test_view.ViewPage)
+  set_tests_properties(reports.view_page PROPERTIES TIMEOUT 300 LABELS python ENVIRONMENT
                        "PYTHONPATH=${PROJECT_SOURCE_DIR};LOCOID_EXE=$<TARGET_FILE:locoid>")
 endif()
