@@ -152,11 +152,13 @@ def _knee(gait):
 
 
 def gait_table(files):
-    head = "".join(f"<th>{escape(_label(e))}</th>" for e in files)
-    body = "".join(f"<tr><th>{escape(label)}</th>"
-                   + "".join(f"<td>{escape(show(e))}</td>" for e in files) + "</tr>"
-                   for label, show in FIGURES)
-    return f"<table><thead><tr><th></th>{head}</tr></thead><tbody>{body}</tbody></table>"
+    """One row per file (the walk first), one column per figure."""
+    head = "".join(f"<th>{escape(label)}</th>" for label, _ in FIGURES)
+    body = "".join(f"<tr><th>{escape(_label(e))}</th>"
+                   + "".join(f"<td>{escape(show(e))}</td>" for _, show in FIGURES) + "</tr>"
+                   for e in files)
+    return (f'<div class="wide"><table><thead><tr><th>file</th>{head}</tr></thead>'
+            f"<tbody>{body}</tbody></table></div>")
 
 
 def _inline_script(text, name):
@@ -193,9 +195,11 @@ def player_html(description):
 def page(data):
     files = data["files"]
     figures = [_player_figure(entry) for entry in files]
-    description = (f"{_label(files[0])} (orange)" + (
-        " beside " + ", ".join(_label(e) for e in files[1:]) + " (blues)" if len(files) > 1
-        else ""))
+    captures = files[1:]
+    description = f"{_label(files[0])} (orange)" + (
+        "" if not captures
+        else f" beside {_label(captures[0])} (blue)" if len(captures) == 1
+        else f" beside {len(captures)} captures (blue, teal, purple in turn, in the table's order)")
     embedded = {"description": description, "files": [
         {key: e[key] for key in ("file", "role", "frames", "frame_time_s", "duration_s",
                                  "meters_per_unit", "unit", "floor_m", "gait")}
