@@ -79,6 +79,19 @@ expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from missing.bvh -o bad.bvh
 expect_error 1 bad.bvh -- walk walk.h5 --pelvis-from trials/walk_006.bvh --pelvis-window 3 1 -o bad.bvh
 expect_error 1 bad.bvh -- walk walk.h5 --path path.json --pelvis-window 1 3 -o bad.bvh
 expect_error 2 bad.bvh -- walk walk.h5 --pelvis-from trials/walk_006.bvh --pelvis-window 1 -o bad.bvh
+# locoid view and walk --view: one page each, the renderer's data not left beside it.
+"$LOCOID" walk walk.h5 --path path.json -o viewed.bvh --view viewed.html 2>view.txt ||
+  fail "walk --view: $(cat view.txt)"
+grep -q "beside 6 captures" view.txt || fail "walk --view: not beside the 6 training captures: $(cat view.txt)"
+"$LOCOID" view out.bvh trials/walk_006.bvh renamed.bvh -o page.html 2>view.txt ||
+  fail "view: $(cat view.txt)"
+[[ -s page.html && -s viewed.html ]] || fail "view or walk --view wrote no page"
+if ls -A | grep -q '\.view\.'; then fail "view left its data beside the page: $(ls -A | grep '\.view\.')"; fi
+expect_error 1 bad.html -- view out.bvh missing.bvh -o bad.html
+expect_error 1 bad.html -- view trials/walk_000.truth.json -o bad.html
+expect_error 1 bad.txt -- view out.bvh -o bad.txt
+expect_error 2 "" -- view out.bvh
+expect_error 1 bad.bvh -- walk walk.h5 --path path.json -o bad.bvh --view bad.txt
 expect_error 1 "" -- eval walk.h5 renamed.bvh
 expect_error 1 "" -- eval missing.h5 trials/walk_006.bvh
 expect_error 1 "" -- eval walk.h5 trials/walk_006.bvh --skate-speed 0
