@@ -6,6 +6,7 @@
 
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/synthesize.hpp"
+#include "suite/results/motion_json.hpp"
 #include "suite/results/score_json.hpp"
 
 namespace locoid::suite {
@@ -13,54 +14,12 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kFilmstripIntervalS = 0.3;  // docs/results_schema.md, plots.synthesis
-
 /// Frames whose channel values equal the previous frame's to the last bit.
 int frozen_frames(const Motion& motion) {
   int frozen = 0;
   for (int f = 1; f < motion.frames(); ++f)
     frozen += motion.values.row(f) == motion.values.row(f - 1) ? 1 : 0;
   return frozen;
-}
-
-/// A per-frame series, NaN as null.
-json numbers_json(const std::vector<double>& values) {
-  json out = json::array();
-  for (double v : values) out.push_back(number_or_null(v));
-  return out;
-}
-
-json series_json(const metrics::FootSeries& s) {
-  json stance = json::array();
-  for (bool b : s.stance) stance.push_back(b);
-  return {{"toe_height_m", numbers_json(s.toe_height_m)},
-          {"speed_m_s", numbers_json(s.speed_m_s)},
-          {"stance", stance}};
-}
-
-json skeleton_json(const Skeleton& skeleton) {
-  json names = json::array(), parents = json::array();
-  for (const Joint& j : skeleton.joints()) {
-    names.push_back(j.name);
-    parents.push_back(j.parent);
-  }
-  return {{"joint_names", names}, {"parents", parents}};
-}
-
-/// World positions (metres, the floor at y = 0) of every joint every kFilmstripIntervalS.
-json filmstrip_json(const Skeleton& skeleton, const Motion& motion, double mpu, double floor_m) {
-  json frames = json::array();
-  const double duration = motion.frame_time_s * (motion.frames() - 1);
-  for (double t = 0; t <= duration + 1e-9; t += kFilmstripIntervalS) {
-    const int f =
-        std::min(motion.frames() - 1, static_cast<int>(std::lround(t / motion.frame_time_s)));
-    const Pose pose = forward_kinematics(skeleton, motion, f);
-    json points = json::array();
-    for (const Eigen::Vector3d& p : pose.world_p)
-      points.push_back({mpu * p.x(), mpu * p.y() - floor_m, mpu * p.z()});
-    frames.push_back(points);
-  }
-  return {{"interval_s", kFilmstripIntervalS}, {"frames", frames}};
 }
 
 }  // namespace
@@ -105,7 +64,8 @@ WalkResult measure_motion(const LocomotionModel& model,
       {"skeleton", skeleton_json(model.skeleton)},
       {"filmstrip", filmstrip_json(model.skeleton, motion, model.meters_per_unit, params.floor_m)},
       {"feet",
-       {{"left", series_json(r.gait.left_series)}, {"right", series_json(r.gait.right_series)}}},
+       {{"left", foot_series_json(r.gait.left_series)},
+        {"right", foot_series_json(r.gait.right_series)}}},
       {"knee_flexion_deg",
        {{"left", numbers_json(r.gait.left_series.knee_deg)},
         {"right", numbers_json(r.gait.right_series.knee_deg)}}},
