@@ -1,13 +1,13 @@
 #include "reference/ident/input_matrices.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 
+#include "reference/ident/detail/lapack.hpp"
 #include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/detail/output_gram.hpp"
 #include "reference/ident/detail/output_regressor.hpp"
@@ -55,14 +55,6 @@ void unpack_theta(const JointProblem& jp, const Eigen::VectorXd& theta, InputMat
               : Eigen::MatrixXd::Zero(jp.p, jp.m);
 }
 
-// Condition number of a symmetric positive matrix from its extreme eigenvalues; inf unless
-// positive definite.
-double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S, Eigen::EigenvaluesOnly);
-  const double lo = eig.eigenvalues()(0), hi = eig.eigenvalues()(S.rows() - 1);
-  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
-}
-
 // The joint least squares through the normal equations of the structured Gram matrices
 // (output_gram.hpp), each x0_j eliminated by its Schur complement:
 //   N = sum_j G_bb - G_bo G_oo^{-1} G_ob,  N theta = sum_j g_b - G_bo G_oo^{-1} g_o,
@@ -86,7 +78,7 @@ std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
   std::vector<double> conditions(source.experiments(), 0.0);
   for (std::size_t i = 0; i < owned.size(); ++i) {
     const Eigen::MatrixXd& G = grams[i];
-    const double condition_oo = spd_condition(G.topLeftCorner(n, n));
+    const double condition_oo = detail::spd_condition(G.topLeftCorner(n, n));
     if (!(condition_oo <= kNormalEquationsMaxCondition)) {
       sums(0, nb + 1) += 1;
       continue;
@@ -107,7 +99,7 @@ std::optional<InputMatrices> joint_by_normal_equations(const JointProblem& jp,
     const Eigen::VectorXd scale = N.diagonal().cwiseMax(0).cwiseSqrt().cwiseInverse();
     if (scale.allFinite()) {
       const Eigen::MatrixXd Ns = scale.asDiagonal() * N * scale.asDiagonal();
-      const double condition_bd = spd_condition(Ns);
+      const double condition_bd = detail::spd_condition(Ns);
       if (condition_bd <= kNormalEquationsMaxCondition) {
         solved(0) = 1;
         solved(1) = std::sqrt(condition_bd);

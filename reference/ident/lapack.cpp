@@ -3,6 +3,7 @@
 #include <cblas.h>
 #include <lapacke.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,16 +61,59 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
 bool cholesky_lower(Eigen::MatrixXd& G, double& rcond) {
   const auto n = static_cast<lapack_int>(G.rows());
   const double anorm = G.cwiseAbs().colwise().sum().maxCoeff();  // 1-norm, before dpotrf
-  lapack_int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', n, G.data(), n);
+  // The _work entry point: the Gram of finite data (check_source) needs no NaN scan.
+  const lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', n, G.data(), n);
   check_argument(info, "dpotrf");
   if (info > 0) {
     rcond = 0;
     return false;
   }
-  info = LAPACKE_dpocon(LAPACK_COL_MAJOR, 'L', n, G.data(), n, anorm, &rcond);
-  check_argument(info, "dpocon");
+  rcond = cholesky_rcond(G, anorm);
   G.triangularView<Eigen::StrictlyUpper>().setZero();
   return true;
+}
+
+double cholesky_rcond(const Eigen::Ref<const Eigen::MatrixXd>& L, double anorm) {
+  const auto n = static_cast<lapack_int>(L.rows());
+  if (n == 0) return 1;
+  if (!(anorm > 0)) return 0;
+  // dpocon's estimate (Higham's dlacn2 on G^{-1} = L^{-T} L^{-1}) with Eigen's triangular solves
+  // in place of dlatrs: dlatrs scales each solve against overflow, and its setup was a fifth of
+  // identify's cost on a 38-sample record (callgrind). An overflow here gives a non-finite
+  // estimate, reported as rcond 0: the caller's safe side (the stream R factor).
+  Eigen::VectorXd x(n), v(n);
+  std::vector<lapack_int> sign(static_cast<std::size_t>(n));
+  lapack_int kase = 0, state[3] = {0, 0, 0};
+  double inverse_norm = 0;
+  const auto lower = L.triangularView<Eigen::Lower>();
+  for (;;) {
+    LAPACKE_dlacn2_work(n, v.data(), x.data(), sign.data(), &inverse_norm, &kase, state);
+    if (kase == 0) break;
+    lower.solveInPlace(x);              // L^{-1} x
+    lower.transpose().solveInPlace(x);  // then L^{-T}: G is symmetric, kase 1 and 2 alike
+    if (!x.allFinite()) return 0;
+  }
+  if (!(inverse_norm > 0) || !std::isfinite(inverse_norm)) return 0;
+  return (1 / inverse_norm) / anorm;
+}
+
+double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S) {
+  const Eigen::Index n = S.rows();
+  if (n == 0) return 1;
+  if (!S.allFinite()) return std::numeric_limits<double>::infinity();  // overflowed sums
+  // Eigen's tridiagonal form, then LAPACK's root-free QL (dsterf): on the small normal equations
+  // (n <= ~100) Eigen's dsytrd twin avoids OpenBLAS's per-column level-2 calls, and dsterf takes
+  // half the time of Eigen's QL with eigenvectors off (callgrind, 38-sample record).
+  const Eigen::Tridiagonalization<Eigen::MatrixXd> tri(S);
+  Eigen::VectorXd d = tri.diagonal(), e = tri.subDiagonal();
+  e.conservativeResize(std::max<Eigen::Index>(n - 1, 1));
+  // Sums near overflow can overflow in the reduction: no positive definite matrix to speak of.
+  if (!d.allFinite() || !e.allFinite()) return std::numeric_limits<double>::infinity();
+  const lapack_int info = LAPACKE_dsterf_work(static_cast<lapack_int>(n), d.data(), e.data());
+  check_argument(info, "dsterf");
+  if (info > 0) return std::numeric_limits<double>::infinity();  // QL did not converge
+  const double lo = d(0), hi = d(n - 1);
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
 LeftSvd left_svd(Eigen::MatrixXd A) {

@@ -31,6 +31,16 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
 /// Returns false (G is left partly overwritten) when G is not numerically positive definite.
 bool cholesky_lower(Eigen::MatrixXd& G, double& rcond);
 
+/// LAPACK dpocon's reciprocal 1-norm condition estimate of G = L L^T from its Cholesky factor L
+/// (lower triangle read) and anorm = ||G||_1: the same Hager-Higham iteration (dlacn2), with plain
+/// triangular solves. 0 when anorm is 0 or a solve overflows.
+double cholesky_rcond(const Eigen::Ref<const Eigen::MatrixXd>& L, double anorm);
+
+/// 2-norm condition number of the symmetric matrix S (lower triangle read) from its extreme
+/// eigenvalues (a tridiagonal form, then dsterf); +inf unless S is positive definite
+/// (or when the iteration does not converge).
+double spd_condition(const Eigen::Ref<const Eigen::MatrixXd>& S);
+
 /// Thin SVD by dgesdd: A = U diag(sigma) V^T. Only U and sigma are returned (V is not needed).
 struct LeftSvd {
   Eigen::MatrixXd U;      ///< rows x min(rows, cols)
