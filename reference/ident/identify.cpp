@@ -12,6 +12,7 @@
 #include "reference/ident/detail/lapack.hpp"
 #include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/detail/message_text.hpp"
+#include "reference/ident/detail/order_candidates.hpp"
 #include "reference/ident/detail/stopwatch.hpp"
 #include "reference/ident/initial_state.hpp"
 #include "reference/ident/input_matrices.hpp"
@@ -248,67 +249,113 @@ Eigen::Index block_rows_default(const SampleSource& source, Eigen::Index order) 
 
 namespace {
 
-// Stages 1-6 on checked data with s block rows. With several ranks every rank runs this same
-// sequence of collective steps; the stages on the small r x r and n-sized matrices (SVD, order,
-// A/C, stability, eq. 11) run on rank 0, which broadcasts what the data stages need (A, C, B, D).
-IdentifyResult identify_checked(const SampleSource& data,
-                                const IdentifyOptions& options,
-                                Eigen::Index s,
-                                Communicator& comm) {
-  detail::Stopwatch total, clock;
-  IdentifyResult result;
-  result.block_rows = s;
-  std::optional<CenteredSource> centered;
-  if (options.remove_operating_point) {
-    centered.emplace(data, options.chunk_samples, comm);
-    result.operating_point = centered->operating_point();
-  }
-  const SampleSource& source = centered ? *centered : data;
-  const Eigen::Index m = source.inputs(), p = source.outputs();
+std::optional<CenteredSource> centered_if(const SampleSource& data,
+                                          const IdentifyOptions& options,
+                                          Communicator& comm) {
+  if (!options.remove_operating_point) return std::nullopt;
+  return std::optional<CenteredSource>(std::in_place, data, options.chunk_samples, comm);
+}
 
-  // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (../shared/DESIGN.md 2.1).
-  const RFactor rf =
-      r_factor(source, s, options.rfactor, options.threads, options.chunk_samples, comm);
-  result.rfactor_used = rf.used;
-  result.rfactor_note = rf.note;
-  result.seconds.hankel = rf.hankel_seconds;
-  result.seconds.rfactor = rf.factor_seconds;
-  clock.lap();
-  const Eigen::MatrixXd& L = rf.L;
-  const Eigen::Index yf = 2 * s * m + s * p;
+// Stages 1-2 on checked data with s block rows: what every order shares (the R factor and the
+// SVD of L32). With several ranks every rank runs the same sequence of collective steps; the SVD
+// is on rank 0 only.
+class SharedStages {
+ public:
+  SharedStages(const SampleSource& data,
+               const IdentifyOptions& options,
+               Eigen::Index s,
+               Communicator& comm)
+      : centered_(centered_if(data, options, comm)), source_(centered_ ? *centered_ : data) {
+    detail::Stopwatch clock;
+    head_.block_rows = s;
+    if (centered_) head_.operating_point = centered_->operating_point();
+    const Eigen::Index m = source_.inputs(), p = source_.outputs();
+
+    // Stage 1: [U_f; U_p; Y_p; Y_f] = L Q^T (../shared/DESIGN.md 2.1).
+    rf_ = r_factor(source_, s, options.rfactor, options.threads, options.chunk_samples, comm);
+    head_.rfactor_used = rf_.used;
+    head_.rfactor_note = rf_.note;
+    head_.seconds.hankel = rf_.hankel_seconds;
+    head_.seconds.rfactor = rf_.factor_seconds;
+    clock.lap();
+    const Eigen::MatrixXd& L = rf_.L;
+    const Eigen::Index yf = 2 * s * m + s * p;
+    on_root(comm, [&] {
+      const Eigen::Index rank = input_rank(L, 2 * s * m);
+      if (rank < 2 * s * m)
+        flag(head_,
+             IdentifyStatus::kNotPersistentlyExciting,
+             "input not persistently exciting of order 2s = " + std::to_string(2 * s) +
+                 " (the input Hankel rows have numerical rank " + std::to_string(rank) + " of " +
+                 std::to_string(2 * s * m) + "; hint: a richer input or fewer block rows)");
+
+      // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f. After
+      // the gram R factor, from the eigen-decomposition of L32 L32^T: L is a Cholesky factor of
+      // the data's Gram there, so squaring again loses no accuracy it had (GramLeadingSvd).
+      const auto block = L.block(yf, s * m, s * p, s * (m + p));
+      if (rf_.used == RFactorStrategy::kGram)
+        svd_ = std::make_unique<detail::GramLeadingSvd>(block);
+      else
+        svd_ = std::make_unique<detail::LeadingSvd>(block);
+      head_.singular_values = svd_->sigma();
+      head_.seconds.svd = clock.lap();
+    });
+  }
+  SharedStages(const SharedStages&) = delete;
+  SharedStages& operator=(const SharedStages&) = delete;
+
+  const SampleSource& source() const { return source_; }
+  const Eigen::MatrixXd& L() const { return rf_.L; }
+  /// Rank 0 only.
+  const detail::SingularSubspace& svd() const { return *svd_; }
+  /// The result's fields that stages 1-2 decide.
+  const IdentifyResult& head() const { return head_; }
+
+ private:
+  std::optional<CenteredSource> centered_;
+  const SampleSource& source_;
+  RFactor rf_;
+  std::unique_ptr<const detail::SingularSubspace> svd_;
+  IdentifyResult head_;
+};
+
+struct ShiftEstimate {
+  Eigen::MatrixXd Gamma, A, C;
+  double condition = 0;
+};
+
+// Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
+// Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
+ShiftEstimate shift_estimate(const detail::SingularSubspace& svd,
+                             Eigen::Index n,
+                             Eigen::Index s,
+                             Eigen::Index p) {
+  ShiftEstimate out;
+  out.Gamma = svd.leading_left_vectors(n) * svd.sigma().head(n).cwiseSqrt().asDiagonal();
+  const detail::LeastSquares shift = detail::solve_least_squares(out.Gamma.topRows((s - 1) * p),
+                                                                 out.Gamma.bottomRows((s - 1) * p));
+  out.A = shift.solution;
+  out.C = out.Gamma.topRows(p);
+  out.condition = shift.condition;
+  return out;
+}
+
+// Stages 3-6 for order n (read on rank 0, which broadcasts A and C) after the shared stages 1-2.
+IdentifyResult complete(const SharedStages& shared,
+                        Eigen::Index n_root,
+                        const IdentifyOptions& options,
+                        Communicator& comm) {
+  detail::Stopwatch clock;
+  IdentifyResult result = shared.head();
+  const SampleSource& source = shared.source();
+  const Eigen::MatrixXd& L = shared.L();
+  const Eigen::Index s = result.block_rows, m = source.inputs(), p = source.outputs();
   Eigen::MatrixXd Gamma;
   on_root(comm, [&] {
-    const Eigen::Index rank = input_rank(L, 2 * s * m);
-    if (rank < 2 * s * m)
-      flag(result,
-           IdentifyStatus::kNotPersistentlyExciting,
-           "input not persistently exciting of order 2s = " + std::to_string(2 * s) +
-               " (the input Hankel rows have numerical rank " + std::to_string(rank) + " of " +
-               std::to_string(2 * s * m) + "; hint: a richer input or fewer block rows)");
-
-    // Stage 2: SVD of L32, the part of Y_f explained by the past [U_p; Y_p] beyond U_f. After
-    // the gram R factor, from the eigen-decomposition of L32 L32^T: L is a Cholesky factor of the
-    // data's Gram there, so squaring again loses no accuracy it had (GramLeadingSvd).
-    const auto block = L.block(yf, s * m, s * p, s * (m + p));
-    std::unique_ptr<const detail::SingularSubspace> svd;
-    if (rf.used == RFactorStrategy::kGram)
-      svd = std::make_unique<detail::GramLeadingSvd>(block);
-    else
-      svd = std::make_unique<detail::LeadingSvd>(block);
-    result.singular_values = svd->sigma();
-    result.order = options.order > 0
-                       ? options.order
-                       : choose_order(svd->sigma(), s * p, s * (m + p), s - 1, options.order_rule);
-    const Eigen::Index n = result.order;
-    result.seconds.svd = clock.lap();
-
-    // Stage 3: Gamma_s = U_n S_n^{1/2}; C = Gamma_s(1:p, :); A from the shift invariance
-    // Gamma_s(1:(s-1)p, :) A = Gamma_s(p+1:sp, :).
-    Gamma = svd->leading_left_vectors(n) * svd->sigma().head(n).cwiseSqrt().asDiagonal();
-    const detail::LeastSquares shift =
-        detail::solve_least_squares(Gamma.topRows((s - 1) * p), Gamma.bottomRows((s - 1) * p));
-    result.model.A = shift.solution;
-    result.model.C = Gamma.topRows(p);
+    ShiftEstimate shift = shift_estimate(shared.svd(), n_root, s, p);
+    Gamma = std::move(shift.Gamma);
+    result.model.A = std::move(shift.A);
+    result.model.C = std::move(shift.C);
     result.condition.ac = shift.condition;
     result.seconds.ac = clock.lap();
   });
@@ -323,7 +370,6 @@ IdentifyResult identify_checked(const SampleSource& data,
   result.seconds.bd = inputs.bd_seconds;
   result.seconds.x0 = inputs.x0_seconds;
   clock.lap();  // stages 4-5 timed themselves; the stability stage starts here
-
   // Stage 6: stability (docs/stability.md). Whenever A changes, B, D and x0 are estimated again.
   const StabilityMethod method = options.stability == StabilityMethod::kAuto
                                      ? (m > 0 ? StabilityMethod::kLmi : StabilityMethod::kNone)
@@ -394,8 +440,40 @@ IdentifyResult identify_checked(const SampleSource& data,
          IdentifyStatus::kIllConditioned,
          "the estimate overflowed (non-finite entries); the model was zeroed");
   }
+  return result;
+}
+
+// Stages 1-6 on checked data with s block rows.
+IdentifyResult identify_checked(const SampleSource& data,
+                                const IdentifyOptions& options,
+                                Eigen::Index s,
+                                Communicator& comm) {
+  detail::Stopwatch total;
+  const SharedStages shared(data, options, s, comm);
+  const Eigen::Index m = data.inputs(), p = data.outputs();
+  Eigen::Index n = 0;
+  if (comm.root())
+    n = options.order > 0
+            ? options.order
+            : choose_order(shared.svd().sigma(), s * p, s * (m + p), s - 1, options.order_rule);
+  IdentifyResult result = complete(shared, n, options, comm);
   result.seconds.total = total.lap();
   return result;
+}
+
+// No model to hand out: an empty one (n = 0) of the data's m and p, with the reason.
+IdentifyResult numerical_failure(const SampleSource& source, Eigen::Index s, const char* why) {
+  const Eigen::Index m = source.inputs(), p = source.outputs();
+  IdentifyResult failed;
+  failed.block_rows = s;
+  failed.model = {Eigen::MatrixXd(0, 0),
+                  Eigen::MatrixXd(0, m),
+                  Eigen::MatrixXd(p, 0),
+                  Eigen::MatrixXd::Zero(p, m)};
+  failed.x0.assign(source.experiments(), Eigen::VectorXd(0));
+  failed.status = IdentifyStatus::kNumericalFailure;
+  failed.message = why;
+  return failed;
 }
 
 }  // namespace
@@ -451,19 +529,83 @@ IdentifyResult identify(const SampleSource& source,
   try {
     return identify_checked(source, options, s, comm);
   } catch (const detail::NumericalError& e) {
-    // No model to hand out: an empty one (n = 0) of the data's m and p, with the reason.
-    const Eigen::Index m = source.inputs(), p = source.outputs();
-    IdentifyResult failed;
-    failed.block_rows = s;
-    failed.model = {Eigen::MatrixXd(0, 0),
-                    Eigen::MatrixXd(0, m),
-                    Eigen::MatrixXd(p, 0),
-                    Eigen::MatrixXd::Zero(p, m)};
-    failed.x0.assign(source.experiments(), Eigen::VectorXd(0));
-    failed.status = IdentifyStatus::kNumericalFailure;
-    failed.message = e.what();
-    return failed;
+    return numerical_failure(source, s, e.what());
   }
 }
 
 }  // namespace locoid
+
+namespace locoid::detail {
+
+struct OrderCandidates::State {
+  State(std::span<const Experiment> experiments, const IdentifyOptions& options_in)
+      : data(experiments), options(options_in) {}
+  MemorySource data;
+  IdentifyOptions options;
+  SerialCommunicator comm;
+  std::unique_ptr<const SharedStages> shared;  // null when stages 1-2 failed numerically
+  std::string failure;                         // their NumericalError
+  Eigen::VectorXd no_values;
+};
+
+OrderCandidates::OrderCandidates(std::span<const Experiment> experiments,
+                                 const IdentifyOptions& options,
+                                 Eigen::Index s)
+    : state_(std::make_unique<State>(experiments, options)) {
+  State& st = *state_;
+  st.options.block_rows = s;
+  st.options.order = 0;
+  st.options.order_rule = OrderRule::kNoiseFloor;  // not used: every order is given
+  check_option_values(st.options);
+  check_experiments(experiments);
+  check_source(st.data);
+  check_dimensions(st.data, s, 0);
+  check_options(st.data, st.options);
+  try {
+    st.shared = std::make_unique<const SharedStages>(st.data, st.options, s, st.comm);
+  } catch (const NumericalError& e) {
+    st.failure = e.what();
+  }
+}
+
+OrderCandidates::~OrderCandidates() = default;
+
+const Eigen::VectorXd& OrderCandidates::singular_values() const {
+  return state_->shared ? state_->shared->svd().sigma() : state_->no_values;
+}
+
+double OrderCandidates::unconstrained_radius(Eigen::Index n) const {
+  const State& st = *state_;
+  const Eigen::Index s = st.options.block_rows;
+  if (n < 1 || n >= s)
+    throw std::logic_error("unconstrained_radius: n out of range (bug in locoid)");
+  if (!st.shared) return std::numeric_limits<double>::infinity();
+  try {
+    return spectral_radius(shift_estimate(st.shared->svd(), n, s, st.data.outputs()).A);
+  } catch (const NumericalError&) {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+IdentifyResult OrderCandidates::identify(Eigen::Index n, StabilityMethod stability) const {
+  const State& st = *state_;
+  const Eigen::Index s = st.options.block_rows;
+  if (n < 1 || n >= s)
+    throw std::logic_error("OrderCandidates::identify: n out of range (bug in locoid)");
+  if (!st.shared) return numerical_failure(st.data, s, st.failure.c_str());
+  IdentifyOptions options = st.options;
+  options.order = n;
+  options.stability = stability;
+  detail::Stopwatch clock;
+  try {
+    SerialCommunicator one;
+    IdentifyResult result = complete(*st.shared, n, options, one);
+    const StageTimes& shared = st.shared->head().seconds;
+    result.seconds.total = shared.hankel + shared.rfactor + shared.svd + clock.lap();
+    return result;
+  } catch (const NumericalError& e) {
+    return numerical_failure(st.data, s, e.what());
+  }
+}
+
+}  // namespace locoid::detail

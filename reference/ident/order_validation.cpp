@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "reference/ident/detail/identify_checks.hpp"
+#include "reference/ident/detail/order_candidates.hpp"
 #include "reference/ident/initial_state.hpp"
 #include "reference/ident/order_selection.hpp"
 
@@ -76,10 +78,12 @@ double held_out_fit(const IdentifyResult& identified, const Experiment& held_out
   return std::isfinite(fit) ? fit : -std::numeric_limits<double>::infinity();
 }
 
-// identify on a fold's training part; a data error names the split it happened on.
-IdentifyResult identify_fold(const Fold& fold, const IdentifyOptions& options) {
+// The candidates of a fold's training part; a data error names the split it happened on.
+std::unique_ptr<detail::OrderCandidates> fold_candidates(const Fold& fold,
+                                                         const IdentifyOptions& options,
+                                                         Eigen::Index s) {
   try {
-    return identify(fold.train, options);
+    return std::make_unique<detail::OrderCandidates>(fold.train, options, s);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("order validation, training part of " + fold.name + ": " +
                                 e.what());
@@ -123,13 +127,10 @@ Eigen::Index common_block_rows(const std::vector<Fold>& folds,
   return 0;
 }
 
-// The stability step would change this candidate: its unconstrained A has rho > 1 - margin and
-// the options enforce stability (auto enforces with inputs, not without: identify.hpp).
-bool needs_stabilizing(const IdentifyResult& r, const IdentifyOptions& options, Eigen::Index m) {
-  const bool enforcing = options.stability == StabilityMethod::kAuto
-                             ? m > 0
-                             : options.stability != StabilityMethod::kNone;
-  return enforcing && r.stability.rho_before > 1 - options.stability_margin;
+// Whether the options enforce stability (auto enforces with inputs, not without: identify.hpp).
+bool enforcing(const IdentifyOptions& options, Eigen::Index m) {
+  return options.stability == StabilityMethod::kAuto ? m > 0
+                                                     : options.stability != StabilityMethod::kNone;
 }
 
 }  // namespace
@@ -150,29 +151,27 @@ OrderValidation validate_orders(std::span<const Experiment> experiments,
   // fits(n - 1, k): order n's held-out fit on fold k; defaults(k): the default rule's order there.
   Eigen::MatrixXd fits = Eigen::MatrixXd::Constant(s - 1, folds_count, kRejected);
   Eigen::VectorXd default_fit(folds_count);
-  // Candidates are identified without the stability step, and one that would need it is
-  // rejected before it is stabilized (the step is 95 % of a candidate's cost). The default
-  // order is the exception: its fit is what every other order must beat, stabilized if need be.
-  IdentifyOptions candidate = options;
-  candidate.block_rows = s;
-  candidate.stability = StabilityMethod::kNone;
+  // Per fold, the R factor and the SVD are computed once for every order (OrderCandidates).
+  // A candidate is identified without the stability step, and one the step would change (its
+  // least-squares A has rho > 1 - margin and the options enforce stability) is rejected from
+  // that A alone, before its B, D and x0 are estimated. The default order is the exception: its
+  // fit is what every other order must beat, stabilized if need be.
+  const bool stabilizing = enforcing(options, m);
+  const double rho_bar = 1 - options.stability_margin;
   for (Eigen::Index k = 0; k < folds_count; ++k) {
     const Fold& fold = folds[static_cast<std::size_t>(k)];
-    Eigen::Index n_default = 0;
+    const std::unique_ptr<detail::OrderCandidates> candidates = fold_candidates(fold, options, s);
+    const Eigen::VectorXd& sigma = candidates->singular_values();
+    const Eigen::Index n_default =
+        sigma.size() > 0 ? choose_order(sigma, s * p, s * (m + p), s - 1, OrderRule::kNoiseFloor)
+                         : 0;
     for (Eigen::Index n = 1; n < s; ++n) {
-      candidate.order = n;
-      const IdentifyResult r = identify_fold(fold, candidate);
+      const bool unstable = stabilizing && candidates->unconstrained_radius(n) > rho_bar;
+      if (unstable && n != n_default) continue;  // rejected
+      const IdentifyResult r =
+          candidates->identify(n, unstable ? options.stability : StabilityMethod::kNone);
       if (r.status == IdentifyStatus::kNumericalFailure) continue;  // no model: rejected
-      if (n == 1)
-        n_default =
-            choose_order(r.singular_values, s * p, s * (m + p), s - 1, OrderRule::kNoiseFloor);
-      if (n == n_default && needs_stabilizing(r, options, m)) {
-        IdentifyOptions stabilized = candidate;
-        stabilized.stability = options.stability;
-        fits(n - 1, k) = held_out_fit(identify_fold(fold, stabilized), fold.held_out);
-      } else if (!needs_stabilizing(r, options, m)) {
-        fits(n - 1, k) = held_out_fit(r, fold.held_out);
-      }
+      fits(n - 1, k) = held_out_fit(r, fold.held_out);
     }
     default_fit(k) = n_default > 0 ? fits(n_default - 1, k) : kRejected;
   }
