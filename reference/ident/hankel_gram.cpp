@@ -27,20 +27,16 @@ struct CorrelationScratch {
   Eigen::MatrixXd stacked;  // a block of windows' lags side by side: windows x 2 s q
 };
 
-// Writes the q x q correlation block of offsets (o1, o2) into G at H's rows. Every pair of offsets
-// is written once, so G needs no zeroing first (9 MB on the SLICOT case).
-void scatter(const RowLayout& at,
-             Eigen::Index o1,
-             Eigen::Index o2,
-             const Eigen::Ref<const Eigen::MatrixXd>& B,
-             Eigen::MatrixXd& G) {
-  const Eigen::Index m = at.m, p = at.p;
-  const Eigen::Index u1 = at.input_row(o1), u2 = at.input_row(o2);
-  const Eigen::Index y1 = at.output_row(o1), y2 = at.output_row(o2);
-  G.block(u1, u2, m, m) = B.topLeftCorner(m, m);
-  G.block(u1, y2, m, p) = B.topRightCorner(m, p);
-  G.block(y1, u2, p, m) = B.bottomLeftCorner(p, m);
-  G.block(y1, y2, p, p) = B.bottomRightCorner(p, p);
+// h_rows[o q + c]: the row of H that holds signal (offset o, channel c), for c < m the input u_c
+// and for c >= m the output y_(c - m).
+std::vector<Eigen::Index> h_rows(const RowLayout& at) {
+  const Eigen::Index q = at.m + at.p;
+  std::vector<Eigen::Index> rows(static_cast<std::size_t>(2 * at.s * q));
+  for (Eigen::Index o = 0; o < 2 * at.s; ++o)
+    for (Eigen::Index c = 0; c < q; ++c)
+      rows[static_cast<std::size_t>(o * q + c)] =
+          c < at.m ? at.input_row(o) + c : at.output_row(o) + (c - at.m);
+  return rows;
 }
 
 // Windows per product of the lag-stacked copy below: its windows x r block (550 KB on the SLICOT
@@ -103,6 +99,7 @@ Eigen::MatrixXd assemble_gram(const RowLayout& at,
   minus.bottomRows(J) *= -1;
   Eigen::MatrixXd running = sums.leftCols(in.r);  // block d: offsets (o1, o1 + d)
   Eigen::MatrixXd G = detail::huge_page_matrix(in.r, in.r);
+  const std::vector<Eigen::Index> rows = h_rows(at);
   for (Eigen::Index o1 = 0; o1 < offsets; ++o1) {
     const Eigen::Index lags = offsets - o1;
     if (o1 > 0)
@@ -111,10 +108,18 @@ Eigen::MatrixXd assemble_gram(const RowLayout& at,
                           detail::Op::kPlain,
                           minus.middleCols((o1 - 1) * q, lags * q),
                           running.leftCols(lags * q));
-    for (Eigen::Index d = 0; d < lags; ++d) {
-      const auto block = running.middleCols(d * q, q);
-      scatter(at, o1, o1 + d, block, G);
-      if (d > 0) scatter(at, o1 + d, o1, block.transpose(), G);
+    // Offsets (o1, o1 + d) for every d at once, entry by entry through h_rows: on short records
+    // (q = 2, r = 80) block copies of q x q pieces cost a quarter of identify (callgrind). Each
+    // pair of offsets is written once (both triangles for d > 0), so G needs no zeroing first
+    // (9 MB on the SLICOT case). Both loops write down G's columns.
+    const Eigen::Index* row = rows.data() + o1 * q;
+    for (Eigen::Index j = 0; j < lags * q; ++j) {  // G(o1 rows, (o1 + d) columns)
+      double* column = &G(0, row[j]);
+      for (Eigen::Index a = 0; a < q; ++a) column[row[a]] = running(a, j);
+    }
+    for (Eigen::Index a = 0; a < q; ++a) {  // G((o1 + d) rows, o1 columns), d > 0
+      double* column = &G(0, row[a]);
+      for (Eigen::Index j = q; j < lags * q; ++j) column[row[j]] = running(a, j);
     }
   }
   return G;
