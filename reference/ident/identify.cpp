@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "reference/ident/detail/identify_checks.hpp"
 #include "reference/ident/detail/lapack.hpp"
@@ -340,11 +341,13 @@ ShiftEstimate shift_estimate(const detail::SingularSubspace& svd,
   return out;
 }
 
-// Stages 3-6 for order n (read on rank 0, which broadcasts A and C) after the shared stages 1-2.
+// Stages 3-6 for order n (read on rank 0, which broadcasts A and C) after the shared stages 1-2;
+// stage 3's result is taken from `known` where given (rank 0).
 IdentifyResult complete(const SharedStages& shared,
                         Eigen::Index n_root,
                         const IdentifyOptions& options,
-                        Communicator& comm) {
+                        Communicator& comm,
+                        const ShiftEstimate* known = nullptr) {
   detail::Stopwatch clock;
   IdentifyResult result = shared.head();
   const SampleSource& source = shared.source();
@@ -352,7 +355,7 @@ IdentifyResult complete(const SharedStages& shared,
   const Eigen::Index s = result.block_rows, m = source.inputs(), p = source.outputs();
   Eigen::MatrixXd Gamma;
   on_root(comm, [&] {
-    ShiftEstimate shift = shift_estimate(shared.svd(), n_root, s, p);
+    ShiftEstimate shift = known ? *known : shift_estimate(shared.svd(), n_root, s, p);
     Gamma = std::move(shift.Gamma);
     result.model.A = std::move(shift.A);
     result.model.C = std::move(shift.C);
@@ -546,6 +549,13 @@ struct OrderCandidates::State {
   std::unique_ptr<const SharedStages> shared;  // null when stages 1-2 failed numerically
   std::string failure;                         // their NumericalError
   Eigen::VectorXd no_values;
+  std::vector<std::optional<ShiftEstimate>> shifts;  // stage 3 of order n, once asked for
+  // Stage 3 of order n, computed once (NumericalError where it fails).
+  const ShiftEstimate& shift(Eigen::Index n) {
+    std::optional<ShiftEstimate>& known = shifts[static_cast<std::size_t>(n)];
+    if (!known) known = shift_estimate(shared->svd(), n, options.block_rows, data.outputs());
+    return *known;
+  }
 };
 
 OrderCandidates::OrderCandidates(std::span<const Experiment> experiments,
@@ -556,6 +566,7 @@ OrderCandidates::OrderCandidates(std::span<const Experiment> experiments,
   st.options.block_rows = s;
   st.options.order = 0;
   st.options.order_rule = OrderRule::kNoiseFloor;  // not used: every order is given
+  st.shifts.resize(static_cast<std::size_t>(s));
   check_option_values(st.options);
   check_experiments(experiments);
   check_source(st.data);
@@ -574,21 +585,21 @@ const Eigen::VectorXd& OrderCandidates::singular_values() const {
   return state_->shared ? state_->shared->svd().sigma() : state_->no_values;
 }
 
-double OrderCandidates::unconstrained_radius(Eigen::Index n) const {
-  const State& st = *state_;
+double OrderCandidates::unconstrained_radius(Eigen::Index n) {
+  State& st = *state_;
   const Eigen::Index s = st.options.block_rows;
   if (n < 1 || n >= s)
     throw std::logic_error("unconstrained_radius: n out of range (bug in locoid)");
   if (!st.shared) return std::numeric_limits<double>::infinity();
   try {
-    return spectral_radius(shift_estimate(st.shared->svd(), n, s, st.data.outputs()).A);
+    return spectral_radius(st.shift(n).A);
   } catch (const NumericalError&) {
     return std::numeric_limits<double>::infinity();
   }
 }
 
-IdentifyResult OrderCandidates::identify(Eigen::Index n, StabilityMethod stability) const {
-  const State& st = *state_;
+IdentifyResult OrderCandidates::identify(Eigen::Index n, StabilityMethod stability) {
+  State& st = *state_;
   const Eigen::Index s = st.options.block_rows;
   if (n < 1 || n >= s)
     throw std::logic_error("OrderCandidates::identify: n out of range (bug in locoid)");
@@ -599,7 +610,7 @@ IdentifyResult OrderCandidates::identify(Eigen::Index n, StabilityMethod stabili
   detail::Stopwatch clock;
   try {
     SerialCommunicator one;
-    IdentifyResult result = complete(*st.shared, n, options, one);
+    IdentifyResult result = complete(*st.shared, n, options, one, &st.shift(n));
     const StageTimes& shared = st.shared->head().seconds;
     result.seconds.total = shared.hankel + shared.rfactor + shared.svd + clock.lap();
     return result;

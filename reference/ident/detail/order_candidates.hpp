@@ -27,11 +27,11 @@ class OrderCandidates {
   /// The singular values of L32; empty when stages 1-2 failed numerically.
   const Eigen::VectorXd& singular_values() const;
   /// The spectral radius of order n's least-squares A (stage 3, before any stability step);
-  /// +inf where stages 1-3 failed numerically. 1 <= n < s.
-  double unconstrained_radius(Eigen::Index n) const;
+  /// +inf where stages 1-3 failed numerically. 1 <= n < s. Stage 3 is kept for identify(n).
+  double unconstrained_radius(Eigen::Index n);
   /// The same result as identify(experiments, options) with options.order = n,
   /// options.block_rows = s and options.stability = `stability`. 1 <= n < s.
-  IdentifyResult identify(Eigen::Index n, StabilityMethod stability) const;
+  IdentifyResult identify(Eigen::Index n, StabilityMethod stability);
 
  private:
   struct State;
