@@ -168,24 +168,37 @@ RegressionSums ModalRecursion::sums(const SampleSource& source,
       for (Eigen::Index b = 0; b < m; ++b)
         Pc(a * n + i, b) = std::complex<double>(P(ra, b), -sa * entry(P, ia, b));
     }
-  // J = I_{1+m} kron V^{-1} maps (x0, vec B) to the modal unknowns; J^H X J block by block.
+  // J = I_{1+m} kron V^{-1} maps (x0, vec B) to the modal unknowns; J^H X J as V^{-H} on each
+  // row block, then V^{-1} on each column block: 2 (1 + m) products into kept buffers, where a
+  // product per pair of blocks made (1 + m)^2 of them and a temporary each (on a 38-sample
+  // record, m 5, the allocations were a tenth of identify: callgrind).
   const Eigen::MatrixXcd& Vi = V_inverse_;
   const auto Vi_h = Vi.adjoint();
+  Eigen::MatrixXcd left(w, w), column(w, n);
+  for (Eigen::Index a = 0; a <= m; ++a)
+    left.middleRows(a * n, n).noalias() = Vi_h * modal_ww.middleRows(a * n, n);
   sums.WW.resize(w, w);
+  for (Eigen::Index a2 = 0; a2 <= m; ++a2) {
+    column.noalias() = left.middleCols(a2 * n, n) * Vi;
+    sums.WW.middleCols(a2 * n, n) = column.real();
+  }
   sums.Wy.resize(w);
+  Eigen::VectorXcd zy_block(n);
   for (Eigen::Index a = 0; a <= m; ++a) {
-    for (Eigen::Index a2 = 0; a2 <= m; ++a2)
-      sums.WW.block(a * n, a2 * n, n, n) = (Vi_h * modal_ww.block(a * n, a2 * n, n, n) * Vi).real();
-    sums.Wy.segment(a * n, n) = (Vi_h * zy.segment(a * n, n)).real();
+    zy_block.noalias() = Vi_h * zy.segment(a * n, n);
+    sums.Wy.segment(a * n, n) = zy_block.real();
   }
   if (with_d) {
-    // Column b p + c: sum conj(z_(a,i)) conj(C~_ci) u_b.
+    // Column b p + c: sum conj(z_(a,i)) conj(C~_ci) u_b; for each a, every b in one product.
     sums.WD.resize(w, p * m);
-    const auto Cm_h = C_modal_.adjoint();
-    for (Eigen::Index a = 0; a <= m; ++a)
+    const Eigen::MatrixXcd Cm_h = C_modal_.adjoint();
+    Eigen::MatrixXcd scaled(n, p * m), row_block(n, p * m);
+    for (Eigen::Index a = 0; a <= m; ++a) {
       for (Eigen::Index b = 0; b < m; ++b)
-        sums.WD.block(a * n, b * p, n, p) =
-            (Vi_h * Pc.col(b).segment(a * n, n).asDiagonal() * Cm_h).real();
+        scaled.middleCols(b * p, p) = Pc.col(b).segment(a * n, n).asDiagonal() * Cm_h;
+      row_block.noalias() = Vi_h * scaled;
+      sums.WD.middleRows(a * n, n) = row_block.real();
+    }
   }
   return sums;
 }
