@@ -47,6 +47,18 @@ std::vector<RankTraffic> gather_traffic(Communicator& comm,
   return out;
 }
 
+// Whether the data are read in one piece: a single process, and no more samples in all than one
+// chunk holds (so the memory bound of --chunk-samples still holds). identify's passes over the
+// data (means, correlations, B and D, the fit) each read every experiment again, and on a short
+// record the cost per HDF5 read is most of the time (38 samples, m 5, p 2: 192 us chunked against
+// 86 us read whole; 534 samples SISO: 345 against 245 us).
+bool read_whole(const io::DatasetReader& dataset, const IdentifyOptions& options, int ranks) {
+  if (ranks > 1) return false;
+  Eigen::Index samples = 0;
+  for (std::size_t j = 0; j < dataset.experiments(); ++j) samples += dataset.samples(j);
+  return samples <= options.chunk_samples;
+}
+
 }  // namespace
 
 IdentifyResult run_identify(const IdentifyRequest& request) {
@@ -72,7 +84,10 @@ IdentifyResult run_identify(const IdentifyRequest& request, Communicator& comm) 
   if (const auto* file = std::get_if<std::string>(&request.dataset)) {
     // Every rank opens the file (its structure only) and reads just its share of the samples.
     const io::DatasetReader dataset(*file);
-    result = timed([&] { return identify(dataset, options, comm); });
+    result = timed([&] {
+      return read_whole(dataset, options, comm.size()) ? identify(read_all(dataset), options)
+                                                       : identify(dataset, options, comm);
+    });
     bytes_read = dataset.bytes_read();
   } else {
     const auto& experiments = std::get<std::vector<Experiment>>(request.dataset);
