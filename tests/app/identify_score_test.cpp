@@ -72,6 +72,25 @@ TEST(Identify, MeasuresTrafficWhenAsked) {
   EXPECT_EQ(r.traffic[0].bytes_sent, 0u);
 }
 
+// A dataset of at most one chunk is read once (each of identify's passes would read it again);
+// a larger one chunk by chunk, every pass reading it, to the same model.
+TEST(Identify, ASmallDatasetIsReadInOnePiece) {
+  const test::ScratchDir dir("identify_whole");
+  noise_free_dataset(dir / "d.h5");
+  const std::uint64_t bytes = 2 * 400 * (2 + 2) * 8;  // 2 records of 400 samples, m + p = 4
+  IdentifyRequest whole{.dataset = dir / "d.h5", .options = fixed_order(), .measure_traffic = true};
+  IdentifyRequest chunked = whole;
+  chunked.options.chunk_samples = 400;  // 800 samples in all: more than one chunk
+  const IdentifyResult a = run_identify(whole), b = run_identify(chunked);
+  ASSERT_EQ(a.traffic.size(), 1u);
+  ASSERT_EQ(b.traffic.size(), 1u);
+  EXPECT_EQ(a.traffic[0].bytes_read, bytes);
+  EXPECT_GT(b.traffic[0].bytes_read, 2 * bytes);  // the correlations, B/D and fit passes at least
+  EXPECT_EQ(a.model.model.A.rows(), 3);
+  // The same arithmetic on the same samples (chunks of 400 samples hold each record whole).
+  EXPECT_EQ(a.model.model.A, b.model.model.A);
+}
+
 TEST(Identify, BadOptionsFailBeforeTheDatasetIsRead) {
   const test::ScratchDir dir("identify_bad");
   IdentifyRequest r{

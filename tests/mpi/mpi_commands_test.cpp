@@ -82,7 +82,11 @@ class MpiCommand : public ::testing::Test {
   }
 
   // The model of P ranks against the one-process model of the same options.
-  void expect_same_model(int ranks, const std::string& data, const std::string& options) {
+  void expect_same_model(int ranks, const std::string& data, const std::string& given) {
+    // One process reads a dataset of at most one chunk in one piece (app/identify.cpp). A chunk
+    // of one record's 2000 samples keeps it on the chunked path, whose traffic the ranks' is
+    // compared with, and still holds each record's windows in one block, as the default does.
+    const std::string options = given + " --chunk-samples 2000";
     const std::vector<Traffic> one = identify(0, data, "one.h5", options);
     const std::vector<Traffic> many = identify(ranks, data, "many.h5", options);
     const io::ModelFile a = io::read_model(path("one.h5")), b = io::read_model(path("many.h5"));
