@@ -57,7 +57,12 @@ StateSpaceModel sustained_oscillator(const StateSpaceModel& model, double stride
     const double w = std::arg(l);
     const double h = std::round(std::abs(w) / stride_rad);
     if (std::abs(l.imag()) <= kRealTolerance || h == 0) {
-      if (std::abs(l.imag()) <= kRealTolerance) lambda(k) = std::clamp(l.real(), -1.0, 1.0);
+      // Not the gait: kept, but never growing (a slow mode of |lambda| 1.02 in the active walks'
+      // zig-zag model carried the pelvis 0.5 m off a straight path within 7 s).
+      if (std::abs(l.imag()) <= kRealTolerance)
+        lambda(k) = std::clamp(l.real(), -1.0, 1.0);
+      else if (std::abs(l) > 1)
+        lambda(k) = l / std::abs(l);
       continue;
     }
     const double w_new = std::copysign(h * r * stride_rad, w);

@@ -40,8 +40,9 @@ double bob_amplitude_ratio(double step_m, double reference_step_m);
 ///    multiple of the new stride frequency (so the harmonics keep their phase relation for any
 ///    duration; the identified ones are off by a few percent, e.g. 1.81 and 3.61 Hz against 2
 ///    and 4 x 0.88, and drift apart within a minute);
-///  - modes with h = 0 (slower than half a stride) and real modes keep their eigenvalue (real
-///    ones clamped to [-1, 1]): they are not the gait.
+///  - modes with h = 0 (slower than half a stride) and real modes keep their eigenvalue, but
+///    never beyond the unit circle (real ones clamped to [-1, 1], complex ones to modulus 1):
+///    they are not the gait, and an identified |lambda| > 1 would grow without bound.
 /// Throws std::invalid_argument unless r > 0 and stride_rad > 0, every new frequency is below
 /// Nyquist, and A is diagonalizable.
 StateSpaceModel sustained_oscillator(const StateSpaceModel& model,

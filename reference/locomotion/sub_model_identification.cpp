@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/ident/detail/message_text.hpp"
+#include "reference/ident/state_space.hpp"
 #include "reference/locomotion/cascade.hpp"
 #include "reference/locomotion/sub_model_exchange.hpp"
 
@@ -86,6 +88,14 @@ SubModel identify_sub_model(SubModelId id,
   m.block_rows = r.block_rows;
   m.status = to_string(r.status);
   m.message = r.message;
+  // identify's hint (--stability) is not a learn option, and not needed here: synthesis puts the
+  // zig-zag model's gait modes on the unit circle and its other modes within it
+  // (sustained_oscillator), so an unstable estimate does not make a walk grow.
+  if (id == SubModelId::kPreprocessing && r.status == IdentifyStatus::kUnstable)
+    m.message = "the zig-zag model's estimate has rho(A) = " +
+                detail::rho_text(spectral_radius(m.model.A)) +
+                " > 1; harmless: synthesis puts its gait modes on the unit circle and its other "
+                "modes within it (sustained_oscillator), nothing to do";
   return m;
 }
 

@@ -55,6 +55,27 @@ TEST(GaitOscillator, ModesGoOntoTheUnitCircleAtExactHarmonicsWithTheirShape) {
   EXPECT_EQ(s.C, m.C);
 }
 
+TEST(GaitOscillator, ModesThatAreNotTheGaitNeverGrow) {
+  // An identified slow mode outside the unit circle (|lambda| 1.02, a quarter of the stride's
+  // frequency) and a real one at 1.05: kept at their frequencies but on the circle, so that a
+  // walk's zig-zag does not grow (the active walks' model: 0.5 m off the path in 7 s).
+  const double stride = 0.2;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(5, 5);
+  A.block<2, 2>(0, 0) = rotation_block(0.97, stride);
+  A.block<2, 2>(2, 2) = rotation_block(1.02, 0.25 * stride);
+  A(4, 4) = 1.05;
+  StateSpaceModel m;
+  m.A = A;
+  m.C = Eigen::MatrixXd::Ones(1, 5);
+  const EigenDecomposition after = eigen_decomposition(sustained_oscillator(m, stride, 1.0).A);
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    EXPECT_NEAR(std::abs(after.values(k)), 1.0, 1e-12) << after.values(k);
+    if (std::abs(after.values(k).imag()) > 1e-12 && std::abs(std::arg(after.values(k))) < 0.1) {
+      EXPECT_NEAR(std::abs(std::arg(after.values(k))), 0.25 * stride, 1e-12);
+    }
+  }
+}
+
 TEST(GaitOscillator, RefusesAFrequencyPastNyquist) {
   StateSpaceModel m;
   m.A = rotation_block(0.99, 0.8);
