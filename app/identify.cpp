@@ -1,5 +1,6 @@
 #include "app/identify.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <stdexcept>
@@ -47,6 +48,25 @@ std::vector<RankTraffic> gather_traffic(Communicator& comm,
   return out;
 }
 
+// The dataset file as identify reads it, reporting the samples read (on_samples_read).
+class CountingSource final : public ForwardingSource {
+ public:
+  CountingSource(const SampleSource& data, const IdentifyRequest& request)
+      : ForwardingSource(data), report_(request.on_samples_read) {
+    for (std::size_t j = 0; j < data.experiments(); ++j)
+      per_pass_ += static_cast<std::uint64_t>(data.samples(j));
+  }
+  void read(std::size_t j, Eigen::Index first, Eigen::Index count, Experiment& out) const override {
+    ForwardingSource::read(j, first, count, out);
+    report_(read_ += static_cast<std::uint64_t>(count), per_pass_);
+  }
+
+ private:
+  const std::function<void(std::uint64_t, std::uint64_t)>& report_;
+  std::uint64_t per_pass_ = 0;
+  mutable std::atomic<std::uint64_t> read_ = 0;
+};
+
 }  // namespace
 
 IdentifyResult run_identify(const IdentifyRequest& request) {
@@ -72,7 +92,12 @@ IdentifyResult run_identify(const IdentifyRequest& request, Communicator& comm) 
   if (const auto* file = std::get_if<std::string>(&request.dataset)) {
     // Every rank opens the file (its structure only) and reads just its share of the samples.
     const io::DatasetReader dataset(*file);
-    result = timed([&] { return identify(dataset, options, comm); });
+    if (request.on_samples_read) {
+      const CountingSource counted(dataset, request);
+      result = timed([&] { return identify(counted, options, comm); });
+    } else {
+      result = timed([&] { return identify(dataset, options, comm); });
+    }
     bytes_read = dataset.bytes_read();
   } else {
     const auto& experiments = std::get<std::vector<Experiment>>(request.dataset);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -22,6 +23,10 @@ struct IdentifyRequest {
   std::string output = {};  ///< the model file to write; empty: none is written
   /// Gather per rank the samples read, bytes sent, wall and CPU time (`--verbose`).
   bool measure_traffic = false;
+  /// Called after every read of the dataset file with the samples (time steps) this process has
+  /// read so far, every stage's pass over the file counted, and the samples in the file: one
+  /// pass. From the reading thread, which may be any of identify's threads. Empty: not called.
+  std::function<void(std::uint64_t read, std::uint64_t per_pass)> on_samples_read = {};
 };
 
 /// One rank's share of the work (IdentifyRequest::measure_traffic).

@@ -1,6 +1,7 @@
 #include "app/learn.hpp"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,12 +81,23 @@ LearnResult run_learn(const LearnRequest& request, Communicator& comm) {
           std::to_string(memory));
   LearnOptions options = request.options;
   apply_tuning(options.tuning, request.tune, false, "learn");
+  const auto& report = request.on_progress;
+  const std::size_t files = request.captures.size();
   std::vector<Capture> captures;
   for (const std::string& file : request.captures) {
+    if (report) report(captures.size(), files, "captures", "reading " + file);
     io::BvhFile f = io::read_bvh(file);
     captures.push_back({file, std::move(f.skeleton), std::move(f.motion)});
   }
-  LearnResult out{learn_locomotion(captures, options, comm)};
+  if (report) report(files, files, "captures", "");
+  const auto identified = [&](std::size_t done, const std::string& identifying) {
+    if (report)
+      report(done,
+             kSubModelCount,
+             "sub-models",
+             identifying.empty() ? "" : "identifying " + identifying);
+  };
+  LearnResult out{learn_locomotion(captures, options, comm, identified)};
   if (comm.root() && !request.output.empty()) io::write_locomotion_model(request.output, out.model);
   return out;
 }

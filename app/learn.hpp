@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,6 +22,12 @@ struct LearnRequest {
   LearnOptions options = {};
   std::vector<std::string> tune = {};  ///< NAME=VALUE tuning values applied to options.tuning
   std::string output = {};  ///< the locomotion model file to write; empty: none is written
+  /// Where learning is, for a progress display: `done` of `total` `unit` ("captures" read, then
+  /// "sub-models" identified), `detail` naming what runs now ("" when the stage is done).
+  /// Empty: not called.
+  std::function<void(
+      std::size_t done, std::size_t total, const std::string& unit, const std::string& detail)>
+      on_progress = {};
 };
 
 struct LearnResult {

@@ -10,6 +10,7 @@ add_library(locoid_cli STATIC
   learn_command.cpp
   walk_command.cpp
   eval_command.cpp
+  progress.cpp
 )
 locoid_library_usage(locoid_cli)
 # CLI11 is header-only in Debian (/usr/include/CLI), without a CMake config in some versions.

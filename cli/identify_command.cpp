@@ -7,6 +7,7 @@
 #include "app/identify.hpp"
 #include "app/option_values.hpp"
 #include "cli/mpi_launch.hpp"
+#include "cli/progress.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -54,11 +55,26 @@ void print_traffic(const std::vector<app::RankTraffic>& traffic) {
               << traffic[k].wall_s << " s wall, " << traffic[k].cpu_s << " s CPU\n";
 }
 
+// On a terminal, the samples read in passes over the file (every stage of identify reads it
+// once; a few boundary samples make the count run slightly ahead of whole passes). One process
+// only: a rank reads just its own experiments, not the whole file a pass counts.
+app::IdentifyResult identify_with_progress(app::IdentifyRequest request, Communicator& comm) {
+  TerminalProgress progress("locoid identify", stderr_is_terminal() && comm.size() == 1);
+  request.on_samples_read = [&progress](std::uint64_t read, std::uint64_t per_pass) {
+    const std::uint64_t pass = (read + per_pass - 1) / per_pass;  // 1 while read <= per_pass
+    progress.update(static_cast<double>(read - (pass - 1) * per_pass),
+                    static_cast<double>(per_pass),
+                    "samples",
+                    "pass " + std::to_string(pass));
+  };
+  return app::run_identify(request, comm);
+}
+
 void run_identify(const IdentifyFlags& flags) {
   const app::IdentifyRequest request = to_request(flags);
   app::check_identify_options(request.options);  // before mpirun's ranks read anything
   run_on_ranks("identify", [&](Communicator& comm) {
-    const app::IdentifyResult result = app::run_identify(request, comm);
+    const app::IdentifyResult result = identify_with_progress(request, comm);
     if (!comm.root()) return;
     print_traffic(result.traffic);
     for (const std::string& warning : result.warnings)

@@ -9,6 +9,7 @@
 #include "app/learn.hpp"
 #include "app/option_values.hpp"
 #include "cli/mpi_launch.hpp"
+#include "cli/progress.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -45,12 +46,24 @@ void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
   }
 }
 
+// On a terminal, rank 0 shows the captures read, then the sub-models identified (every rank
+// holds all of them after each step of the cascade).
+app::LearnResult learn_with_progress(app::LearnRequest request, Communicator& comm) {
+  TerminalProgress progress("locoid learn", stderr_is_terminal() && comm.root());
+  request.on_progress =
+      [&progress](
+          std::size_t done, std::size_t total, const std::string& unit, const std::string& detail) {
+        progress.update(static_cast<double>(done), static_cast<double>(total), unit, {}, detail);
+      };
+  return app::run_learn(request, comm);
+}
+
 // Learns on the ranks mpirun started (each reads every capture, identifies its share of the
 // sub-models and receives the others'); rank 0 writes the model and prints.
 void run_learn(const LearnFlags& flags) {
   const app::LearnRequest request = to_request(flags);
   run_on_ranks("learn", [&](Communicator& comm) {
-    const app::LearnResult result = app::run_learn(request, comm);
+    const app::LearnResult result = learn_with_progress(request, comm);
     if (comm.root()) print_summary(request, result.model);
   });
 }

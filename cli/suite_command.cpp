@@ -4,13 +4,22 @@
 #include <stdexcept>
 
 #include "app/suite.hpp"
+#include "cli/progress.hpp"
 
 namespace locoid::cli {
 namespace {
 
 // main.cpp turns these into the exit code: runtime_error 1, logic_error 3.
-void run_suite_command(const suite::SuiteOptions& options) {
-  const app::SuiteResult result = app::run_suite({options});
+void run_suite_command(suite::SuiteOptions options) {
+  app::SuiteResult result;
+  {
+    TerminalProgress progress("locoid suite");  // on a terminal: cases done, what runs now
+    options.progress = [&progress](
+                           std::size_t done, std::size_t total, const std::string& running) {
+      progress.update(static_cast<double>(done), static_cast<double>(total), "cases", {}, running);
+    };
+    result = app::run_suite({options});
+  }
   switch (result.verdict) {
     case suite::SuiteVerdict::kPassed:
       return;

@@ -1,10 +1,7 @@
 #include "suite/run.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -104,17 +101,6 @@ fs::path keep_failed_dir(const std::string& dir) {
   return fs::absolute(dir);
 }
 
-SuiteProgress terminal_progress() {
-  if (::isatty(STDERR_FILENO) != 1) return {};
-  return [](std::size_t i,
-            std::size_t n,
-            const SuiteCase& c,
-            const std::string& impl,
-            double elapsed) {
-    std::fprintf(stderr, "[%zu/%zu] %s  %s  %.1f s\n", i, n, c.name.c_str(), impl.c_str(), elapsed);
-  };
-}
-
 /// Every case's CaseOutcome::files under `dir`, each written atomically. A name that would leave
 /// `dir` is a bug of the case that made it.
 void write_case_files(const fs::path& dir, const std::vector<CaseResult>& results) {
@@ -161,7 +147,7 @@ SuiteRunResult run(const SuiteOptions& o) {
                              ": cannot create the output directory: " + error.message());
 
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<CaseResult> results = run_suite(selected, impls, terminal_progress(), judged);
+  const std::vector<CaseResult> results = run_suite(selected, impls, o.progress, judged);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

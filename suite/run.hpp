@@ -3,13 +3,14 @@
 /// battery (cases/battery.hpp), runs the selected cases on `reference`, `slicot` and every
 /// external implementation, writes OUT/results.json (docs/results_schema.md), prints a summary
 /// table on stdout, compares with the baseline, renders OUT/index.html (reports/render_report.py)
-/// and prints how to open it. Notes and progress (when stderr is a terminal) go to stderr.
+/// and prints how to open it. Notes go to stderr, progress to SuiteOptions::progress.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "suite/case.hpp"
+#include "suite/runner.hpp"
 
 namespace locoid::suite {
 
@@ -36,6 +37,9 @@ struct SuiteOptions {
   std::string keep_failed = {};
   bool quick = false;  ///< only the cases marked quick
   bool list = false;   ///< print the selected cases and stop
+  /// Told before each run and at the end (runner.hpp); `locoid suite` draws it on a terminal
+  /// (cli/progress.hpp). Empty: nothing is told.
+  SuiteProgress progress = {};
 };
 
 /// How a run ended; `locoid suite` exits with 0, 1 and 3 for them.

@@ -153,7 +153,6 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
                                   std::span<const Implementation> implementations,
                                   const SuiteProgress& progress,
                                   std::span<const std::string> judged) {
-  const auto suite_start = std::chrono::steady_clock::now();
   auto is_judged = [judged](const std::string& name) {
     return judged.empty() || std::find(judged.begin(), judged.end(), name) != judged.end();
   };
@@ -169,8 +168,7 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
         continue;
       }
       result.applies_to.push_back(implementation.name);
-      if (progress)
-        progress(i + 1, cases.size(), c, implementation.name, seconds_since(suite_start));
+      if (progress) progress(i, cases.size(), c.name + " on " + implementation.name);
       ImplementationResult r;
       r.implementation = implementation.name;
       r.judged = is_judged(implementation.name);
@@ -228,6 +226,7 @@ std::vector<CaseResult> run_suite(std::span<const SuiteCase* const> cases,
     result.passed = result.verdict == Verdict::kPassed;
     results.push_back(std::move(result));
   }
+  if (progress) progress(cases.size(), cases.size(), "");
   return results;
 }
 

@@ -86,10 +86,10 @@ bool is_internal_error(const std::exception& e);
 /// "reference" alone).
 std::string why_not_run(const SuiteCase& c, const Implementation& implementation);
 
-/// Called before each implementation runs a case: (1-based case index, case count, case,
-/// implementation name, seconds since the suite started).
+/// Called before each implementation runs a case, with the cases done so far, the case count
+/// and "CASE on IMPLEMENTATION", and once when all are done (done == total, running "").
 using SuiteProgress =
-    std::function<void(std::size_t, std::size_t, const SuiteCase&, const std::string&, double)>;
+    std::function<void(std::size_t done, std::size_t total, const std::string& running)>;
 
 /// Keeps the first and last `limit` / 2 bytes of `text` (whitespace-trimmed), with a marker
 /// saying how much was cut in between.

@@ -47,10 +47,10 @@ Eigen::Index largest_block_rows(const SampleSource& source) {
 // The data with per-channel means over all samples of all experiments removed, chunk by chunk
 // as it is read (one extra pass over the data for the means; each rank sums its own
 // experiments, and the sums are added on every rank).
-class CenteredSource final : public SampleSource {
+class CenteredSource final : public ForwardingSource {
  public:
   CenteredSource(const SampleSource& data, Eigen::Index chunk_samples, Communicator& comm)
-      : data_(data) {
+      : ForwardingSource(data) {
     const Eigen::Index m = data.inputs();
     Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(m + data.outputs(), 1);  // [sum u; sum y]
     double samples = 0;
@@ -64,19 +64,14 @@ class CenteredSource final : public SampleSource {
       samples += static_cast<double>(data.samples(j));
     means_ = {sums.topRows(m) / samples, sums.bottomRows(data.outputs()) / samples};
   }
-  std::size_t experiments() const override { return data_.experiments(); }
-  Eigen::Index inputs() const override { return data_.inputs(); }
-  Eigen::Index outputs() const override { return data_.outputs(); }
-  Eigen::Index samples(std::size_t j) const override { return data_.samples(j); }
   void read(std::size_t j, Eigen::Index first, Eigen::Index count, Experiment& out) const override {
-    data_.read(j, first, count, out);
+    ForwardingSource::read(j, first, count, out);
     out.u.colwise() -= means_.u_mean;
     out.y.colwise() -= means_.y_mean;
   }
   const OperatingPoint& operating_point() const { return means_; }
 
  private:
-  const SampleSource& data_;
   OperatingPoint means_;
 };
 

@@ -63,6 +63,27 @@ class MemorySource final : public SampleSource {
   std::span<const Experiment> experiments_;
 };
 
+/// Another source's experiments, every call passed on to it, except whole(): a derived class
+/// overrides read() to change or watch what is read (the centred data of --remove-mean, the
+/// samples counted for a progress display), and a record taken whole would bypass it.
+class ForwardingSource : public SampleSource {
+ public:
+  explicit ForwardingSource(const SampleSource& data) : data_(data) {}
+  std::size_t experiments() const override { return data_.experiments(); }
+  Eigen::Index inputs() const override { return data_.inputs(); }
+  Eigen::Index outputs() const override { return data_.outputs(); }
+  Eigen::Index samples(std::size_t experiment) const override { return data_.samples(experiment); }
+  void read(std::size_t experiment,
+            Eigen::Index first,
+            Eigen::Index count,
+            Experiment& out) const override {
+    data_.read(experiment, first, count, out);
+  }
+
+ private:
+  const SampleSource& data_;
+};
+
 /// Samples first .. first + count - 1 of one experiment: the source's own record when the range
 /// is all of one it holds in memory (SampleSource::whole: no copy), else read into `buffer`.
 /// The reference is valid while the source and the buffer are, until the buffer is read again.

@@ -172,9 +172,11 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input, const LearnO
   return learn_locomotion(input, options, one);
 }
 
-LocomotionModel learn_locomotion(const std::vector<Capture>& input,
-                                 const LearnOptions& options,
-                                 Communicator& comm) {
+LocomotionModel learn_locomotion(
+    const std::vector<Capture>& input,
+    const LearnOptions& options,
+    Communicator& comm,
+    const std::function<void(std::size_t identified, const std::string& identifying)>& progress) {
   check_options(input, options);
   const std::vector<Capture> captures = captures_at_rate(input, options);
   LocomotionModel model = model_frame(captures.front(), options);
@@ -183,14 +185,25 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& input,
   estimate_gait_rates(model, prepared);
   TrainingSet set = training_set(model, prepared);
   const SubModelSizes sizes{options.orders, options.block_rows};
+  std::size_t identified = 0;
   for (int step = 0; step < kCascadeSteps; ++step) {
     if (step > 0 && options.cascade_training) feed_cascade_step(step, model, set);
+    std::string names;
+    std::size_t count = 0;
+    for (const CascadeLink& link : kCascade)
+      if (link.step == step) {
+        names += (names.empty() ? "" : ", ") + std::string(to_string(link.id));
+        ++count;
+      }
+    if (progress) progress(identified, names);
+    identified += count;
     identify_cascade_step(
         step, set.experiments, sizes, model.tuning.gait.state_memory_s, model, comm);
     if (step == 0) fit_turn_response(model, set);
   }
   model.floor_m = training_floor_m(model);
   validate_locomotion_model(model);
+  if (progress) progress(identified, "");
   return model;
 }
 

@@ -14,6 +14,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,8 +59,14 @@ LocomotionModel learn_locomotion(const std::vector<Capture>& captures, const Lea
 /// ranks by their cost, and every rank returns the model one process makes (each sub-model
 /// identified by one rank as one process would, then shared). An error of a rank's
 /// identification is thrown on every rank.
-LocomotionModel learn_locomotion(const std::vector<Capture>& captures,
-                                 const LearnOptions& options,
-                                 Communicator& comm);
+/// `progress`, when given, is called before each step of the cascade with the sub-models
+/// identified so far (of kSubModelCount) and the names of those the step identifies ("ps, s1"),
+/// and once at the end with all of them and "".
+LocomotionModel learn_locomotion(
+    const std::vector<Capture>& captures,
+    const LearnOptions& options,
+    Communicator& comm,
+    const std::function<void(std::size_t identified, const std::string& identifying)>& progress =
+        {});
 
 }  // namespace locoid

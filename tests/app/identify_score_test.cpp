@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -70,6 +71,31 @@ TEST(Identify, MeasuresTrafficWhenAsked) {
   ASSERT_EQ(r.traffic.size(), 1u);  // one process
   EXPECT_GT(r.traffic[0].bytes_read, 0u);
   EXPECT_EQ(r.traffic[0].bytes_sent, 0u);
+}
+
+TEST(Identify, ReportsTheSamplesReadInPassesOverTheFile) {
+  const test::ScratchDir dir("identify_progress");
+  std::uint64_t samples = 0;
+  noise_free_dataset(dir / "d.h5");
+  for (const Experiment& e : io::read_dataset(dir / "d.h5").experiments)
+    samples += static_cast<std::uint64_t>(e.samples());
+  std::uint64_t calls = 0, last = 0, per_pass = 0;
+  bool growing = true;
+  const IdentifyResult r =
+      run_identify({.dataset = dir / "d.h5",
+                    .options = fixed_order(),
+                    .on_samples_read = [&](std::uint64_t read, std::uint64_t pass) {
+                      growing = growing && read > last;
+                      last = read;
+                      per_pass = pass;
+                      ++calls;
+                    }});
+  ASSERT_EQ(r.status, IdentifyStatus::kSuccess) << r.message;
+  EXPECT_GT(calls, 0u);
+  EXPECT_TRUE(growing);
+  EXPECT_EQ(per_pass, samples);
+  // The R factor and the joint B/D and x0 least squares each read the whole file.
+  EXPECT_GE(last, 2 * per_pass);
 }
 
 TEST(Identify, BadOptionsFailBeforeTheDatasetIsRead) {

@@ -38,7 +38,14 @@ class Locomotion : public ::testing::Test {
     walks.output = *dir_ / "walks";
     for (const auto& file : run_synth_walk(walks).written) trials_.push_back(file.string());
     LearnRequest learn{.captures = {trials_.begin(), trials_.end() - 1},
-                       .output = *dir_ / "walk.h5"};
+                       .output = *dir_ / "walk.h5",
+                       .on_progress = [](std::size_t done,
+                                         std::size_t total,
+                                         const std::string& unit,
+                                         const std::string& detail) {
+                         progress_.push_back(std::to_string(done) + "/" + std::to_string(total) +
+                                             " " + unit + " " + detail);
+                       }};
     model_ = std::make_shared<const LocomotionModel>(run_learn(learn).model);
   }
   static void TearDownTestSuite() {
@@ -49,11 +56,23 @@ class Locomotion : public ::testing::Test {
   static test::ScratchDir* dir_;
   static std::vector<std::string> trials_;  ///< the last one is held out
   static std::shared_ptr<const LocomotionModel> model_;
+  static std::vector<std::string> progress_;  ///< what learn reported, "done/total unit detail"
 };
 
 test::ScratchDir* Locomotion::dir_ = nullptr;
 std::vector<std::string> Locomotion::trials_;
 std::shared_ptr<const LocomotionModel> Locomotion::model_;
+std::vector<std::string> Locomotion::progress_;
+
+TEST_F(Locomotion, LearnReportsTheCapturesReadThenTheSubModelsIdentified) {
+  ASSERT_EQ(progress_.size(), 5u + 1u + 3u + 1u);  // 5 captures, their end, 3 steps, the end
+  EXPECT_EQ(progress_[0], "0/5 captures reading " + trials_[0]);
+  EXPECT_EQ(progress_[5], "5/5 captures ");
+  EXPECT_EQ(progress_[6], "0/7 sub-models identifying preprocessing, ps");
+  EXPECT_EQ(progress_[7], "2/7 sub-models identifying s1, s2, s3");
+  EXPECT_EQ(progress_[8], "5/7 sub-models identifying s4, s5");
+  EXPECT_EQ(progress_[9], "7/7 sub-models ");
+}
 
 TEST_F(Locomotion, LearnWritesTheModelItReturns) {
   const LocomotionModel written = io::read_locomotion_model(*dir_ / "walk.h5");

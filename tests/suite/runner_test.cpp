@@ -113,12 +113,18 @@ TEST(RunSuite, RecordsAThrowingImplementationAsAFailedCase) {
   const SuiteCase* selected[] = {&c};
   const Implementation implementations[] = {broken};
   std::size_t calls = 0;
-  const std::vector<CaseResult> results = run_suite(
-      selected,
-      implementations,
-      [&](std::size_t, std::size_t, const SuiteCase&, const std::string&, double) { ++calls; });
+  const std::vector<CaseResult> results =
+      run_suite(selected,
+                implementations,
+                [&](std::size_t done, std::size_t total, const std::string& running) {
+                  // Before the one run, then once at the end.
+                  EXPECT_EQ(running, calls == 0 ? "fake/throws on broken" : "");
+                  EXPECT_EQ(done, calls == 0 ? 0u : 1u);
+                  EXPECT_EQ(total, 1u);
+                  ++calls;
+                });
   ASSERT_EQ(results.size(), 1u);
-  EXPECT_EQ(calls, 1u);
+  EXPECT_EQ(calls, 2u);
   EXPECT_FALSE(results[0].passed);
   ASSERT_EQ(results[0].implementations.size(), 1u);
   EXPECT_EQ(results[0].implementations[0].end, RunEnd::kFailed);
