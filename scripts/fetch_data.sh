@@ -49,9 +49,9 @@ licence[daisy]="DaISy, Database for the Identification of Systems, ed. B. De Moo
 base[slicot-ident-results]="https://sourceforge.net/projects/octave/files/Octave%20Forge%20Packages/control-devel"
 licence[slicot-ident-results]="SLICOT's published results of IB01AD/IB01BD/IB01CD on two DaISy records (daisy/reference_results/), by V. Sima, from the octave-forge control-devel archive Ident_results.zip. SLICOT is BSD-3-Clause; cite: SLICOT, the Subroutine Library in Systems and Control Theory, https://www.slicot.org."
 base[bandai]="https://github.com/BandaiNamcoResearchInc/Bandai-Namco-Research-Motiondataset/raw/74ead3ba1ae4696404e6086233779f60de8bf9ef"
-licence[bandai]="Bandai Namco Research Motion Dataset 1 and 2, commit 74ead3ba (mocap/bandai_namco_*). CC BY-NC 4.0: non-commercial use only, attribute Bandai Namco Research Inc. (the licence text is the LICENSE beside the files); cite: K. Kobayashi et al., \"Motion Capture Dataset for Practical Use of AI-based Motion Editing and Stylization\", arXiv:2306.08861, 2023."
-base[bvh11]="https://github.com/yuki-koyama/bvh11/raw/c9072174"
-licence[bvh11]="CMU Graphics Lab Motion Capture Database, subject 131 (cgspeed BVH conversion, as kept in yuki-koyama/bvh11 resources/ at commit c9072174; mocap/cmu_subject131_bvh11/). Free for research and commercial use; acknowledge: \"The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.\""
+licence[bandai]="Bandai Namco Research Motion Dataset 1 and 2, commit 74ead3ba (mocap/bandai_namco_*). CC BY-NC 4.0: non-commercial use only, attribute Bandai Namco Research Inc. (the licence text is the LICENSE beside the files, from dataset/Bandai-Namco-Research-Motiondataset-{1,2}/LICENSE); cite: M. Kobayashi et al., \"Motion Capture Dataset for Practical Use of AI-based Motion Editing and Stylization\", arXiv:2306.08861, 2023."
+base[bvh11]="https://github.com/yuki-koyama/bvh11/raw/c4c4e6c81cf574d0e9f0260785b33b29a9cb97ad"
+licence[bvh11]="CMU Graphics Lab Motion Capture Database, subject 131 (cgspeed BVH conversion, as kept in yuki-koyama/bvh11 resources/, the one version of the file, at commit c4c4e6c8; mocap/cmu_subject131_bvh11/). Free for research and commercial use; acknowledge: \"The data used in this project was obtained from mocap.cs.cmu.edu. The database was created with funding from NSF EIA-0196217.\""
 
 mkdir -p "$dest" || die "$dest: cannot create the folder"
 dest="$(cd "$dest" && pwd)"

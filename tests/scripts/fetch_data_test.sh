@@ -3,8 +3,8 @@
 # file:// mirror laid out as the real sources are (DaISy's .dat.gz, SLICOT's Ident_results.zip,
 # the raw files of the two GitHub repositories), then a local HTTP server on 127.0.0.1 serving a
 # copy with one corrupted and two truncated files. Checks: the fetched tree has every file of the
-# manifest with its checksum and the licences beside it; `locoid suite` finds it by default and
-# lists every real-data case; a rerun fetches nothing; a wrong checksum or a truncated download is
+# manifest with its checksum and the licences beside it; `locoid suite` finds it by default, lists
+# every case of the battery and runs the DaISy ones on it; a rerun fetches nothing; a wrong checksum or a truncated download is
 # refused and leaves nothing behind.
 # Usage: fetch_data_test.sh LOCOID_EXE DATA_DIR (skips, exit 77, without the data folder).
 set -euo pipefail
@@ -63,13 +63,24 @@ grep -q "CC BY-NC 4.0" "$work/log" || fail "the licences were not printed"
 grep -q "mocap.cs.cmu.edu" "$out/LICENCES.md" || fail "no CMU acknowledgement in LICENCES.md"
 no_leftovers "$out"
 
-# 2. The suite finds the fetched folder (LOCOID_DATA, the first place it looks) and lists every
-# real-data case, with no note about skipped ones.
+# 2. After the fetch every case runs: the suite finds the fetched folder (LOCOID_DATA, the first
+# place it looks) and lists the same cases as with the data folder the mirror was made from (all
+# of the battery, the real-data ones included), with no note of a skipped one. The DaISy cases,
+# which read every DaISy file and SLICOT result fetched, are run. The Bandai cases take minutes:
+# their files are the same bytes as in the data folder (the checksums above) in the same places.
+LOCOID_DATA="$data" "$locoid" suite --list >"$work/list.data" 2>/dev/null || fail "suite --list failed"
 LOCOID_DATA="$out" "$locoid" suite --list >"$work/list" 2>"$work/list.err" || fail "suite --list failed"
+cmp -s "$work/list" "$work/list.data" ||
+  fail "suite --list with the fetched data differs from the data folder's: $(diff "$work/list" "$work/list.data")"
 for c in daisy/cd-player-arm daisy/powerplant daisy/cd-player-arm-bd locomotion/bandai synthesis/bandai; do
   grep -q "^$c " "$work/list" || fail "suite --list with the fetched data has no $c"
 done
 [[ ! -s "$work/list.err" ]] || fail "suite --list with the fetched data printed: $(cat "$work/list.err")"
+cases=$(wc -l <"$work/list")
+LOCOID_DATA="$out" "$locoid" suite --cases 'daisy/*' -o "$work/suite" >"$work/suite.log" 2>&1 ||
+  fail "the DaISy cases on the fetched data failed: $(tail -5 "$work/suite.log")"
+grep -q "judged      reference: 3 passed, 0 missed, 0 errored, 0 not run" "$work/suite.log" ||
+  fail "the DaISy cases on the fetched data: $(grep judged "$work/suite.log")"
 
 # 3. A rerun fetches nothing; without --dest and LOCOID_DATA it uses $XDG_DATA_HOME/locoid/data,
 # the last folder of the suite's search order (the folder is moved there for this run).
@@ -130,4 +141,4 @@ if [[ $failures -gt 0 ]]; then
   echo "$failures failure(s)" >&2
   exit 1
 fi
-echo "ok: $files files fetched from file:// and checked; rerun, corrupted, truncated and missing downloads handled"
+echo "ok: $files files fetched from file:// and checked; the suite lists all $cases cases with them and runs the DaISy ones; rerun, corrupted, truncated and missing downloads handled"
