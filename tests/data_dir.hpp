@@ -1,8 +1,9 @@
 /// @file
 /// The real-data folder the tests read (daisy/, mocap/; docs/data.md): $LOCOID_DATA when it is
-/// set, so that one environment variable points a built tree at another folder (CI runs the
-/// tests once more with it naming a folder that does not exist), else the CMake cache variable
-/// LOCOID_DATA_DIR. Tests that need a file skip when it is not there.
+/// set, so that one environment variable points a built tree at another folder or at none
+/// (`LOCOID_DATA=/missing ctest`), else the CMake cache variable LOCOID_DATA_DIR. Tests that need
+/// a file skip when it is not there. CI runs them once more as a clone without data sees them
+/// (scripts/in_clean_clone.sh).
 #pragma once
 
 #include <cstdlib>
