@@ -58,15 +58,18 @@ void print_traffic(const std::vector<app::RankTraffic>& traffic) {
 // On a terminal, the samples read in passes over the file (every stage of identify reads it
 // once; a few boundary samples make the count run slightly ahead of whole passes). One process
 // only: a rank reads just its own experiments, not the whole file a pass counts.
+// Elsewhere the file is read as it is, uncounted.
 app::IdentifyResult identify_with_progress(app::IdentifyRequest request, Communicator& comm) {
-  TerminalProgress progress("locoid identify", stderr_is_terminal() && comm.size() == 1);
-  request.on_samples_read = [&progress](std::uint64_t read, std::uint64_t per_pass) {
-    const std::uint64_t pass = (read + per_pass - 1) / per_pass;  // 1 while read <= per_pass
-    progress.update(static_cast<double>(read - (pass - 1) * per_pass),
-                    static_cast<double>(per_pass),
-                    "samples",
-                    "pass " + std::to_string(pass));
-  };
+  const bool shown = stderr_is_terminal() && comm.size() == 1;
+  TerminalProgress progress("locoid identify", shown);
+  if (shown)
+    request.on_samples_read = [&progress](std::uint64_t read, std::uint64_t per_pass) {
+      const std::uint64_t pass = (read + per_pass - 1) / per_pass;  // 1 while read <= per_pass
+      progress.update(static_cast<double>(read - (pass - 1) * per_pass),
+                      static_cast<double>(per_pass),
+                      "samples",
+                      "pass " + std::to_string(pass));
+    };
   return app::run_identify(request, comm);
 }
 
