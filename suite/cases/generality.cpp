@@ -341,10 +341,14 @@ Notes add_generality_cases(Battery& battery) {
     battery.cases.push_back(std::move(c));
   }
   if (missing.empty()) return {};
+  // One line for the group, naming each case it leaves out ("a, b and c").
   std::string names;
-  for (const std::string& m : missing) names += (names.empty() ? "" : ",") + m;
-  // One line for the group (the notes are one line per group left out, not per set).
-  return {missing_data_note("generality/{" + names + "}", "their capture sets", data, "mocap")};
+  for (std::size_t i = 0; i < missing.size(); ++i)
+    names += (i == 0                    ? ""
+              : i + 1 == missing.size() ? " and "
+                                        : ", ") +
+             ("generality/" + missing[i]);
+  return {missing_data_note(names, "their capture sets", data, "mocap")};
 }
 
 }  // namespace locoid::suite
