@@ -219,7 +219,7 @@ def page(data):
         '<section id="gait"><h2>Gait figures</h2><p>metrics/gait_metrics.hpp on each file\'s '
         "own floor (docs/locomotion_data.md, \"Gait metrics\"): planted = the toe slower than "
         "10 cm/s; stance = within 5 cm of the floor; a swing = a run of frames that are not "
-        "still, its clearance the toe's highest point.</p>"
+        "still and lift the toe out of stance, its clearance the toe's highest point.</p>"
         f"{gait_table(files)}</section>"
         '<section id="filmstrip"><h2>Filmstrip</h2><p>One skeleton every '
         f"{files[0]['filmstrip']['interval_s']:g} s, seen from its right at the distance walked "

@@ -57,8 +57,10 @@ TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
     EXPECT_NE(c.group, "daisy") << c.name;
     EXPECT_NE(c.name, "locomotion/bandai");
     EXPECT_NE(c.name, "synthesis/bandai");
+    EXPECT_FALSE(c.group == "generality" && c.name.find("procedural") == std::string::npos)
+        << c.name;
   }
-  ASSERT_EQ(battery.notes.size(), 3u);
+  ASSERT_EQ(battery.notes.size(), 4u);
   EXPECT_EQ(
       battery.notes[0].rfind("daisy/cd-player-arm, daisy/powerplant and daisy/cd-player-arm-bd "
                              "skipped: no data folder was found for the DaISy records",
@@ -69,6 +71,8 @@ TEST(BuiltinBattery, LeavesRealDataCasesOutWithANote) {
       << battery.notes[1];
   EXPECT_EQ(battery.notes[2].rfind("synthesis/bandai skipped: no data folder", 0), 0u)
       << battery.notes[2];
+  EXPECT_EQ(battery.notes[3].rfind("generality/bandai-normal, generality/active, ", 0), 0u)
+      << battery.notes[3];
   for (const std::string& note : battery.notes) {
     EXPECT_EQ(note.find('\n'), std::string::npos) << note;
     EXPECT_NE(note.find("scripts/fetch_data.sh"), std::string::npos) << note;
@@ -80,7 +84,7 @@ TEST(BuiltinBattery, SaysWhereTheMissingDataWasLookedFor) {
   const std::filesystem::path empty =
       std::filesystem::temp_directory_path() / "locoid_runner_test_no_data";
   const Battery battery = builtin_battery(empty);
-  ASSERT_EQ(battery.notes.size(), 3u);
+  ASSERT_EQ(battery.notes.size(), 4u);
   EXPECT_NE(battery.notes[1].find("the Bandai walks are not in " +
                                   (empty / "mocap" / "bandai_namco_dataset2").string()),
             std::string::npos)

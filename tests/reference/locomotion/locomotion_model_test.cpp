@@ -112,5 +112,38 @@ TEST(LocomotionLearn, CapturesAt120FpsGiveTheModelOf30Fps) {
   }
 }
 
+TEST(LocomotionLearn, TheBandaiWalksAt60And120FpsWalkTheSameSeconds) {
+  // The shared captures resampled to 60 and 120 fps (as a user's higher-rate captures would
+  // come): each set learns at the defaults and walks a 10 m line in the same frames at the model's
+  // 30 fps with the same gait. Tolerances as above: one step per minute, a centimetre of step, a
+  // tenth of the suite's stance bounds.
+  const std::vector<Capture> at30 = test::bandai_captures();
+  if (at30.empty()) GTEST_SKIP() << "no captures under " << test::bandai_dir();
+  const LocomotionModel a = learn_locomotion(at30, {});
+  const Path line{{}, {LineSegment{10}}};
+  const Motion wa = synthesize_along_path(a, line, {});
+  const metrics::GaitMetrics ga =
+      metrics::gait_metrics(a.skeleton, a.chains, wa, a.meters_per_unit);
+  for (const double fps : {60.0, 120.0}) {
+    std::vector<Capture> faster = at30;
+    for (Capture& c : faster) c.motion = resample(c.skeleton, c.motion, 1.0 / fps);
+    const LocomotionModel b = learn_locomotion(faster, {});
+    const Motion wb = synthesize_along_path(b, line, {});
+    EXPECT_EQ(wa.frames(), wb.frames()) << fps;
+    // Bandai's files say 0.0333333 s, kept as it is (kFrameTimeToleranceS); resampled ones learn
+    // at kModelFrameTimeS.
+    EXPECT_NEAR(wb.frame_time_s, wa.frame_time_s, kFrameTimeToleranceS) << fps;
+    const metrics::GaitMetrics gb =
+        metrics::gait_metrics(b.skeleton, b.chains, wb, b.meters_per_unit);
+    EXPECT_NEAR(ga.cadence_steps_min, gb.cadence_steps_min, 1.0) << fps;
+    EXPECT_NEAR(ga.step_length_m, gb.step_length_m, 0.01) << fps;
+    // 1.5 deg: a tenth of the generality bound (20 % of a 68 deg knee range).
+    EXPECT_NEAR(ga.knee_range_deg, gb.knee_range_deg, 1.5) << fps;
+    EXPECT_NEAR(metrics::worse_stance_speed_cm_s(ga), metrics::worse_stance_speed_cm_s(gb), 1.0)
+        << fps;
+    EXPECT_NEAR(metrics::worse_still_fraction(ga), metrics::worse_still_fraction(gb), 0.025) << fps;
+  }
+}
+
 }  // namespace
 }  // namespace locoid
