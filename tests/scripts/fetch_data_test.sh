@@ -4,8 +4,8 @@
 # the raw files of the two GitHub repositories), then a local HTTP server on 127.0.0.1 serving a
 # copy with one corrupted and two truncated files. Checks: the fetched tree has every file of the
 # manifest with its checksum and the licences beside it; `locoid suite` finds it by default, lists
-# every case of the battery and runs the DaISy ones on it; a rerun fetches nothing; a wrong checksum or a truncated download is
-# refused and leaves nothing behind.
+# every case of the battery and runs every real-data group on it; a rerun fetches nothing; a
+# wrong checksum or a truncated download is refused and leaves nothing behind.
 # Usage: fetch_data_test.sh LOCOID_EXE DATA_DIR (skips, exit 77, without the data folder).
 set -euo pipefail
 top="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -65,22 +65,29 @@ no_leftovers "$out"
 
 # 2. After the fetch every case runs: the suite finds the fetched folder (LOCOID_DATA, the first
 # place it looks) and lists the same cases as with the data folder the mirror was made from (all
-# of the battery, the real-data ones included), with no note of a skipped one. The DaISy cases,
-# which read every DaISy file and SLICOT result fetched, are run. The Bandai cases take minutes:
-# their files are the same bytes as in the data folder (the checksums above) in the same places.
+# of the battery, the real-data ones included), with no note of a skipped one. Every real-data
+# group then runs on the fetched files against the committed full baseline (the same verdicts and
+# scores as on the data folder, or the run fails): the DaISy cases (every DaISy file and SLICOT
+# result), locomotion/bandai and synthesis/bandai (the Bandai walks), and of the generality group
+# one set (its other sets are more files of the same kind, checksummed above; all ten take 40 s,
+# ten times that under the sanitizers).
 LOCOID_DATA="$data" "$locoid" suite --list >"$work/list.data" 2>/dev/null || fail "suite --list failed"
 LOCOID_DATA="$out" "$locoid" suite --list >"$work/list" 2>"$work/list.err" || fail "suite --list failed"
 cmp -s "$work/list" "$work/list.data" ||
   fail "suite --list with the fetched data differs from the data folder's: $(diff "$work/list" "$work/list.data")"
-for c in daisy/cd-player-arm daisy/powerplant daisy/cd-player-arm-bd locomotion/bandai synthesis/bandai; do
+for c in daisy/cd-player-arm daisy/powerplant daisy/cd-player-arm-bd locomotion/bandai synthesis/bandai \
+  generality/bandai-normal generality/cmu-131; do
   grep -q "^$c " "$work/list" || fail "suite --list with the fetched data has no $c"
 done
 [[ ! -s "$work/list.err" ]] || fail "suite --list with the fetched data printed: $(cat "$work/list.err")"
 cases=$(wc -l <"$work/list")
-LOCOID_DATA="$out" "$locoid" suite --cases 'daisy/*' -o "$work/suite" >"$work/suite.log" 2>&1 ||
-  fail "the DaISy cases on the fetched data failed: $(tail -5 "$work/suite.log")"
-grep -q "judged      reference: 3 passed, 0 missed, 0 errored, 0 not run" "$work/suite.log" ||
-  fail "the DaISy cases on the fetched data: $(grep judged "$work/suite.log")"
+baseline="$(dirname "$0")/../../reports/baseline/full.json"
+for glob in 'daisy/*' '*/bandai' 'generality/elderly'; do
+  LOCOID_DATA="$out" "$locoid" suite --cases "$glob" --baseline "$baseline" -o "$work/suite" \
+    >"$work/suite.log" 2>&1 || fail "$glob on the fetched data: $(tail -5 "$work/suite.log")"
+  grep -q " 0 regressions," "$work/suite.log" ||
+    fail "$glob on the fetched data: $(grep '^baseline' "$work/suite.log")"
+done
 
 # 3. A rerun fetches nothing; without --dest and LOCOID_DATA it uses $XDG_DATA_HOME/locoid/data,
 # the last folder of the suite's search order (the folder is moved there for this run).
@@ -141,4 +148,4 @@ if [[ $failures -gt 0 ]]; then
   echo "$failures failure(s)" >&2
   exit 1
 fi
-echo "ok: $files files fetched from file:// and checked; the suite lists all $cases cases with them and runs the DaISy ones; rerun, corrupted, truncated and missing downloads handled"
+echo "ok: $files files fetched from file:// and checked; the suite lists all $cases cases with them and runs every real-data group on them against the baseline; rerun, corrupted, truncated and missing downloads handled"
