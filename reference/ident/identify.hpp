@@ -150,9 +150,9 @@ IdentifyResult identify(const SampleSource& source, const IdentifyOptions& optio
 /// x0 and the fit check); rank 0 combines the O(r^2) sums and factors, runs the SVD, A/C and
 /// stability stages, and its result is the model, equal to the one-process result up to rounding.
 /// The other ranks' results are incomplete (the model, but only their own experiments' x0, no
-/// singular values or stability report) and meant to be dropped. With more than one rank,
-/// --rfactor qr and the validation order rule (order 0) throw std::invalid_argument: both hold
-/// the whole data in one process.
+/// singular values or stability report) and meant to be dropped. With more than one rank, the
+/// validation order rule (order 0) throws std::invalid_argument: it holds the whole data in one
+/// process.
 IdentifyResult identify(const SampleSource& source,
                         const IdentifyOptions& options,
                         Communicator& comm);

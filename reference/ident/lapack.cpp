@@ -58,6 +58,55 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
   check_argument(info, "dtpqrt");
 }
 
+Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double drop) {
+  const Eigen::Index n = R.cols(), rows = B.rows();
+  if (rows == 0) return n;
+  constexpr Eigen::Index kPanel = 64;  // fold_rows's nb: the same level-3 regime
+  const double limit = drop * drop * B.squaredNorm();
+  Eigen::MatrixXd T(kPanel, kPanel);
+  std::vector<double> work(static_cast<std::size_t>(kPanel * n));  // both routines' need
+  const auto ld_r = static_cast<lapack_int>(R.rows()), ld_b = static_cast<lapack_int>(rows);
+  for (Eigen::Index j = 0; j < n; j += kPanel) {
+    const auto w = static_cast<lapack_int>(std::min(kPanel, n - j));
+    const auto rest = static_cast<lapack_int>(n - j - w);
+    // The _work entry points: finite data (check_source) need no NaN scan of B per panel.
+    lapack_int info = LAPACKE_dtpqrt_work(LAPACK_COL_MAJOR,
+                                          static_cast<lapack_int>(rows),
+                                          w,
+                                          0,
+                                          w,
+                                          &R(j, j),
+                                          ld_r,
+                                          &B(0, j),
+                                          ld_b,
+                                          T.data(),
+                                          kPanel,
+                                          work.data());
+    check_argument(info, "dtpqrt");
+    if (rest == 0) return n;
+    info = LAPACKE_dtpmqrt_work(LAPACK_COL_MAJOR,
+                                'L',
+                                'T',
+                                static_cast<lapack_int>(rows),
+                                rest,
+                                w,
+                                0,
+                                w,
+                                &B(0, j),
+                                ld_b,
+                                T.data(),
+                                kPanel,
+                                &R(j, j + w),
+                                ld_r,
+                                &B(0, j + w),
+                                ld_b,
+                                work.data());
+    check_argument(info, "dtpmqrt");
+    if (B.rightCols(rest).squaredNorm() <= limit) return j + w;
+  }
+  return n;
+}
+
 bool cholesky_lower(Eigen::MatrixXd& G, double& rcond) {
   const auto n = static_cast<lapack_int>(G.rows());
   const double anorm = G.cwiseAbs().colwise().sum().maxCoeff();  // 1-norm, before dpotrf

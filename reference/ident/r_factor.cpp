@@ -32,11 +32,21 @@ void normalize_signs(Eigen::MatrixXd& L) {
     if (L(j, j) < 0) L.col(j) = -L.col(j);
 }
 
+// Windows folded with fold_rows_to_rank (the qr strategy) drop, per chunk of windows, the
+// columns left at most this fraction of the chunk's norm: the residual of noise-free Hankel data
+// after its first 2sm + n columns, which a full Householder QR reduces to rounding noise of
+// ~1e-15 of the chunk (measured on the SLICOT case). The factor then carries a backward error of
+// at most 1e-12 ||H||_F, and L L^T an error of at most 1e-24 ||H||_F^2; data with any noise
+// (30 dB leaves 3e-2) are folded whole.
+constexpr double kRankDrop = 1e-12;
+
+// The upper factor R = L^T of the windows; `drop` > 0 folds them with fold_rows_to_rank.
 Eigen::MatrixXd stream_upper(const SampleSource& source,
                              Eigen::Index s,
                              int threads,
                              Eigen::Index chunk_samples,
-                             Communicator& comm) {
+                             Communicator& comm,
+                             double drop) {
   const Eigen::Index r = 2 * s * (source.inputs() + source.outputs());
   const std::vector<detail::WindowBlock> blocks =
       detail::window_blocks(source, s, chunk_samples, comm.rank(), comm.size());
@@ -53,7 +63,10 @@ Eigen::MatrixXd stream_upper(const SampleSource& source,
     for (Eigen::Index k = 0; k < b.windows; k += kChunkRows) {
       B.resize(std::min(kChunkRows, b.windows - k), r);
       hankel_rows_transposed(samples, s, k, B);
-      detail::fold_rows(partial[worker], B);
+      if (drop > 0)
+        detail::fold_rows_to_rank(partial[worker], B, drop);
+      else
+        detail::fold_rows(partial[worker], B);
     }
   });
   // Merge: QR of [R_0; R_w] with R_w upper triangular (dtpqrt with l = r).
@@ -79,11 +92,6 @@ RFactor r_factor(const SampleSource& source,
                  int threads,
                  Eigen::Index chunk_samples,
                  Communicator& comm) {
-  if (strategy == RFactorStrategy::kDenseQr && comm.size() > 1)
-    throw std::invalid_argument(
-        "r_factor: the dense QR (--rfactor qr) holds the whole K x r Hankel matrix in one "
-        "process, got " +
-        std::to_string(comm.size()) + " ranks (hint: gram, stream or auto under mpirun)");
   RFactor out;
   detail::Stopwatch clock;
   if (strategy == RFactorStrategy::kGram || strategy == RFactorStrategy::kAuto) {
@@ -108,16 +116,16 @@ RFactor r_factor(const SampleSource& source,
     strategy = RFactorStrategy::kStream;
   }
   switch (strategy) {
-    case RFactorStrategy::kDenseQr: {
-      // The one strategy that holds the data: H^T is K x r (O(K r) memory by design).
-      Eigen::MatrixXd Ht = stacked_hankel_transposed(read_all(source), s);
-      out.hankel_seconds += clock.lap();
-      // H = L Q^T  <=>  H^T = Q R with L = R^T (dgeqrf on the tall K x r form).
-      out.L = detail::qr_r(Ht).transpose();
-      break;
-    }
+    case RFactorStrategy::kDenseQr:
     case RFactorStrategy::kStream:
-      out.L = stream_upper(source, s, threads, chunk_samples, comm).transpose();
+      // H = L Q^T  <=>  H^T = Q R with L = R^T, R folded from the windows a chunk at a time.
+      out.L = stream_upper(source,
+                           s,
+                           threads,
+                           chunk_samples,
+                           comm,
+                           strategy == RFactorStrategy::kDenseQr ? kRankDrop : 0)
+                  .transpose();
       if (!comm.root()) out.L.resize(0, 0);
       break;
     case RFactorStrategy::kGram:

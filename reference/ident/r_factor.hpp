@@ -18,7 +18,8 @@ namespace locoid {
 
 /// How L is computed. All strategies give the same L (non-negative diagonal) up to rounding.
 enum class RFactorStrategy {
-  kDenseQr,  ///< one LAPACK dgeqrf of the stacked, transposed Hankel matrix (K x r): O(K r) memory
+  kDenseQr,  ///< kStream's fold that drops a chunk's columns once their residual is at rounding
+             ///< level (fold_rows_to_rank): noise-free data cost O(K r rank), not O(K r^2)
   kStream,   ///< windows folded in chunks into a running R with dtpqrt: O(r^2 + r chunk) memory
   kGram,     ///< H H^T from lagged correlations, then Cholesky; falls back to kStream when that
              ///< is unsafe (not positive definite, or reciprocal condition below 1e-13)
@@ -51,11 +52,10 @@ RFactor r_factor(std::span<const Experiment> experiments,
                  RFactorStrategy strategy,
                  int threads = 1);
 /// The same, reading the data from `source` in blocks of `chunk_samples` windows: kGram and
-/// kStream hold O(r^2 + r chunk) at a time whatever N is; kDenseQr reads everything (O(K r)).
+/// kStream and kDenseQr hold O(r^2 + r chunk) at a time whatever N is.
 /// With several ranks (communicator.hpp) each reads its share of the windows: gram sums the
-/// correlations on rank 0, stream merges the ranks' factors by combine_triangular; only rank 0's
-/// L is the factor (the other ranks' is empty), `used` and `note` are the same on every rank.
-/// kDenseQr needs one process (it throws std::invalid_argument otherwise).
+/// correlations on rank 0, stream and qr merge the ranks' factors by combine_triangular; only rank
+/// 0's L is the factor (the other ranks' is empty), `used` and `note` are the same on every rank.
 RFactor r_factor(const SampleSource& source,
                  Eigen::Index s,
                  RFactorStrategy strategy,

@@ -27,6 +27,14 @@ Eigen::MatrixXd qr_r(Eigen::MatrixXd& A);
 /// merge another triangular factor.
 void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows = 0);
 
+/// fold_rows for a dense B, 64 columns at a time (dtpqrt, then dtpmqrt on the columns to the
+/// right), that stops once the part of B still to fold has a Frobenius norm of at most
+/// `drop` ||B||_F. That part is orthogonal to every column folded so far, so dropping it changes
+/// R^T R by its square, and the data behind R by a backward error of its norm. On rank-deficient
+/// rows (noise-free Hankel data: rank 2sm + n of r) the fold then costs O(rows r rank) instead of
+/// O(rows r^2). Returns the columns folded: R.cols() where nothing was dropped.
+Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double drop);
+
 /// Cholesky G = L L^T (dpotrf, lower) in place, with the reciprocal condition estimate (dpocon).
 /// Returns false (G is left partly overwritten) when G is not numerically positive definite.
 bool cholesky_lower(Eigen::MatrixXd& G, double& rcond);

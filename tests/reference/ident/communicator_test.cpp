@@ -181,6 +181,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(RanksCase{"gram_noisy_3", RFactorStrategy::kGram, 30, 3},
                       RanksCase{"gram_noisy_2", RFactorStrategy::kAuto, 30, 2},
                       RanksCase{"stream_exact_3", RFactorStrategy::kStream, kNoiseFree, 3},
+                      // qr folds like stream and drops the rank-deficient columns on each rank
+                      RanksCase{"qr_exact_3", RFactorStrategy::kDenseQr, kNoiseFree, 3},
                       // more ranks than experiments: some ranks hold only windows
                       RanksCase{"auto_exact_5", RFactorStrategy::kAuto, kNoiseFree, 5},
                       RanksCase{"eq11_eq16_mean_3",
@@ -191,25 +193,6 @@ INSTANTIATE_TEST_SUITE_P(
                                 X0Method::kEq16,
                                 true}),
     [](const ::testing::TestParamInfo<RanksCase>& param) { return param.param.name; });
-
-// The dense QR holds all data in one process: refused on every rank, with the hint.
-TEST(IdentifyOnRanks, DenseQrNeedsOneProcess) {
-  const testing::Case c = testing::make_case(41, 2, 1, 2, 2, 300);
-  IdentifyOptions options;
-  options.order = 2;
-  options.rfactor = RFactorStrategy::kDenseQr;
-  const MemorySource source(c.data.experiments);
-  try {
-    on_ranks<int>(2, [&](Communicator& comm) {
-      identify(source, options, comm);
-      return 0;
-    });
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("gram, stream or auto under mpirun"), std::string::npos)
-        << e.what();
-  }
-}
 
 // share: values of a length only their owner knows reach every rank, whoever owns them.
 TEST(Share, TheOwnersValuesReachEveryRank) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <Eigen/SVD>
+
 #include "reference/ident/detail/hankel_gram.hpp"
 #include "reference/ident/hankel.hpp"
 #include "tests/reference/ident/test_systems.hpp"
@@ -123,6 +125,40 @@ TEST(RFactor, GramFallsBackToStreamOnExactDataAndSaysSo) {
   EXPECT_LT((gram.L * gram.L.transpose() - dense.L * dense.L.transpose()).norm() /
                 (dense.L * dense.L.transpose()).norm(),
             1e-13);
+}
+
+// Noise-free data: H has rank 2sm + n of r = 2s(m + p). The qr fold stops once a chunk's
+// remaining columns are at rounding level, so its factor reproduces H H^T as the full fold does
+// (the dropped part changes L L^T by its square, ~1e-24 of ||H||^2) and gives the same singular
+// values of L32 down to the noise-free case's rounding floor.
+TEST(RFactor, QrDropsTheRankDeficientColumnsOfExactData) {
+  const testing::Case c = testing::make_case(54, 3, 2, 4, 3, 600);
+  const Eigen::Index s = 8, m = 2, p = 4, r = 2 * s * (m + p);
+  const Eigen::MatrixXd Ht = stacked_hankel_transposed(c.data.experiments, s);
+  const RFactor qr = r_factor(c.data.experiments, s, RFactorStrategy::kDenseQr);
+  const RFactor stream = r_factor(c.data.experiments, s, RFactorStrategy::kStream);
+  const Eigen::MatrixXd gram = Ht.transpose() * Ht;
+  EXPECT_LT((qr.L * qr.L.transpose() - gram).norm(), 1e-13 * gram.norm());
+  EXPECT_TRUE(qr.L.isLowerTriangular(0.0));
+  // Columns past the first 64-column panel that holds rank 2sm + n = 35 were never folded: the
+  // trailing diagonal is exactly zero, where the full fold leaves rounding noise.
+  EXPECT_EQ(qr.L.diagonal().tail(r - 64).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(stream.L.diagonal().tail(r - 64).cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::Index yf = 2 * s * m + s * p;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> a(qr.L.block(yf, s * m, s * p, s * (m + p)));
+  const Eigen::JacobiSVD<Eigen::MatrixXd> b(stream.L.block(yf, s * m, s * p, s * (m + p)));
+  const double sigma1 = b.singularValues()(0);
+  EXPECT_LT((a.singularValues() - b.singularValues()).cwiseAbs().maxCoeff(), 1e-12 * sigma1);
+  EXPECT_GT(a.singularValues()(2), 1e-6 * sigma1);  // the order-3 signal itself
+}
+
+// With noise every column carries data: the qr fold folds all of it, as stream does.
+TEST(RFactor, QrFoldsNoisyDataWhole) {
+  const testing::Case c = testing::make_case(55, 3, 2, 4, 3, 600, 60.0);
+  const RFactor qr = r_factor(c.data.experiments, 8, RFactorStrategy::kDenseQr);
+  const RFactor stream = r_factor(c.data.experiments, 8, RFactorStrategy::kStream);
+  EXPECT_LT((qr.L - stream.L).norm() / stream.L.norm(), 1e-13);
+  EXPECT_GT(qr.L.diagonal().minCoeff(), 0.0);
 }
 
 TEST(RFactor, StreamSplitsLongExperimentsIntoChunks) {
