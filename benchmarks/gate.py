@@ -14,6 +14,9 @@ Figures (each from ONE run, so a loaded or slower machine moves both sides of ev
   peak_extra_MiB                            identify()'s peak memory above the input data
   and for single records of the DaISy kind (BM_small_record/..., small_record_benchmark.cpp):
   speedup_vs_slicot_Q, speedup_vs_slicot_C  SLICOT's CPU time / locoid's on the same record
+  and for the noise-free SLICOT case (BM_identify/slicot_case/exact/rfactor:qr, the rank-dropping
+  QR fold of r_factor.cpp; ALG = C fails there):
+  speedup_vs_slicot_Q                       SLICOT ALG = Q's CPU time / identify()'s
 
 usage: benchmarks/gate.py --exe build/benchmarks/locoid_benchmarks
                           [--baseline reports/bench/gate_baseline.json] [--update]
@@ -31,6 +34,8 @@ import tempfile
 
 IDENTIFY = "BM_identify/slicot_case/30dB/rfactor:auto/threads:1"
 SLICOT = {"Q": "BM_slicot/slicot_case/30dB/alg:Q", "C": "BM_slicot/slicot_case/30dB/alg:C"}
+EXACT = "BM_identify/slicot_case/exact/rfactor:qr/threads:1"
+SLICOT_EXACT = "BM_slicot/slicot_case/exact/alg:Q"
 DGEMM = "BM_dgemm/n:2000"
 # Single records: the smallest (where fixed cost shows), the issue's 534-sample SISO record, and
 # the CD player's and the exchanger's sizes (where the arithmetic dominates).
@@ -38,7 +43,7 @@ SMALL_RECORDS = ["BM_small_record/N:38/m:5/p:2/s:2", "BM_small_record/N:534/m:1/
                  "BM_small_record/N:2048/m:2/p:2/s:15", "BM_small_record/N:4000/m:1/p:1/s:20"]
 SMALL_IMPLS = {"locoid": "/impl:locoid", "Q": "/impl:slicot_Q", "C": "/impl:slicot_C"}
 FILTER = "^(%s)/real_time$" % "|".join(
-    [IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM] +
+    [IDENTIFY, SLICOT["Q"], SLICOT["C"], DGEMM, EXACT, SLICOT_EXACT] +
     [r + impl for r in SMALL_RECORDS for impl in SMALL_IMPLS.values()])
 # The SLICOT case: K = 10 experiments of N = 1000, s = 20, m = 3, p = 24.
 K, Q_CHANNELS, R_ROWS = 10 * (1000 - 2 * 20 + 1), 27, 2 * 20 * 27
@@ -90,7 +95,8 @@ def seconds(b, clock="real_time"):
 
 
 def figures(runs):
-    missing = [n for n in [IDENTIFY, DGEMM] + list(SLICOT.values()) if n not in runs]
+    missing = [n for n in [IDENTIFY, DGEMM, EXACT, SLICOT_EXACT] + list(SLICOT.values())
+               if n not in runs]
     if missing:
         sys.exit("gate: benchmark(s) missing from the run: " + ", ".join(missing))
     ident = runs[IDENTIFY]
@@ -104,7 +110,9 @@ def figures(runs):
     for alg, name in SLICOT.items():
         out["speedup_vs_slicot_" + alg] = seconds(runs[name], "cpu_time") / seconds(ident, "cpu_time")
     dgemm_rate = runs[DGEMM]["GFLOP/s"]
-    out["correlations_frac_dgemm"] = 2.0 * K * Q_CHANNELS * R_ROWS / ident["hankel_s"] / 1e9 / dgemm_rate
+    # A forced qr or stream R factor computes no correlations (hankel_s 0): a rate of 0.
+    out["correlations_frac_dgemm"] = (2.0 * K * Q_CHANNELS * R_ROWS / ident["hankel_s"] / 1e9 /
+                                      dgemm_rate if ident["hankel_s"] > 0 else 0.0)
     for stage in STAGES:
         out["share_" + stage] = ident[stage + "_s"] / ident["total_s"]
     out["peak_extra_MiB"] = ident["peak_extra_MiB"]
@@ -127,7 +135,14 @@ def figures(runs):
     for stage in STAGES:
         times[stage + "_ms"] = 1e3 * ident[stage + "_s"]
     times.update(small_times)
-    return {IDENTIFY: out, **small}, times
+    exact = runs[EXACT]
+    if exact.get("status_ok", 1) != 1:
+        sys.exit("gate: %s: identify() did not succeed" % EXACT)
+    exact_figures = {"speedup_vs_slicot_Q": seconds(runs[SLICOT_EXACT], "cpu_time") /
+                     seconds(exact, "cpu_time")}
+    times["exact_identify_cpu_ms"] = 1e3 * seconds(exact, "cpu_time")
+    times["exact_slicot_Q_cpu_ms"] = 1e3 * seconds(runs[SLICOT_EXACT], "cpu_time")
+    return {IDENTIFY: out, EXACT: exact_figures, **small}, times
 
 
 def bound(name, base):
