@@ -25,3 +25,9 @@ add_executable(locoid_order_rules order_rules_table.cpp)
 target_include_directories(locoid_order_rules PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(locoid_order_rules PRIVATE
   locoid::ident locoid::io locoid::metrics locoid::synthetic locoid_warnings)
+
+# SLICOT on a dataset file (slicot_file.cpp): the yardstick of `locoid identify FILE.h5` timed as
+# a whole process (farm-bench), file reading included.
+add_executable(locoid_slicot_file slicot_file.cpp)
+target_include_directories(locoid_slicot_file PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(locoid_slicot_file PRIVATE locoid::slicot locoid::io locoid_warnings)
