@@ -58,7 +58,10 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
   check_argument(info, "dtpqrt");
 }
 
-Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double drop) {
+Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R,
+                               Eigen::MatrixXd& B,
+                               double drop,
+                               Eigen::Index boundary) {
   const Eigen::Index n = R.cols(), rows = B.rows();
   if (rows == 0) return n;
   constexpr Eigen::Index kPanel = 64;  // fold_rows's nb: the same level-3 regime
@@ -66,8 +69,10 @@ Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double dr
   Eigen::MatrixXd T(kPanel, kPanel);
   std::vector<double> work(static_cast<std::size_t>(kPanel * n));  // both routines' need
   const auto ld_r = static_cast<lapack_int>(R.rows()), ld_b = static_cast<lapack_int>(rows);
-  for (Eigen::Index j = 0; j < n; j += kPanel) {
-    const auto w = static_cast<lapack_int>(std::min(kPanel, n - j));
+  for (Eigen::Index j = 0; j < n;) {
+    Eigen::Index width = std::min(kPanel, n - j);
+    if (boundary > j && boundary < j + width) width = boundary - j;
+    const auto w = static_cast<lapack_int>(width);
     const auto rest = static_cast<lapack_int>(n - j - w);
     // The _work entry points: finite data (check_source) need no NaN scan of B per panel.
     lapack_int info = LAPACKE_dtpqrt_work(LAPACK_COL_MAJOR,
@@ -102,7 +107,15 @@ Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double dr
                                 ld_b,
                                 work.data());
     check_argument(info, "dtpmqrt");
-    if (B.rightCols(rest).squaredNorm() <= limit) return j + w;
+    j += width;
+    if (B.rightCols(rest).squaredNorm() <= limit) {
+      // Columns past the rank leave a diagonal at rounding level: the next fold ends a panel at
+      // the last one above it.
+      const double floor = drop * R.norm();
+      Eigen::Index rank = j;
+      while (rank > 0 && std::abs(R(rank - 1, rank - 1)) <= floor) --rank;
+      return rank;
+    }
   }
   return n;
 }

@@ -55,6 +55,7 @@ Eigen::MatrixXd stream_upper(const SampleSource& source,
   const std::size_t workers = detail::worker_count(blocks.size(), threads);
   std::vector<Eigen::MatrixXd> partial(workers, Eigen::MatrixXd::Zero(r, r)), rows(workers);
   std::vector<Experiment> piece(workers);
+  std::vector<Eigen::Index> boundary(workers, 0);  // where a worker's last fold found the rank
   detail::parallel_for(blocks.size(), threads, [&](std::size_t i, std::size_t worker) {
     const detail::WindowBlock& b = blocks[i];
     const Experiment& samples =
@@ -64,7 +65,7 @@ Eigen::MatrixXd stream_upper(const SampleSource& source,
       B.resize(std::min(kChunkRows, b.windows - k), r);
       hankel_rows_transposed(samples, s, k, B);
       if (drop > 0)
-        detail::fold_rows_to_rank(partial[worker], B, drop);
+        boundary[worker] = detail::fold_rows_to_rank(partial[worker], B, drop, boundary[worker]);
       else
         detail::fold_rows(partial[worker], B);
     }

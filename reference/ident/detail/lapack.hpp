@@ -32,8 +32,14 @@ void fold_rows(Eigen::MatrixXd& R, Eigen::MatrixXd& B, Eigen::Index b_upper_rows
 /// `drop` ||B||_F. That part is orthogonal to every column folded so far, so dropping it changes
 /// R^T R by its square, and the data behind R by a backward error of its norm. On rank-deficient
 /// rows (noise-free Hankel data: rank 2sm + n of r) the fold then costs O(rows r rank) instead of
-/// O(rows r^2). Returns the columns folded: R.cols() where nothing was dropped.
-Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R, Eigen::MatrixXd& B, double drop);
+/// O(rows r^2). A panel also ends at column `boundary` (0: none), so that the fold can stop there.
+/// Returns where the next fold of like rows may stop: one past the last column folded whose
+/// diagonal in R exceeds drop ||R||_F (the rank the rows showed), R.cols() where nothing was
+/// dropped; any value is safe as `boundary`, since the fold stops only where the rest is small.
+Eigen::Index fold_rows_to_rank(Eigen::MatrixXd& R,
+                               Eigen::MatrixXd& B,
+                               double drop,
+                               Eigen::Index boundary = 0);
 
 /// Cholesky G = L L^T (dpotrf, lower) in place, with the reciprocal condition estimate (dpocon).
 /// Returns false (G is left partly overwritten) when G is not numerically positive definite.
