@@ -43,10 +43,10 @@ struct RFactor {
 };
 
 /// L for the row order [U_f; U_p; Y_p; Y_f], sign normalized (non-negative diagonal).
-/// `threads` > 1 splits the windows of kStream between threads, each folding its own factor, and
-/// merges the factors at the end; for kGram it splits the experiments' correlations (BLAS threads
-/// are set by OPENBLAS_NUM_THREADS, separately). Precondition: experiments validated by identify()
-/// (same m, p; each N_j >= 2s).
+/// `threads` > 1 splits the windows of kStream and kDenseQr between threads, each folding its own
+/// factor, and merges the factors at the end; for kGram it splits the experiments' correlations
+/// (BLAS threads are set by OPENBLAS_NUM_THREADS, separately). Precondition: experiments validated
+/// by identify() (same m, p; each N_j >= 2s).
 RFactor r_factor(std::span<const Experiment> experiments,
                  Eigen::Index s,
                  RFactorStrategy strategy,
