@@ -17,6 +17,35 @@ namespace {
 
 double wrapped(double d) { return std::remainder(d, 2 * std::numbers::pi); }
 
+void expect_rows(const Eigen::MatrixXd& m, Eigen::Index rows, const char* who, const char* what) {
+  if (m.rows() != rows)
+    throw std::invalid_argument(std::string(who) + ": expected " + what + " of " +
+                                std::to_string(rows) + " x N, got " + std::to_string(m.rows()) +
+                                " rows");
+}
+
+// Each row's largest |value| over the trials' matrices (`transform` applied to each first).
+template <typename Transform>
+Eigen::VectorXd largest_per_row(const std::vector<Eigen::MatrixXd>& inputs,
+                                Eigen::Index rows,
+                                const char* who,
+                                Transform transform) {
+  Eigen::VectorXd limit = Eigen::VectorXd::Zero(rows);
+  for (const Eigen::MatrixXd& u : inputs) {
+    expect_rows(u, 2, who, "turn inputs");
+    if (u.cols() > 0) limit = limit.cwiseMax(transform(u).cwiseAbs().rowwise().maxCoeff());
+  }
+  return limit;
+}
+
+// Each row of m clamped to [-limit, limit].
+Eigen::MatrixXd clamp_rows(const Eigen::MatrixXd& m, const Eigen::VectorXd& limit) {
+  Eigen::MatrixXd out = m;
+  for (Eigen::Index r = 0; r < out.rows(); ++r)
+    out.row(r) = out.row(r).cwiseMax(-limit(r)).cwiseMin(limit(r));
+  return out;
+}
+
 }  // namespace
 
 Eigen::MatrixXd turn_inputs(const Eigen::MatrixXd& ps_inputs,
@@ -39,24 +68,13 @@ Eigen::MatrixXd turn_inputs(const Eigen::MatrixXd& ps_inputs,
 }
 
 Eigen::Vector2d turn_input_limit(const std::vector<Eigen::MatrixXd>& inputs) {
-  Eigen::Vector2d limit = Eigen::Vector2d::Zero();
-  for (const Eigen::MatrixXd& u : inputs) {
-    if (u.rows() != 2)
-      throw std::invalid_argument("turn_input_limit: expected 2 x N turn inputs, got " +
-                                  std::to_string(u.rows()) + " rows");
-    if (u.cols() > 0) limit = limit.cwiseMax(u.cwiseAbs().rowwise().maxCoeff());
-  }
-  return limit;
+  return largest_per_row(
+      inputs, 2, "turn_input_limit", [](const Eigen::MatrixXd& u) -> Eigen::MatrixXd { return u; });
 }
 
 Eigen::MatrixXd clamp_turn_inputs(const Eigen::MatrixXd& inputs, const Eigen::Vector2d& limit) {
-  if (inputs.rows() != 2)
-    throw std::invalid_argument("clamp_turn_inputs: expected 2 x N turn inputs, got " +
-                                std::to_string(inputs.rows()) + " rows");
-  Eigen::MatrixXd out = inputs;
-  for (Eigen::Index r = 0; r < 2; ++r)
-    out.row(r) = out.row(r).cwiseMax(-limit(r)).cwiseMin(limit(r));
-  return out;
+  expect_rows(inputs, 2, "clamp_turn_inputs", "turn inputs");
+  return clamp_rows(inputs, limit);
 }
 
 Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& residuals,
@@ -116,24 +134,15 @@ Eigen::Matrix<double, 3, 2> fit_turn_gain(const std::vector<Eigen::MatrixXd>& re
 
 Eigen::Vector3d turn_response_limit(const Eigen::Matrix<double, 3, 2>& gain,
                                     const std::vector<Eigen::MatrixXd>& inputs) {
-  Eigen::Vector3d limit = Eigen::Vector3d::Zero();
-  for (const Eigen::MatrixXd& u : inputs) {
-    if (u.rows() != 2)
-      throw std::invalid_argument("turn_response_limit: expected 2 x N turn inputs, got " +
-                                  std::to_string(u.rows()) + " rows");
-    if (u.cols() > 0) limit = limit.cwiseMax((gain * u).cwiseAbs().rowwise().maxCoeff());
-  }
-  return limit;
+  return largest_per_row(
+      inputs, 3, "turn_response_limit", [&](const Eigen::MatrixXd& u) -> Eigen::MatrixXd {
+        return gain * u;
+      });
 }
 
 Eigen::MatrixXd clamp_turn_response(const Eigen::MatrixXd& response, const Eigen::Vector3d& limit) {
-  if (response.rows() != 3)
-    throw std::invalid_argument("clamp_turn_response: expected a 3 x N response, got " +
-                                std::to_string(response.rows()) + " rows");
-  Eigen::MatrixXd out = response;
-  for (Eigen::Index r = 0; r < 3; ++r)
-    out.row(r) = out.row(r).cwiseMax(-limit(r)).cwiseMin(limit(r));
-  return out;
+  expect_rows(response, 3, "clamp_turn_response", "a response");
+  return clamp_rows(response, limit);
 }
 
 void turn_hips_back(const LocomotionModel& model,

@@ -229,22 +229,10 @@ CaseOutcome generality_outcome(const std::string& case_name, std::vector<Capture
   for (const StandardPath& p : standard_paths())
     for (double factor : kSpeedFactors) {
       const PathWalk w{walk_label(p, factor), p.path, factor * model.mean_speed_m_s};
-      WalkResult r;
-      try {
-        r = walk_and_measure(model, w, case_name, points);
-      } catch (const std::runtime_error& e) {
-        outcome.plots["synthesis_errors"][w.label] = e.what();
-        continue;
-      }
-      add_walk_scores(w.label, r, outcome.scores);
-      add_relative_scores(w.label, r.gait, f, p.turns, outcome.scores);
-      outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
-      outcome.plots["synthesis"].push_back(std::move(r.record));
+      if (const auto gait = record_walk(model, w, case_name, points, outcome))
+        add_relative_scores(w.label, *gait, f, p.turns, outcome.scores);
     }
-  const auto fast = outcome.scores.find("line-10m-x1.3.cadence_steps_min");
-  const auto slow = outcome.scores.find("line-10m-x0.8.cadence_steps_min");
-  if (fast != outcome.scores.end() && slow != outcome.scores.end())
-    outcome.scores["cadence_ratio_1.3_over_0.8"] = fast->second / slow->second;
+  add_cadence_ratio("line-10m-x1.3", "line-10m-x0.8", "cadence_ratio_1.3_over_0.8", outcome.scores);
   add_replay_scores(model, s, outcome.scores);
   return outcome;
 }

@@ -73,27 +73,10 @@ CaseOutcome synthesize_case(const std::string& case_name, const std::vector<Capt
   const CapturedRange range = captured_range(model, training);
   CaseOutcome outcome;
   outcome.plots["synthesis"] = json::array();
-  for (const PathWalk& w : walks()) {
-    // A walk the synthesis refuses (diverging) has no scores: its thresholds fail as missing
-    // and plots.synthesis_errors says why; the other walks are still judged.
-    WalkResult r;
-    try {
-      r = walk_and_measure(model, w, case_name, captures);
-    } catch (const std::runtime_error& e) {
-      outcome.plots["synthesis_errors"][w.label] = e.what();
-      continue;
-    }
-    add_walk_scores(w.label, r, outcome.scores);
-    add_edge_scores(w.label, r.gait, range, outcome.scores);
-    outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
-    outcome.plots["synthesis"].push_back(std::move(r.record));
-  }
-  // Only when both walks were synthesized (a refused walk has no scores, and the ratio then
-  // fails as missing rather than as 0 / x).
-  const auto fast = outcome.scores.find("line-10m-1.6.cadence_steps_min");
-  const auto slow = outcome.scores.find("line-10m-0.8.cadence_steps_min");
-  if (fast != outcome.scores.end() && slow != outcome.scores.end())
-    outcome.scores["cadence_ratio_1.6_over_0.8"] = fast->second / slow->second;
+  for (const PathWalk& w : walks())
+    if (const auto gait = record_walk(model, w, case_name, captures, outcome))
+      add_edge_scores(w.label, *gait, range, outcome.scores);
+  add_cadence_ratio("line-10m-1.6", "line-10m-0.8", "cadence_ratio_1.6_over_0.8", outcome.scores);
   return outcome;
 }
 

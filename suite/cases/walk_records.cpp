@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/synthesize.hpp"
@@ -130,6 +131,33 @@ void add_edge_scores(const std::string& label,
   scores[label + ".start_toe_vs_range"] = g.start.toe_height_max_cm / toe;
   scores[label + ".end_knee_vs_range"] = g.end.knee_max_deg / knee;
   scores[label + ".end_toe_vs_range"] = g.end.toe_height_max_cm / toe;
+}
+
+std::optional<metrics::GaitMetrics> record_walk(const LocomotionModel& model,
+                                                const PathWalk& w,
+                                                const std::string& case_name,
+                                                const json& captures,
+                                                CaseOutcome& outcome) {
+  WalkResult r;
+  try {
+    r = walk_and_measure(model, w, case_name, captures);
+  } catch (const std::runtime_error& e) {
+    outcome.plots["synthesis_errors"][w.label] = e.what();
+    return std::nullopt;
+  }
+  add_walk_scores(w.label, r, outcome.scores);
+  outcome.files[r.record["bvh"].get<std::string>()] = std::move(r.bvh);
+  outcome.plots["synthesis"].push_back(std::move(r.record));
+  return std::move(r.gait);
+}
+
+void add_cadence_ratio(const std::string& fast,
+                       const std::string& slow,
+                       const std::string& ratio,
+                       std::map<std::string, double>& scores) {
+  const auto f = scores.find(fast + ".cadence_steps_min");
+  const auto s = scores.find(slow + ".cadence_steps_min");
+  if (f != scores.end() && s != scores.end()) scores[ratio] = f->second / s->second;
 }
 
 void add_walk_scores(const std::string& label,

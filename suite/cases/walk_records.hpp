@@ -6,6 +6,7 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "reference/locomotion/capture.hpp"
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/path.hpp"
+#include "suite/case.hpp"
 
 namespace locoid::suite {
 
@@ -82,6 +84,22 @@ void add_edge_scores(const std::string& label,
                      const metrics::GaitMetrics& g,
                      const CapturedRange& range,
                      std::map<std::string, double>& scores);
+
+/// walk_and_measure, recorded in `outcome`: its gait_summary figures (add_walk_scores), its BVH
+/// file and its plots.synthesis record. A walk the synthesis refuses has no scores (its thresholds
+/// then fail as missing) and plots.synthesis_errors says why: the result is empty.
+std::optional<metrics::GaitMetrics> record_walk(const LocomotionModel& model,
+                                                const PathWalk& w,
+                                                const std::string& case_name,
+                                                const nlohmann::json& captures,
+                                                CaseOutcome& outcome);
+
+/// `ratio` = the cadence of walk `fast` over that of walk `slow`, only when both were walked (a
+/// missing ratio fails as missing rather than as 0 / x).
+void add_cadence_ratio(const std::string& fast,
+                       const std::string& slow,
+                       const std::string& ratio,
+                       std::map<std::string, double>& scores);
 
 /// Adds the walk's gait_summary figures and frozen frames as "<label>.<figure>".
 void add_walk_scores(const std::string& label,
