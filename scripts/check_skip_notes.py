@@ -1,8 +1,10 @@
 """Checks what `scripts/run_main.sh --list` printed in a clone without data (.ci/run): every
 stderr line is one note for one skipped group, naming its cases, saying they were skipped and how
 to fetch their data; at least one case was skipped; the cases listed and those the notes name
-are, together and without overlap, the battery listed with the data (ALL).
-Usage: check_skip_notes.py STDOUT STDERR ALL"""
+are, together and without overlap, the battery listed with the data (ALL). When the battery was
+listed without data too (ALL_STDERR holds notes: a clone with no data folder anywhere), the
+listed cases must be that battery and the skipped ones the cases its own notes name.
+Usage: check_skip_notes.py STDOUT STDERR ALL [ALL_STDERR]"""
 import re
 import sys
 
@@ -19,11 +21,10 @@ def case_names(path):
         return [m["name"] for m in map(CASE.match, f.read().splitlines()) if m]
 
 
-def main():
-    stdout, stderr, every = sys.argv[1:4]
-    failures = []
+def noted_cases(path, failures):
+    """The cases the notes of a stderr file name; a line that is not such a note is a failure."""
     skipped = []
-    with open(stderr, encoding="utf-8") as f:
+    with open(path, encoding="utf-8") as f:
         for line in f.read().splitlines():
             match = NOTE.match(line)
             if not match:
@@ -32,7 +33,17 @@ def main():
                 continue
             skipped += re.split(r", | and ", match["cases"])
             print(f"ok: {line}")
+    return skipped
+
+
+def main():
+    stdout, stderr, every = sys.argv[1:4]
+    failures = []
+    skipped = noted_cases(stderr, failures)
     listed, battery = case_names(stdout), case_names(every)
+    if len(sys.argv) > 4:
+        # The battery's own notes: the real-data cases it could not list either.
+        battery += noted_cases(sys.argv[4], failures)
     if not skipped:
         failures.append("no note: without data the real-data cases must be skipped with one")
     for name in sorted(set(skipped)):
