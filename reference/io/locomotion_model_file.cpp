@@ -5,7 +5,7 @@
 #include <string>
 
 #include "reference/io/hdf5_detail.hpp"
-#include "reference/locomotion/contacts.hpp"
+#include "reference/locomotion/training_feet.hpp"
 
 namespace locoid::io {
 namespace {
@@ -165,6 +165,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
     detail::write_attribute(root, "mean_speed_m_s", m.mean_speed_m_s);
     detail::write_attribute(root, "lower_neck", static_cast<std::int64_t>(m.lower_neck));
     detail::write_attribute(root, "floor_m", m.floor_m);
+    detail::write_attribute(root, "stance_height_m", m.stance_height_m);
     write_tuning(root, m.tuning);
     const Hdf5Node joints = detail::create_group(detail::create_group(root, "skeleton"), "joints");
     for (int j = 0; j < m.skeleton.size(); ++j) {
@@ -181,6 +182,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
     detail::write_matrix(root, "turn_gain", m.turn_gain);
     detail::write_vector(root, "turn_input_limit", m.turn_input_limit);
     detail::write_vector(root, "turn_response_limit", m.turn_response_limit);
+    detail::write_vector(root, "swing_height_m", m.swing_height_m);
     for (std::size_t k = 0; k < kSubModelCount; ++k)
       write_sub_model(root, static_cast<SubModelId>(k), m.models[k]);
     const Hdf5Node training = detail::create_group(root, "training");
@@ -275,6 +277,9 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
                    "the training's largest turn response of the pelvis pitch, yaw and roll (rad)");
     m.turn_response_limit = limit;
   }
+  // Optional: files written before it get the profile their learn would have stored (below).
+  const bool has_swing = detail::has_member(root, "swing_height_m");
+  if (has_swing) m.swing_height_m = detail::read_vector(root, "swing_height_m", "(16,)");
   for (std::size_t k = 0; k < kSubModelCount; ++k)
     m.models[k] = read_sub_model(root, static_cast<SubModelId>(k));
   {
@@ -294,12 +299,19 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
       m.trials.push_back(std::move(t));
     }
   }
-  // A file written before the floor was stored: the floor its learn would have stored.
+  // A file written before the floor or the swing was stored: what its learn would have stored.
   const std::optional<double> floor = detail::read_number_attribute(root, "floor_m");
+  const std::optional<double> stance = detail::read_number_attribute(root, "stance_height_m");
   try {
     if (floor) m.floor_m = *floor;
+    if (stance) m.stance_height_m = *stance;
     validate_locomotion_model(m);
     if (!floor) m.floor_m = training_floor_m(m);  // on a model known to be consistent
+    if (!stance || !has_swing) {
+      const TrainingFeet feet = training_feet(m);
+      if (!stance) m.stance_height_m = feet.stance_height_m;
+      if (!has_swing) m.swing_height_m = feet.swing_height_m;
+    }
   } catch (const std::invalid_argument& e) {
     throw FileError(file, "contents", e.what(), "the file does not describe one consistent model");
   }

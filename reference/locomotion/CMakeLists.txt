@@ -23,6 +23,7 @@ locoid_add_library(locomotion
     pelvis_drive.cpp
     warmup_past.cpp
     contacts.cpp
+    training_feet.cpp
     leg_kinematics.cpp
     foot_lock.cpp
     walk_check.cpp

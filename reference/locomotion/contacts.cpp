@@ -3,17 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reference/locomotion/gait_signals.hpp"
-
 namespace locoid {
 namespace {
 
 std::size_t at(Eigen::Index j) { return static_cast<std::size_t>(j); }
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
 
 Eigen::Index frames(double s, double dt) { return static_cast<Eigen::Index>(std::lround(s / dt)); }
 
@@ -49,33 +42,6 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> true_runs(std::vector<bool> c
 
 }  // namespace
 
-double training_floor_m(const LocomotionModel& model) {
-  std::vector<double> floors;
-  const std::array<int, 2> feet = {model.chains.chain(Chain::kRightLeg).back(),
-                                   model.chains.chain(Chain::kLeftLeg).back()};
-  for (const TrainingTrial& trial : model.trials) {
-    Eigen::Matrix3Xd pelvis = Eigen::Matrix3Xd::Zero(3, trial.frames());
-    pelvis.row(1) = trial.zigzag_local.row(1).array() + model.pelvis_height_m;
-    const Motion m = compose_motion(model.skeleton,
-                                    model.chains,
-                                    model.template_frame,
-                                    model.meters_per_unit,
-                                    model.frame_time_s,
-                                    pelvis,
-                                    Eigen::VectorXd::Zero(trial.frames()),
-                                    trial.pelvis_rotation,
-                                    trial.chains);
-    std::vector<double> h;
-    for (int f = 0; f < m.frames(); ++f) {
-      const Pose pose = forward_kinematics(model.skeleton, m, f);
-      for (int foot : feet)
-        h.push_back(model.meters_per_unit * pose.world_p[static_cast<std::size_t>(foot)].y());
-    }
-    floors.push_back(percentile(h, model.tuning.foot_lock.floor_percentile));
-  }
-  return floors.empty() ? 0.0 : percentile(floors, 0.5);
-}
-
 FootTrack foot_track(std::vector<Eigen::Vector3d> toe,
                      double dt,
                      double floor_m,
@@ -108,7 +74,8 @@ void add_support_contacts(std::array<FootTrack, 2>& feet,
     if (feet[0].contact[i] || feet[1].contact[i]) continue;
     const std::size_t slow = feet[0].speed[i] <= feet[1].speed[i] ? 0 : 1;
     if (feet[slow].toe[i].y() - floor_m < o.contact_height_m &&
-        feet[1 - slow].speed[i] > o.support_swing_speed_fraction * walking_speed)
+        (feet[1 - slow].speed[i] > o.support_swing_speed_fraction * walking_speed ||
+         feet[slow].speed[i] < o.support_speed_fraction * walking_speed))
       feet[slow].contact[i] = true;
   }
 }

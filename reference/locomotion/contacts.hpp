@@ -1,7 +1,8 @@
 /// @file
 /// Where a walk's feet are in contact with the floor (the first half of the cleanup, foot_lock.hpp;
-/// Kovar, Schreiner and Gleicher 2002): the floor the model's toes stand on, each toe joint's
-/// track with the contact rules' verdicts per frame, and the contact runs the lock holds.
+/// Kovar, Schreiner and Gleicher 2002): each toe joint's track with the contact rules' verdicts
+/// per frame, and the contact runs the lock holds (training_feet.hpp applies the same rules to
+/// the training captures).
 #pragma once
 
 #include <Eigen/Core>
@@ -9,16 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "reference/locomotion/locomotion_model.hpp"
 #include "reference/locomotion/tuning.hpp"
 
 namespace locoid {
-
-/// The floor the model's toe joints stand on (Y, metres): the training trials composed at the
-/// model's pelvis height (compose_motion), the median over trials of the floor_percentile of
-/// their toe-joint heights: the height of their lowest stance toes (a walking foot is in stance
-/// about 60 % of the time, at one height within a centimetre). learn stores it (floor_m).
-double training_floor_m(const LocomotionModel& model);
 
 /// One toe joint's track over the walk (metres) and the contact rules' verdicts per frame.
 struct FootTrack {
@@ -35,8 +29,9 @@ FootTrack foot_track(std::vector<Eigen::Vector3d> toe,
                      double walking_speed,
                      const FootLockTuning& tuning);
 
-/// Walking has no flight phase (FootLockTuning::support_swing_speed_fraction): where neither
-/// foot is in contact while one swings, the slower one within contact height supports.
+/// Walking has no flight phase: where neither foot is in contact, the slower one within contact
+/// height supports while the other swings (FootLockTuning::support_swing_speed_fraction) or it
+/// is slower than the body (support_speed_fraction).
 void add_support_contacts(std::array<FootTrack, 2>& feet,
                           double floor_m,
                           double walking_speed,

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <vector>
 
 #include "reference/locomotion/contacts.hpp"
 #include "reference/locomotion/leg_kinematics.hpp"
+#include "reference/locomotion/training_feet.hpp"
 #include "reference/rotation/rotation.hpp"
 #include "reference/rotation/series.hpp"
 
@@ -113,11 +113,45 @@ double smoothstep(double x) {
   return x * x * (3 - 2 * x);
 }
 
-// The toe's target per frame: the raw toe, blended towards each contact's lock point (smoothstep
-// over blend_s), and lifted between two contacts to the swing clearance (FootLockTuning).
+// Per frame, how far the other foot's support lets a swing toe be lifted: smoothstep of the
+// frames to the nearest one where the other foot is in none of its contacts, over `blend`
+// frames. Walking has no flight phase: a toe lifted while the other foot is off the floor would
+// make one. All ones without another foot.
+std::vector<double> support_weight(const std::vector<ContactRun>* other,
+                                   Eigen::Index N,
+                                   double blend) {
+  std::vector<double> w(at(N), 1.0);
+  if (!other) return w;
+  std::vector<bool> down(at(N), false);
+  for (const ContactRun& run : *other)
+    for (Eigen::Index t = run.begin; t < run.end; ++t) down[at(t)] = true;
+  std::vector<double> d(at(N));
+  double run = 2 * blend;  // as far as needed before the first frame
+  for (Eigen::Index t = 0; t < N; ++t) d[at(t)] = run = down[at(t)] ? run + 1 : 0;
+  run = 2 * blend;
+  for (Eigen::Index t = N - 1; t >= 0; --t) {
+    run = down[at(t)] ? run + 1 : 0;
+    d[at(t)] = std::min(d[at(t)], run);
+  }
+  for (Eigen::Index t = 0; t < N; ++t) w[at(t)] = smoothstep(d[at(t)] / blend);
+  return w;
+}
+
+// The toe's target per frame: the raw toe, blended towards each contact's lock point at the
+// training's stance height (smoothstep over blend_s), and lifted between two contacts to the
+// training's swing height at that phase (swing_lift of LocomotionModel::swing_height_m), the lift
+// eased in and out over blend_s and held to the other foot's support (support_weight). The lift
+// keeps a swing toe off the floor; how high it swings is the model's: no higher than the raw
+// swing's peak (lifted to the captures' peak, the active set's knees bent to 1.24 times their
+// range). But a raw swing that does not clear the contact height is a shuffle, lifted to the
+// captures' whole swing; between one and two contact heights the cap eases from their peak to the
+// raw one.
 std::vector<Eigen::Vector3d> lock_targets(const std::vector<Eigen::Vector3d>& toe,
                                           const std::vector<ContactRun>& runs,
+                                          const std::vector<ContactRun>* other_runs,
                                           double floor_m,
+                                          double stance_height_m,
+                                          const Eigen::VectorXd& swing_height_m,
                                           double dt,
                                           const FootLockTuning& o) {
   const auto N = static_cast<Eigen::Index>(toe.size());
@@ -128,7 +162,7 @@ std::vector<Eigen::Vector3d> lock_targets(const std::vector<Eigen::Vector3d>& to
     Eigen::Vector3d lock = Eigen::Vector3d::Zero();
     for (Eigen::Index t = run.core_begin; t < run.core_end; ++t) lock += toe[at(t)];
     lock /= static_cast<double>(run.core_end - run.core_begin);
-    lock.y() = std::max(lock.y(), floor_m);
+    lock.y() = floor_m + stance_height_m;
     const Eigen::Index from = std::max<Eigen::Index>(0, s - static_cast<Eigen::Index>(blend));
     const Eigen::Index to = std::min<Eigen::Index>(N, e + static_cast<Eigen::Index>(blend));
     for (Eigen::Index t = from; t < to; ++t) {
@@ -139,16 +173,21 @@ std::vector<Eigen::Vector3d> lock_targets(const std::vector<Eigen::Vector3d>& to
       g = (1 - w) * g + w * lock;
     }
   }
+  const std::vector<double> support = support_weight(other_runs, N, blend);
+  const double captured_peak =
+      swing_height_m.size() == 0 ? 0.0 : o.swing_lift * swing_height_m.maxCoeff();
   for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
     const Eigen::Index s = runs[r].end, e = runs[r + 1].begin;
-    double peak = -std::numeric_limits<double>::infinity();
-    for (Eigen::Index t = s; t < e; ++t) peak = std::max(peak, toe[at(t)].y() - floor_m);
-    const double lift = o.swing_clearance_m - peak;
-    if (!(lift > 0) || e - s < 2) continue;
+    double peak = 0;
+    for (Eigen::Index t = s; t < e; ++t) peak = std::max(peak, target[at(t)].y() - floor_m);
+    const double shuffle = 1 - smoothstep((peak - o.contact_height_m) / o.contact_height_m);
+    const double cap = std::max(peak, shuffle * captured_peak);
     for (Eigen::Index t = s; t < e; ++t) {
-      const double phase =
-          std::numbers::pi * static_cast<double>(t - s + 1) / static_cast<double>(e - s + 1);
-      target[at(t)].y() += lift * std::sin(phase) * std::sin(phase);
+      const double phase = static_cast<double>(t - s + 1) / static_cast<double>(e - s + 1);
+      const double edge = static_cast<double>(std::min(t - s + 1, e - t)) / blend;
+      const double height = std::min(cap, o.swing_lift * swing_height_at(swing_height_m, phase));
+      Eigen::Vector3d& g = target[at(t)];
+      g.y() += smoothstep(edge) * support[at(t)] * std::max(0.0, floor_m + height - g.y());
     }
   }
   return target;
@@ -202,18 +241,28 @@ void solve_leg_frames(const std::vector<LegPose>& poses,
     goal.y() = std::max(goal.y(), floor_m);
     if ((goal - toe[at(t)]).norm() < 1e-6) continue;
     const Eigen::Matrix<double, 9, 1> raw_leg = chain.col(t).head<9>();
-    const auto solve = [&](double share) {
-      return solve_leg(
-          poses[at(t)], toe[at(t)] + share * (goal - toe[at(t)]), mpu, o.toe_pivot, raw_leg);
+    const Eigen::Vector3d move = goal - toe[at(t)];
+    const Eigen::Vector3d across(move.x(), 0, move.z()), up(0, move.y(), 0);
+    const auto solve = [&](double across_share, double up_share) {
+      return solve_leg(poses[at(t)],
+                       toe[at(t)] + across_share * across + up_share * up,
+                       mpu,
+                       o.toe_pivot,
+                       raw_leg);
     };
-    Eigen::Matrix<double, 9, 1> solved = solve(1.0);
+    Eigen::Matrix<double, 9, 1> solved = solve(1, 1);
     if (range.lo.size() >= 9 && !within(solved, raw_leg, range)) {
+      // The height yields first: a stance toe held where it stands but above the floor slides
+      // less than one pulled down to it and let go (the youthful set's model stands its left
+      // toe 2 cm up: pulled down whole, its stance toe slid at 15 cm/s).
+      const bool keeps_across = within(solve(1, 0), raw_leg, range);
+      const auto share = [&](double x) { return keeps_across ? solve(1, x) : solve(x, 0); };
       double fits = 0, fails = 1;
       for (int i = 0; i < bisections; ++i) {
         const double mid = 0.5 * (fits + fails);
-        (within(solve(mid), raw_leg, range) ? fits : fails) = mid;
+        (within(share(mid), raw_leg, range) ? fits : fails) = mid;
       }
-      solved = fits > 0 ? solve(fits) : raw_leg;
+      solved = keeps_across || fits > 0 ? share(fits) : raw_leg;
     }
     chain.col(t).head<9>() = solved;
   }
@@ -245,11 +294,15 @@ Walk foot_lock(const LocomotionModel& model,
     feet[k] = foot_track(std::move(toe), dt, floor_m, speed, o);
   }
   if (legs.solved[0] && legs.solved[1]) add_support_contacts(feet, floor_m, speed, o);
+  std::array<std::vector<ContactRun>, 2> runs;
+  for (std::size_t k = 0; k < 2; ++k)
+    if (legs.solved[k]) runs[k] = contact_runs(feet[k], dt, o);
   Walk out = walk;
   for (std::size_t k = 0; k < 2; ++k) {
     if (!legs.solved[k]) continue;
-    const std::vector<ContactRun> runs = contact_runs(feet[k], dt, o);
-    const std::vector<Eigen::Vector3d> target = lock_targets(feet[k].toe, runs, floor_m, dt, o);
+    const std::vector<ContactRun>* other = legs.solved[1 - k] ? &runs[1 - k] : nullptr;
+    const std::vector<Eigen::Vector3d> target = lock_targets(
+        feet[k].toe, runs[k], other, floor_m, model.stance_height_m, model.swing_height_m, dt, o);
     solve_leg_frames(legs.poses[k],
                      feet[k].toe,
                      target,

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "reference/locomotion/cascade.hpp"
-#include "reference/locomotion/contacts.hpp"
 #include "reference/locomotion/gait_signals.hpp"
 #include "reference/locomotion/lowpass.hpp"
 #include "reference/locomotion/sub_model_identification.hpp"
+#include "reference/locomotion/training_feet.hpp"
 #include "reference/locomotion/turn_response.hpp"
 
 namespace locoid {
@@ -203,6 +203,9 @@ LocomotionModel learn_locomotion(
     if (step == 0) fit_turn_response(model, set);
   }
   model.floor_m = training_floor_m(model);
+  const TrainingFeet feet = training_feet(model);
+  model.stance_height_m = feet.stance_height_m;
+  model.swing_height_m = feet.swing_height_m;
   validate_locomotion_model(model);
   if (progress) progress(identified, "");
   return model;

@@ -74,6 +74,16 @@ void validate_locomotion_model(const LocomotionModel& m) {
   if (!tuning.empty()) fail("/tuning", tuning, "write it with this version's locoid learn");
   if (!std::isfinite(m.floor_m))
     fail("attribute floor_m of /", "expected a finite height, found " + std::to_string(m.floor_m));
+  if (!(m.stance_height_m >= 0) || !std::isfinite(m.stance_height_m))
+    fail("attribute stance_height_m of /",
+         "expected a finite height >= 0, found " + std::to_string(m.stance_height_m));
+  if (m.swing_height_m.size() != 0 &&
+      (m.swing_height_m.size() != kSwingProfileBins || !(m.swing_height_m.array() >= 0).all() ||
+       !m.swing_height_m.allFinite()))
+    fail("/swing_height_m",
+         "expected " + std::to_string(kSwingProfileBins) +
+             " finite heights >= 0 (or none), found " + std::to_string(m.swing_height_m.size()) +
+             " values, NaN, Inf or < 0 among them");
   check_finite("/turn_gain", m.turn_gain);
   if (!(m.turn_input_limit.array() >= 0).all())
     fail("/turn_input_limit", "expected two values >= 0 (or Inf: unclamped), found NaN or < 0");

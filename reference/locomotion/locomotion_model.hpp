@@ -76,6 +76,13 @@ struct LocomotionModel {
   /// The floor the toe joints stand on (Y, metres; training_floor_m at learn time): foot_lock
   /// keeps the feet on it and the metrics judge the walks against it.
   double floor_m = 0;
+  /// A stance toe's height above floor_m (metres; training_feet at learn time): foot_lock holds
+  /// a contact's toe there.
+  double stance_height_m = 0;
+  /// A swing toe's height above floor_m over its swing (metres, kSwingProfileBins phases;
+  /// training_feet at learn time): foot_lock lifts a lower swing toe to it. Empty: no
+  /// lift.
+  Eigen::VectorXd swing_height_m;
   /// Every tuning value learn used (and walk uses unless `walk --tune` overrides one).
   LocomotionTuning tuning;
   /// PS's feedthrough from the turn inputs (turn_response.hpp): pelvis rotation += G [omega; v
@@ -95,6 +102,11 @@ struct LocomotionModel {
   const SubModel& sub(SubModelId id) const { return models[static_cast<std::size_t>(id)]; }
   SubModel& sub(SubModelId id) { return models[static_cast<std::size_t>(id)]; }
 };
+
+/// Bins of the swing profile (LocomotionModel::swing_height_m): the swing from one contact's end
+/// (phase 0) to the next contact's start (phase 1) in this many equal parts, each sampled at its
+/// middle.
+inline constexpr Eigen::Index kSwingProfileBins = 16;
 
 /// The cutoff of the preprocessing filter relative to the step frequency: a quarter of it, i.e.
 /// half the stride frequency. The lateral zig-zag is at the stride frequency (one sway per

@@ -102,14 +102,20 @@ struct FootLockTuning {
   double max_floor_extension_s = 0.13;
   /// No flight phase: where neither foot is in contact while one swings faster than this
   /// fraction of the walking speed, the slower one within contact height supports (set on the
-  /// held-out Bandai turns).
+  /// held-out Bandai turns) ...
   double support_swing_speed_fraction = 1.5;
+  /// ... as it does while it is slower than this fraction of the walking speed: a toe slower
+  /// than the body is not swinging (a swing toe moves at 2-3x the walking speed on average).
+  /// The models of the youthful and the active Bandai walks slide their raw stance toes at
+  /// 0.6-1.0x the walking speed: at 0.6 alone their stance toes were never held (15 cm/s).
+  double support_speed_fraction = 1.0;
   double min_contact_s = 0.15;  ///< s; shorter contacts are dropped (a swing foot passing low)
   double max_gap_s = 0.1;       ///< s; shorter gaps inside a contact are filled
   double blend_s = 0.12;        ///< s; the foot eases into / out of its lock over this time
-  /// m. A swing toe is lifted until its peak is this far above the floor (the captures' swing
-  /// toes peak at 12-15 cm; 0.10 m plants the 0.8 m/s line's stance toe at +0.48 degrees).
-  double swing_clearance_m = 0.10;
+  /// A swing toe lower than the training captures' swing toes at the same phase of the swing
+  /// (LocomotionModel::swing_height_m) is lifted to this share of their height: 1 walks with the
+  /// captures' clearance, 0 leaves the raw swing.
+  double swing_lift = 1.0;
   /// 0 carries the ankle with a moved toe, 1 keeps the ankle (the foot turns about the toe);
   /// 0.3 adds the least joint-angle error to replayed captures (0.34 degrees against 0.49 at 0).
   double toe_pivot = 0.3;

@@ -112,7 +112,7 @@ std::vector<Capture> procedural_captures(double fps) {
 /// captures, their largest knee flexion and toe height (the captured range of a start or an
 /// end), and the largest turn figures of any capture of the set that turns.
 struct CapturedFigures {
-  double cadence = 0, knee_range = 0, swing_clearance = 0;
+  double cadence = 0, knee_range = 0, swing_clearance = 0, stance_speed = 0;
   CapturedRange range;
   double pelvis_into_turn = kTurnFloorDeg, trunk_lean = kTurnFloorDeg;
 };
@@ -127,17 +127,19 @@ double median_of(std::vector<double> v) {
 
 CapturedFigures captured_figures(const LocomotionModel& model, const Split& s) {
   CapturedFigures f;
-  std::vector<double> cadence, knee, clearance;
+  std::vector<double> cadence, knee, clearance, stance;
   for (const Capture& c : s.held_out) {
     const metrics::GaitMetrics g = capture_gait(model, c);
     cadence.push_back(g.cadence_steps_min);
     knee.push_back(g.knee_range_deg);
     clearance.push_back(metrics::swing_clearance_cm(g));
+    stance.push_back(metrics::worse_stance_speed_cm_s(g));
   }
   f.range = captured_range(model, s.held_out);
   f.cadence = median_of(cadence);
   f.knee_range = median_of(knee);
   f.swing_clearance = median_of(clearance);
+  f.stance_speed = median_of(stance);
   for (const std::vector<Capture>* part : {&s.training, &s.held_out})
     for (const Capture& c : *part) {
       const metrics::GaitMetrics g = capture_gait(model, c);
@@ -170,6 +172,16 @@ std::string walk_label(const StandardPath& p, double factor) {
   return p.name + "-" + factor_label(factor);
 }
 
+/// The stance toe median a walk may have: 10 cm/s (issue 25's bound), or kEdgeTolerance x the
+/// held-out captures' median where that is larger. Real captures exceed 10 cm/s by this measure
+/// (the toe within 5 cm of the floor includes the first and last frames of a swing): the
+/// youthful walks' held-out captures 13-15 cm/s, the active walks' 9-11; a walk is not asked to
+/// plant its feet better than the captures it is compared with. A sliding walk (the active
+/// model's before the swing lift: 17-33 cm/s, the actor2 glide 82) still fails.
+double allowed_stance_speed_cm_s(const CapturedFigures& f) {
+  return std::isfinite(f.stance_speed) ? std::max(10.0, kEdgeTolerance * f.stance_speed) : 10.0;
+}
+
 /// The walk's figures against the set's ("<label>.<figure>_vs_captured"): ratios, so that one
 /// bound holds for every set.
 void add_relative_scores(const std::string& label,
@@ -183,6 +195,8 @@ void add_relative_scores(const std::string& label,
   score("cadence", g.cadence_steps_min / f.cadence);
   score("knee_range", g.knee_range_deg / f.knee_range);
   score("swing_clearance", metrics::swing_clearance_cm(g) / f.swing_clearance);
+  scores[label + ".stance_speed_vs_allowed"] =
+      metrics::worse_stance_speed_cm_s(g) / allowed_stance_speed_cm_s(f);
   add_edge_scores(label, g, f.range, scores);
   if (turns) {
     score("pelvis_into_turn", std::abs(g.pelvis_into_turn_deg) / f.pelvis_into_turn);
@@ -214,6 +228,8 @@ CaseOutcome generality_outcome(const std::string& case_name, std::vector<Capture
   outcome.scores["captured.cadence_steps_min"] = f.cadence;
   outcome.scores["captured.knee_range_deg"] = f.knee_range;
   outcome.scores["captured.swing_clearance_cm"] = f.swing_clearance;
+  outcome.scores["captured.stance_speed_median_cm_s"] = f.stance_speed;
+  outcome.scores["allowed.stance_speed_median_cm_s"] = allowed_stance_speed_cm_s(f);
   outcome.scores["captured.pelvis_into_turn_deg"] = f.pelvis_into_turn;
   outcome.scores["captured.trunk_lean_deg"] = f.trunk_lean;
   outcome.scores["training.mean_speed_m_s"] = model.mean_speed_m_s;
@@ -238,7 +254,8 @@ CaseOutcome generality_outcome(const std::string& case_name, std::vector<Capture
 }
 
 /// The bounds of issue 25, each against the set's own captures:
-/// - every walk plants its feet and alternates them: stance toe median <= 10 cm/s, each foot
+/// - every walk plants its feet and alternates them: stance toe median <= 10 cm/s or the held-out
+///   captures' own (allowed_stance_speed_cm_s), each foot
 ///   still >= 30 % of the frames, no foot down in <= 2 % of the frames, the feet's swing counts
 ///   within 1 of each other, no frozen frame; its start and end within the captured range
 ///   (knee flexion and toe height at most kEdgeTolerance x the captures' largest, or the walk's
@@ -256,7 +273,7 @@ std::vector<Threshold> generality_thresholds() {
   for (const StandardPath& p : standard_paths())
     for (double factor : kSpeedFactors) {
       const std::string w = walk_label(p, factor) + ".";
-      t.push_back(at_most(w + "stance_speed_median_cm_s", 10.0));
+      t.push_back(at_most(w + "stance_speed_vs_allowed", 1.0));
       t.push_back(at_least(w + "still_fraction", 0.30));
       t.push_back(at_most(w + "airborne_fraction", 0.02));
       t.push_back(at_most(w + "swing_count_difference", 1.0));
@@ -291,6 +308,8 @@ SuiteCase generality_case(const CaptureSet& set, std::size_t captures) {
   for (const char* s : {"captured.cadence_steps_min",
                         "captured.knee_range_deg",
                         "captured.swing_clearance_cm",
+                        "captured.stance_speed_median_cm_s",
+                        "allowed.stance_speed_median_cm_s",
                         "training.mean_speed_m_s"})
     c.reported.emplace_back(s);
   return c;

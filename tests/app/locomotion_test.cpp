@@ -181,10 +181,10 @@ TEST(Walk, TuningOverridesTheModelsOwnOnACopyAndRefusesLearnValues) {
   Path line;
   line.segments = {LineSegment{4.0}};
   WalkRequest r{.model = model, .path = line};
-  r.tune = {"foot_lock.swing_clearance_m=0.14"};
+  r.tune = {"foot_lock.swing_lift=1.5"};
   const WalkResult tuned = run_walk(r);
-  EXPECT_DOUBLE_EQ(tuned.model->tuning.foot_lock.swing_clearance_m, 0.14);
-  EXPECT_DOUBLE_EQ(model->tuning.foot_lock.swing_clearance_m, 0.10);
+  EXPECT_DOUBLE_EQ(tuned.model->tuning.foot_lock.swing_lift, 1.5);
+  EXPECT_DOUBLE_EQ(model->tuning.foot_lock.swing_lift, 1.0);
   r.tune = {};
   EXPECT_NE(run_walk(r).motion.values, tuned.motion.values);  // the swing toes lift higher
   r.tune = {"turn.balance=0.3"};

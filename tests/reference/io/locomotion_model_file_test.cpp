@@ -11,7 +11,7 @@
 #include <string>
 
 #include "reference/io/hdf5_files.hpp"
-#include "reference/locomotion/contacts.hpp"
+#include "reference/locomotion/training_feet.hpp"
 #include "reference/locomotion/tuning.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
 
@@ -100,16 +100,21 @@ TEST(LocomotionModelFile, TheTurnResponseIsKeptAndOptional) {
   fs::remove(file);
 }
 
-TEST(LocomotionModelFile, TheTuningAndTheFloorAreRecorded) {
+TEST(LocomotionModelFile, TheTuningTheFloorAndTheSwingAreRecorded) {
   LocomotionModel m = small_model();
-  m.tuning.foot_lock.swing_clearance_m = 0.12;
+  m.tuning.foot_lock.swing_lift = 0.5;
+  m.swing_height_m = Eigen::VectorXd::LinSpaced(kSwingProfileBins, 0.01, 0.16);
+  m.stance_height_m = 0.004;
   m.tuning.turn.balance = 0.25;
   const fs::path file = temp_file("tuning.h5");
   io::write_locomotion_model(file, m);
   LocomotionModel r = io::read_locomotion_model(file);
   EXPECT_EQ(r.floor_m, m.floor_m);
+  EXPECT_EQ(r.swing_height_m, m.swing_height_m);
+  EXPECT_EQ(r.stance_height_m, m.stance_height_m);
   for (const TuningField& f : tuning_fields()) EXPECT_EQ(f.value(r.tuning), f.value(m.tuning));
-  // A file written before them: the defaults, and the floor its learn would have stored.
+  // A file written before them: the defaults, and the floor and swing its learn would have
+  // stored.
   const auto remove = [&file](const char* name) {
     const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
@@ -117,13 +122,17 @@ TEST(LocomotionModelFile, TheTuningAndTheFloorAreRecorded) {
     H5Fclose(f);
   };
   remove("tuning");
+  remove("swing_height_m");
   const hid_t h = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(h, 0);
   ASSERT_GE(H5Adelete(h, "floor_m"), 0);
+  ASSERT_GE(H5Adelete(h, "stance_height_m"), 0);
   H5Fclose(h);
   r = io::read_locomotion_model(file);
-  EXPECT_EQ(r.tuning.foot_lock.swing_clearance_m, FootLockTuning{}.swing_clearance_m);
+  EXPECT_EQ(r.tuning.foot_lock.swing_lift, FootLockTuning{}.swing_lift);
   EXPECT_DOUBLE_EQ(r.floor_m, training_floor_m(r));
+  EXPECT_EQ(r.stance_height_m, training_feet(r).stance_height_m);
+  EXPECT_EQ(r.swing_height_m, training_feet(r).swing_height_m);
   // A recorded value out of its range is refused, naming it.
   m.tuning.foot_lock.toe_pivot = 3;
   EXPECT_THROW(io::write_locomotion_model(file, m), std::exception);

@@ -19,6 +19,7 @@ add_executable(locomotion_tests
   synthesis_test.cpp
   speed_law_test.cpp
   synthesize_test.cpp
+  training_feet_test.cpp
   tuning_test.cpp
   turn_response_test.cpp
   walk_check_test.cpp
@@ -29,5 +30,12 @@ target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics
   locoid_test_support)
 target_compile_definitions(locomotion_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
+# Under the sanitizers a quarter of rapidcheck's 100 cases: each case synthesizes whole walks
+# (the causality property took 65 s of the ASan step's 348); the Release step runs them all.
+if(LOCOID_SANITIZE)
+  set(locomotion_rc_params "RC_PARAMS=seed=20241213 max_success=25")
+else()
+  set(locomotion_rc_params "RC_PARAMS=seed=20241213")
+endif()
 gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
-                     PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20241213")
+                     PROPERTIES ENVIRONMENT "${locomotion_rc_params}")

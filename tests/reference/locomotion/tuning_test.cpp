@@ -42,8 +42,8 @@ TEST(Tuning, AValueOutOfItsRangeIsNamedWithTheRange) {
 
 TEST(Tuning, SettingsApplyByNameAndRefuseWhatDoesNotFit) {
   LocomotionTuning t;
-  apply_tuning(t, {"foot_lock.swing_clearance_m=0.12", "turn.min_explained=0.4"}, false, "learn");
-  EXPECT_DOUBLE_EQ(t.foot_lock.swing_clearance_m, 0.12);
+  apply_tuning(t, {"foot_lock.swing_lift=0.5", "turn.min_explained=0.4"}, false, "learn");
+  EXPECT_DOUBLE_EQ(t.foot_lock.swing_lift, 0.5);
   EXPECT_DOUBLE_EQ(t.turn.min_explained, 0.4);
   const auto refuses = [](const std::string& setting, bool walk, const std::string& what) {
     LocomotionTuning u;
