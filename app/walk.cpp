@@ -11,6 +11,7 @@
 #include "reference/io/path_json.hpp"
 #include "reference/locomotion/capture.hpp"
 #include "reference/locomotion/model_signals.hpp"
+#include "reference/locomotion/speed_law.hpp"
 #include "reference/locomotion/tuning.hpp"
 #include "reference/skeleton/motion_ops.hpp"
 
@@ -91,8 +92,14 @@ WalkResult run_walk(const WalkRequest& request) {
   SynthesisOptions options = request.synthesis;
   options.start_pose = start_pose ? &*start_pose : nullptr;
   if (along_path(request)) {
-    out.motion = synthesize_along_path(
-        model, request.path ? *request.path : io::read_path_json(request.path_file), options);
+    const double speed = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
+    SpeedWalked walked = SpeedWalked::kWithinTraining;
+    out.motion =
+        synthesize_along_path(model,
+                              request.path ? *request.path : io::read_path_json(request.path_file),
+                              options,
+                              &walked);
+    out.speed_note = describe_speed(model, speed, walked, plan_speed(model, speed));
   } else {
     const PelvisDrive drive = pelvis_drive(model, pelvis_capture(request));
     out.motion = synthesize_from_pelvis(model, drive, options);

@@ -24,6 +24,7 @@ void run_walk(const WalkFlags& f) {
   request.synthesis.foot_lock = !f.no_foot_lock;
   const app::WalkResult result = app::run_walk(request);
   const Motion& motion = result.motion;
+  if (!result.speed_note.empty()) std::cerr << "locoid: note: walk: " << result.speed_note << "\n";
   std::cerr << "locoid: wrote " << request.output << " (" << motion.frames() << " frames at "
             << std::setprecision(4) << 1.0 / motion.frame_time_s << " fps, initial states "
             << result.initial;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +31,28 @@ SpeedPlan plan_speed(const LocomotionModel& model, double speed_m_s) {
   const SpeedRange range = training_speed_range(model);
   const double cascade = std::clamp(speed_m_s, range.min_m_s, range.max_m_s);
   return {cascade, cascade / speed_m_s};
+}
+
+std::string describe_speed(const LocomotionModel& model,
+                           double speed_m_s,
+                           SpeedWalked walked,
+                           const SpeedPlan& plan) {
+  if (walked == SpeedWalked::kWithinTraining) return "";
+  const SpeedRange range = training_speed_range(model);
+  const auto m_s = [](double v) {
+    std::ostringstream out;
+    out << std::setprecision(3) << v;
+    return out.str();
+  };
+  std::string line = m_s(speed_m_s) + " m/s is " +
+                     (speed_m_s > range.max_m_s ? "beyond" : "below") + " the training speeds " +
+                     m_s(range.min_m_s) + "-" + m_s(range.max_m_s) + " m/s: ";
+  if (walked == SpeedWalked::kCascadeBeyond)
+    return line + "the model's own walk at that speed walks (alternating feet, each in stance, " +
+           "no flight), kept";
+  return line + "walked at " + m_s(plan.cascade_speed_m_s) + " m/s and played " +
+         m_s(1 / plan.time_scale) + "x as fast (the model's own walk at " + m_s(speed_m_s) +
+         " m/s does not walk; docs/locomotion.md, \"Speeds beyond the training\")";
 }
 
 bool is_walking(const LocomotionModel& model, const Motion& motion, double walking_speed_m_s) {

@@ -18,6 +18,8 @@
 /// much shorter.
 #pragma once
 
+#include <string>
+
 #include "reference/locomotion/locomotion_model.hpp"
 #include "reference/skeleton/skeleton.hpp"
 
@@ -39,6 +41,20 @@ struct SpeedPlan {
 };
 /// Throws std::invalid_argument unless speed_m_s is finite and > 0.
 SpeedPlan plan_speed(const LocomotionModel& model, double speed_m_s);
+
+/// How a walk along a path took its speed (synthesize_along_path): within the training speeds,
+/// by the cascade at it; beyond them, by the cascade at it because its probe walked, or by the
+/// plan's time warp.
+enum class SpeedWalked { kWithinTraining, kCascadeBeyond, kWarped };
+
+/// One line for the user (walk prints it as a note; "" within the training speeds): the asked
+/// speed, the training range, and how the walk was made, e.g. "2.5 m/s is beyond the training
+/// speeds 1.12-1.57 m/s: walked at 1.57 m/s and played 1.59x as fast (the model's own walk at
+/// 2.5 m/s does not walk; docs/locomotion.md, \"Speeds beyond the training\")".
+std::string describe_speed(const LocomotionModel& model,
+                           double speed_m_s,
+                           SpeedWalked walked,
+                           const SpeedPlan& plan);
 
 /// Does `motion` (at the model's frame time, on its skeleton) walk as walking does? Each foot's
 /// contacts by the foot lock's rules (foot_track, contact_runs at walking_speed_m_s): as many for

@@ -88,7 +88,8 @@ Walk walk_from_pelvis(const LocomotionModel& model,
 
 Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
-                             const SynthesisOptions& options) {
+                             const SynthesisOptions& options,
+                             SpeedWalked* walked) {
   if (!(std::isfinite(options.speed_m_s) && options.speed_m_s >= 0))
     throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s (0: the training mean " +
                                 std::to_string(model.mean_speed_m_s) + " m/s), got " +
@@ -108,14 +109,19 @@ Motion synthesize_along_path(const LocomotionModel& model,
   // walk at the nearest training speed played at the asked one (speed_law.hpp). Whether it
   // walks is asked of a straight probe of kSpeedProbeS, not of this path, so that the choice,
   // and with it the walk's first frames, does not depend on where the path ends.
+  SpeedWalked how = SpeedWalked::kWithinTraining;
+  if (!walked) walked = &how;
+  *walked = SpeedWalked::kWithinTraining;
   const SpeedPlan plan = plan_speed(model, asked);
   if (plan.time_scale == 1) return walk_at(path, asked);
   const Path probe{{}, {LineSegment{asked * kSpeedProbeS}}};
+  *walked = SpeedWalked::kCascadeBeyond;
   try {
     if (is_walking(model, walk_at(probe, asked), asked)) return walk_at(path, asked);
   } catch (const std::runtime_error&) {
     // The probe was refused (it left the training's joint ranges): the law's walk instead.
   }
+  *walked = SpeedWalked::kWarped;
   return play_at_speed(model, walk_at(path, plan.cascade_speed_m_s), plan);
 }
 

@@ -102,7 +102,8 @@ TEST(CheckWalk, RefusesWhatDiverges) {
 
 TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
   // Leave-one-out on the Bandai walks (learn on 9, replay the 10th through the model): the lock
-  // moves the joint-angle error by less than 0.6 degrees (measured on walk 008: 3.61 raw, 4.13
+  // moves the joint-angle error by less than 0.75 degrees (suite/cases/locomotion.cpp, the
+  // locomotion/bandai case's bound and why; measured on walk 008: 3.61 raw, 4.13
   // locked; 4.09 when the swing was lifted to a fixed 10 cm peak and the stance toe held at its
   // raw height: the captures' swing profile and stance height cost 0.04 degrees here and took
   // the active walks' stance toes from 32 to 7 cm/s).
@@ -119,7 +120,7 @@ TEST(FootLock, KeepsTheJointAnglesOfAReplayedCapture) {
       metrics::joint_angle_error(
           model.skeleton, model.chains, r.truth, walk_motion(model, foot_lock(model, r.walk)))
           .all.mean_deg;
-  EXPECT_LT(std::abs(locked - raw), 0.6) << raw << " -> " << locked;
+  EXPECT_LT(std::abs(locked - raw), 0.75) << raw << " -> " << locked;
 }
 
 TEST(FootLock, PlantsTheOuterFootOfAHeldOutTurn) {

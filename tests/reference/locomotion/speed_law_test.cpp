@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesize.hpp"
@@ -74,9 +75,28 @@ TEST(SynthesizeAlongPath, BeyondTheTrainingSpeedsTheWalkStillWalks) {
   // fastest one played twice as fast (whichever is_walking accepts): it walks, in the asked time.
   const LocomotionModel& m = model();
   const double speed = 2 * training_speed_range(m).max_m_s;
-  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed});
+  SpeedWalked walked = SpeedWalked::kWithinTraining;
+  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed}, &walked);
   EXPECT_NEAR(static_cast<double>(w.frames() - 1) * w.frame_time_s, 10 / speed, 0.5);
   EXPECT_TRUE(is_walking(m, w, speed));
+  // The user is told: the asked speed, the training range, how the walk was made.
+  EXPECT_NE(walked, SpeedWalked::kWithinTraining);
+  const std::string note = describe_speed(m, speed, walked, plan_speed(m, speed));
+  EXPECT_NE(note.find("beyond the training speeds"), std::string::npos) << note;
+  EXPECT_EQ(note.find('\n'), std::string::npos) << note;
+  SpeedWalked within = SpeedWalked::kWarped;
+  synthesize_along_path(m, line(4), {.speed_m_s = m.mean_speed_m_s}, &within);
+  EXPECT_EQ(within, SpeedWalked::kWithinTraining);
+  EXPECT_EQ(describe_speed(m, m.mean_speed_m_s, within, plan_speed(m, m.mean_speed_m_s)), "");
+}
+
+TEST(SpeedLaw, TheNoteNamesTheRangeAndTheWarp) {
+  const LocomotionModel& m = model();
+  const SpeedRange range = training_speed_range(m);
+  const double slow = 0.5 * range.min_m_s;
+  const std::string note = describe_speed(m, slow, SpeedWalked::kWarped, plan_speed(m, slow));
+  EXPECT_NE(note.find("below the training speeds"), std::string::npos) << note;
+  EXPECT_NE(note.find("played 0.5x as fast"), std::string::npos) << note;
 }
 
 }  // namespace
