@@ -93,13 +93,13 @@ WalkResult run_walk(const WalkRequest& request) {
   options.start_pose = start_pose ? &*start_pose : nullptr;
   if (along_path(request)) {
     const double speed = options.speed_m_s > 0 ? options.speed_m_s : model.mean_speed_m_s;
-    SpeedWalked walked = SpeedWalked::kWithinTraining;
+    SpeedChoice chosen;
     out.motion =
         synthesize_along_path(model,
                               request.path ? *request.path : io::read_path_json(request.path_file),
                               options,
-                              &walked);
-    out.speed_note = describe_speed(model, speed, walked, plan_speed(model, speed));
+                              &chosen);
+    out.speed_note = describe_speed(model, speed, chosen);
   } else {
     const PelvisDrive drive = pelvis_drive(model, pelvis_capture(request));
     out.motion = synthesize_from_pelvis(model, drive, options);

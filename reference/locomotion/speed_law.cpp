@@ -33,10 +33,26 @@ SpeedPlan plan_speed(const LocomotionModel& model, double speed_m_s) {
   return {cascade, cascade / speed_m_s};
 }
 
+SpeedChoice choose_speed(const LocomotionModel& model,
+                         double speed_m_s,
+                         const std::function<bool(double)>& probe_walks) {
+  const SpeedPlan plan = plan_speed(model, speed_m_s);
+  const bool within = plan.time_scale == 1;
+  const SpeedPlan asked{speed_m_s, 1};
+  if (probe_walks(speed_m_s))
+    return {asked, within ? SpeedWalked::kWithinTraining : SpeedWalked::kCascadeBeyond};
+  if (!within) return {plan, SpeedWalked::kWarped};
+  const double mean = model.mean_speed_m_s;
+  if (mean != speed_m_s && mean > 0 && probe_walks(mean))
+    return {{mean, mean / speed_m_s}, SpeedWalked::kWarpedWithin};
+  return {asked, SpeedWalked::kWithinTraining};  // nothing that walks better: the cascade's own
+}
+
 std::string describe_speed(const LocomotionModel& model,
                            double speed_m_s,
-                           SpeedWalked walked,
-                           const SpeedPlan& plan) {
+                           const SpeedChoice& choice) {
+  const SpeedWalked walked = choice.walked;
+  const SpeedPlan& plan = choice.plan;
   if (walked == SpeedWalked::kWithinTraining) return "";
   const SpeedRange range = training_speed_range(model);
   const auto m_s = [](double v) {
@@ -44,9 +60,12 @@ std::string describe_speed(const LocomotionModel& model,
     out << std::setprecision(3) << v;
     return out.str();
   };
-  std::string line = m_s(speed_m_s) + " m/s is " +
-                     (speed_m_s > range.max_m_s ? "beyond" : "below") + " the training speeds " +
+  const char* where = walked == SpeedWalked::kWarpedWithin ? "within"
+                      : speed_m_s > range.max_m_s          ? "beyond"
+                                                           : "below";
+  std::string line = m_s(speed_m_s) + " m/s is " + where + " the training speeds " +
                      m_s(range.min_m_s) + "-" + m_s(range.max_m_s) + " m/s: ";
+  if (walked == SpeedWalked::kWarpedWithin) line += "the training mean's walk, ";
   if (walked == SpeedWalked::kCascadeBeyond)
     return line + "the model's own walk at that speed walks (alternating feet, each in stance, " +
            "no flight), kept";

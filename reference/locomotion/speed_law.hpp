@@ -18,6 +18,7 @@
 /// much shorter.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "reference/locomotion/locomotion_model.hpp"
@@ -42,19 +43,35 @@ struct SpeedPlan {
 /// Throws std::invalid_argument unless speed_m_s is finite and > 0.
 SpeedPlan plan_speed(const LocomotionModel& model, double speed_m_s);
 
-/// How a walk along a path took its speed (synthesize_along_path): within the training speeds,
-/// by the cascade at it; beyond them, by the cascade at it because its probe walked, or by the
-/// plan's time warp.
-enum class SpeedWalked { kWithinTraining, kCascadeBeyond, kWarped };
+/// How a walk along a path took its speed: by the cascade at it (within the training speeds, or
+/// beyond them where its probe walked), or by a time warp of the walk at another speed (beyond
+/// the training speeds, the range's edge; within them, where the cascade's own walk at the asked
+/// speed does not walk, the training mean, if that walks).
+enum class SpeedWalked { kWithinTraining, kCascadeBeyond, kWarped, kWarpedWithin };
 
-/// One line for the user (walk prints it as a note; "" within the training speeds): the asked
-/// speed, the training range, and how the walk was made, e.g. "2.5 m/s is beyond the training
-/// speeds 1.12-1.57 m/s: walked at 1.57 m/s and played 1.59x as fast (the model's own walk at
-/// 2.5 m/s does not walk; docs/locomotion.md, \"Speeds beyond the training\")".
+struct SpeedChoice {
+  SpeedPlan plan;
+  SpeedWalked walked = SpeedWalked::kWithinTraining;
+};
+
+/// The choice for `speed_m_s`, asking probe_walks(v) (does the straight probe walked by the
+/// cascade at v walk: is_walking) at most twice: first of the asked speed; then, within the
+/// training speeds, of the training mean. Every walk is probed: a model learned from a set of
+/// mixed styles glided within its speeds (the second Bandai actor's, at 0.8x its mean: the left
+/// toe never lifted, stance toe 82 cm/s), and the walk along the path cannot be asked without
+/// its start depending on where the path ends. Throws std::invalid_argument as plan_speed.
+SpeedChoice choose_speed(const LocomotionModel& model,
+                         double speed_m_s,
+                         const std::function<bool(double)>& probe_walks);
+
+/// One line for the user (walk prints it as a note; "" when the cascade walked the asked speed
+/// within the training's): the asked speed, the training range, and how the walk was made, e.g.
+/// "2.5 m/s is beyond the training speeds 1.12-1.57 m/s: walked at 1.57 m/s and played 1.59x as
+/// fast (the model's own walk at 2.5 m/s does not walk; docs/locomotion.md, \"Speeds beyond the
+/// training\")".
 std::string describe_speed(const LocomotionModel& model,
                            double speed_m_s,
-                           SpeedWalked walked,
-                           const SpeedPlan& plan);
+                           const SpeedChoice& choice);
 
 /// Does `motion` (at the model's frame time, on its skeleton) walk as walking does? Each foot's
 /// contacts by the foot lock's rules (foot_track, contact_runs at walking_speed_m_s): as many for
@@ -63,8 +80,12 @@ std::string describe_speed(const LocomotionModel& model,
 /// frames (a sliding foot is never in contact); at most kMaxFlightFraction of the frames with
 /// neither foot in contact (no flight: walking always has a foot down).
 inline constexpr int kMaxContactCountDifference = 1;
-inline constexpr double kMinStanceFraction = 0.3;   ///< walking's stance is ~60 % of a stride
-inline constexpr double kMaxFlightFraction = 0.02;  ///< a frame or two at a contact's edges
+inline constexpr double kMinStanceFraction = 0.3;  ///< walking's stance is ~60 % of a stride
+/// A frame at some contacts' edges: the second Bandai actor's model at 1.3x its mean speed has 5
+/// such frames in the probe's 240 (2.1 %, 16 contacts) and walks, its stance toes still; a glide
+/// (the same model at 0.8x, a toe that never lifts) has 10 %, the active walks' model 26 %
+/// beyond its fastest training walk 7 %.
+inline constexpr double kMaxFlightFraction = 0.03;
 bool is_walking(const LocomotionModel& model, const Motion& motion, double walking_speed_m_s);
 
 /// The straight walk on which synthesis asks is_walking of a speed beyond the training's (s):

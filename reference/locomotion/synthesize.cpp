@@ -89,7 +89,7 @@ Walk walk_from_pelvis(const LocomotionModel& model,
 Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
                              const SynthesisOptions& options,
-                             SpeedWalked* walked) {
+                             SpeedChoice* chosen) {
   if (!(std::isfinite(options.speed_m_s) && options.speed_m_s >= 0))
     throw std::invalid_argument("walk: --speed: expected a speed > 0 m/s (0: the training mean " +
                                 std::to_string(model.mean_speed_m_s) + " m/s), got " +
@@ -105,24 +105,21 @@ Motion synthesize_along_path(const LocomotionModel& model,
                                              warmup(model, options, WalkDriver::kPath));
     return finish(model, walk, &smooth.position, speed, options, WalkDriver::kPath);
   };
-  // Beyond the training speeds: the cascade's own walk where it walks at that speed, else the
-  // walk at the nearest training speed played at the asked one (speed_law.hpp). Whether it
-  // walks is asked of a straight probe of kSpeedProbeS, not of this path, so that the choice,
-  // and with it the walk's first frames, does not depend on where the path ends.
-  SpeedWalked how = SpeedWalked::kWithinTraining;
-  if (!walked) walked = &how;
-  *walked = SpeedWalked::kWithinTraining;
-  const SpeedPlan plan = plan_speed(model, asked);
-  if (plan.time_scale == 1) return walk_at(path, asked);
-  const Path probe{{}, {LineSegment{asked * kSpeedProbeS}}};
-  *walked = SpeedWalked::kCascadeBeyond;
-  try {
-    if (is_walking(model, walk_at(probe, asked), asked)) return walk_at(path, asked);
-  } catch (const std::runtime_error&) {
-    // The probe was refused (it left the training's joint ranges): the law's walk instead.
-  }
-  *walked = SpeedWalked::kWarped;
-  return play_at_speed(model, walk_at(path, plan.cascade_speed_m_s), plan);
+  // The cascade's own walk where it walks at that speed, else the walk at another speed (the
+  // range's edge beyond it, the training mean within it) played at the asked one
+  // (choose_speed). Whether it walks is asked of a straight probe of kSpeedProbeS, not of this
+  // path, so that the choice, and with it the walk's first frames, does not depend on where the
+  // path ends.
+  const SpeedChoice choice = choose_speed(model, asked, [&](double speed) {
+    try {
+      const Path probe{{}, {LineSegment{speed * kSpeedProbeS}}};
+      return is_walking(model, walk_at(probe, speed), speed);
+    } catch (const std::runtime_error&) {
+      return false;  // the probe was refused (it left the training's joint ranges)
+    }
+  });
+  if (chosen) *chosen = choice;
+  return play_at_speed(model, walk_at(path, choice.plan.cascade_speed_m_s), choice.plan);
 }
 
 Motion synthesize_from_pelvis(const LocomotionModel& model,

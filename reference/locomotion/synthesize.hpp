@@ -51,11 +51,11 @@ Walk walk_from_pelvis(const LocomotionModel& model,
 /// A walk along `path` (walk_along_smooth_path on sample_path_walk at the model's pelvis
 /// height), checked by check_walk (the pelvis near the path) before and after the cleanup.
 /// Throws std::runtime_error (one line) for a walk that diverges and std::invalid_argument for a
-/// bad speed or path. `walked`, when given, says how the speed was walked (speed_law.hpp).
+/// bad speed or path. `chosen`, when given, says how the speed was walked (choose_speed).
 Motion synthesize_along_path(const LocomotionModel& model,
                              const Path& path,
                              const SynthesisOptions& options = {},
-                             SpeedWalked* walked = nullptr);
+                             SpeedChoice* chosen = nullptr);
 
 /// The paper's second mode: a captured pelvis trajectory (pelvis_drive: any skeleton, normalized
 /// to the training's pelvis height) drives PS and S1..S5; checked and cleaned up as

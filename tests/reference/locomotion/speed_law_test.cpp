@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/synthesize.hpp"
@@ -75,28 +76,57 @@ TEST(SynthesizeAlongPath, BeyondTheTrainingSpeedsTheWalkStillWalks) {
   // fastest one played twice as fast (whichever is_walking accepts): it walks, in the asked time.
   const LocomotionModel& m = model();
   const double speed = 2 * training_speed_range(m).max_m_s;
-  SpeedWalked walked = SpeedWalked::kWithinTraining;
-  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed}, &walked);
+  SpeedChoice chosen;
+  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed}, &chosen);
   EXPECT_NEAR(static_cast<double>(w.frames() - 1) * w.frame_time_s, 10 / speed, 0.5);
   EXPECT_TRUE(is_walking(m, w, speed));
   // The user is told: the asked speed, the training range, how the walk was made.
-  EXPECT_NE(walked, SpeedWalked::kWithinTraining);
-  const std::string note = describe_speed(m, speed, walked, plan_speed(m, speed));
+  EXPECT_NE(chosen.walked, SpeedWalked::kWithinTraining);
+  const std::string note = describe_speed(m, speed, chosen);
   EXPECT_NE(note.find("beyond the training speeds"), std::string::npos) << note;
   EXPECT_EQ(note.find('\n'), std::string::npos) << note;
-  SpeedWalked within = SpeedWalked::kWarped;
+  SpeedChoice within{{}, SpeedWalked::kWarped};
   synthesize_along_path(m, line(4), {.speed_m_s = m.mean_speed_m_s}, &within);
-  EXPECT_EQ(within, SpeedWalked::kWithinTraining);
-  EXPECT_EQ(describe_speed(m, m.mean_speed_m_s, within, plan_speed(m, m.mean_speed_m_s)), "");
+  EXPECT_EQ(within.walked, SpeedWalked::kWithinTraining);
+  EXPECT_EQ(describe_speed(m, m.mean_speed_m_s, within), "");
 }
 
-TEST(SpeedLaw, TheNoteNamesTheRangeAndTheWarp) {
+TEST(SpeedLaw, AWalkThatDoesNotWalkIsMadeFromOneThatDoes) {
+  // choose_speed with a probe that says which speed walks: the asked speed where it walks;
+  // beyond the range the edge's walk played faster or slower; within it the mean's where the
+  // asked one does not walk, else the asked one (nothing walks better).
   const LocomotionModel& m = model();
   const SpeedRange range = training_speed_range(m);
-  const double slow = 0.5 * range.min_m_s;
-  const std::string note = describe_speed(m, slow, SpeedWalked::kWarped, plan_speed(m, slow));
-  EXPECT_NE(note.find("below the training speeds"), std::string::npos) << note;
-  EXPECT_NE(note.find("played 0.5x as fast"), std::string::npos) << note;
+  const double mean = m.mean_speed_m_s, slow = 0.5 * range.min_m_s;
+  const double inside = 0.5 * (range.min_m_s + mean);
+  std::vector<double> asked;
+  const auto walks_at = [&asked](double walking) {
+    return [&asked, walking](double v) {
+      asked.push_back(v);
+      return v == walking;
+    };
+  };
+  SpeedChoice c = choose_speed(m, inside, walks_at(inside));
+  EXPECT_EQ(c.walked, SpeedWalked::kWithinTraining);
+  EXPECT_EQ(c.plan.time_scale, 1);
+  c = choose_speed(m, inside, walks_at(mean));
+  EXPECT_EQ(c.walked, SpeedWalked::kWarpedWithin);
+  EXPECT_EQ(c.plan.cascade_speed_m_s, mean);
+  EXPECT_DOUBLE_EQ(c.plan.time_scale, mean / inside);
+  const std::string note = describe_speed(m, inside, c);
+  EXPECT_NE(note.find("within the training speeds"), std::string::npos) << note;
+  EXPECT_NE(note.find("does not walk"), std::string::npos) << note;
+  asked.clear();
+  c = choose_speed(m, inside, walks_at(-1));  // nothing walks
+  EXPECT_EQ(c.walked, SpeedWalked::kWithinTraining);
+  EXPECT_EQ(c.plan.cascade_speed_m_s, inside);
+  EXPECT_EQ(asked.size(), 2u);
+  c = choose_speed(m, slow, walks_at(-1));
+  EXPECT_EQ(c.walked, SpeedWalked::kWarped);
+  EXPECT_EQ(c.plan.cascade_speed_m_s, range.min_m_s);
+  const std::string below = describe_speed(m, slow, c);
+  EXPECT_NE(below.find("below the training speeds"), std::string::npos) << below;
+  EXPECT_NE(below.find("played 0.5x as fast"), std::string::npos) << below;
 }
 
 }  // namespace

@@ -66,7 +66,9 @@ RC_GTEST_PROP(SynthesizeAlongPath, TheFirstFramesDoNotDependOnWhereThePathEnds, 
     if (*rc::gen::arbitrary<bool>()) {
       p.segments.push_back(LineSegment{*rc::gen::inRange(15, 50) / 10.0});
     } else {
-      const double angle = *rc::gen::inRange(-100, 101) * std::numbers::pi / 180.0;
+      // 1-100 degrees either way: an arc of 0 degrees is no arc (the path refuses it).
+      const double degrees = *rc::gen::inRange(1, 101) * (*rc::gen::arbitrary<bool>() ? 1 : -1);
+      const double angle = degrees * std::numbers::pi / 180.0;
       p.segments.push_back(ArcSegment{*rc::gen::inRange(20, 41) / 10.0, angle});
     }
   }
