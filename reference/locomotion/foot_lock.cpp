@@ -241,28 +241,18 @@ void solve_leg_frames(const std::vector<LegPose>& poses,
     goal.y() = std::max(goal.y(), floor_m);
     if ((goal - toe[at(t)]).norm() < 1e-6) continue;
     const Eigen::Matrix<double, 9, 1> raw_leg = chain.col(t).head<9>();
-    const Eigen::Vector3d move = goal - toe[at(t)];
-    const Eigen::Vector3d across(move.x(), 0, move.z()), up(0, move.y(), 0);
-    const auto solve = [&](double across_share, double up_share) {
-      return solve_leg(poses[at(t)],
-                       toe[at(t)] + across_share * across + up_share * up,
-                       mpu,
-                       o.toe_pivot,
-                       raw_leg);
+    const auto solve = [&](double share) {
+      return solve_leg(
+          poses[at(t)], toe[at(t)] + share * (goal - toe[at(t)]), mpu, o.toe_pivot, raw_leg);
     };
-    Eigen::Matrix<double, 9, 1> solved = solve(1, 1);
+    Eigen::Matrix<double, 9, 1> solved = solve(1.0);
     if (range.lo.size() >= 9 && !within(solved, raw_leg, range)) {
-      // The height yields first: a stance toe held where it stands but above the floor slides
-      // less than one pulled down to it and let go (the youthful set's model stands its left
-      // toe 2 cm up: pulled down whole, its stance toe slid at 15 cm/s).
-      const bool keeps_across = within(solve(1, 0), raw_leg, range);
-      const auto share = [&](double x) { return keeps_across ? solve(1, x) : solve(x, 0); };
       double fits = 0, fails = 1;
       for (int i = 0; i < bisections; ++i) {
         const double mid = 0.5 * (fits + fails);
-        (within(share(mid), raw_leg, range) ? fits : fails) = mid;
+        (within(solve(mid), raw_leg, range) ? fits : fails) = mid;
       }
-      solved = keeps_across || fits > 0 ? share(fits) : raw_leg;
+      solved = fits > 0 ? solve(fits) : raw_leg;
     }
     chain.col(t).head<9>() = solved;
   }
