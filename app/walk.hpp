@@ -52,8 +52,8 @@ struct WalkResult {
   std::string initial = {};  ///< how the initial states were chosen (the command's message)
   /// Along a path beyond the training speeds, how the walk took its speed (describe_speed); "".
   std::string speed_note = {};
-  double pelvis_scale = 1;   ///< with pelvis_from, the scale the capture's pelvis was given
-  ViewResult view = {};      ///< with `view`: the page's files (the walk, then the captures)
+  double pelvis_scale = 1;  ///< with pelvis_from, the scale the capture's pelvis was given
+  ViewResult view = {};     ///< with `view`: the page's files (the walk, then the captures)
   std::vector<std::string> view_missing = {};  ///< training captures not found for the page
 };
 
