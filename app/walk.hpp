@@ -50,7 +50,8 @@ struct WalkResult {
       {};  ///< the model walked (its skeleton is the motion's)
   Motion motion = {};
   std::string initial = {};  ///< how the initial states were chosen (the command's message)
-  /// Along a path beyond the training speeds, how the walk took its speed (describe_speed); "".
+  /// Along a path, how the walk took its speed where it did not simply walk it (describe_speed);
+  /// "" where it did.
   std::string speed_note = {};
   double pelvis_scale = 1;  ///< with pelvis_from, the scale the capture's pelvis was given
   ViewResult view = {};     ///< with `view`: the page's files (the walk, then the captures)
