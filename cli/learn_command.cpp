@@ -44,6 +44,15 @@ void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
     if (s.status != "success")
       std::cerr << "locoid: warning: " << name << ": " << s.message << "\n";
   }
+  // A capture that stands or does other things before or after its walk (walking_part.hpp).
+  for (const TrainingTrial& t : model.trials)
+    if (t.frames() < t.capture_frames)
+      std::cerr << std::fixed << std::setprecision(2) << "locoid: note: learn: " << t.name
+                << ": learned from its walking part, " << t.first_frame * model.frame_time_s << "-"
+                << static_cast<double>(t.first_frame + t.frames()) * model.frame_time_s << " s of "
+                << t.capture_frames * model.frame_time_s
+                << " s (docs/locomotion.md, \"The walking part\")\n"
+                << std::defaultfloat;
 }
 
 // On a terminal, rank 0 shows the captures read, then the sub-models identified (every rank

@@ -191,6 +191,8 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
       const Hdf5Node g = detail::create_group(training, index_name(j));
       detail::write_attribute(g, "name", t.name);
       detail::write_attribute(g, "speed_m_s", t.speed_m_s);
+      detail::write_attribute(g, "first_frame", static_cast<double>(t.first_frame));
+      detail::write_attribute(g, "capture_frames", static_cast<double>(t.capture_frames));
       detail::write_samples(g, "zigzag_local", t.zigzag_local);
       detail::write_samples(g, "pelvis_rotation", t.pelvis_rotation);
       for (Chain c : kAllChains) detail::write_samples(g, std::string(to_string(c)), t.chains[c]);
@@ -296,6 +298,11 @@ LocomotionModel read_locomotion_model(const fs::path& file) {
         detail::fail(g, g.path, "expected zigzag_local and pelvis_rotation of shape (N, 3)");
       for (Chain c : kAllChains)
         t.chains[c] = detail::read_samples(g, std::string(to_string(c)), "(N, 3 joints)");
+      // Optional: a file written before the walking part was cut learned from whole captures.
+      const std::optional<double> first = detail::read_number_attribute(g, "first_frame");
+      const std::optional<double> whole = detail::read_number_attribute(g, "capture_frames");
+      t.first_frame = first ? static_cast<int>(*first) : 0;
+      t.capture_frames = whole ? static_cast<int>(*whole) : static_cast<int>(t.frames());
       m.trials.push_back(std::move(t));
     }
   }

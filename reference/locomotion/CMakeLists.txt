@@ -5,6 +5,7 @@ locoid_add_library(locomotion
   SOURCES
     tuning.cpp
     capture.cpp
+    walking_part.cpp
     lowpass.cpp
     gait_signals.cpp
     locomotion_model.cpp

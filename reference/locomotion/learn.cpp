@@ -11,6 +11,7 @@
 #include "reference/locomotion/sub_model_identification.hpp"
 #include "reference/locomotion/training_feet.hpp"
 #include "reference/locomotion/turn_response.hpp"
+#include "reference/locomotion/walking_part.hpp"
 
 namespace locoid {
 namespace {
@@ -182,9 +183,18 @@ LocomotionModel learn_locomotion(
   const std::vector<Capture> captures = captures_at_rate(input, options);
   LocomotionModel model = model_frame(captures.front(), options);
   std::vector<PreparedCapture> prepared;
-  for (const Capture& c : captures) prepared.push_back(pose_pelvis(c, model.chains.pelvis));
+  std::vector<int> capture_frames;
+  for (const Capture& c : captures) {
+    capture_frames.push_back(c.motion.frames());
+    prepared.push_back(walking_part(
+        pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name));
+  }
   estimate_gait_rates(model, prepared);
   TrainingSet set = training_set(model, prepared);
+  for (std::size_t j = 0; j < prepared.size(); ++j) {
+    model.trials[j].first_frame = prepared[j].first_frame;
+    model.trials[j].capture_frames = capture_frames[j];
+  }
   const SubModelSizes sizes{options.orders, options.block_rows};
   std::size_t identified = 0;
   for (int step = 0; step < kCascadeSteps; ++step) {

@@ -152,6 +152,12 @@ void validate_locomotion_model(const LocomotionModel& m) {
       fail(g,
            "attribute speed_m_s: expected a non-negative speed, found " +
                std::to_string(t.speed_m_s));
+    if (!(t.first_frame >= 0 && t.first_frame + N <= t.capture_frames))
+      fail(g,
+           "attributes first_frame, capture_frames: expected the " + str(N) +
+               " frames of the trial within the capture, found frames " +
+               std::to_string(t.first_frame) + ".." + str(t.first_frame + N) + " of " +
+               std::to_string(t.capture_frames));
   }
 }
 

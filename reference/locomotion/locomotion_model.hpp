@@ -52,8 +52,12 @@ struct SubModel {
 
 /// What the baselines need from one training capture (all sampled at the model's frame time).
 struct TrainingTrial {
-  std::string name;                  ///< the capture's file name
-  double speed_m_s = 0;              ///< mean horizontal speed of the smooth pelvis path X_bar
+  std::string name;      ///< the capture's file name
+  double speed_m_s = 0;  ///< mean horizontal speed of the smooth pelvis path X_bar
+  /// Its walking part (walking_part.hpp), what the signals below hold: the first frame and the
+  /// capture's whole length, in frames at the model's frame time.
+  int first_frame = 0;
+  int capture_frames = 0;
   Eigen::Matrix3Xd zigzag_local;     ///< X_tilde in the heading frame (phase alignment)
   Eigen::Matrix3Xd pelvis_rotation;  ///< exp-map without heading
   ChainSignals chains;               ///< exp-maps of the chain joints

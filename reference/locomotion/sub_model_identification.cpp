@@ -42,7 +42,12 @@ bool fits(const std::vector<Experiment>& experiments, Eigen::Index s) {
   for (std::size_t j = 0; j < experiments.size(); ++j) {
     const double seconds = static_cast<double>(experiments[j].samples() - 1) * dt;
     total += seconds;
-    o << (j > 0 ? ", " : "") << model.trials[j].name << " " << seconds << " s";
+    const TrainingTrial& t = model.trials[j];
+    o << (j > 0 ? ", " : "") << t.name << " " << seconds << " s";
+    if (t.frames() < t.capture_frames)
+      o << " (its walking part, " << t.first_frame * dt << "-"
+        << static_cast<double>(t.first_frame + t.frames()) * dt << " s of " << t.capture_frames * dt
+        << " s)";
   }
   // Every capture needs 2s frames ((2s - 1) dt long), and all together 2s(m + p) + J (2s - 1)
   // frames, J fewer frame times.

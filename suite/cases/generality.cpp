@@ -14,6 +14,7 @@
 #include "metrics/capture_evaluation.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
+#include "reference/locomotion/walking_part.hpp"
 #include "suite/cases/builders.hpp"
 #include "suite/cases/groups.hpp"
 #include "suite/cases/walk_records.hpp"
@@ -220,9 +221,21 @@ void add_replay_scores(const LocomotionModel& model,
   scores["replay_worst_vs_mean_pose"] = worst;
 }
 
+/// The walking parts of `captures` (walking_part.hpp), what learn trains on and so what its
+/// walks are compared with.
+std::vector<Capture> walking_parts(const LocomotionModel& model, std::vector<Capture> captures) {
+  for (Capture& c : captures) {
+    const std::string who = "generality: " + c.name;
+    c = walking_part(pose_pelvis(std::move(c), model.chains.pelvis), model.meters_per_unit, who)
+            .capture;
+  }
+  return captures;
+}
+
 CaseOutcome generality_outcome(const std::string& case_name, std::vector<Capture> captures) {
-  const Split s = split(std::move(captures));
-  const LocomotionModel model = learn_locomotion(s.training, {});
+  const Split whole = split(std::move(captures));
+  const LocomotionModel model = learn_locomotion(whole.training, {});
+  const Split s{walking_parts(model, whole.training), walking_parts(model, whole.held_out)};
   const CapturedFigures f = captured_figures(model, s);
   CaseOutcome outcome;
   outcome.scores["captured.cadence_steps_min"] = f.cadence;

@@ -75,6 +75,10 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
   }
   ASSERT_EQ(r.trials.size(), m.trials.size());
   EXPECT_EQ(r.trials[0].chains[Chain::kSpine], m.trials[0].chains[Chain::kSpine]);
+  for (std::size_t j = 0; j < m.trials.size(); ++j) {
+    EXPECT_EQ(r.trials[j].first_frame, m.trials[j].first_frame);
+    EXPECT_EQ(r.trials[j].capture_frames, m.trials[j].capture_frames);
+  }
 }
 
 TEST(LocomotionModelFile, TheTurnResponseIsKeptAndOptional) {

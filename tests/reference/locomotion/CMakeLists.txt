@@ -23,6 +23,7 @@ add_executable(locomotion_tests
   tuning_test.cpp
   turn_response_test.cpp
   walk_check_test.cpp
+  walking_part_test.cpp
   warmup_past_test.cpp
   zigzag_test.cpp
 )

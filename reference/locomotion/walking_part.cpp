@@ -1,0 +1,73 @@
+#include "reference/locomotion/walking_part.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace locoid {
+namespace {
+
+// Horizontal progress per second over the window around each frame (x, z; y is up).
+std::vector<double> progress_m_s(const Eigen::Matrix3Xd& p, double frame_time_s) {
+  const auto n = static_cast<int>(p.cols());
+  const int half =
+      std::max(1, static_cast<int>(std::lround(0.5 * kProgressWindowS / frame_time_s)));
+  std::vector<double> v(static_cast<std::size_t>(n), 0.0);
+  for (int t = 0; t < n; ++t) {
+    const int a = std::max(0, t - half);
+    const int b = std::min(n - 1, t + half);
+    if (b == a) continue;
+    const Eigen::Vector2d d(p(0, b) - p(0, a), p(2, b) - p(2, a));
+    v[static_cast<std::size_t>(t)] = d.norm() / (static_cast<double>(b - a) * frame_time_s);
+  }
+  return v;
+}
+
+}  // namespace
+
+FrameSpan walking_span(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s) {
+  const std::vector<double> v = progress_m_s(pelvis_m, frame_time_s);
+  FrameSpan best, run;
+  for (int t = 0; t < static_cast<int>(v.size()); ++t) {
+    if (v[static_cast<std::size_t>(t)] < kMinWalkingSpeedMS) {
+      run = {t + 1, 0};
+      continue;
+    }
+    ++run.count;
+    if (run.count > best.count) best = run;
+  }
+  return best;
+}
+
+PreparedCapture crop(PreparedCapture c, FrameSpan span) {
+  if (span.first == 0 && span.count == c.capture.motion.frames()) return c;
+  c.capture.motion.values = c.capture.motion.values.middleRows(span.first, span.count).eval();
+  c.pelvis_position = c.pelvis_position.middleCols(span.first, span.count).eval();
+  c.pelvis_rotation = std::vector<Eigen::Quaterniond>(
+      c.pelvis_rotation.begin() + span.first, c.pelvis_rotation.begin() + span.first + span.count);
+  c.first_frame += span.first;
+  return c;
+}
+
+PreparedCapture walking_part(PreparedCapture c, double meters_per_unit, const std::string& who) {
+  const double dt = c.capture.motion.frame_time_s;
+  const Eigen::Matrix3Xd pelvis_m = c.pelvis_position * meters_per_unit;
+  const FrameSpan span = walking_span(pelvis_m, dt);
+  if (span.count == 0) {
+    const std::vector<double> v = progress_m_s(pelvis_m, dt);
+    const double best = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f", best);
+    throw std::invalid_argument(who + ": expected a walk (the pelvis progressing at least " +
+                                std::to_string(kMinWalkingSpeedMS).substr(0, 3) +
+                                " m/s over a second), got at most " + text +
+                                " m/s (standing or stepping in place; hint: give captures of "
+                                "walking, docs/locomotion.md, \"The walking part\")");
+  }
+  return crop(std::move(c), span);
+}
+
+}  // namespace locoid

@@ -1,0 +1,49 @@
+/// @file
+/// The walking part of a capture (docs/locomotion.md, "The walking part"): captures of the field
+/// start and end in other motions (CMU's "start, walk, stop" clips stand in a T-pose, shift and
+/// kick for 3 s before the first step), and a model learned from them learns those too. The
+/// part is where the pelvis progresses over the floor at a walker's pace.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "reference/locomotion/capture.hpp"
+
+namespace locoid {
+
+/// The span over which progress is measured, s: a stride of human walking lasts 0.9-1.4 s
+/// (cadence 85-130 steps/min), so over one second the pelvis's sway and bob average out and what
+/// is left is its progress.
+inline constexpr double kProgressWindowS = 1.0;
+/// Slower progress than this is not walking, m/s: human walking runs from about 0.2 m/s (the
+/// slowest pathological and elderly gaits; typical slow walks 0.4-0.6) to 2 m/s; standing and
+/// shifting weight progress at about 0.1 m/s over a second (CMU 131_01's stylised stand:
+/// 0.06-0.17 between its moves). No fraction of the walk's own pace: a start out of a stand and
+/// a stop into one are part of walking, and the walks begin and end so (Bandai's normal walk 001
+/// accelerates from 0.24 to 1.2 m/s over its first 1.5 s).
+inline constexpr double kMinWalkingSpeedMS = 0.2;
+
+/// Frames [first, first + count) of a capture.
+struct FrameSpan {
+  int first = 0;
+  int count = 0;
+};
+
+/// The longest run of walking frames of a pelvis path (3 x N world positions in metres, every
+/// frame_time_s): a frame walks where the horizontal distance covered in the kProgressWindowS
+/// around it (shortened at the ends) is at least kMinWalkingSpeedMS per second. The whole path
+/// where every frame walks; count 0 where none does.
+FrameSpan walking_span(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s);
+
+/// The frames `span` of a prepared capture (motion, pelvis positions and rotations).
+PreparedCapture crop(PreparedCapture capture, FrameSpan span);
+
+/// The walking part of a prepared capture (its pelvis in file units, meters_per_unit to metres).
+/// Throws std::invalid_argument ("<who>: ...", with the capture's best progress and a hint) where
+/// no frame walks.
+PreparedCapture walking_part(PreparedCapture capture,
+                             double meters_per_unit,
+                             const std::string& who);
+
+}  // namespace locoid
