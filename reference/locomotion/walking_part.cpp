@@ -64,8 +64,10 @@ PreparedCapture walking_part(PreparedCapture c, double meters_per_unit, const st
     throw std::invalid_argument(who + ": expected a walk (the pelvis progressing at least " +
                                 std::to_string(kMinWalkingSpeedMS).substr(0, 3) +
                                 " m/s over a second), got at most " + text +
-                                " m/s (standing or stepping in place; hint: give captures of "
-                                "walking, docs/locomotion.md, \"The walking part\")");
+                                " m/s (standing, stepping in place or a treadmill; hint: give "
+                                "captures walking over the floor, a treadmill's with the belt's "
+                                "travel added to the pelvis; docs/locomotion.md, \"The walking "
+                                "part\")");
   }
   return crop(std::move(c), span);
 }

@@ -30,4 +30,21 @@ for fps in 30 60 120; do
     fi
   done
 done
+
+# The walking part (docs/locomotion.md): a capture that stands in its first pose for 2 s before
+# it walks is learned from its walk, with a note; one that only stands is refused in one line.
+"$LOCOID" synth walk --fps 30 -o walk.bvh || fail "synth walk"
+awk '/^Frames:/ { n = $2 } /^Frame Time:/ { print; getline; first = $0; for (i = 0; i < 60; ++i) print first; print first; next } { print }' walk.bvh |
+  awk -v extra=60 '/^Frames:/ { print "Frames: " $2 + extra; next } { print }' >stand_walk.bvh
+"$LOCOID" learn stand_walk.bvh -o stand_walk.h5 2>learn.err || fail "learn stand_walk: $(cat learn.err)"
+grep -q 'note: learn: stand_walk.bvh: learned from its walking part, 1\.[5-9][0-9]-' learn.err ||
+  fail "no walking-part note: $(cat learn.err)"
+awk '/^Frames:/ { print "Frames: 240"; next } /^Frame Time:/ { print; getline; for (i = 0; i < 240; ++i) print; exit } { print }' walk.bvh >stand.bvh
+rc=0
+"$LOCOID" learn stand.bvh -o stand.h5 2>learn.err || rc=$?
+[[ $rc -eq 1 && $(wc -l <learn.err) -eq 1 ]] || fail "learn stand.bvh: exit $rc, $(cat learn.err)"
+grep -q '^locoid: error: learn: stand.bvh: expected a walk .*got at most 0.00 m/s' learn.err ||
+  fail "learn stand.bvh: $(cat learn.err)"
+[[ ! -e stand.h5 ]] || fail "learn stand.bvh left a model"
+echo "ok: the walking part of a stand then a walk; a stand refused"
 finish
