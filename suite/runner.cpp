@@ -10,13 +10,10 @@
 #include <stdexcept>
 
 #include "metrics/model_scores.hpp"
+#include "suite/elapsed.hpp"
 
 namespace locoid::suite {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string format_number(double value) {
   std::ostringstream out;

@@ -15,12 +15,11 @@
 namespace locoid::synthetic {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kToeOffPhase = 0.6 * 2 * kPi;  // stance is 60 % of the cycle (Winter)
+constexpr double kToeOffPhase = 0.6 * 2 * std::numbers::pi;  // stance is 60 % of the cycle (Winter)
 // The old stance foot hands the anchor to the new one at this phase of the old foot (54 %, 4 %
 // into the new foot's stance): of 50, 52, 54, 55, 56, 57 and 60 % it gave the smallest GMD
 // footskate ratio of the ground truth (0.26 % on a 5 m line and a 90 degree arc, noise 0).
-constexpr double kAnchorSwitchPhase = 0.54 * 2 * kPi;
+constexpr double kAnchorSwitchPhase = 0.54 * 2 * std::numbers::pi;
 // Pure pursuit: look this far ahead along the path, turn towards it with this time constant.
 constexpr double kLookahead_m = 0.8;
 constexpr double kSteerTimeConstant_s = 0.4;
@@ -55,8 +54,8 @@ void require_range(double value, double lo, double hi, const char* field, const 
 }
 
 double wrap_2pi(double a) {
-  const double r = std::fmod(a, 2 * kPi);
-  return r < 0 ? r + 2 * kPi : r;
+  const double r = std::fmod(a, 2 * std::numbers::pi);
+  return r < 0 ? r + 2 * std::numbers::pi : r;
 }
 
 struct Feet {
@@ -67,8 +66,8 @@ struct Feet {
 // after the other foot's (in double support the older stance keeps the anchor while the new
 // heel lands and the new foot comes flat).
 int anchored_foot(double phase) {
-  const double right = wrap_2pi(phase - (kAnchorSwitchPhase - kPi));
-  return right < kPi ? 0 : 1;
+  const double right = wrap_2pi(phase - (kAnchorSwitchPhase - std::numbers::pi));
+  return right < std::numbers::pi ? 0 : 1;
 }
 
 bool in_stance(double leg_phase) { return wrap_2pi(leg_phase) < kToeOffPhase; }
@@ -119,10 +118,10 @@ class PoseBuilder {
       const Eigen::Quaterniond q = local[static_cast<std::size_t>(j)];
       const int first = skeleton_.first_channel(j) + (j == 0 ? 3 : 0);
       const Eigen::Vector3d reference =
-          previous ? Eigen::Vector3d(previous->segment<3>(first) * kPi / 180)
+          previous ? Eigen::Vector3d(previous->segment<3>(first) * std::numbers::pi / 180)
                    : Eigen::Vector3d::Zero();
       const EulerAngles e = to_euler_closest(q.toRotationMatrix(), EulerOrder::kZXY, reference);
-      r.frame.segment<3>(first) = e.angles_rad * 180 / kPi;
+      r.frame.segment<3>(first) = e.angles_rad * 180 / std::numbers::pi;
     }
     const Pose pose = forward_kinematics(skeleton_, r.frame);
     r.lowest_sole_y = std::numeric_limits<double>::infinity();
@@ -192,9 +191,10 @@ void place_foot(const Skeleton& skeleton,
       {{hip, parent_q.conjugate() * hip_new}, {knee, knee_new}, {ankle, ankle_new}}};
   for (const auto& [joint, q] : joints) {
     const int first = skeleton.first_channel(joint);
-    const Eigen::Vector3d reference = frame.segment<3>(first) * kPi / 180;
+    const Eigen::Vector3d reference = frame.segment<3>(first) * std::numbers::pi / 180;
     frame.segment<3>(first) =
-        to_euler_closest(q.toRotationMatrix(), EulerOrder::kZXY, reference).angles_rad * 180 / kPi;
+        to_euler_closest(q.toRotationMatrix(), EulerOrder::kZXY, reference).angles_rad * 180 /
+        std::numbers::pi;
   }
 }
 
@@ -259,7 +259,7 @@ Walk walk_along(const Skeleton& skeleton,
     // The other foot, while in stance (double support), holds the ground position it had when
     // it touched down (or when it handed over the anchor) by leg IK; its height is the gait's.
     const std::size_t other = 1 - k;
-    const double other_phase = phase + (other == 0 ? 0.0 : kPi);
+    const double other_phase = phase + (other == 0 ? 0.0 : std::numbers::pi);
     if (in_stance(other_phase)) {
       if (!held[other]) held[other] = previous_toe[other];
       const double height = -pose.lowest_sole_y + pose.toe[other].y();
@@ -290,7 +290,7 @@ Walk walk_along(const Skeleton& skeleton,
                                                                          std::sin(end.heading_rad));
     const Eigen::Vector2d to_target = target - pelvis;
     double desired = std::atan2(to_target.y(), to_target.x());
-    desired += 2 * kPi * std::round((heading - desired) / (2 * kPi));
+    desired += 2 * std::numbers::pi * std::round((heading - desired) / (2 * std::numbers::pi));
     heading += (desired - heading) * std::min(1.0, dt / kSteerTimeConstant_s);
     // The turn the pelvis leans into: the path's mean curvature over the look-ahead times the
     // speed (zero past the end). Not the steering's own heading rate: that follows the pelvis's
@@ -298,7 +298,7 @@ Walk walk_along(const Skeleton& skeleton,
     turn_rate = speed_m_s *
                 std::remainder(path.at(std::min(ahead, path.length_m())).heading_rad -
                                    path.at(s_tracked).heading_rad,
-                               2 * kPi) /
+                               2 * std::numbers::pi) /
                 kLookahead_m;
   }
 
@@ -311,7 +311,7 @@ Walk walk_along(const Skeleton& skeleton,
 double calibrate_leg_scale(PoseBuilder builder, double step_length_m, double omega, double dt) {
   builder.shape().noise.clear();
   const SampledPath line(Path{{}, {LineSegment{100.0}}});
-  const double cycle_frames = 2 * kPi / (omega * dt);
+  const double cycle_frames = 2 * std::numbers::pi / (omega * dt);
   const int first = static_cast<int>(std::lround(cycle_frames));
   const int last = static_cast<int>(std::lround(3 * cycle_frames));
   auto stride_at = [&](double scale) {
@@ -351,7 +351,7 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
   shape.noise = draw_gait_noise(skeleton.size(), params.noise_deg, params.seed);
   PoseBuilder builder(skeleton, shape);
   // One gait cycle is two steps: the phase advances 2 pi every 2 step_length / speed seconds.
-  const double omega = 2 * kPi * params.speed_m_s / (2 * params.step_length_m);
+  const double omega = 2 * std::numbers::pi * params.speed_m_s / (2 * params.step_length_m);
   const double dt = params.frame_time_s;
   builder.shape().leg_scale = calibrate_leg_scale(builder, params.step_length_m, omega, dt);
   const double walk_time_s = path.length_m() / params.speed_m_s;
@@ -372,7 +372,7 @@ WalkTrial make_walk_trial(const WalkerParams& params) {
     trial.motion.values.row(static_cast<Eigen::Index>(f)) = frames[f].transpose();
     trial.phase[static_cast<Eigen::Index>(f)] = phases[f];
     trial.contact[0].push_back(in_stance(phases[f]));
-    trial.contact[1].push_back(in_stance(phases[f] + kPi));
+    trial.contact[1].push_back(in_stance(phases[f] + std::numbers::pi));
   }
   return trial;
 }

@@ -13,7 +13,6 @@ namespace locoid::synthetic {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kPi = std::numbers::pi;
 // Arm swing amplitude (deg, at arm_scale 1) and its lag behind the opposite leg: the arms swing
 // about +-15 deg at 1.3 m/s, slightly after the legs (Meyns et al. 2013 report 10-20 deg).
 constexpr double kArmSwingDeg = 15.0;
@@ -68,7 +67,7 @@ std::vector<std::array<NoiseWave, 3>> draw_gait_noise(int joints,
       w.offset_deg = 0.5 * noise_deg * synthetic::detail::gaussian(rng);
       w.amplitude_deg = noise_deg * synthetic::detail::gaussian(rng);
       w.frequency_hz = synthetic::detail::uniform(rng, 0.05, 0.4);
-      w.phase_rad = synthetic::detail::uniform(rng, 0, 2 * kPi);
+      w.phase_rad = synthetic::detail::uniform(rng, 0, 2 * std::numbers::pi);
     }
   return noise;
 }
@@ -100,7 +99,7 @@ std::vector<Eigen::Quaterniond> gait_rotations(const Skeleton& canonical,
 
   for (const double side : {-1.0, 1.0}) {  // right (-X), left (+X)
     const bool left = side > 0;
-    const double theta = left ? phi + kPi : phi;  // each leg's own phase
+    const double theta = left ? phi + std::numbers::pi : phi;  // each leg's own phase
     // Hip: flexion brings the foot forward (+Z), which is a negative rotation about X; adduction
     // moves the foot towards the midline, Rz of -side.
     set(left ? "left_hip" : "right_hip",
@@ -136,7 +135,8 @@ std::vector<Eigen::Quaterniond> gait_rotations(const Skeleton& canonical,
       for (int axis = 0; axis < 3; ++axis) {
         const NoiseWave& w = shape.noise[j][static_cast<std::size_t>(axis)];
         xyz_deg[j][axis] +=
-            w.offset_deg + w.amplitude_deg * std::sin(2 * kPi * w.frequency_hz * t_s + w.phase_rad);
+            w.offset_deg +
+            w.amplitude_deg * std::sin(2 * std::numbers::pi * w.frequency_hz * t_s + w.phase_rad);
       }
   }
   std::vector<Eigen::Quaterniond> q(static_cast<std::size_t>(n));

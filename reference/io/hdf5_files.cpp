@@ -17,7 +17,7 @@ using detail::index_name;
 
 using detail::kDatasetFormat;
 constexpr const char* kModelFormat = "locoid-model";
-constexpr std::int64_t kVersion = 1;
+constexpr std::int64_t kDataFileVersion = 1;
 
 [[noreturn]] void fail(const fs::path& file,
                        const std::string& where,
@@ -237,14 +237,14 @@ void write_state_space(const Hdf5Node& group, const StateSpaceModel& model) {
 
 void write_header(const Hdf5Node& root, const char* format) {
   detail::write_attribute(root, "format", std::string(format));
-  detail::write_attribute(root, "version", kVersion);
+  detail::write_attribute(root, "version", kDataFileVersion);
 }
 
 }  // namespace
 
 DatasetFile read_dataset(const fs::path& file) {
   const Hdf5Node root = detail::open_file_for_reading(file, "a locoid dataset file");
-  detail::check_format(root, kDatasetFormat, kVersion);
+  detail::check_format(root, kDatasetFormat, kDataFileVersion);
   DatasetFile dataset;
   dataset.dt = detail::read_number_attribute(root, "dt");
   {
@@ -272,7 +272,7 @@ DatasetFile read_dataset(const fs::path& file) {
 
 std::optional<StateSpaceModel> read_truth(const fs::path& file, Eigen::Index m, Eigen::Index p) {
   const Hdf5Node root = detail::open_file_for_reading(file, "a locoid dataset file");
-  detail::check_format(root, kDatasetFormat, kVersion);
+  detail::check_format(root, kDatasetFormat, kDataFileVersion);
   const std::optional<Hdf5Node> group = detail::open_optional_group(root, "truth");
   if (!group) return std::nullopt;
   StateSpaceModel truth = read_state_space(*group);
@@ -351,7 +351,7 @@ void write_dataset_by_experiment(const fs::path& file,
 
 ModelFile read_model(const fs::path& file) {
   const Hdf5Node root = detail::open_file_for_reading(file, "a locoid model file");
-  detail::check_format(root, kModelFormat, kVersion);
+  detail::check_format(root, kModelFormat, kDataFileVersion);
   ModelFile model;
   model.implementation = detail::read_string_attribute(
       root, "implementation", "name the program that identified the model, e.g. 'n4sid-py'");

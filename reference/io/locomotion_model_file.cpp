@@ -15,7 +15,7 @@ using detail::Hdf5Node;
 using detail::index_name;
 
 constexpr const char* kFormat = "locoid-locomotion-model";
-constexpr std::int64_t kVersion = 1;
+constexpr std::int64_t kModelFileVersion = 1;
 constexpr const char* kPelvisChain = "pelvis";
 
 std::string channel_text(const Joint& joint) {
@@ -154,7 +154,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
   }
   detail::write_atomically(file, [&m](const Hdf5Node& root) {
     detail::write_attribute(root, "format", std::string(kFormat));
-    detail::write_attribute(root, "version", kVersion);
+    detail::write_attribute(root, "version", kModelFileVersion);
     detail::write_attribute(root, "frame_time_s", m.frame_time_s);
     detail::write_attribute(root, "meters_per_unit", m.meters_per_unit);
     detail::write_attribute(root, "unit", m.unit);
@@ -202,7 +202,7 @@ void write_locomotion_model(const fs::path& file, const LocomotionModel& m) {
 
 LocomotionModel read_locomotion_model(const fs::path& file) {
   const Hdf5Node root = detail::open_file_for_reading(file, "a locoid locomotion model file");
-  detail::check_format(root, kFormat, kVersion);
+  detail::check_format(root, kFormat, kModelFileVersion);
   LocomotionModel m;
   m.frame_time_s = required_number(root, "frame_time_s");
   m.meters_per_unit = required_number(root, "meters_per_unit");

@@ -8,7 +8,6 @@
 namespace locoid {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 // Below this cos(beta) (Tait-Bryan) or sin(beta) (proper) alpha is chosen as if gamma = 0. The
 // general formula is used above it: alpha then has an error ~eps / cos(beta), but that error
 // enters R only multiplied by cos(beta), and beta, gamma come from the residual, so R is
@@ -38,14 +37,14 @@ const OrderInfo& info(EulerOrder order) { return kOrders[static_cast<std::size_t
 
 // Wraps to (-pi, pi].
 double wrap(double a) {
-  double r = std::remainder(a, 2 * kPi);
-  if (r <= -kPi) r += 2 * kPi;
+  double r = std::remainder(a, 2 * std::numbers::pi);
+  if (r <= -std::numbers::pi) r += 2 * std::numbers::pi;
   return r;
 }
 
 // a + 2 pi k closest to ref.
 double nearest_equivalent(double a, double ref) {
-  return a + 2 * kPi * std::round((ref - a) / (2 * kPi));
+  return a + 2 * std::numbers::pi * std::round((ref - a) / (2 * std::numbers::pi));
 }
 }  // namespace
 
@@ -122,7 +121,9 @@ EulerAngles to_euler_closest(const Eigen::Matrix3d& R,
   const EulerAngles first = to_euler(R, order);
   const Eigen::Vector3d& p = first.angles_rad;
   // The other branch: (a + pi, pi - b, c + pi) for Tait-Bryan, (a + pi, -b, c + pi) for proper.
-  const Eigen::Vector3d q(p[0] + kPi, is_tait_bryan(order) ? kPi - p[1] : -p[1], p[2] + kPi);
+  const Eigen::Vector3d q(p[0] + std::numbers::pi,
+                          is_tait_bryan(order) ? std::numbers::pi - p[1] : -p[1],
+                          p[2] + std::numbers::pi);
   Eigen::Vector3d best;
   double best_d = INFINITY;
   for (const Eigen::Vector3d& cand : {p, q}) {

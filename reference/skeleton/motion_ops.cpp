@@ -9,7 +9,6 @@
 namespace locoid {
 
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 void check_motion(const Skeleton& s, const Motion& m, const char* who) {
   if (m.values.cols() != s.channel_count())

@@ -8,11 +8,6 @@
 
 namespace locoid {
 
-namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-}  // namespace
-
 bool is_rotation(Channel c) { return static_cast<int>(c) >= 3; }
 int channel_axis(Channel c) { return static_cast<int>(c) % 3; }
 

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,6 +23,9 @@
 #include "reference/rotation/euler.hpp"
 
 namespace locoid {
+
+/// BVH rotation channels are in degrees.
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// One BVH channel.
 enum class Channel { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };

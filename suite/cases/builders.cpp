@@ -8,15 +8,12 @@
 #include "metrics/model_scores.hpp"
 #include "reference/ident/concatenate.hpp"
 #include "reference/ident/eigenvalues.hpp"
+#include "suite/elapsed.hpp"
 #include "suite/results/score_json.hpp"
 #include "suite/runner.hpp"
 
 namespace locoid::suite {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 Eigen::VectorXcd poles(const Eigen::MatrixXd& A) {
   if (A.size() == 0) return {};

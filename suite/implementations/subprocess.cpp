@@ -13,14 +13,12 @@
 #include <stdexcept>
 #include <thread>
 
+#include "suite/elapsed.hpp"
+
 namespace locoid::suite {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// Waits for `pid` until `deadline`; true when it ended (status filled).
 bool wait_until(pid_t pid, Clock::time_point deadline, int& status) {

@@ -13,7 +13,6 @@
 namespace locoid::metrics {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Angles go through degrees -> Euler -> quaternion -> atan2: a few ulps of 180 deg.
 constexpr double kAngleTol_deg = 1e-9;
 // Positions of metre-sized chains through the same conversions, in mm.
@@ -36,11 +35,13 @@ Motion moved(const Motion& motion, double yaw, const Eigen::Vector3d& shift) {
   for (int f = 0; f < motion.frames(); ++f) {
     const Eigen::Vector3d p = motion.values.row(f).head<3>().transpose();
     out.values.row(f).head<3>() = (turn * p + shift).transpose();
-    const Eigen::Vector3d zxy = motion.values.row(f).segment<3>(3).transpose() * kPi / 180;
+    const Eigen::Vector3d zxy =
+        motion.values.row(f).segment<3>(3).transpose() * std::numbers::pi / 180;
     const Eigen::Matrix3d R =
         turn.toRotationMatrix() * to_matrix(EulerAngles{EulerOrder::kZXY, zxy});
     out.values.row(f).segment<3>(3) =
-        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / kPi).transpose();
+        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / std::numbers::pi)
+            .transpose();
   }
   return out;
 }
@@ -92,12 +93,14 @@ TEST(JointAngleError, KnownPerturbationGivesItsAngle) {
   const int knee = *t.skeleton.find("right_knee");
   const int c = t.skeleton.first_channel(knee);
   for (int f = 0; f < bent.frames(); ++f) {
-    const Eigen::Vector3d zxy = bent.values.row(f).segment<3>(c).transpose() * kPi / 180;
+    const Eigen::Vector3d zxy =
+        bent.values.row(f).segment<3>(c).transpose() * std::numbers::pi / 180;
     const Eigen::Matrix3d R =
         to_matrix(EulerAngles{EulerOrder::kZXY, zxy}) *
-        Eigen::AngleAxisd(10 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+        Eigen::AngleAxisd(10 * std::numbers::pi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
     bent.values.row(f).segment<3>(c) =
-        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / kPi).transpose();
+        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / std::numbers::pi)
+            .transpose();
   }
   const JointAngleError e = joint_angle_error(t.skeleton, chains, t.motion, bent);
   for (const auto& [name, stats] : e.per_joint) {
@@ -126,11 +129,14 @@ RC_GTEST_PROP(JointAngleErrorProperty, AnyJointTurnedByAnAngleScoresThatAngle, (
   Motion turned = t.motion;
   const int c = t.skeleton.first_channel(joint);
   for (int f = 0; f < turned.frames(); ++f) {
-    const Eigen::Vector3d zxy = turned.values.row(f).segment<3>(c).transpose() * kPi / 180;
-    const Eigen::Matrix3d R = to_matrix(EulerAngles{EulerOrder::kZXY, zxy}) *
-                              Eigen::AngleAxisd(theta_deg * kPi / 180, axis).toRotationMatrix();
+    const Eigen::Vector3d zxy =
+        turned.values.row(f).segment<3>(c).transpose() * std::numbers::pi / 180;
+    const Eigen::Matrix3d R =
+        to_matrix(EulerAngles{EulerOrder::kZXY, zxy}) *
+        Eigen::AngleAxisd(theta_deg * std::numbers::pi / 180, axis).toRotationMatrix();
     turned.values.row(f).segment<3>(c) =
-        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / kPi).transpose();
+        (to_euler_closest(R, EulerOrder::kZXY, zxy).angles_rad * 180 / std::numbers::pi)
+            .transpose();
   }
   const JointAngleError e = joint_angle_error(t.skeleton, chains, t.motion, turned);
   for (const auto& [name, stats] : e.per_joint) {
@@ -150,7 +156,7 @@ TEST(MeanJointPositionError, KnownPerturbationInTheRestPose) {
   rest.values.col(1).setConstant(0.95);
   const ChainAssignment chains = assign_chains(s);
   Motion bent = rest;
-  const double theta = 30 * kPi / 180;
+  const double theta = 30 * std::numbers::pi / 180;
   bent.values.col(s.first_channel(*s.find("right_knee")) + 1).setConstant(30);  // Xrotation
   const double chord = 2 * std::sin(theta / 2);
   const double expected_mm = 1000 * chord * (0.40 + std::hypot(0.47, 0.13)) / 22;

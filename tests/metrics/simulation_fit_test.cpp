@@ -11,7 +11,7 @@
 namespace locoid::metrics {
 namespace {
 
-constexpr double kTol = 1e-10;
+constexpr double kFitTol = 1e-10;
 
 /// y = gain u, order 0, one input and one output.
 StateSpaceModel static_gain(double gain) {
@@ -37,19 +37,19 @@ TEST(SimulationFit, HandComputed) {
   const std::vector<Eigen::VectorXd> x0(2, Eigen::VectorXd(0));
   // Exact model: 100 %.
   FitScores s = simulation_fit(static_gain(2.0), data, x0);
-  EXPECT_NEAR(s.fit_percent(0), 100.0, kTol);
-  EXPECT_NEAR(s.vaf_percent(0), 100.0, kTol);
+  EXPECT_NEAR(s.fit_percent(0), 100.0, kFitTol);
+  EXPECT_NEAR(s.vaf_percent(0), 100.0, kFitTol);
   // Half the gain: error u, deviation 2u -> fit 50 %, VAF 1 - 1/4 = 75 %.
   s = simulation_fit(static_gain(1.0), data, x0);
-  EXPECT_NEAR(s.fit_percent(0), 50.0, kTol);
-  EXPECT_NEAR(s.vaf_percent(0), 75.0, kTol);
-  EXPECT_NEAR(s.fit_percent_mean, 50.0, kTol);
-  EXPECT_NEAR(s.fit_percent_min, 50.0, kTol);
-  EXPECT_NEAR(s.vaf_percent_mean, 75.0, kTol);
+  EXPECT_NEAR(s.fit_percent(0), 50.0, kFitTol);
+  EXPECT_NEAR(s.vaf_percent(0), 75.0, kFitTol);
+  EXPECT_NEAR(s.fit_percent_mean, 50.0, kFitTol);
+  EXPECT_NEAR(s.fit_percent_min, 50.0, kFitTol);
+  EXPECT_NEAR(s.vaf_percent_mean, 75.0, kFitTol);
   // Zero model: fit 0 %, VAF 0 %.
   s = simulation_fit(static_gain(0.0), data, x0);
-  EXPECT_NEAR(s.fit_percent(0), 0.0, kTol);
-  EXPECT_NEAR(s.vaf_percent(0), 0.0, kTol);
+  EXPECT_NEAR(s.fit_percent(0), 0.0, kFitTol);
+  EXPECT_NEAR(s.vaf_percent(0), 0.0, kFitTol);
 }
 
 TEST(SimulationFit, VafIgnoresAConstantOffsetFitDoesNot) {
@@ -57,8 +57,8 @@ TEST(SimulationFit, VafIgnoresAConstantOffsetFitDoesNot) {
   const std::vector<Experiment> data = {alternating(100, 2.0, 5.0)};
   const std::vector<Eigen::VectorXd> x0(1, Eigen::VectorXd(0));
   const FitScores s = simulation_fit(static_gain(2.0), data, x0);
-  EXPECT_NEAR(s.vaf_percent(0), 100.0, kTol);
-  EXPECT_NEAR(s.fit_percent(0), 100.0 * (1 - 5.0 / 2.0), kTol);
+  EXPECT_NEAR(s.vaf_percent(0), 100.0, kFitTol);
+  EXPECT_NEAR(s.fit_percent(0), 100.0 * (1 - 5.0 / 2.0), kFitTol);
 }
 
 TEST(SimulationFit, VafStableUnderALargeOffset) {
@@ -66,7 +66,7 @@ TEST(SimulationFit, VafStableUnderALargeOffset) {
   // digits (1e16 - 1e16); the merged deviations give var(e) = 0 exactly.
   const std::vector<Experiment> data = {alternating(100, 1.0, 1e8), alternating(37, 1.0, 1e8)};
   const std::vector<Eigen::VectorXd> x0(2, Eigen::VectorXd(0));
-  EXPECT_NEAR(simulation_fit(static_gain(1.0), data, x0).vaf_percent(0), 100.0, kTol);
+  EXPECT_NEAR(simulation_fit(static_gain(1.0), data, x0).vaf_percent(0), 100.0, kFitTol);
   // Different offsets per experiment: the error takes two values, its variance is known.
   const std::vector<Experiment> two = {alternating(100, 1.0, 1e8), alternating(100, 1.0, 1e8 + 2)};
   // var(u) over both = 1 (mean 0); var(y) = 1 + 1 = 2; the error is 1e8 or 1e8 + 2: variance 1.
@@ -82,9 +82,9 @@ TEST(SimulationFit, OperatingPointIsAddedBack) {
   OperatingPoint op;
   op.u_mean = Eigen::VectorXd::Constant(1, 1.0);
   op.y_mean = Eigen::VectorXd::Constant(1, 3.0);
-  EXPECT_NEAR(simulation_fit(static_gain(2.0), data, x0, op).fit_percent(0), 100.0, kTol);
+  EXPECT_NEAR(simulation_fit(static_gain(2.0), data, x0, op).fit_percent(0), 100.0, kFitTol);
   // Without it the prediction 2u + 2 misses y = 2u + 3 by 1: fit 100 (1 - 1 / 2) = 50 %.
-  EXPECT_NEAR(simulation_fit(static_gain(2.0), data, x0).fit_percent(0), 50.0, kTol);
+  EXPECT_NEAR(simulation_fit(static_gain(2.0), data, x0).fit_percent(0), 50.0, kFitTol);
   op.u_mean.resize(2);
   EXPECT_THROW(simulation_fit(static_gain(2.0), data, x0, op), std::invalid_argument);
 }
@@ -103,7 +103,7 @@ TEST(SimulationFit, UsesEachExperimentsInitialState) {
     data[j].u = Eigen::MatrixXd::Zero(1, 20);
     data[j].y = simulate_free(model, x0[j], 20);
   }
-  EXPECT_NEAR(simulation_fit(model, data, x0).fit_percent(0), 100.0, kTol);
+  EXPECT_NEAR(simulation_fit(model, data, x0).fit_percent(0), 100.0, kFitTol);
   std::swap(x0[0], x0[1]);
   EXPECT_LT(simulation_fit(model, data, x0).fit_percent(0), 0.0);
 }
@@ -121,7 +121,7 @@ TEST(SimulationFit, OutputOnlyAcceptsEmptyInputs) {
   data[1].y = simulate_free(model, x0, 10);  // u left 0 x 0
   const FitScores s = simulation_fit(model, data, std::vector<Eigen::VectorXd>(2, x0));
   ASSERT_EQ(s.fit_percent.size(), 2);
-  EXPECT_NEAR(s.fit_percent_min, 100.0, kTol);
+  EXPECT_NEAR(s.fit_percent_min, 100.0, kFitTol);
 }
 
 TEST(SimulationFit, ConstantChannel) {

@@ -12,8 +12,6 @@
 namespace locoid::synthetic {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 WalkTrial straight_trial(double noise_deg = 0) {
   WalkerParams p;
   p.path.segments = {LineSegment{8.0}};
@@ -26,14 +24,15 @@ Eigen::VectorXd channel(const WalkTrial& t, const char* joint, int offset) {
 }
 
 double leg_phase_fraction(double phase, int foot) {  // foot 0 right, 1 left
-  const double r = std::fmod(phase + (foot == 1 ? kPi : 0.0), 2 * kPi) / (2 * kPi);
+  const double r = std::fmod(phase + (foot == 1 ? std::numbers::pi : 0.0), 2 * std::numbers::pi) /
+                   (2 * std::numbers::pi);
   return r < 0 ? r + 1 : r;
 }
 
 TEST(Walker, PhaseAdvancesWithSpeedOverStepLength) {
   const WalkTrial t = straight_trial();
   // One cycle is two steps: omega = 2 pi v / (2 L).
-  const double omega = 2 * kPi * 1.3 / (2 * 0.7);
+  const double omega = 2 * std::numbers::pi * 1.3 / (2 * 0.7);
   for (int f = 0; f < t.motion.frames(); ++f)
     EXPECT_NEAR(t.phase[f], omega * f * t.motion.frame_time_s, 1e-12);
 }
@@ -43,7 +42,7 @@ TEST(Walker, WalksAtTheRequestedSpeed) {
   // pelvis covers 2 L per cycle. Measured over whole cycles (the bob and sway average out);
   // 1 % allows the one-frame rounding of the cycle boundaries (1/78 cycle at 60 fps).
   const WalkTrial t = straight_trial();
-  const double cycle_frames = 2 * kPi / (t.phase[1] - t.phase[0]);
+  const double cycle_frames = 2 * std::numbers::pi / (t.phase[1] - t.phase[0]);
   const int first = static_cast<int>(std::lround(cycle_frames));
   const int last = static_cast<int>(std::lround(4 * cycle_frames));
   const double speed = (t.motion.values(last, 0) - t.motion.values(first, 0)) /
@@ -87,9 +86,9 @@ TEST(Walker, JointAnglesHaveTheStatedAmplitudes) {
         head_max,
         geodesic_angle(Eigen::Quaterniond::Identity(), remove_heading(pose.world_q[head])));
   }
-  EXPECT_GT(pelvis_max * 180 / kPi, 2);
-  EXPECT_LT(pelvis_max * 180 / kPi, 10);
-  EXPECT_LT(head_max * 180 / kPi, 1e-6);  // exact stabilisation without noise
+  EXPECT_GT(pelvis_max * 180 / std::numbers::pi, 2);
+  EXPECT_LT(pelvis_max * 180 / std::numbers::pi, 10);
+  EXPECT_LT(head_max * 180 / std::numbers::pi, 1e-6);  // exact stabilisation without noise
 }
 
 TEST(Walker, AnchoredToeKeepsItsGroundPosition) {
@@ -124,7 +123,7 @@ TEST(Walker, BobsAndSwaysAtStepFrequency) {
   EXPECT_GT(lateral.maxCoeff() - lateral.minCoeff(), 0.02);
   EXPECT_LT(lateral.maxCoeff() - lateral.minCoeff(), 0.12);
   // The sway changes side every step (crosses its mean twice per cycle).
-  const double steps = 2 * t.phase[n - 1] / (2 * kPi);
+  const double steps = 2 * t.phase[n - 1] / (2 * std::numbers::pi);
   int crossings = 0;
   const double mean = lateral.mean();
   for (int f = 1; f < n; ++f)
@@ -145,9 +144,9 @@ TEST(Walker, FollowsArcsAndBeziersToTheEnd) {
   p.path.start = {{1, -2}, 0.7};
   p.path.segments = {
       LineSegment{3.0},
-      ArcSegment{2.0, kPi / 2},
+      ArcSegment{2.0, std::numbers::pi / 2},
       BezierSegment{{Eigen::Vector2d(1, 0), Eigen::Vector2d(2, -1), Eigen::Vector2d(3, -1)}},
-      ArcSegment{1.5, -kPi / 3}};
+      ArcSegment{1.5, -std::numbers::pi / 3}};
   const WalkTrial t = make_walk_trial(p);
   const SampledPath path(p.path);
   // Pure pursuit 0.8 m ahead cuts arcs of radius R by about 0.8^2 / (2 R) = 0.16 m at R = 2,
@@ -167,7 +166,7 @@ TEST(Walker, FollowsArcsAndBeziersToTheEnd) {
 TEST(Walker, ContactsFollowTheGaitCycle) {
   const WalkTrial t = straight_trial();
   // Over whole cycles each foot is in stance 60 % of the time (heel strike to toe-off).
-  const int frames = static_cast<int>(4 * 2 * kPi / (t.phase[1] - t.phase[0]));
+  const int frames = static_cast<int>(4 * 2 * std::numbers::pi / (t.phase[1] - t.phase[0]));
   for (int k = 0; k < 2; ++k) {
     const auto& c = t.contact[static_cast<std::size_t>(k)];
     ASSERT_EQ(static_cast<int>(c.size()), t.motion.frames());

@@ -21,10 +21,9 @@ namespace {
 using test::kCutoffHz;
 using test::kFrameTime;
 using test::kStepHz;
-constexpr double kPi = std::numbers::pi;
 
 TEST(HeadingFrame, TurnsForwardOntoTheDirectionOfTravel) {
-  for (double theta : {0.0, 0.4, kPi / 2, -2.5, 7.0}) {
+  for (double theta : {0.0, 0.4, std::numbers::pi / 2, -2.5, 7.0}) {
     const Eigen::Vector3d forward = heading_rotation(theta) * Eigen::Vector3d::UnitZ();
     EXPECT_LT((forward - Eigen::Vector3d(std::sin(theta), 0, std::cos(theta))).norm(), 1e-15);
     EXPECT_LT(
@@ -48,8 +47,8 @@ Eigen::Matrix3Xd swaying_walk(Eigen::Index frames, double theta) {
   Eigen::Matrix3Xd X(3, frames);
   for (Eigen::Index t = 0; t < frames; ++t) {
     const double s = kFrameTime * static_cast<double>(t);
-    const Eigen::Vector3d local(0.04 * std::sin(2 * kPi * 0.5 * kStepHz * s),
-                                0.9 + 0.02 * std::cos(2 * kPi * kStepHz * s),
+    const Eigen::Vector3d local(0.04 * std::sin(2 * std::numbers::pi * 0.5 * kStepHz * s),
+                                0.9 + 0.02 * std::cos(2 * std::numbers::pi * kStepHz * s),
                                 1.2 * s);
     X.col(t) = heading_rotation(theta) * local;
   }
@@ -58,7 +57,7 @@ Eigen::Matrix3Xd swaying_walk(Eigen::Index frames, double theta) {
 
 TEST(SplitPelvisPath, SeparatesTheStraightPathFromItsZigZags) {
   constexpr Eigen::Index kFrames = 600;  // 20 s
-  for (double theta : {0.0, kPi / 2, -2.0}) {
+  for (double theta : {0.0, std::numbers::pi / 2, -2.0}) {
     const Eigen::Matrix3Xd X = swaying_walk(kFrames, theta);
     const PathSplit split = split_pelvis_path(X, kCutoffHz, kFrameTime, "walk");
     ASSERT_EQ(split.heading_rad.size(), kFrames);
@@ -68,8 +67,9 @@ TEST(SplitPelvisPath, SeparatesTheStraightPathFromItsZigZags) {
     double worst_heading = 0, worst_zigzag = 0;
     for (Eigen::Index t = kFrames / 4; t < 3 * kFrames / 4; ++t) {
       const double s = kFrameTime * static_cast<double>(t);
-      const Eigen::Vector3d expected(
-          0.04 * std::sin(2 * kPi * 0.5 * kStepHz * s), 0.02 * std::cos(2 * kPi * kStepHz * s), 0);
+      const Eigen::Vector3d expected(0.04 * std::sin(2 * std::numbers::pi * 0.5 * kStepHz * s),
+                                     0.02 * std::cos(2 * std::numbers::pi * kStepHz * s),
+                                     0);
       worst_heading = std::max(worst_heading, std::abs(split.heading_rad(t) - theta));
       worst_zigzag = std::max(worst_zigzag, (split.zigzag_local.col(t) - expected).norm());
     }
@@ -89,7 +89,7 @@ TEST(SplitPelvisPath, HeadingIsUnwrappedAroundCircles) {
   // without a 2 pi jump.
   constexpr double kRadius = 2.0, kSpeed = 1.2;
   constexpr Eigen::Index kFrames =
-      static_cast<Eigen::Index>(3 * kPi * kRadius / kSpeed / kFrameTime);
+      static_cast<Eigen::Index>(3 * std::numbers::pi * kRadius / kSpeed / kFrameTime);
   Eigen::Matrix3Xd X(3, kFrames);
   for (Eigen::Index t = 0; t < kFrames; ++t) {
     const double a = kSpeed * kFrameTime * static_cast<double>(t) / kRadius;
@@ -107,7 +107,7 @@ TEST(SplitPelvisPath, HeadingIsUnwrappedAroundCircles) {
     }
   }
   // atan2 alone would keep the heading in (-pi, pi].
-  EXPECT_GT(split.heading_rad(kFrames - 1) - split.heading_rad(0), 2.5 * kPi);
+  EXPECT_GT(split.heading_rad(kFrames - 1) - split.heading_rad(0), 2.5 * std::numbers::pi);
 }
 
 TEST(SplitPelvisPath, HeadingIsHeldWhileStanding) {
@@ -247,11 +247,11 @@ TEST(GaitSignals, ExpMapReferenceMovesTheFirstFrameToTheNearestBranch) {
       extract_gait_signals(trial.skeleton, chains, trial.motion, 1.0, kCutoffHz, "walker");
   ExpMapReference reference;
   const Eigen::Vector3d v0 = g.pelvis_rotation.col(0);
-  reference.pelvis = v0 + 2 * kPi * v0.normalized();
+  reference.pelvis = v0 + 2 * std::numbers::pi * v0.normalized();
   for (Chain c : kAllChains) reference.chains[c] = g.chains[c].col(0);
   const GaitSignals r = extract_gait_signals(
       trial.skeleton, chains, trial.motion, 1.0, kCutoffHz, "walker", &reference);
-  EXPECT_GT(r.pelvis_rotation.col(0).norm(), kPi);
+  EXPECT_GT(r.pelvis_rotation.col(0).norm(), std::numbers::pi);
   for (Eigen::Index t = 0; t < r.pelvis_rotation.cols(); ++t)
     EXPECT_LT(geodesic_angle(exp_map(Eigen::Vector3d(r.pelvis_rotation.col(t))),
                              exp_map(Eigen::Vector3d(g.pelvis_rotation.col(t)))),

@@ -22,14 +22,13 @@ namespace {
 using test::kCutoffHz;
 using test::kFrameTime;
 using test::kStepHz;
-constexpr double kPi = std::numbers::pi;
 
 // The analytic power gain of the forward-backward filter: the bilinear transform with the
 // cutoff prewarped maps the analog Butterworth |H(j w)|^2 = 1 / (1 + (w / wc)^8) onto
 // w = tan(pi f T) / tan(pi fc T); running it forwards and backwards squares |H| and cancels the
 // phase, so the zero-phase gain is 1 / (1 + (tan(pi f T) / tan(pi fc T))^8), real and >= 0.
 double analytic_gain(double f_hz, double fc_hz, double T) {
-  const double w = std::tan(kPi * f_hz * T) / std::tan(kPi * fc_hz * T);
+  const double w = std::tan(std::numbers::pi * f_hz * T) / std::tan(std::numbers::pi * fc_hz * T);
   return 1.0 / (1.0 + std::pow(w, 8));
 }
 
@@ -41,8 +40,8 @@ Eigen::Vector2d cos_sin_amplitudes(const Eigen::RowVectorXd& y,
                                    Eigen::Index last) {
   Eigen::MatrixXd basis(last - first, 2);
   for (Eigen::Index t = first; t < last; ++t) {
-    basis(t - first, 0) = std::cos(2 * kPi * f_hz * kFrameTime * t);
-    basis(t - first, 1) = std::sin(2 * kPi * f_hz * kFrameTime * t);
+    basis(t - first, 0) = std::cos(2 * std::numbers::pi * f_hz * kFrameTime * t);
+    basis(t - first, 1) = std::sin(2 * std::numbers::pi * f_hz * kFrameTime * t);
   }
   return basis.colPivHouseholderQr().solve(y.segment(first, last - first).transpose());
 }
@@ -56,7 +55,8 @@ struct Measured {
 Measured measured_response(double f_hz) {
   constexpr Eigen::Index kFrames = 1800;
   Eigen::MatrixXd x(1, kFrames);
-  for (Eigen::Index t = 0; t < kFrames; ++t) x(0, t) = std::cos(2 * kPi * f_hz * kFrameTime * t);
+  for (Eigen::Index t = 0; t < kFrames; ++t)
+    x(0, t) = std::cos(2 * std::numbers::pi * f_hz * kFrameTime * t);
   const Eigen::MatrixXd y = zero_phase_lowpass(x, kCutoffHz, kFrameTime);
   const Eigen::Vector2d a = cos_sin_amplitudes(y.row(0), f_hz, kFrames / 4, 3 * kFrames / 4);
   return {a(0), a(1)};
@@ -167,8 +167,8 @@ Eigen::VectorXd pelvis_height(Eigen::Index frames, double step_hz, double phase)
   Eigen::VectorXd h(frames);
   for (Eigen::Index t = 0; t < frames; ++t) {
     const double s = kFrameTime * static_cast<double>(t);
-    h(t) = 0.9 + 0.02 * std::cos(2 * kPi * step_hz * s + phase) +
-           0.005 * std::cos(2 * kPi * 0.5 * step_hz * s) + 0.001 * s;
+    h(t) = 0.9 + 0.02 * std::cos(2 * std::numbers::pi * step_hz * s + phase) +
+           0.005 * std::cos(2 * std::numbers::pi * 0.5 * step_hz * s) + 0.001 * s;
   }
   return h;
 }

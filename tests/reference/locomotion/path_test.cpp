@@ -10,7 +10,6 @@
 namespace locoid {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 // Lines and arcs are closed forms: only rounding of a few operations on O(10) m values.
 constexpr double kExact = 1e-12;
 // Bezier arc length by Gauss-Legendre on 256 intervals against a 200000-chord polyline, whose
@@ -32,45 +31,50 @@ double polyline_length(const BezierSegment& b) {
 }
 
 TEST(SampledPath, LineEndsWhereTheFormulaSays) {
-  const Path path{{{1, 2}, kPi / 6}, {LineSegment{5}}};
+  const Path path{{{1, 2}, std::numbers::pi / 6}, {LineSegment{5}}};
   const SampledPath sampled(path);
   EXPECT_NEAR(sampled.length_m(), 5, kExact);
   const PathPose end = sampled.at(5);
-  EXPECT_NEAR(end.position.x(), 1 + 5 * std::cos(kPi / 6), kExact);
-  EXPECT_NEAR(end.position.y(), 2 + 5 * std::sin(kPi / 6), kExact);
-  EXPECT_NEAR(end.heading_rad, kPi / 6, kExact);
+  EXPECT_NEAR(end.position.x(), 1 + 5 * std::cos(std::numbers::pi / 6), kExact);
+  EXPECT_NEAR(end.position.y(), 2 + 5 * std::sin(std::numbers::pi / 6), kExact);
+  EXPECT_NEAR(end.heading_rad, std::numbers::pi / 6, kExact);
 }
 
 TEST(SampledPath, ArcsEndWhereTheFormulaSays) {
   // Left 90 deg of radius 2 from the origin heading +x: centre (0, 2), end (2, 2), heading pi/2.
-  const SampledPath left(Path{{}, {ArcSegment{2, kPi / 2}}});
-  EXPECT_NEAR(left.length_m(), kPi, kExact);
-  EXPECT_NEAR(left.at(kPi).position.x(), 2, kExact);
-  EXPECT_NEAR(left.at(kPi).position.y(), 2, kExact);
-  EXPECT_NEAR(left.at(kPi).heading_rad, kPi / 2, kExact);
+  const SampledPath left(Path{{}, {ArcSegment{2, std::numbers::pi / 2}}});
+  EXPECT_NEAR(left.length_m(), std::numbers::pi, kExact);
+  EXPECT_NEAR(left.at(std::numbers::pi).position.x(), 2, kExact);
+  EXPECT_NEAR(left.at(std::numbers::pi).position.y(), 2, kExact);
+  EXPECT_NEAR(left.at(std::numbers::pi).heading_rad, std::numbers::pi / 2, kExact);
   // Halfway: 45 degrees round the centre.
-  EXPECT_NEAR(left.at(kPi / 2).position.x(), 2 * std::sin(kPi / 4), kExact);
-  EXPECT_NEAR(left.at(kPi / 2).position.y(), 2 - 2 * std::cos(kPi / 4), kExact);
-  const SampledPath right(Path{{}, {ArcSegment{3, -kPi / 3}}});
-  EXPECT_NEAR(right.at(right.length_m()).position.x(), 3 * std::sin(kPi / 3), kExact);
-  EXPECT_NEAR(right.at(right.length_m()).position.y(), -3 * (1 - std::cos(kPi / 3)), kExact);
-  EXPECT_NEAR(right.at(right.length_m()).heading_rad, -kPi / 3, kExact);
+  EXPECT_NEAR(
+      left.at(std::numbers::pi / 2).position.x(), 2 * std::sin(std::numbers::pi / 4), kExact);
+  EXPECT_NEAR(
+      left.at(std::numbers::pi / 2).position.y(), 2 - 2 * std::cos(std::numbers::pi / 4), kExact);
+  const SampledPath right(Path{{}, {ArcSegment{3, -std::numbers::pi / 3}}});
+  EXPECT_NEAR(right.at(right.length_m()).position.x(), 3 * std::sin(std::numbers::pi / 3), kExact);
+  EXPECT_NEAR(
+      right.at(right.length_m()).position.y(), -3 * (1 - std::cos(std::numbers::pi / 3)), kExact);
+  EXPECT_NEAR(right.at(right.length_m()).heading_rad, -std::numbers::pi / 3, kExact);
 }
 
 TEST(SampledPath, HeadingIsUnwrappedAlongTheWholePath) {
   // A full circle after a quarter: the heading keeps growing (450 deg), no 2 pi jump; the circle
   // ends where it began.
-  const SampledPath path(Path{{}, {ArcSegment{1, kPi / 2}, ArcSegment{1.5, 2 * kPi}}});
+  const SampledPath path(
+      Path{{}, {ArcSegment{1, std::numbers::pi / 2}, ArcSegment{1.5, 2 * std::numbers::pi}}});
   const PathPose quarter = path.segment_start(1), end = path.at(path.length_m());
-  EXPECT_NEAR(end.heading_rad, 2.5 * kPi, kExact);
+  EXPECT_NEAR(end.heading_rad, 2.5 * std::numbers::pi, kExact);
   EXPECT_NEAR((end.position - quarter.position).norm(), 0, kExact);
-  EXPECT_NEAR(path.length_m(), kPi / 2 + 3 * kPi, kExact);
+  EXPECT_NEAR(path.length_m(), std::numbers::pi / 2 + 3 * std::numbers::pi, kExact);
 }
 
 TEST(SampledPath, SegmentsChainAndClampOutsideTheirRange) {
-  const SampledPath path(Path{{}, {LineSegment{5}, ArcSegment{2, kPi / 2}, LineSegment{1}}});
-  EXPECT_NEAR(path.length_m(), 6 + kPi, kExact);
-  EXPECT_NEAR(path.segment_start_m(2), 5 + kPi, kExact);
+  const SampledPath path(
+      Path{{}, {LineSegment{5}, ArcSegment{2, std::numbers::pi / 2}, LineSegment{1}}});
+  EXPECT_NEAR(path.length_m(), 6 + std::numbers::pi, kExact);
+  EXPECT_NEAR(path.segment_start_m(2), 5 + std::numbers::pi, kExact);
   EXPECT_NEAR(path.at(path.length_m()).position.x(), 7, kExact);
   EXPECT_NEAR(path.at(path.length_m()).position.y(), 3, kExact);
   EXPECT_EQ(path.at(-1).position, path.at(0).position);
@@ -126,14 +130,14 @@ TEST(SampledPath, RejectsBadSegmentsNamingThem) {
 Path random_smooth_path(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
-  Path p{{{4 * u(rng) - 2, 4 * u(rng) - 2}, 2 * kPi * u(rng)}, {}};
+  Path p{{{4 * u(rng) - 2, 4 * u(rng) - 2}, 2 * std::numbers::pi * u(rng)}, {}};
   const int segments = 1 + static_cast<int>(4 * u(rng));
   for (int k = 0; k < segments; ++k) {
     const double kind = u(rng);
     if (kind < 0.33)
       p.segments.push_back(LineSegment{0.2 + 3 * u(rng)});
     else if (kind < 0.66)
-      p.segments.push_back(ArcSegment{0.5 + 3 * u(rng), (u(rng) - 0.5) * 4 * kPi});
+      p.segments.push_back(ArcSegment{0.5 + 3 * u(rng), (u(rng) - 0.5) * 4 * std::numbers::pi});
     else
       p.segments.push_back(BezierSegment{{Eigen::Vector2d(0.5 + u(rng), 0),
                                           Eigen::Vector2d(1 + 2 * u(rng), 2 * u(rng) - 1),
@@ -181,7 +185,7 @@ RC_GTEST_PROP(HeadingProperty, RemoveHeadingIgnoresAnyYaw, ()) {
 }
 
 TEST(PathCoordinates, FacingRotationWalksAlongTheHeading) {
-  for (const double psi : {0.0, 0.3, kPi / 2, -2.0}) {
+  for (const double psi : {0.0, 0.3, std::numbers::pi / 2, -2.0}) {
     const Eigen::Vector3d forward = facing_rotation(psi) * Eigen::Vector3d::UnitZ();
     EXPECT_NEAR((forward - world_from_path({std::cos(psi), std::sin(psi)})).norm(), 0, kExact);
     // The character's left (+X in its own frame) is the path's left.

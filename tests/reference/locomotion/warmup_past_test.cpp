@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kFrameTime = 1.0 / 30;
 // Positions are metres of order 10 built from sines and cosines: 1e-9 m is rounding.
-constexpr double kTol = 1e-9;
+constexpr double kPastTol = 1e-9;
 
 // A walk along a circle of radius `radius` (straight when radius is 0) at `speed`, turning
 // left, with a bob and a sway of period `period` frames: frame t is frame t - period moved by
@@ -64,8 +64,8 @@ RC_GTEST_PROP(WarmupPastProperty, ARepeatingWalkGetsItsTruePastBack, ()) {
   RC_ASSERT(repeating_lag(X, theta, kFrameTime, stride, WarmupTuning{}) == walk.period);
   const PelvisTrajectory e = captured_past(X, theta, k, kFrameTime, stride, WarmupTuning{});
   RC_ASSERT(e.position.cols() == N + k);
-  RC_ASSERT((e.position - walk.positions(-k, N + k)).cwiseAbs().maxCoeff() < kTol);
-  RC_ASSERT((e.heading_rad - walk.headings(-k, N + k)).cwiseAbs().maxCoeff() < kTol);
+  RC_ASSERT((e.position - walk.positions(-k, N + k)).cwiseAbs().maxCoeff() < kPastTol);
+  RC_ASSERT((e.heading_rad - walk.headings(-k, N + k)).cwiseAbs().maxCoeff() < kPastTol);
 }
 
 TEST(WarmupPast, ACaptureThatStartsAtRestStandsBeforeIt) {
@@ -102,8 +102,8 @@ TEST(WarmupPast, ReflectionIsOddHorizontallyAndEvenInHeightAndHeading) {
   const Eigen::Index k = 12;
   const PelvisTrajectory e = reflected_past(X, theta, k);
   for (Eigen::Index j = 1; j <= k; ++j) {
-    EXPECT_NEAR(e.position(0, k - j), 2 * X(0, 0) - X(0, j), kTol);
-    EXPECT_NEAR(e.position(2, k - j), 2 * X(2, 0) - X(2, j), kTol);
+    EXPECT_NEAR(e.position(0, k - j), 2 * X(0, 0) - X(0, j), kPastTol);
+    EXPECT_NEAR(e.position(2, k - j), 2 * X(2, 0) - X(2, j), kPastTol);
     EXPECT_EQ(e.position(1, k - j), X(1, j));
     EXPECT_EQ(e.heading_rad(k - j), theta(j));
   }

@@ -12,8 +12,7 @@
 namespace locoid {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kTol = 1e-13;
+constexpr double kEulerTol = 1e-13;
 
 // Independent oracle: rotation about a unit axis by Rodrigues' formula.
 Eigen::Matrix3d rodrigues(int axis, double angle) {
@@ -28,21 +27,21 @@ TEST_P(EulerOrderTest, MatrixIsTheIntrinsicProduct) {
   const EulerAngles e{order, Eigen::Vector3d(0.3, -0.7, 1.1)};
   const Eigen::Matrix3d expected =
       rodrigues(ax[0], 0.3) * rodrigues(ax[1], -0.7) * rodrigues(ax[2], 1.1);
-  EXPECT_LT((to_matrix(e) - expected).norm(), kTol) << to_string(order);
+  EXPECT_LT((to_matrix(e) - expected).norm(), kEulerTol) << to_string(order);
 }
 
 TEST_P(EulerOrderTest, IdentityGivesZeroAngles) {
   const EulerAngles e = to_euler(Eigen::Matrix3d::Identity(), GetParam());
-  EXPECT_LT(e.angles_rad.norm(), kTol) << e.angles_rad.transpose();
+  EXPECT_LT(e.angles_rad.norm(), kEulerTol) << e.angles_rad.transpose();
 }
 
 TEST_P(EulerOrderTest, GimbalLockStillReproducesTheMatrix) {
   const EulerOrder order = GetParam();
-  const double lock = is_tait_bryan(order) ? kPi / 2 : 0.0;
-  for (double beta : {lock, -lock, lock + 1e-13, is_tait_bryan(order) ? lock : kPi}) {
+  const double lock = is_tait_bryan(order) ? std::numbers::pi / 2 : 0.0;
+  for (double beta : {lock, -lock, lock + 1e-13, is_tait_bryan(order) ? lock : std::numbers::pi}) {
     const Eigen::Matrix3d R = to_matrix({order, Eigen::Vector3d(0.4, beta, -0.9)});
     const EulerAngles e = to_euler(R, order);
-    EXPECT_LT((to_matrix(e) - R).norm(), kTol) << to_string(order) << " beta " << beta;
+    EXPECT_LT((to_matrix(e) - R).norm(), kEulerTol) << to_string(order) << " beta " << beta;
   }
 }
 
@@ -73,15 +72,17 @@ TEST(EulerOrder, NamesParseAndAxes) {
   EXPECT_FALSE(euler_order_from_axes({0, 0, 1}).has_value());
   // BVH "Zrotation Xrotation Yrotation": R = Rz Rx Ry.
   const Eigen::Matrix3d R = to_matrix({EulerOrder::kZXY, Eigen::Vector3d(0.1, 0.2, 0.3)});
-  EXPECT_LT((R - rodrigues(2, 0.1) * rodrigues(0, 0.2) * rodrigues(1, 0.3)).norm(), kTol);
+  EXPECT_LT((R - rodrigues(2, 0.1) * rodrigues(0, 0.2) * rodrigues(1, 0.3)).norm(), kEulerTol);
 }
 
 RC_GTEST_PROP(EulerProperty, EulerMatrixEulerAwayFromGimbalLock, ()) {
   const EulerOrder order = *rc::gen::elementOf(kAllEulerOrders);
   const double margin = 1e-3;
-  const double a = test::uniform(-kPi + margin, kPi), c = test::uniform(-kPi + margin, kPi);
-  const double b = is_tait_bryan(order) ? test::uniform(-kPi / 2 + margin, kPi / 2 - margin)
-                                        : test::uniform(margin, kPi - margin);
+  const double a = test::uniform(-std::numbers::pi + margin, std::numbers::pi),
+               c = test::uniform(-std::numbers::pi + margin, std::numbers::pi);
+  const double b = is_tait_bryan(order) ? test::uniform(-std::numbers::pi / 2 + margin,
+                                                        std::numbers::pi / 2 - margin)
+                                        : test::uniform(margin, std::numbers::pi - margin);
   const EulerAngles e{order, Eigen::Vector3d(a, b, c)};
   const EulerAngles back = to_euler(to_matrix(e), order);
   RC_ASSERT(back.order == order);
@@ -97,10 +98,13 @@ RC_GTEST_PROP(EulerProperty, EulerMatrixEulerNearGimbalLock, ()) {
   const bool tait_bryan = is_tait_bryan(order);
   const bool upper = *rc::gen::arbitrary<bool>();
   // Tait-Bryan locks at beta = +-pi/2, proper Euler at 0 and pi (beta in [0, pi]).
-  const double b = tait_bryan ? (upper ? kPi / 2 - distance : -kPi / 2 + distance)
-                              : (upper ? kPi - distance : distance);
-  const EulerAngles e{
-      order, Eigen::Vector3d(test::uniform(-kPi + 1e-3, kPi), b, test::uniform(-kPi + 1e-3, kPi))};
+  const double b =
+      tait_bryan ? (upper ? std::numbers::pi / 2 - distance : -std::numbers::pi / 2 + distance)
+                 : (upper ? std::numbers::pi - distance : distance);
+  const EulerAngles e{order,
+                      Eigen::Vector3d(test::uniform(-std::numbers::pi + 1e-3, std::numbers::pi),
+                                      b,
+                                      test::uniform(-std::numbers::pi + 1e-3, std::numbers::pi))};
   const Eigen::Matrix3d R = to_matrix(e);
   const EulerAngles back = to_euler(R, order);
   RC_ASSERT((to_matrix(back) - R).norm() < 1e-12);
@@ -113,7 +117,7 @@ RC_GTEST_PROP(EulerProperty, MatrixEulerMatrixAlways, ()) {
   Eigen::Matrix3d R = to_matrix(test::random_quaternion());
   if (*rc::gen::inRange(0, 4) == 0) {
     // Force (near) gimbal lock.
-    const double lock = is_tait_bryan(order) ? kPi / 2 : 0.0;
+    const double lock = is_tait_bryan(order) ? std::numbers::pi / 2 : 0.0;
     const double tiny = *rc::gen::element(0.0, 1e-14, 1e-10, 1e-7);
     R = to_matrix(EulerAngles{
         order, Eigen::Vector3d(test::uniform(-3, 3), lock + tiny, test::uniform(-3, 3))});

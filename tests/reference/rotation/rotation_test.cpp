@@ -15,7 +15,6 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kTol = 16 * kEps;
-constexpr double kPi = std::numbers::pi;
 
 // Slow but obviously correct oracle: long double, no branches.
 Eigen::Vector4d exp_oracle_wxyz(const Eigen::Vector3d& v) {
@@ -69,7 +68,7 @@ TEST(LogMap, BothSidesOfItsTaylorSwitch) {
 }
 
 TEST(ExpMap, NearPiIsExact) {
-  const double theta = kPi - 1e-8;
+  const double theta = std::numbers::pi - 1e-8;
   const Eigen::Vector3d axis = Eigen::Vector3d(2, -3, 6) / 7.0;
   const Eigen::Quaterniond q = exp_map((theta * axis).eval());
   EXPECT_LT((to_wxyz(q) - exp_oracle_wxyz(theta * axis)).norm(), 4 * kEps);
@@ -81,18 +80,18 @@ TEST(ExpMap, NearPiIsExact) {
 
 TEST(ExpMap, AtPiChoosesAConsistentSign) {
   const Eigen::Vector3d axis = Eigen::Vector3d(-2, 3, 6) / 7.0;
-  const Eigen::Vector3d a = log_map(exp_map((kPi * axis).eval()));
-  const Eigen::Vector3d b = log_map(exp_map((-kPi * axis).eval()));
-  EXPECT_NEAR(a.norm(), kPi, 8 * kEps);
+  const Eigen::Vector3d a = log_map(exp_map((std::numbers::pi * axis).eval()));
+  const Eigen::Vector3d b = log_map(exp_map((-std::numbers::pi * axis).eval()));
+  EXPECT_NEAR(a.norm(), std::numbers::pi, 8 * kEps);
   // +pi axis and -pi axis are the same rotation; both logs pick the same representative, the one
   // whose first non-zero component is positive.
   EXPECT_LT((a - b).norm(), 1e-7);
   EXPECT_GT(a.x(), 0);
   // Exactly w = 0:
   const Eigen::Vector3d c = log_map(Eigen::Quaterniond(0, -0.6, 0.8, 0));
-  EXPECT_LT((c - kPi * Eigen::Vector3d(0.6, -0.8, 0)).norm(), 4 * kEps);
+  EXPECT_LT((c - std::numbers::pi * Eigen::Vector3d(0.6, -0.8, 0)).norm(), 4 * kEps);
   const Eigen::Vector3d d = log_map(Eigen::Quaterniond(0, 0, 0, -1));
-  EXPECT_LT((d - Eigen::Vector3d(0, 0, kPi)).norm(), 4 * kEps);
+  EXPECT_LT((d - Eigen::Vector3d(0, 0, std::numbers::pi)).norm(), 4 * kEps);
 }
 
 TEST(ExpMap, FloatVersionIsAccurate) {
@@ -105,8 +104,14 @@ TEST(ExpMap, FloatVersionIsAccurate) {
 
 TEST(Reparameterize, MapsIntoTheBallOfRadiusPi) {
   const Eigen::Vector3d axis(0, 0, 1);
-  EXPECT_LT((reparameterize_exp_map((1.5 * kPi * axis).eval()) + 0.5 * kPi * axis).norm(), 1e-15);
-  EXPECT_LT((reparameterize_exp_map((4.2 * kPi * axis).eval()) - 0.2 * kPi * axis).norm(), 1e-14);
+  EXPECT_LT((reparameterize_exp_map((1.5 * std::numbers::pi * axis).eval()) +
+             0.5 * std::numbers::pi * axis)
+                .norm(),
+            1e-15);
+  EXPECT_LT((reparameterize_exp_map((4.2 * std::numbers::pi * axis).eval()) -
+             0.2 * std::numbers::pi * axis)
+                .norm(),
+            1e-14);
   EXPECT_EQ(reparameterize_exp_map(Eigen::Vector3d::Zero().eval()), Eigen::Vector3d::Zero());
 }
 
@@ -121,7 +126,7 @@ TEST(Matrix, QuaternionMatrixRoundTripAndBadInput) {
 
 TEST(Geodesic, KnownAnglesIncludingNearZeroAndPi) {
   const Eigen::Quaterniond a = exp_map(Eigen::Vector3d(0.1, 0.2, 0.3));
-  for (double angle : {0.0, 1e-8, 0.5, kPi - 1e-8, kPi}) {
+  for (double angle : {0.0, 1e-8, 0.5, std::numbers::pi - 1e-8, std::numbers::pi}) {
     const Eigen::Quaterniond b = a * exp_map((angle * Eigen::Vector3d(0, 1, 0)).eval());
     EXPECT_NEAR(geodesic_angle(a, b), angle, 8 * kEps + 4 * kEps * angle) << angle;
   }
@@ -136,7 +141,7 @@ RC_GTEST_PROP(ExpMapProperty, ExpOfLogIsPlusOrMinusQ, ()) {
 }
 
 RC_GTEST_PROP(ExpMapProperty, LogOfExpIsVInsideTheBall, ()) {
-  const Eigen::Vector3d v = test::random_exp_map(0, kPi * (1 - 1e-9));
+  const Eigen::Vector3d v = test::random_exp_map(0, std::numbers::pi * (1 - 1e-9));
   RC_ASSERT((log_map(exp_map(v)) - v).norm() < 32 * kEps * std::max(1.0, v.norm()));
 }
 
@@ -149,10 +154,10 @@ RC_GTEST_PROP(ExpMapProperty, LogOfExpNearZero, ()) {
 // vector part and w, so log stays exact: |v| from pi - 1e-3 down to pi (1 - 1e-12).
 RC_GTEST_PROP(ExpMapProperty, LogOfExpNearPi, ()) {
   const double gap = std::pow(10.0, -test::uniform(3, 12));
-  const Eigen::Vector3d v = (kPi - gap * kPi) * test::random_axis();
+  const Eigen::Vector3d v = (std::numbers::pi - gap * std::numbers::pi) * test::random_axis();
   const Eigen::Vector3d back = log_map(exp_map(v));
-  RC_ASSERT(back.norm() <= kPi);
-  RC_ASSERT((back - v).norm() < 32 * kEps * kPi);
+  RC_ASSERT(back.norm() <= std::numbers::pi);
+  RC_ASSERT((back - v).norm() < 32 * kEps * std::numbers::pi);
 }
 
 // Quaternions with w within 1e-9 of 0 (rotations within 2e-9 rad of pi), either sign: exp of
@@ -163,7 +168,7 @@ RC_GTEST_PROP(ExpMapProperty, ExpOfLogNearPi, ()) {
   const double xyz = std::sqrt(1 - w * w) * (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0);
   const Eigen::Quaterniond q(w, xyz * axis.x(), xyz * axis.y(), xyz * axis.z());
   const Eigen::Vector3d v = log_map(q);
-  RC_ASSERT(v.norm() <= kPi + 4 * kEps);
+  RC_ASSERT(v.norm() <= std::numbers::pi + 4 * kEps);
   RC_ASSERT(quat_distance_up_to_sign(exp_map(v), q) < 8 * kEps);
 }
 
@@ -177,7 +182,7 @@ RC_GTEST_PROP(ExpMapProperty, FloatRoundTrip, ()) {
 RC_GTEST_PROP(ExpMapProperty, ReparameterizedIsTheSameRotation, ()) {
   const Eigen::Vector3d v = test::random_exp_map(0, 20);
   const Eigen::Vector3d r = reparameterize_exp_map(v);
-  RC_ASSERT(r.norm() <= kPi + 1e-12);
+  RC_ASSERT(r.norm() <= std::numbers::pi + 1e-12);
   RC_ASSERT(geodesic_angle(exp_map(v), exp_map(r)) < 1e-12);
 }
 
@@ -187,7 +192,7 @@ RC_GTEST_PROP(GeodesicProperty, IsAMetric, ()) {
   const double ab = geodesic_angle(a, b), ba = geodesic_angle(b, a);
   RC_ASSERT(std::abs(ab - ba) < 4 * kEps);
   RC_ASSERT(ab >= 0.0);
-  RC_ASSERT(ab <= kPi + 4 * kEps);
+  RC_ASSERT(ab <= std::numbers::pi + 4 * kEps);
   RC_ASSERT(geodesic_angle(a, a) < 4 * kEps);
   RC_ASSERT(ab <= geodesic_angle(a, c) + geodesic_angle(c, b) + 16 * kEps);
 }

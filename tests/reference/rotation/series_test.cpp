@@ -12,8 +12,6 @@
 namespace locoid {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 TEST(SignContinuity, FlipsFramesThatPointAway) {
   std::vector<Eigen::Quaterniond> q = {
       exp_map(Eigen::Vector3d(0, 0, 3.0)),
@@ -28,15 +26,15 @@ TEST(Unwrap, RotationThroughPiHasNoJump) {
   // A rotation about z from 0 to 3 pi: log jumps from +pi to -pi; the unwrapped signal does not.
   std::vector<Eigen::Quaterniond> q;
   for (int t = 0; t <= 300; ++t)
-    q.push_back(exp_map((Eigen::Vector3d(0, 0, 1) * 3 * kPi * t / 300).eval()));
+    q.push_back(exp_map((Eigen::Vector3d(0, 0, 1) * 3 * std::numbers::pi * t / 300).eval()));
   const std::vector<Eigen::Vector3d> v = exp_map_series(q);
-  for (int t = 0; t <= 300; ++t) EXPECT_NEAR(v[t].z(), 3 * kPi * t / 300, 1e-12) << t;
+  for (int t = 0; t <= 300; ++t) EXPECT_NEAR(v[t].z(), 3 * std::numbers::pi * t / 300, 1e-12) << t;
 }
 
 TEST(Unwrap, IdentityAfterAFullTurnStaysOnTheShell) {
-  const Eigen::Vector3d prev(0, 0, 2 * kPi - 0.01);
+  const Eigen::Vector3d prev(0, 0, 2 * std::numbers::pi - 0.01);
   const Eigen::Vector3d u = unwrap_exp_map(Eigen::Vector3d::Zero(), prev);
-  EXPECT_NEAR(u.z(), 2 * kPi, 1e-15);
+  EXPECT_NEAR(u.z(), 2 * std::numbers::pi, 1e-15);
   EXPECT_EQ(unwrap_exp_map(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
             Eigen::Vector3d::Zero());
 }
@@ -44,9 +42,9 @@ TEST(Unwrap, IdentityAfterAFullTurnStaysOnTheShell) {
 TEST(Unwrap, PicksTheNegatedRepresentativeWhenCloser) {
   // v = v_hat * (pi - 0.1); previous near -v_hat (pi + 0.05): -v_hat (2 pi - theta) is closer.
   const Eigen::Vector3d axis(1, 0, 0);
-  const Eigen::Vector3d u =
-      unwrap_exp_map(((kPi - 0.1) * axis).eval(), (-(kPi + 0.05) * axis).eval());
-  EXPECT_LT((u + (kPi + 0.1) * axis).norm(), 1e-14);
+  const Eigen::Vector3d u = unwrap_exp_map(((std::numbers::pi - 0.1) * axis).eval(),
+                                           (-(std::numbers::pi + 0.05) * axis).eval());
+  EXPECT_LT((u + (std::numbers::pi + 0.1) * axis).norm(), 1e-14);
 }
 
 // Sign continuity on random sequences: q[0] untouched, every frame +-q[t] exactly (the same
@@ -67,7 +65,7 @@ RC_GTEST_PROP(SignContinuityProperty, NeighboursAgreeInSignAndRotationsAreKept, 
 RC_GTEST_PROP(UnwrapProperty, JumpIsBoundedByTheGeodesicStep, ()) {
   const int frames = *rc::gen::inRange(2, 60);
   const double max_step = *rc::gen::element(1e-6, 1e-3, 0.02, 0.05);
-  std::vector<Eigen::Quaterniond> q = {exp_map(test::random_exp_map(0, kPi))};
+  std::vector<Eigen::Quaterniond> q = {exp_map(test::random_exp_map(0, std::numbers::pi))};
   for (int t = 1; t < frames; ++t)
     q.push_back(q.back() * exp_map(test::random_exp_map(0, max_step)));
   // Random signs on top: the series must not care.
@@ -76,7 +74,8 @@ RC_GTEST_PROP(UnwrapProperty, JumpIsBoundedByTheGeodesicStep, ()) {
   const std::vector<Eigen::Vector3d> v = exp_map_series(q);
   for (int t = 1; t < frames; ++t) {
     const double step = geodesic_angle(q[t - 1], q[t]);
-    const double phi = std::min(std::max(v[t].norm(), v[t - 1].norm()) + step, 2 * kPi - 0.3);
+    const double phi =
+        std::min(std::max(v[t].norm(), v[t - 1].norm()) + step, 2 * std::numbers::pi - 0.3);
     const double kappa = phi < 1e-6 ? 1.0 : phi / (2 * std::sin(phi / 2));
     RC_ASSERT(geodesic_angle(exp_map(v[t]), q[t]) < 1e-12);
     RC_ASSERT((v[t] - v[t - 1]).norm() <= kappa * step * (1 + 1e-6) + 1e-12);
@@ -86,7 +85,7 @@ RC_GTEST_PROP(UnwrapProperty, JumpIsBoundedByTheGeodesicStep, ()) {
 // Along the axis direction (pure angle change), the jump equals the geodesic step.
 RC_GTEST_PROP(UnwrapProperty, JumpEqualsStepForRotationsAboutOneAxis, ()) {
   const Eigen::Vector3d axis = test::random_axis();
-  double angle = test::uniform(-kPi, kPi);
+  double angle = test::uniform(-std::numbers::pi, std::numbers::pi);
   std::vector<Eigen::Quaterniond> q;
   for (int t = 0; t < 40; ++t) {
     q.push_back(exp_map((angle * axis).eval()));
