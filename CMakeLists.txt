@@ -23,6 +23,13 @@ else()
 endif()
 option(LOCOID_PRECOMPILED_HEADERS "Precompile Eigen, the STL and the test frameworks per target"
        ${locoid_pch_default})
+# Unity builds likewise (CMake's batches of 8 files per target): each Eigen expression is
+# instantiated and optimized once per batch instead of once per file. A clean Release build on 2
+# cores: 5.8 min against 9.5-10.6 (README.md, "Benchmarks, CI"). Off under a launcher, where one
+# edited file would recompile its whole batch. -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ${locoid_pch_default})
+endif()
 
 # Every dependency is a Debian package; nothing is downloaded (scripts/bootstrap.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # Eigen3::Eigen

@@ -34,3 +34,7 @@ locoid_add_library(ident
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::LAPACKE ${CSDP_LIBRARY} LAPACK::LAPACK Threads::Threads)
 target_include_directories(locoid_ident SYSTEM PRIVATE ${CSDP_INCLUDE_DIR})
+# Compiled on its own in a unity build: OrderCandidates::State (declared in a header) is defined
+# here on this file's internal stages, which GCC accepts only in the main file
+# (-Wsubobject-linkage).
+set_source_files_properties(identify.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
