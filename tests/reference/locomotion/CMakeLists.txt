@@ -31,12 +31,19 @@ target_link_libraries(locomotion_tests PRIVATE
   locoid::locomotion locoid::io locoid::synthetic locoid::metrics
   locoid_test_support)
 target_compile_definitions(locomotion_tests PRIVATE LOCOID_DATA_DIR="${LOCOID_DATA_DIR}")
-# Under the sanitizers a quarter of rapidcheck's 100 cases: each case synthesizes whole walks
-# (the causality property took 65 s of the ASan step's 348); the Release step runs them all.
+# Under the sanitizers: a tenth of rapidcheck's 100 cases (each case synthesizes whole walks, each
+# walk probed first, speed_law.hpp; the causality property's 25 cases took 83 s; the step is for
+# memory errors, which every case's code paths show in one case, and the Release step runs all
+# 100 for the property itself), and the whole executable as one test: one process per test
+# re-learned its file's model in every test (about 10 s each under ASan; the 118 tests took 452 s
+# of CPU as 118 processes, 186 s as one).
 if(LOCOID_SANITIZE)
-  set(locomotion_rc_params "RC_PARAMS=seed=20241213 max_success=25")
+  add_test(NAME locomotion.all COMMAND locomotion_tests)
+  set_tests_properties(locomotion.all PROPERTIES
+                       ENVIRONMENT "RC_PARAMS=seed=20241213 max_success=10"
+                       COST 100000  # started first: it is the step's longest test
+                       TIMEOUT 1200)
 else()
-  set(locomotion_rc_params "RC_PARAMS=seed=20241213")
+  gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
+                       PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20241213")
 endif()
-gtest_discover_tests(locomotion_tests TEST_PREFIX "locomotion."
-                     PROPERTIES ENVIRONMENT "${locomotion_rc_params}")
