@@ -55,8 +55,12 @@ bool fits(const std::vector<Experiment>& experiments, Eigen::Index s) {
   const double each = static_cast<double>(2 * s - 1) * dt;
   const double all = static_cast<double>(2 * s * width + J * (2 * s - 2)) * dt;
   o << " (" << total << " s in all); expected each capture at least " << each << " s and " << all
-    << " s in all (hint: give more or longer walking captures; about two strides per "
-    << "capture and a few seconds in all are enough)";
+    << " s in all (hint: ";
+  if (total < all)
+    o << "give more or longer walking captures, " << all - total << " s more walking in all";
+  else
+    o << "lengthen or leave out the captures under " << each << " s";
+  o << "; docs/locomotion.md, \"Model sizes\")";
   throw std::invalid_argument(o.str());
 }
 

@@ -60,7 +60,8 @@ TEST(ModelSizes, TooShortIsRefusedWithEachCapturesLengthAndTheMinimum) {
     EXPECT_EQ(m.rfind("learn: ps: the captures are too short", 0), 0u) << m;
     EXPECT_NE(m.find("trial 0 0.80 s"), std::string::npos) << m;
     EXPECT_NE(m.find("s in all"), std::string::npos) << m;
-    EXPECT_NE(m.find("hint: give more or longer walking captures"), std::string::npos) << m;
+    EXPECT_NE(m.find("hint: give more or longer walking captures, "), std::string::npos) << m;
+    EXPECT_NE(m.find(" s more walking in all"), std::string::npos) << m;
   }
 }
 
