@@ -113,9 +113,12 @@ WalkResult run_walk(const WalkRequest& request) {
   if (request.fps > 0) out.motion = resample(model.skeleton, out.motion, 1.0 / request.fps);
   if (!request.output.empty()) io::write_bvh_file(request.output, model.skeleton, out.motion);
   if (!request.view.empty()) {
-    // The trial names are the capture files as learn was given them.
+    // The trial names are the capture files as learn was given them, one trial per walking part
+    // (walking_part.hpp): a capture's parts are consecutive trials of its name.
     ViewRequest view{.walk = request.output, .captures = {}, .output = request.view};
-    for (const TrainingTrial& trial : model.trials) {
+    for (std::size_t j = 0; j < model.trials.size(); ++j) {
+      const TrainingTrial& trial = model.trials[j];
+      if (j > 0 && model.trials[j - 1].name == trial.name) continue;
       std::error_code error;
       (std::filesystem::is_regular_file(trial.name, error) ? view.captures : out.view_missing)
           .push_back(trial.name);

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -44,15 +45,29 @@ void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
     if (s.status != "success")
       std::cerr << "locoid: warning: " << name << ": " << s.message << "\n";
   }
-  // A capture that stands or does other things before or after its walk (walking_part.hpp).
-  for (const TrainingTrial& t : model.trials)
-    if (t.frames() < t.capture_frames)
-      std::cerr << std::fixed << std::setprecision(2) << "locoid: note: learn: " << t.name
-                << ": learned from its walking part, " << t.first_frame * model.frame_time_s << "-"
-                << static_cast<double>(t.first_frame + t.frames()) * model.frame_time_s << " s of "
-                << t.capture_frames * model.frame_time_s
+  // A capture that stands, turns round or does other things besides walking (walking_part.hpp):
+  // one line with its parts, which are consecutive trials of one name.
+  const double dt = model.frame_time_s;
+  for (std::size_t j = 0; j < model.trials.size();) {
+    const TrainingTrial& first = model.trials[j];
+    std::ostringstream parts;
+    parts << std::fixed << std::setprecision(2);
+    std::size_t k = j;
+    Eigen::Index frames = 0;
+    for (; k < model.trials.size() && model.trials[k].name == first.name; ++k) {
+      const TrainingTrial& t = model.trials[k];
+      parts << (k > j ? ", " : "") << t.first_frame * dt << "-"
+            << static_cast<double>(t.first_frame + t.frames()) * dt;
+      frames += t.frames();
+    }
+    if (frames < first.capture_frames)
+      std::cerr << "locoid: note: learn: " << first.name << ": learned from its walking part"
+                << (k - j > 1 ? "s, " : ", ") << parts.str() << " s of " << std::fixed
+                << std::setprecision(2) << first.capture_frames * dt
                 << " s (docs/locomotion.md, \"The walking part\")\n"
                 << std::defaultfloat;
+    j = k;
+  }
 }
 
 // On a terminal, rank 0 shows the captures read, then the sub-models identified (every rank

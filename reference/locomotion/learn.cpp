@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reference/locomotion/cascade.hpp"
@@ -184,11 +185,12 @@ LocomotionModel learn_locomotion(
   LocomotionModel model = model_frame(captures.front(), options);
   std::vector<PreparedCapture> prepared;
   std::vector<int> capture_frames;
-  for (const Capture& c : captures) {
-    capture_frames.push_back(c.motion.frames());
-    prepared.push_back(walking_part(
-        pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name));
-  }
+  for (const Capture& c : captures)
+    for (PreparedCapture& part : walking_parts(
+             pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name)) {
+      capture_frames.push_back(c.motion.frames());
+      prepared.push_back(std::move(part));
+    }
   estimate_gait_rates(model, prepared);
   TrainingSet set = training_set(model, prepared);
   for (std::size_t j = 0; j < prepared.size(); ++j) {

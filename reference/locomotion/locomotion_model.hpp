@@ -54,8 +54,9 @@ struct SubModel {
 struct TrainingTrial {
   std::string name;      ///< the capture's file name
   double speed_m_s = 0;  ///< mean horizontal speed of the smooth pelvis path X_bar
-  /// Its walking part (walking_part.hpp), what the signals below hold: the first frame and the
-  /// capture's whole length, in frames at the model's frame time.
+  /// The walking part of its capture (walking_part.hpp) the signals below hold: its first frame
+  /// and the capture's whole length, in frames at the model's frame time. A capture's parts are
+  /// consecutive trials of one name.
   int first_frame = 0;
   int capture_frames = 0;
   Eigen::Matrix3Xd zigzag_local;     ///< X_tilde in the heading frame (phase alignment)

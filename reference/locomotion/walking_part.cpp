@@ -28,18 +28,22 @@ std::vector<double> progress_m_s(const Eigen::Matrix3Xd& p, double frame_time_s)
 
 }  // namespace
 
-FrameSpan walking_span(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s) {
+std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s) {
   const std::vector<double> v = progress_m_s(pelvis_m, frame_time_s);
-  FrameSpan best, run;
+  std::vector<FrameSpan> runs;
   for (int t = 0; t < static_cast<int>(v.size()); ++t) {
-    if (v[static_cast<std::size_t>(t)] < kMinWalkingSpeedMS) {
-      run = {t + 1, 0};
-      continue;
-    }
-    ++run.count;
-    if (run.count > best.count) best = run;
+    if (v[static_cast<std::size_t>(t)] < kMinWalkingSpeedMS) continue;
+    if (runs.empty() || runs.back().first + runs.back().count < t) runs.push_back({t, 0});
+    ++runs.back().count;
   }
-  return best;
+  const auto min_frames = static_cast<int>(std::ceil(kMinWalkingRunS / frame_time_s));
+  std::vector<FrameSpan> long_runs;
+  for (const FrameSpan& r : runs)
+    if (r.count >= min_frames) long_runs.push_back(r);
+  if (!long_runs.empty() || runs.empty()) return long_runs;
+  return {*std::max_element(runs.begin(), runs.end(), [](const FrameSpan& a, const FrameSpan& b) {
+    return a.count < b.count;
+  })};
 }
 
 PreparedCapture crop(PreparedCapture c, FrameSpan span) {
@@ -52,11 +56,13 @@ PreparedCapture crop(PreparedCapture c, FrameSpan span) {
   return c;
 }
 
-PreparedCapture walking_part(PreparedCapture c, double meters_per_unit, const std::string& who) {
+std::vector<PreparedCapture> walking_parts(const PreparedCapture& c,
+                                           double meters_per_unit,
+                                           const std::string& who) {
   const double dt = c.capture.motion.frame_time_s;
   const Eigen::Matrix3Xd pelvis_m = c.pelvis_position * meters_per_unit;
-  const FrameSpan span = walking_span(pelvis_m, dt);
-  if (span.count == 0) {
+  const std::vector<FrameSpan> spans = walking_spans(pelvis_m, dt);
+  if (spans.empty()) {
     const std::vector<double> v = progress_m_s(pelvis_m, dt);
     const double best = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
     char text[64];
@@ -69,7 +75,9 @@ PreparedCapture walking_part(PreparedCapture c, double meters_per_unit, const st
                                 "travel added to the pelvis; docs/locomotion.md, \"The walking "
                                 "part\")");
   }
-  return crop(std::move(c), span);
+  std::vector<PreparedCapture> parts;
+  for (const FrameSpan& span : spans) parts.push_back(crop(c, span));
+  return parts;
 }
 
 }  // namespace locoid

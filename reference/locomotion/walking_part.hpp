@@ -1,12 +1,13 @@
 /// @file
-/// The walking part of a capture (docs/locomotion.md, "The walking part"): captures of the field
+/// The walking parts of a capture (docs/locomotion.md, "The walking part"): captures of the field
 /// start and end in other motions (CMU's "start, walk, stop" clips stand in a T-pose, shift and
-/// kick for 3 s before the first step), and a model learned from them learns those too. The
-/// part is where the pelvis progresses over the floor at a walker's pace.
+/// kick for 3 s before the first step) or turn round between walks, and a model learned from them
+/// learns those too. A part is where the pelvis progresses over the floor at a walker's pace.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "reference/locomotion/capture.hpp"
 
@@ -30,20 +31,26 @@ struct FrameSpan {
   int count = 0;
 };
 
-/// The longest run of walking frames of a pelvis path (3 x N world positions in metres, every
-/// frame_time_s): a frame walks where the horizontal distance covered in the kProgressWindowS
-/// around it (shortened at the ends) is at least kMinWalkingSpeedMS per second. The whole path
-/// where every frame walks; count 0 where none does.
-FrameSpan walking_span(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s);
+/// A walk shorter than this is a start or a stop, not a part to learn from, s: two strides (a
+/// stride lasts 0.9-1.4 s).
+inline constexpr double kMinWalkingRunS = 2.0;
+
+/// The walking runs of a pelvis path (3 x N world positions in metres, every frame_time_s): a
+/// frame walks where the horizontal distance covered in the kProgressWindowS around it (shortened
+/// at the ends) is at least kMinWalkingSpeedMS per second. Every run of at least kMinWalkingRunS,
+/// in order; where none is that long, the longest run alone (learn's model-size check then says
+/// how much is missing); none where no frame walks. The whole path where every frame walks.
+std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s);
 
 /// The frames `span` of a prepared capture (motion, pelvis positions and rotations).
 PreparedCapture crop(PreparedCapture capture, FrameSpan span);
 
-/// The walking part of a prepared capture (its pelvis in file units, meters_per_unit to metres).
-/// Throws std::invalid_argument ("<who>: ...", with the capture's best progress and a hint) where
-/// no frame walks.
-PreparedCapture walking_part(PreparedCapture capture,
-                             double meters_per_unit,
-                             const std::string& who);
+/// The walking parts of a prepared capture (its pelvis in file units, meters_per_unit to
+/// metres), walking_spans cropped: a capture that walks across the room, turns round on the spot
+/// and walks back gives two. Throws std::invalid_argument ("<who>: ...", with the capture's best
+/// progress and a hint) where no frame walks.
+std::vector<PreparedCapture> walking_parts(const PreparedCapture& capture,
+                                           double meters_per_unit,
+                                           const std::string& who);
 
 }  // namespace locoid

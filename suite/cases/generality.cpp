@@ -223,13 +223,19 @@ void add_replay_scores(const LocomotionModel& model,
 
 /// The walking parts of `captures` (walking_part.hpp), what learn trains on and so what its
 /// walks are compared with.
-std::vector<Capture> walking_parts(const LocomotionModel& model, std::vector<Capture> captures) {
-  for (Capture& c : captures) {
-    const std::string who = "generality: " + c.name;
-    c = walking_part(pose_pelvis(std::move(c), model.chains.pelvis), model.meters_per_unit, who)
-            .capture;
+std::vector<Capture> walking_parts(const LocomotionModel& model,
+                                   const std::vector<Capture>& captures) {
+  std::vector<Capture> parts;
+  for (const Capture& c : captures) {
+    std::vector<PreparedCapture> of_c = locoid::walking_parts(
+        pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "generality: " + c.name);
+    for (std::size_t k = 0; k < of_c.size(); ++k) {
+      parts.push_back(std::move(of_c[k].capture));
+      // One name per part: the replay scores and the report's files are keyed by it.
+      if (of_c.size() > 1) parts.back().name += "-part" + std::to_string(k + 1);
+    }
   }
-  return captures;
+  return parts;
 }
 
 CaseOutcome generality_outcome(const std::string& case_name, std::vector<Capture> captures) {

@@ -39,6 +39,12 @@ awk '/^Frames:/ { n = $2 } /^Frame Time:/ { print; getline; first = $0; for (i =
 "$LOCOID" learn stand_walk.bvh -o stand_walk.h5 2>learn.err || fail "learn stand_walk: $(cat learn.err)"
 grep -q 'note: learn: stand_walk.bvh: learned from its walking part, 1\.[5-9][0-9]-' learn.err ||
   fail "no walking-part note: $(cat learn.err)"
+# Stopping for 2 s halfway: two parts, one note line.
+awk '/^Frames:/ { n = $2; print "Frames: " n + 60; next } /^Frame Time:/ { motion = 1; print; next }
+     motion { ++f; print; if (f == int(n / 2)) for (i = 0; i < 60; ++i) print; next } { print }' walk.bvh >walk_stop_walk.bvh
+"$LOCOID" learn walk_stop_walk.bvh -o walk_stop_walk.h5 2>learn.err || fail "learn walk_stop_walk: $(cat learn.err)"
+[[ $(grep -c 'note: learn: walk_stop_walk.bvh: learned from its walking parts, 0\.00-[0-9.]*, [0-9.]*-[0-9.]* s of ' learn.err) -eq 1 ]] ||
+  fail "no one-line note of two walking parts: $(cat learn.err)"
 awk '/^Frames:/ { print "Frames: 240"; next } /^Frame Time:/ { print; getline; for (i = 0; i < 240; ++i) print; exit } { print }' walk.bvh >stand.bvh
 rc=0
 "$LOCOID" learn stand.bvh -o stand.h5 2>learn.err || rc=$?

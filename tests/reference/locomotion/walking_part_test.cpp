@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "reference/locomotion/learn.hpp"
 #include "tests/reference/locomotion/procedural_captures.hpp"
@@ -32,29 +34,51 @@ Eigen::Matrix3Xd stand_walk_stand(double stand_s, double walk_s, double after_s,
 
 TEST(WalkingPart, AWalkFromEndToEndIsKeptWhole) {
   const Eigen::Matrix3Xd p = stand_walk_stand(0, 6, 0, 1.0);
-  const FrameSpan span = walking_span(p, kDt);
-  EXPECT_EQ(span.first, 0);
-  EXPECT_EQ(span.count, p.cols());
+  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_EQ(spans[0].first, 0);
+  EXPECT_EQ(spans[0].count, p.cols());
 }
 
 TEST(WalkingPart, TheStandsBeforeAndAfterAreCut) {
   // At 1 m/s a frame walks once 0.2 s of the walk lies in its 1 s window: the span is the walk
   // and 0.3 s of each stand beside it (the window's half less 0.2 s), within a frame.
   const Eigen::Matrix3Xd p = stand_walk_stand(2, 4, 2, 1.0);
-  const FrameSpan span = walking_span(p, kDt);
-  EXPECT_NEAR(span.first * kDt, 2 - 0.3, 1.5 * kDt);
-  EXPECT_NEAR((span.first + span.count) * kDt, 6 + 0.3, 1.5 * kDt);
+  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_NEAR(spans[0].first * kDt, 2 - 0.3, 1.5 * kDt);
+  EXPECT_NEAR((spans[0].first + spans[0].count) * kDt, 6 + 0.3, 1.5 * kDt);
 }
 
-TEST(WalkingPart, TheLongerOfTwoWalksIsTheWalkingPart) {
-  const Eigen::Matrix3Xd first = stand_walk_stand(1, 1.5, 2, 1.0);
-  const Eigen::Matrix3Xd second = stand_walk_stand(0, 3, 1, 1.2);
+/// `first` then `second`, the second moved on to where the first ends.
+Eigen::Matrix3Xd joined(const Eigen::Matrix3Xd& first, const Eigen::Matrix3Xd& second) {
   Eigen::Matrix3Xd p(3, first.cols() + second.cols());
-  p << first, (second.colwise() + first.col(first.cols() - 1));
-  const FrameSpan span = walking_span(p, kDt);
-  // The second walk, from 0.5 - 0.2 / 1.2 s before it to as long after it.
-  EXPECT_NEAR(span.first * kDt, first.cols() * kDt - (0.5 - 0.2 / 1.2), 2 * kDt);
-  EXPECT_NEAR(span.count * kDt, 3 + 2 * 0.5 - 2 * 0.2 / 1.2, 2 * kDt);
+  const Eigen::Vector3d end(first(0, first.cols() - 1), 0, first(2, first.cols() - 1));
+  p << first, (second.colwise() + end);
+  return p;
+}
+
+TEST(WalkingPart, WalksOnEitherSideOfAStandAreTwoParts) {
+  const Eigen::Matrix3Xd p = joined(stand_walk_stand(0, 3, 1, 1.0), stand_walk_stand(1, 3, 0, 1.2));
+  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_EQ(spans[0].first, 0);
+  EXPECT_NEAR(spans[0].count * kDt, 3 + 0.3, 1.5 * kDt);
+  // The second walk, from 0.5 - 0.2 / 1.2 s before it to its end.
+  EXPECT_NEAR(spans[1].first * kDt, 5 - (0.5 - 0.2 / 1.2), 1.5 * kDt);
+  EXPECT_EQ(spans[1].first + spans[1].count, p.cols());
+}
+
+TEST(WalkingPart, AWalkOfUnderTwoStridesIsLeftOutBesideALongerOne) {
+  // 1 s of walking (1.6 s with the window's edges) before a stand, then 3 s.
+  const Eigen::Matrix3Xd p = joined(stand_walk_stand(1, 1, 2, 1.0), stand_walk_stand(0, 3, 1, 1.2));
+  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  ASSERT_EQ(spans.size(), 1u);
+  EXPECT_GT(spans[0].first * kDt, 3.0);
+  // Alone, the short walk is the capture's part (learn's size check then judges its length).
+  const std::vector<FrameSpan> alone = walking_spans(stand_walk_stand(1, 1, 1, 1.0), kDt);
+  ASSERT_EQ(alone.size(), 1u);
+  EXPECT_NEAR(alone[0].count * kDt, 1 + 2 * 0.3, 2 * kDt);
 }
 
 TEST(WalkingPart, StandingIsRefusedWithItsBestProgress) {
@@ -65,7 +89,7 @@ TEST(WalkingPart, StandingIsRefusedWithItsBestProgress) {
   c.capture.motion.values = Eigen::MatrixXd::Zero(c.pelvis_position.cols(), 6);
   c.pelvis_rotation.assign(static_cast<std::size_t>(c.pelvis_position.cols()), {1, 0, 0, 0});
   try {
-    walking_part(c, 0.01, "learn: stand.bvh");
+    walking_parts(c, 0.01, "learn: stand.bvh");
     FAIL() << "standing was taken for a walk";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -89,28 +113,44 @@ TEST(WalkingPart, CropKeepsTheMotionAndThePelvisTogether) {
             Eigen::Vector3d(whole.pelvis_position.col(34)));
 }
 
-TEST(WalkingPart, LearnTrainsOnTheWalkingPartAndRecordsIt) {
+TEST(WalkingPart, LearnTrainsOnEachWalkingPartAndRecordsIt) {
   std::vector<Capture> captures = test::procedural_captures(4, 3);
-  // The first capture stands for 2 s in its first frame's pose before it walks.
-  Capture& c = captures.front();
-  const Eigen::Index stand = 60, n = c.motion.values.rows();
-  Eigen::MatrixXd values(stand + n, c.motion.values.cols());
-  values << c.motion.values.row(0).replicate(stand, 1), c.motion.values;
+  // The longest capture stands for 2 s in its first frame's pose before it walks, and for 2 s
+  // halfway: two parts, each a trial of the capture's name.
+  Capture& c =
+      *std::max_element(captures.begin(), captures.end(), [](const auto& a, const auto& b) {
+        return a.motion.frames() < b.motion.frames();
+      });
+  const Eigen::Index stand = 60, n = c.motion.values.rows(), half = n / 2;
+  ASSERT_GE(half * kDt, kMinWalkingRunS + 1);
+  Eigen::MatrixXd values(n + 2 * stand, c.motion.values.cols());
+  values << c.motion.values.row(0).replicate(stand, 1), c.motion.values.topRows(half),
+      c.motion.values.row(half).replicate(stand, 1), c.motion.values.bottomRows(n - half);
   c.motion.values = values;
+  const std::string name = c.name;
   LearnOptions o;
   o.orders = {4, 4, 4, 4, 4, 4, 4};
   const LocomotionModel model = learn_locomotion(captures, o);
-  const TrainingTrial& t = model.trials.front();
-  EXPECT_EQ(t.capture_frames, stand + n);
-  // The procedural walk is at speed from its first frame: the stand is cut to within half the
-  // progress window of the walk.
-  EXPECT_GE(t.first_frame, stand - 15);
-  EXPECT_LE(t.first_frame, stand);
-  EXPECT_EQ(t.first_frame + t.frames(), stand + n);
-  for (std::size_t j = 1; j < model.trials.size(); ++j) {
-    EXPECT_EQ(model.trials[j].first_frame, 0);
-    EXPECT_EQ(model.trials[j].frames(), model.trials[j].capture_frames);
+  std::vector<const TrainingTrial*> parts;
+  for (const TrainingTrial& t : model.trials) {
+    if (t.name == name) {
+      parts.push_back(&t);
+      continue;
+    }
+    EXPECT_EQ(t.first_frame, 0) << t.name;
+    EXPECT_EQ(t.frames(), t.capture_frames) << t.name;
   }
+  ASSERT_EQ(parts.size(), 2u);
+  // The procedural walk is at speed from its first frame: each stand is cut to within half the
+  // progress window of the walk beside it.
+  for (const TrainingTrial* t : parts) EXPECT_EQ(t->capture_frames, n + 2 * stand);
+  EXPECT_GE(parts[0]->first_frame, stand - 15);
+  EXPECT_LE(parts[0]->first_frame, stand);
+  EXPECT_GE(parts[0]->first_frame + parts[0]->frames(), stand + half);
+  EXPECT_LE(parts[0]->first_frame + parts[0]->frames(), stand + half + 15);
+  EXPECT_GE(parts[1]->first_frame, 2 * stand + half - 15);
+  EXPECT_LE(parts[1]->first_frame, 2 * stand + half);
+  EXPECT_EQ(parts[1]->first_frame + parts[1]->frames(), n + 2 * stand);
 }
 
 }  // namespace
