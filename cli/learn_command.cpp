@@ -11,6 +11,7 @@
 #include "app/option_values.hpp"
 #include "cli/mpi_launch.hpp"
 #include "cli/progress.hpp"
+#include "reference/locomotion/walking_part.hpp"
 
 namespace locoid::cli {
 namespace {
@@ -56,8 +57,7 @@ void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
     Eigen::Index frames = 0;
     for (; k < model.trials.size() && model.trials[k].name == first.name; ++k) {
       const TrainingTrial& t = model.trials[k];
-      parts << (k > j ? ", " : "") << t.first_frame * dt << "-"
-            << static_cast<double>(t.first_frame + t.frames()) * dt;
+      parts << (k > j ? ", " : "") << part_seconds(t, dt);
       frames += t.frames();
     }
     if (frames < first.capture_frames)

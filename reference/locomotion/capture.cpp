@@ -40,6 +40,7 @@ PreparedCapture pose_pelvis(Capture capture, int pelvis) {
   PreparedCapture p;
   const int N = capture.motion.frames();
   p.pelvis = pelvis;
+  p.capture_frames = N;
   p.pelvis_position.resize(3, N);
   p.pelvis_rotation.resize(static_cast<std::size_t>(N));
   for (int t = 0; t < N; ++t) {

@@ -47,7 +47,8 @@ Capture at_frame_time(const Capture& capture, double frame_time_s);
 struct PreparedCapture {
   Capture capture;
   int pelvis = -1;
-  int first_frame = 0;  ///< of `capture` in the capture it was cut from (walking_part.hpp)
+  int first_frame = 0;     ///< of `capture` in the capture it was cut from (walking_part.hpp)
+  int capture_frames = 0;  ///< of the capture it was cut from
   Eigen::Matrix3Xd pelvis_position;  ///< file units
   std::vector<Eigen::Quaterniond> pelvis_rotation;
 };

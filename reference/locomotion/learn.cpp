@@ -108,6 +108,8 @@ TrainingSet training_set(LocomotionModel& model, const std::vector<PreparedCaptu
     TrainingTrial trial;
     trial.name = c.name;
     trial.speed_m_s = mean_horizontal_speed(g.path.smooth, model.frame_time_s);
+    trial.first_frame = p.first_frame;
+    trial.capture_frames = p.capture_frames;
     trial.zigzag_local = g.path.zigzag_local;
     trial.pelvis_rotation = g.pelvis_rotation;
     trial.chains = g.chains;
@@ -184,19 +186,12 @@ LocomotionModel learn_locomotion(
   const std::vector<Capture> captures = captures_at_rate(input, options);
   LocomotionModel model = model_frame(captures.front(), options);
   std::vector<PreparedCapture> prepared;
-  std::vector<int> capture_frames;
   for (const Capture& c : captures)
     for (PreparedCapture& part : walking_parts(
-             pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name)) {
-      capture_frames.push_back(c.motion.frames());
+             pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name))
       prepared.push_back(std::move(part));
-    }
   estimate_gait_rates(model, prepared);
   TrainingSet set = training_set(model, prepared);
-  for (std::size_t j = 0; j < prepared.size(); ++j) {
-    model.trials[j].first_frame = prepared[j].first_frame;
-    model.trials[j].capture_frames = capture_frames[j];
-  }
   const SubModelSizes sizes{options.orders, options.block_rows};
   std::size_t identified = 0;
   for (int step = 0; step < kCascadeSteps; ++step) {

@@ -11,6 +11,7 @@
 #include "reference/ident/state_space.hpp"
 #include "reference/locomotion/cascade.hpp"
 #include "reference/locomotion/sub_model_exchange.hpp"
+#include "reference/locomotion/walking_part.hpp"
 
 namespace locoid {
 namespace {
@@ -45,8 +46,7 @@ bool fits(const std::vector<Experiment>& experiments, Eigen::Index s) {
     const TrainingTrial& t = model.trials[j];
     o << (j > 0 ? ", " : "") << t.name << " " << seconds << " s";
     if (t.frames() < t.capture_frames)
-      o << " (its walking part, " << t.first_frame * dt << "-"
-        << static_cast<double>(t.first_frame + t.frames()) * dt << " s of " << t.capture_frames * dt
+      o << " (its walking part, " << part_seconds(t, dt) << " s of " << t.capture_frames * dt
         << " s)";
   }
   // Every capture needs 2s frames ((2s - 1) dt long), and all together 2s(m + p) + J (2s - 1)

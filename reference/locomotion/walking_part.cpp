@@ -26,10 +26,8 @@ std::vector<double> progress_m_s(const Eigen::Matrix3Xd& p, double frame_time_s)
   return v;
 }
 
-}  // namespace
-
-std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s) {
-  const std::vector<double> v = progress_m_s(pelvis_m, frame_time_s);
+// walking_spans on the progress of each frame.
+std::vector<FrameSpan> spans_of(const std::vector<double>& v, double frame_time_s) {
   std::vector<FrameSpan> runs;
   for (int t = 0; t < static_cast<int>(v.size()); ++t) {
     if (v[static_cast<std::size_t>(t)] < kMinWalkingSpeedMS) continue;
@@ -44,6 +42,12 @@ std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double fr
   return {*std::max_element(runs.begin(), runs.end(), [](const FrameSpan& a, const FrameSpan& b) {
     return a.count < b.count;
   })};
+}
+
+}  // namespace
+
+std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s) {
+  return spans_of(progress_m_s(pelvis_m, frame_time_s), frame_time_s);
 }
 
 PreparedCapture crop(PreparedCapture c, FrameSpan span) {
@@ -61,16 +65,18 @@ std::vector<PreparedCapture> walking_parts(const PreparedCapture& c,
                                            const std::string& who) {
   const double dt = c.capture.motion.frame_time_s;
   const Eigen::Matrix3Xd pelvis_m = c.pelvis_position * meters_per_unit;
-  const std::vector<FrameSpan> spans = walking_spans(pelvis_m, dt);
+  const std::vector<double> v = progress_m_s(pelvis_m, dt);
+  const std::vector<FrameSpan> spans = spans_of(v, dt);
   if (spans.empty()) {
-    const std::vector<double> v = progress_m_s(pelvis_m, dt);
-    const double best = v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-    char text[64];
-    std::snprintf(text, sizeof text, "%.2f", best);
-    throw std::invalid_argument(who + ": expected a walk (the pelvis progressing at least " +
-                                std::to_string(kMinWalkingSpeedMS).substr(0, 3) +
-                                " m/s over a second), got at most " + text +
-                                " m/s (standing, stepping in place or a treadmill; hint: give "
+    char text[160];
+    std::snprintf(text,
+                  sizeof text,
+                  ": expected a walk (the pelvis progressing at least %.1f m/s over a second), "
+                  "got at most %.2f m/s",
+                  kMinWalkingSpeedMS,
+                  v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
+    throw std::invalid_argument(who + text +
+                                " (standing, stepping in place or a treadmill; hint: give "
                                 "captures walking over the floor, a treadmill's with the belt's "
                                 "travel added to the pelvis; docs/locomotion.md, \"The walking "
                                 "part\")");
@@ -78,6 +84,16 @@ std::vector<PreparedCapture> walking_parts(const PreparedCapture& c,
   std::vector<PreparedCapture> parts;
   for (const FrameSpan& span : spans) parts.push_back(crop(c, span));
   return parts;
+}
+
+std::string part_seconds(const TrainingTrial& trial, double frame_time_s) {
+  char text[64];
+  std::snprintf(text,
+                sizeof text,
+                "%.2f-%.2f",
+                trial.first_frame * frame_time_s,
+                (trial.first_frame + static_cast<double>(trial.frames())) * frame_time_s);
+  return text;
 }
 
 }  // namespace locoid

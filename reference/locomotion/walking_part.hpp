@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reference/locomotion/capture.hpp"
+#include "reference/locomotion/locomotion_model.hpp"
 
 namespace locoid {
 
@@ -52,5 +53,9 @@ PreparedCapture crop(PreparedCapture capture, FrameSpan span);
 std::vector<PreparedCapture> walking_parts(const PreparedCapture& capture,
                                            double meters_per_unit,
                                            const std::string& who);
+
+/// "3.50-6.77": the seconds of its capture a trial holds (TrainingTrial::first_frame), for
+/// learn's messages.
+std::string part_seconds(const TrainingTrial& trial, double frame_time_s);
 
 }  // namespace locoid
