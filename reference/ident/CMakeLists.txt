@@ -17,6 +17,7 @@ locoid_add_library(ident
     initial_state.cpp
     input_matrices.cpp
     lapack.cpp
+    detail/least_distance.cpp
     least_squares.cpp
     modal_gram.cpp
     order_selection.cpp

@@ -86,12 +86,10 @@ void check_entries(const SdpProblem& problem, const std::vector<SdpEntry>& entri
                                   ", expected a block in [0, " +
                                   std::to_string(problem.blocks.size()) + ")");
     const SdpBlock& b = problem.blocks[static_cast<std::size_t>(e.block)];
-    if (e.row < 0 || e.col < 0 || e.row >= b.size || e.col >= b.size ||
-        (b.diagonal && e.row != e.col))
+    if (e.row < 0 || e.col < 0 || e.row >= b.size || e.col >= b.size)
       throw std::invalid_argument("solve_sdp: entry (" + std::to_string(e.row) + ", " +
                                   std::to_string(e.col) + ") outside block " +
-                                  std::to_string(e.block) + " of size " + std::to_string(b.size) +
-                                  (b.diagonal ? " (diagonal)" : ""));
+                                  std::to_string(e.block) + " of size " + std::to_string(b.size));
   }
 }
 
@@ -104,23 +102,14 @@ blockmatrix make_constant(const SdpProblem& problem) {
     blockrec& r = C.blocks[b + 1];
     const int size = problem.blocks[b].size;
     r.blocksize = size;
-    if (problem.blocks[b].diagonal) {
-      r.blockcategory = DIAG;
-      r.data.vec = c_alloc<double>(static_cast<std::size_t>(size) + 1);
-    } else {
-      r.blockcategory = MATRIX;
-      r.data.mat = c_alloc<double>(static_cast<std::size_t>(size) * size);
-    }
+    r.blockcategory = MATRIX;
+    r.data.mat = c_alloc<double>(static_cast<std::size_t>(size) * size);
   }
   for (const auto& [key, value] : merged(problem.constant)) {
     const auto [block, row, col] = key;
     blockrec& r = C.blocks[block + 1];
-    if (r.blockcategory == DIAG) {
-      r.data.vec[row + 1] = value;
-    } else {
-      r.data.mat[static_cast<std::size_t>(col) * r.blocksize + row] = value;
-      r.data.mat[static_cast<std::size_t>(row) * r.blocksize + col] = value;
-    }
+    r.data.mat[static_cast<std::size_t>(col) * r.blocksize + row] = value;
+    r.data.mat[static_cast<std::size_t>(row) * r.blocksize + col] = value;
   }
   return C;
 }
@@ -198,7 +187,6 @@ int run_sdp(int n,
       const double nnz = p->numentries, size = p->blocksize;
       p->issparse =
           (1.0 * k * k * nnz * nnz > 0.125 * k * size * size * size && p->numentries > 5) ? 0 : 1;
-      if (C.blocks[p->blocknum].blockcategory == DIAG) p->issparse = 1;
       p->nextbyblock = nullptr;
     }
   for (int i = 1; i <= k; ++i)

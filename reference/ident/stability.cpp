@@ -6,9 +6,11 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
+#include "reference/ident/detail/least_distance.hpp"
 #include "reference/ident/detail/least_squares.hpp"
 #include "reference/ident/detail/message_text.hpp"
 #include "reference/ident/detail/sdp_solver.hpp"
@@ -18,6 +20,7 @@ namespace locoid {
 namespace {
 
 constexpr const char* kCsdp = "CSDP 6.2 (Debian libsdp-dev)";
+constexpr const char* kLeastDistance = "Lawson-Hanson least distance (exact QP)";
 // The delta of the LMI: rho_bar^2 P - A P A^T >= delta I with P >= I. Small against the margin,
 // large against CSDP's 1e-8 feasibility tolerance.
 constexpr double kDelta = 1e-7;
@@ -88,7 +91,7 @@ LmiOutcome lmi_stable(const Eigen::MatrixXd& Gq, Eigen::Index p, double rho_bar)
     for (int a = 0; a <= b; ++a) iw[a][b] = iw[b][a] = k++;
 
   detail::SdpProblem sdp;
-  sdp.blocks = {{2 * n, false}, {n + r, false}, {n, false}};
+  sdp.blocks = {{2 * n}, {n + r}, {n}};
   sdp.coeffs.resize(static_cast<std::size_t>(k));
   sdp.cost = Eigen::VectorXd::Zero(k);
   const double rho2 = rho_bar * rho_bar;
@@ -136,46 +139,35 @@ LmiOutcome lmi_stable(const Eigen::MatrixXd& Gq, Eigen::Index p, double rho_bar)
 }
 
 // ---- cg: Siddiqi, Boots and Gordon (2007), docs/stability.md "cg" --------------------------
-// argmin ||R1 (A - A_ls)||_F^2 s.t. <u_k v_k^T, A> <= rho_bar for every cut, as an SDP in the
-// shift D = A - A_ls: min trace(W) s.t. [[W, (R1 D)^T], [R1 D, I]] >= 0 and a diagonal block of
-// cuts rho_bar - <G_k, A_ls> - <G_k, D> >= 0.
-detail::SdpSolution cut_qp(const Eigen::MatrixXd& R1,
-                           const Eigen::MatrixXd& A_ls,
-                           const std::vector<Eigen::MatrixXd>& cuts,
-                           double rho_bar,
-                           Eigen::MatrixXd& A) {
-  const int n = static_cast<int>(R1.cols());
-  const int c = static_cast<int>(cuts.size());
-  std::vector<std::vector<int>> id(n, std::vector<int>(n)), iw = id;
-  int k = 0;
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a < n; ++a) id[a][b] = k++;
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a <= b; ++a) iw[a][b] = iw[b][a] = k++;
-  detail::SdpProblem sdp;
-  sdp.blocks = {{2 * n, false}, {c, true}};
-  sdp.coeffs.resize(static_cast<std::size_t>(k));
-  sdp.cost = Eigen::VectorXd::Zero(k);
-  for (int b = 0; b < n; ++b) {
-    for (int a = 0; a < n; ++a) {
-      const int v = id[a][b];
-      // (R1 D)(i, b) = sum_a R1(i, a) D(a, b), at position (b, n + i); R1 is upper triangular.
-      for (int i = 0; i <= a; ++i) sdp.add(v, 0, b, n + i, R1(i, a));
-      for (int j = 0; j < c; ++j) sdp.add(v, 1, j, j, -cuts[static_cast<std::size_t>(j)](a, b));
-    }
-    for (int a = 0; a <= b; ++a) sdp.add(iw[a][b], 0, a, b, 1);
-    sdp.cost(iw[b][b]) = 1;
-    sdp.add_constant(0, n + b, n + b, -1);
+// argmin ||R1 (A - A_ls)||_F^2 s.t. <G_k, A> <= rho_bar for every cut, exactly: with
+// E = R1 (A - A_ls) the objective is ||E||_F^2 and a cut reads <R1^-T G_k, E> <= rho_bar -
+// <G_k, A_ls>, so the QP is the least-distance problem of vec(E) (detail::least_distance), and
+// A = A_ls + R1^-1 E. Empty when R1 is singular (Gamma_up rank deficient: the objective does
+// not hold every direction of A) or the active-set solve failed.
+std::optional<Eigen::MatrixXd> cut_qp(const Eigen::MatrixXd& R1,
+                                      const Eigen::MatrixXd& A_ls,
+                                      const std::vector<Eigen::MatrixXd>& cuts,
+                                      double rho_bar,
+                                      int& iterations) {
+  const Eigen::Index n = R1.cols();
+  const Eigen::VectorXd diagonal = R1.diagonal().cwiseAbs();
+  if (!(diagonal.minCoeff() >
+        static_cast<double>(n) * std::numeric_limits<double>::epsilon() * diagonal.maxCoeff()))
+    return std::nullopt;
+  const auto c = static_cast<Eigen::Index>(cuts.size());
+  Eigen::MatrixXd G(c, n * n);
+  Eigen::VectorXd h(c);
+  for (Eigen::Index k = 0; k < c; ++k) {
+    const Eigen::MatrixXd& cut = cuts[static_cast<std::size_t>(k)];
+    const Eigen::MatrixXd W = R1.triangularView<Eigen::Upper>().transpose().solve(cut);
+    G.row(k) = -W.reshaped().transpose();
+    h(k) = -(rho_bar - (cut.array() * A_ls.array()).sum());
   }
-  for (int j = 0; j < c; ++j) {
-    const Eigen::MatrixXd& G = cuts[static_cast<std::size_t>(j)];
-    sdp.add_constant(1, j, j, -(rho_bar - (G.array() * A_ls.array()).sum()));
-  }
-  detail::SdpSolution s = detail::solve_sdp(sdp);
-  A = A_ls;
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a < n; ++a) A(a, b) += s.y(id[a][b]);
-  return s;
+  const std::optional<detail::LeastDistance> qp = detail::least_distance(G, h);
+  if (!qp) return std::nullopt;
+  iterations += qp->iterations;
+  const Eigen::MatrixXd E = qp->x.reshaped(n, n);
+  return Eigen::MatrixXd(A_ls + R1.triangularView<Eigen::Upper>().solve(E));
 }
 
 // Pulls a stable A back toward A_ls: the largest t in [0, 1] (by bisection) with
@@ -196,7 +188,7 @@ Eigen::MatrixXd bisect_toward(const Eigen::MatrixXd& A_stable,
 
 struct CgOutcome {
   Eigen::MatrixXd A_q;
-  int cuts = 0, iterations = 0, worst_code = 0;
+  int cuts = 0, iterations = 0;
   bool converged = false;
 };
 
@@ -217,21 +209,11 @@ CgOutcome cg_stable(const Eigen::MatrixXd& Gq, Eigen::Index p, double rho_bar) {
     // The top singular pair: u^T A v = sigma_max > rho_bar >= rho(A)... a cut that every A with
     // sigma_max(A) <= rho_bar satisfies and the current A violates.
     cuts.push_back(svd.matrixU().col(0) * svd.matrixV().col(0).transpose());
-    const detail::SdpSolution s = cut_qp(R1, A_ls, cuts, rho_bar, A);
-    out.iterations += s.iterations;
-    // CSDP may stop short of its 1e-8 tolerances (codes 4-7) at a point that still meets every
-    // cut: that point is a valid stable candidate, the status is reported all the same.
-    bool cuts_met = A.allFinite();
-    for (const Eigen::MatrixXd& G : cuts)
-      cuts_met = cuts_met && (G.array() * A.array()).sum() <= rho_bar + 1e-6;
-    if (!s.usable() && !(s.code >= 4 && s.code <= 7 && cuts_met)) {
-      out.worst_code = s.code;
-      out.cuts = static_cast<int>(cuts.size());
-      return out;
-    }
-    if (s.code > out.worst_code) out.worst_code = s.code;
+    out.cuts = static_cast<int>(cuts.size());
+    const std::optional<Eigen::MatrixXd> next = cut_qp(R1, A_ls, cuts, rho_bar, out.iterations);
+    if (!next || !next->allFinite()) return out;
+    A = *next;
   }
-  out.cuts = static_cast<int>(cuts.size());
   out.A_q = bisect_toward(A, A_ls, rho_bar);
   out.converged = true;
   return out;
@@ -315,8 +297,8 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
 
   const OrthonormalBasis basis = orthonormal_basis(Gamma);
   Eigen::MatrixXd A_q;
-  rep.solver = kCsdp;
   if (method == StabilityMethod::kLmi) {
+    rep.solver = kCsdp;
     const LmiOutcome lmi = lmi_stable(basis.Q, p, rho_bar);
     rep.solver_code = lmi.sdp.code;
     rep.solver_status = detail::csdp_status(lmi.sdp.code);
@@ -330,22 +312,22 @@ StableA enforce_stability(const Eigen::Ref<const Eigen::MatrixXd>& Gamma_in,
     rep.message = "Lacy-Bernstein LMI";
   } else {
     const CgOutcome cg = cg_stable(basis.Q, p, rho_bar);
-    rep.solver_code = cg.worst_code;
-    rep.solver_status = detail::csdp_status(cg.worst_code);
+    rep.solver = kLeastDistance;
+    rep.solver_status = cg.converged ? "solved" : "not solved";
     rep.iterations = cg.iterations;
     rep.cuts = cg.cuts;
     if (!cg.converged) {
       rep.success = false;
       rep.message = "constraint generation did not reach rho <= 1 - margin after " +
-                    std::to_string(cg.cuts) + " cuts (CSDP: " + rep.solver_status +
-                    "); A left unchanged";
+                    std::to_string(cg.cuts) + " cuts; A left unchanged";
       return finish();
     }
     A_q = cg.A_q;
     rep.message = "constraint generation with " + std::to_string(cg.cuts) +
                   " cuts, then bisection toward the least-squares A";
   }
-  // The solver meets its constraints to ~1e-8: a radius just above 1 - margin is scaled back.
+  // CSDP meets the LMI's constraints to ~1e-8: a radius just above 1 - margin is scaled back
+  // (cg's bisection keeps rho <= 1 - margin exactly).
   const double rho_q = spectral_radius(A_q);
   if (rho_q > rho_bar) {
     A_q *= rho_bar / rho_q;

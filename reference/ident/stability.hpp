@@ -34,13 +34,14 @@ struct StabilityReport {
   StabilityMethod method = StabilityMethod::kNone;  ///< the method asked for (kAuto resolved)
   bool already_stable = false;                      ///< rho(A_ls) <= 1 - margin: A left unchanged
   bool changed = false;                             ///< A differs from the least-squares A
-  bool success = true;        ///< false if the solver failed or rho_after >= 1
-  std::string solver;         ///< "CSDP 6.2 (libsdp)", "closed form" or "" when nothing ran
-  std::string solver_status;  ///< CSDP's return code in words, or ""
-  int solver_code = 0;        ///< CSDP's return code (worst over cg's QPs)
-  int iterations = 0;         ///< interior-point iterations (cg: summed over its QPs)
-  int cuts = 0;               ///< cg: linear cuts added
-  double margin = 0;          ///< the asked-for margin: rho(A) <= 1 - margin
+  bool success = true;  ///< false if the solver failed or rho_after >= 1
+  std::string solver;   ///< "CSDP 6.2 (Debian libsdp-dev)" (lmi), "Lawson-Hanson least distance
+                        ///< (exact QP)" (cg), "closed form" (pad) or "" when nothing ran
+  std::string solver_status;  ///< CSDP's return code in words (lmi), "solved" or "not solved" (cg)
+  int solver_code = 0;        ///< CSDP's return code (lmi), else 0
+  int iterations = 0;  ///< interior-point iterations (lmi), active-set changes summed over cg's QPs
+  int cuts = 0;        ///< cg: linear cuts added
+  double margin = 0;   ///< the asked-for margin: rho(A) <= 1 - margin
   double rho_before = 0, rho_after = 0;  ///< spectral radius of A_ls and of the returned A
   double residual_before = 0, residual_after = 0;  ///< ||Gamma_up A - Gamma_down||_F
   double residual_increase = 0;                    ///< (after - before) / before (0 when unchanged)

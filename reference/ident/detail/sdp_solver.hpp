@@ -4,8 +4,8 @@
 ///
 ///   minimize  c^T y  subject to  sum_i y_i F_i - F_0 >= 0   (block diagonal, each block PSD)
 ///
-/// Diagonal blocks express linear inequalities (one per diagonal entry). CSDP's primal is
-/// max tr(F_0 Z) s.t. tr(F_i Z) = c_i, Z >= 0; its dual is the problem above.
+/// Every block is a dense symmetric matrix (CSDP's MATRIX blocks: what the LMI needs). CSDP's
+/// primal is max tr(F_0 Z) s.t. tr(F_i Z) = c_i, Z >= 0; its dual is the problem above.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,7 +23,6 @@ struct SdpEntry {
 
 struct SdpBlock {
   int size = 0;
-  bool diagonal = false;  ///< a diagonal block: size independent linear inequalities
 };
 
 struct SdpProblem {

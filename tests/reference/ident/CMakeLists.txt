@@ -7,6 +7,7 @@ add_executable(ident_tests
   identify_exact_test.cpp
   identify_noise_test.cpp
   lapack_test.cpp
+  least_distance_test.cpp
   order_validation_test.cpp
   near_minimum_test.cpp
   output_gram_test.cpp

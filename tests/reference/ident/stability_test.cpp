@@ -26,19 +26,23 @@ IdentifyOptions options_for(StabilityMethod method, Eigen::Index order = 0) {
   return o;
 }
 
-// Eigenvalues sorted by (real, imag), for comparing two estimates of the same A up to similarity.
-Eigen::VectorXcd sorted_poles(const Eigen::MatrixXd& A) {
-  Eigen::VectorXcd e = eigenvalues(A);
-  std::sort(e.data(), e.data() + e.size(), [](auto a, auto b) {
-    return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
-  });
-  return e;
+// The coefficients of det(z I - A) (highest first, 1 dropped), a similarity invariant of A. Why
+// not the eigenvalues: a pair of nearly equal poles moves by the square root of a perturbation of
+// A (two clustered poles near -1 moved 6e-5 between two enforced A within CSDP's 1e-8 of each
+// other), the coefficients only by about the perturbation.
+Eigen::VectorXd characteristic_polynomial(const Eigen::MatrixXd& A) {
+  const Eigen::VectorXcd e = eigenvalues(A);
+  Eigen::VectorXcd c = Eigen::VectorXcd::Zero(e.size() + 1);
+  c(0) = 1;
+  for (Eigen::Index k = 0; k < e.size(); ++k)
+    for (Eigen::Index j = k + 1; j >= 1; --j) c(j) -= e(k) * c(j - 1);
+  return c.tail(e.size()).real();
 }
 
 TEST(SdpSolver, SolvesATwoByTwoLmi) {
   // min y s.t. [[y, 1], [1, y]] >= 0: y = 1.
   detail::SdpProblem sdp;
-  sdp.blocks = {{2, false}};
+  sdp.blocks = {{2}};
   sdp.coeffs.resize(1);
   sdp.cost = Eigen::VectorXd::Ones(1);
   sdp.add(0, 0, 0, 0, 1);
@@ -50,27 +54,9 @@ TEST(SdpSolver, SolvesATwoByTwoLmi) {
   EXPECT_GT(s.iterations, 0);
 }
 
-TEST(SdpSolver, SolvesAnLpInADiagonalBlock) {
-  // min y1 + y2 s.t. y1 >= 1, y2 >= 2, y1 + y2 >= 4: optimum 4.
-  detail::SdpProblem sdp;
-  sdp.blocks = {{3, true}};
-  sdp.coeffs.resize(2);
-  sdp.cost = Eigen::VectorXd::Ones(2);
-  sdp.add(0, 0, 0, 0, 1);
-  sdp.add(1, 0, 1, 1, 1);
-  sdp.add(0, 0, 2, 2, 1);
-  sdp.add(1, 0, 2, 2, 1);
-  sdp.add_constant(0, 0, 0, 1);
-  sdp.add_constant(0, 1, 1, 2);
-  sdp.add_constant(0, 2, 2, 4);
-  const detail::SdpSolution s = detail::solve_sdp(sdp);
-  ASSERT_TRUE(s.usable()) << detail::csdp_status(s.code);
-  EXPECT_NEAR(s.y.sum(), 4, 1e-6);
-}
-
 TEST(SdpSolver, RejectsAVariableInNoBlock) {
   detail::SdpProblem sdp;
-  sdp.blocks = {{1, false}};
+  sdp.blocks = {{1}};
   sdp.coeffs.resize(2);
   sdp.cost = Eigen::VectorXd::Ones(2);
   sdp.add(0, 0, 0, 0, 1);
@@ -245,9 +231,12 @@ RC_GTEST_PROP(StabilityProperty, StableEstimatesAreLeftUnchanged, ()) {
   }
 }
 
-// The stabilized poles depend only on the data's column space (range of Gamma_s), not on the
+// The stabilized A depends only on the data's column space (range of Gamma_s), not on the
 // experiments' initial states: noise-free records of an unstable or marginal system with
-// different x0 give the same enforced A up to similarity.
+// different x0 give the same enforced A up to similarity (docs/stability.md, "Basis"). cg
+// failed this with some seeds while its QPs were CSDP's: where CSDP stopped short of its
+// tolerances (its code 5) on one data set, the cut QP's answer was another point, and the poles
+// differed by 1e-3 (seed 5232188208474293956).
 RC_GTEST_PROP(StabilityProperty, IndependentOfInitialStates, ()) {
   const Eigen::Index n = *rc::gen::inRange(1, 5), m = *rc::gen::inRange(1, 3),
                      p = *rc::gen::inRange(1, 3);
@@ -271,10 +260,16 @@ RC_GTEST_PROP(StabilityProperty, IndependentOfInitialStates, ()) {
     const IdentifyResult ra = identify(a, options_for(method, n));
     const IdentifyResult rb = identify(b, options_for(method, n));
     RC_ASSERT(ra.stability.already_stable == rb.stability.already_stable);
-    const Eigen::VectorXcd pa = sorted_poles(ra.model.A), pb = sorted_poles(rb.model.A);
+    const Eigen::VectorXd ca = characteristic_polynomial(ra.model.A),
+                          cb = characteristic_polynomial(rb.model.A);
     RC_LOG() << to_string(method) << ": " << ra.stability.message << " / " << rb.stability.message
-             << " " << (pa - pb).norm() << " poles " << pa.transpose() << "\n";
-    RC_ASSERT((pa - pb).norm() <= 1e-5);
+             << " " << (ca - cb).norm() << " det(zI - A) coefficients " << ca.transpose() << "\n";
+    // lmi: CSDP stops at a relative duality gap of 1e-8, and at a flat optimum (poles on the
+    // boundary, the residual quadratic around them) that leaves the argument free by about
+    // sqrt(1e-8) = 1e-4 (a triple pole at -0.998: coefficients 1.4e-4 apart); 1e-3 is ten times
+    // that. cg's QPs are exact and pad is closed form: both to rounding, amplified by the
+    // conditioning of the least squares (1e-9).
+    RC_ASSERT((ca - cb).norm() <= (method == StabilityMethod::kLmi ? 1e-3 : 1e-9));
   }
 }
 
