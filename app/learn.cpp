@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/option_values.hpp"
+#include "metrics/own_walk.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/io/locomotion_model_file.hpp"
 
@@ -98,7 +99,13 @@ LearnResult run_learn(const LearnRequest& request, Communicator& comm) {
              identifying.empty() ? "" : "identifying " + identifying);
   };
   LearnResult out{learn_locomotion(captures, options, comm, identified)};
-  if (comm.root() && !request.output.empty()) io::write_locomotion_model(request.output, out.model);
+  if (comm.root()) {
+    if (const std::string w = metrics::own_walk_disagreement(out.model); !w.empty())
+      out.warnings.push_back("learn: " + w +
+                             " (hint: learn from more captures of this gait, or of one gait "
+                             "only; docs/locomotion.md, \"The model's own walk\")");
+    if (!request.output.empty()) io::write_locomotion_model(request.output, out.model);
+  }
   return out;
 }
 

@@ -32,6 +32,10 @@ struct LearnRequest {
 
 struct LearnResult {
   LocomotionModel model = {};
+  /// What the user should know about the model (the command prints each as "locoid: warning:
+  /// ..."): its own walk's figures out of their bounds against its captures
+  /// (metrics::own_walk_disagreement).
+  std::vector<std::string> warnings = {};
 };
 
 /// The per-sub-model values of `--orders` / `--block-rows` (preprocessing, PS, S1..S5) from a
@@ -46,9 +50,11 @@ std::array<Eigen::Index, kSubModelCount> parse_sub_model_values(const std::strin
                                                                 const std::string& option,
                                                                 Eigen::Index min_value);
 
-/// Checks the options (--state-memory), applies `tune` (--tune), reads the captures, learns and
-/// writes `output` (when given, atomically). Throws std::invalid_argument naming the flag for a bad
-/// value or the capture for bad data, io::FileError for a bad capture file.
+/// Checks the options (--state-memory), applies `tune` (--tune), reads the captures, learns,
+/// checks the model's own walk against its captures (a warning, not an error: the model is still
+/// what these captures give) and writes `output` (when given, atomically). Throws
+/// std::invalid_argument naming the flag for a bad value or the capture for bad data,
+/// io::FileError for a bad capture file.
 LearnResult run_learn(const LearnRequest& request);
 
 /// The same on the ranks of `comm` (`mpirun -np P locoid learn`): every rank reads every capture

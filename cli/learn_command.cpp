@@ -88,7 +88,9 @@ void run_learn(const LearnFlags& flags) {
   const app::LearnRequest request = to_request(flags);
   run_on_ranks("learn", [&](Communicator& comm) {
     const app::LearnResult result = learn_with_progress(request, comm);
-    if (comm.root()) print_summary(request, result.model);
+    if (!comm.root()) return;
+    print_summary(request, result.model);
+    for (const std::string& w : result.warnings) std::cerr << "locoid: warning: " << w << "\n";
   });
 }
 

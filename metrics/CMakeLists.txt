@@ -11,4 +11,5 @@ locoid_add_library(metrics
     footskate.cpp
     gait_metrics.cpp
     capture_evaluation.cpp
+    own_walk.cpp
   PUBLIC locoid::ident locoid::skeleton locoid::rotation locoid::locomotion Eigen3::Eigen)

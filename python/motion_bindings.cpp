@@ -113,8 +113,11 @@ WalkModel learn_files(const std::vector<std::string>& paths, const py::kwargs& k
   if (!block_rows.is_none())
     r.options.block_rows = sub_model_values(block_rows, "block_rows", "--block-rows", 0);
   r.options.frame_time_s = app::frame_time_of_rate(fps, "--fps");
-  return WalkModel{without_gil(
-      [&] { return std::make_shared<const LocomotionModel>(app::run_learn(r).model); })};
+  app::LearnResult result = without_gil([&] { return app::run_learn(r); });
+  // What `locoid learn` prints as "locoid: warning: ...", as Python warnings (UserWarning).
+  for (const std::string& w : result.warnings)
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+  return WalkModel{std::make_shared<const LocomotionModel>(std::move(result.model))};
 }
 
 /// A path given as a dict (the path file's JSON object), JSON text, or a file name.

@@ -59,24 +59,28 @@ std::vector<TrialFoot> training_contacts(const LocomotionModel& model) {
 
 }  // namespace
 
+Motion trial_motion(const LocomotionModel& model, const TrainingTrial& trial) {
+  Eigen::Matrix3Xd pelvis = trial.zigzag_local;
+  pelvis.row(1).array() += model.pelvis_height_m;
+  for (Eigen::Index t = 0; t < trial.frames(); ++t)
+    pelvis(2, t) += trial.speed_m_s * model.frame_time_s * static_cast<double>(t);
+  return compose_motion(model.skeleton,
+                        model.chains,
+                        model.template_frame,
+                        model.meters_per_unit,
+                        model.frame_time_s,
+                        pelvis,
+                        Eigen::VectorXd::Zero(trial.frames()),
+                        trial.pelvis_rotation,
+                        trial.chains);
+}
+
 std::vector<TrainingToes> training_toes(const LocomotionModel& model) {
   std::vector<TrainingToes> out;
   const std::array<int, 2> feet = {model.chains.chain(Chain::kRightLeg).back(),
                                    model.chains.chain(Chain::kLeftLeg).back()};
   for (const TrainingTrial& trial : model.trials) {
-    Eigen::Matrix3Xd pelvis = trial.zigzag_local;
-    pelvis.row(1).array() += model.pelvis_height_m;
-    for (Eigen::Index t = 0; t < trial.frames(); ++t)
-      pelvis(2, t) += trial.speed_m_s * model.frame_time_s * static_cast<double>(t);
-    const Motion m = compose_motion(model.skeleton,
-                                    model.chains,
-                                    model.template_frame,
-                                    model.meters_per_unit,
-                                    model.frame_time_s,
-                                    pelvis,
-                                    Eigen::VectorXd::Zero(trial.frames()),
-                                    trial.pelvis_rotation,
-                                    trial.chains);
+    const Motion m = trial_motion(model, trial);
     TrainingToes toes{{}, trial.speed_m_s};
     for (int f = 0; f < m.frames(); ++f) {
       const Pose pose = forward_kinematics(model.skeleton, m, f);

@@ -13,6 +13,12 @@
 
 namespace locoid {
 
+/// One training trial as a motion on the model's skeleton, walked on a straight line: the pelvis
+/// carried forward along +Z at the trial's speed plus its zig-zag, at the model's pelvis height,
+/// with the trial's own pelvis rotation and chains (compose_motion). A stance toe stands still as
+/// it did in the capture, and every joint angle is the capture's.
+Motion trial_motion(const LocomotionModel& model, const TrainingTrial& trial);
+
 /// One training trial's toe joints (right, left; metres, Y up) with the pelvis carried forward
 /// along +Z at the trial's speed plus its zig-zag, at the model's pelvis height: the trial walked
 /// on a straight line, so that a stance toe stands still as it did in the capture.
@@ -21,7 +27,7 @@ struct TrainingToes {
   double speed_m_s = 0;
 };
 
-/// Every training trial's toes (compose_motion, then forward kinematics).
+/// Every training trial's toes (trial_motion, then forward kinematics).
 std::vector<TrainingToes> training_toes(const LocomotionModel& model);
 
 /// The floor the model's toe joints stand on (Y, metres): the median over trials of the

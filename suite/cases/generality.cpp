@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "metrics/capture_evaluation.hpp"
+#include "metrics/own_walk.hpp"
 #include "reference/io/bvh.hpp"
 #include "reference/locomotion/learn.hpp"
 #include "reference/locomotion/walking_part.hpp"
@@ -118,14 +119,6 @@ struct CapturedFigures {
   double pelvis_into_turn = kTurnFloorDeg, trunk_lean = kTurnFloorDeg;
 };
 
-double median_of(std::vector<double> v) {
-  std::erase_if(v, [](double x) { return !std::isfinite(x); });
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t h = v.size() / 2;
-  return v.size() % 2 == 1 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
-
 CapturedFigures captured_figures(const LocomotionModel& model, const Split& s) {
   CapturedFigures f;
   std::vector<double> cadence, knee, clearance, stance;
@@ -137,10 +130,10 @@ CapturedFigures captured_figures(const LocomotionModel& model, const Split& s) {
     stance.push_back(metrics::worse_stance_speed_cm_s(g));
   }
   f.range = captured_range(model, s.held_out);
-  f.cadence = median_of(cadence);
-  f.knee_range = median_of(knee);
-  f.swing_clearance = median_of(clearance);
-  f.stance_speed = median_of(stance);
+  f.cadence = metrics::median_of_finite(cadence);
+  f.knee_range = metrics::median_of_finite(knee);
+  f.swing_clearance = metrics::median_of_finite(clearance);
+  f.stance_speed = metrics::median_of_finite(stance);
   for (const std::vector<Capture>* part : {&s.training, &s.held_out})
     for (const Capture& c : *part) {
       const metrics::GaitMetrics g = capture_gait(model, c);
@@ -299,11 +292,9 @@ std::vector<Threshold> generality_thresholds() {
       t.push_back(at_most(w + "frozen_frames", 0.0));
       for (const char* edge : {"start_knee", "start_toe", "end_knee", "end_toe"})
         t.push_back(at_most(w + edge + "_vs_range", kEdgeTolerance));
-      if (factor == 1.0) {
-        t.push_back({.score = w + "cadence_vs_captured", .min = 0.9, .max = 1.1});
-        t.push_back({.score = w + "knee_range_vs_captured", .min = 0.8, .max = 1.2});
-        t.push_back({.score = w + "swing_clearance_vs_captured", .min = 0.6, .max = 1.4});
-      }
+      if (factor == 1.0)
+        for (const metrics::GaitBound& b : metrics::kGaitBounds)
+          t.push_back({.score = w + b.score + "_vs_captured", .min = b.min, .max = b.max});
       if (p.turns) {
         t.push_back(at_most(w + "pelvis_into_turn_vs_captured", 1.5));
         t.push_back(at_most(w + "trunk_lean_vs_captured", 1.5));

@@ -8,6 +8,7 @@ add_executable(metrics_tests
   motion_scores_test.cpp
   simulation_fit_test.cpp
   gait_metrics_test.cpp
+  own_walk_test.cpp
 )
 target_link_libraries(metrics_tests PRIVATE
   locoid::metrics locoid::synthetic locoid::io

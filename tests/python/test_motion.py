@@ -2,6 +2,8 @@
 numbers as the commands."""
 
 import json
+import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -82,3 +84,14 @@ def test_pelvis_window_is_the_commands(walk_model, walks, tmp_path, run_cli):
     np.testing.assert_array_equal(locoid.read_bvh(tmp_path / "cli.bvh")["frames"], mine["frames"])
     with pytest.raises(locoid.DataError, match="two times in seconds"):
         walk_model.walk(None, pelvis_from=str(walks[4]), pelvis_window=[0.5])
+
+
+def test_learn_warns_when_the_models_own_walk_is_not_its_captures():
+    # The second Bandai actor's one tired capture: its model's straight walk swings the knees
+    # 0.63x as far as the capture (metrics/own_walk.hpp); `locoid learn` prints the same line.
+    data = os.environ.get("LOCOID_DATA") or os.environ.get("LOCOID_DATA_DIR", "")
+    capture = pathlib.Path(data) / "mocap" / "bandai_namco_dataset1" / "dataset-1_walk_tired_001.bvh"
+    if not data or not capture.is_file():
+        pytest.skip(f"no {capture} (scripts/fetch_data.sh, docs/data.md)")
+    with pytest.warns(UserWarning, match="knee range per stride"):
+        locoid.learn([capture])
