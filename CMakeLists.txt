@@ -13,24 +13,26 @@ option(LOCOID_SANITIZE "Build with ASan+UBSan" OFF)
 option(LOCOID_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(LOCOID_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(LOCOID_TESTS "Build the tests (GoogleTest, rapidcheck; off for `pip install .`)" ON)
-# Precompiled headers cut a clean build's compile time (Eigen, GoogleTest and rapidcheck are parsed
-# once per target instead of once per file; measured in README.md, "Benchmarks, CI"). Off under a
-# compiler launcher: ccache does not cache a PCH build without extra sloppiness settings.
+# Unity builds (CMake's batches of 8 files per target): each Eigen expression is instantiated and
+# optimized once per batch instead of once per file. A clean Release build on 2 cores: 5.8 min
+# against 9.5-10.6 (README.md, "Benchmarks, CI"). Off under a compiler launcher (ccache), where
+# one edited file would recompile its whole batch. -DCMAKE_UNITY_BUILD=OFF builds file by file.
 if(CMAKE_CXX_COMPILER_LAUNCHER)
-  set(locoid_pch_default OFF)
+  set(locoid_unity_default OFF)
 else()
-  set(locoid_pch_default ON)
+  set(locoid_unity_default ON)
 endif()
-option(LOCOID_PRECOMPILED_HEADERS "Precompile Eigen, the STL and the test frameworks per target"
-       ${locoid_pch_default})
-# Unity builds likewise (CMake's batches of 8 files per target): each Eigen expression is
-# instantiated and optimized once per batch instead of once per file. A clean Release build on 2
-# cores: 5.8 min against 9.5-10.6 (README.md, "Benchmarks, CI"). Off under a launcher, where one
-# edited file would recompile its whole batch. -DCMAKE_UNITY_BUILD=OFF builds file by file.
 if(NOT DEFINED CMAKE_UNITY_BUILD)
-  set(CMAKE_UNITY_BUILD ${locoid_pch_default})
+  set(CMAKE_UNITY_BUILD ${locoid_unity_default})
 endif()
-
+# Precompiled headers (Eigen, the STL, and GoogleTest and rapidcheck for the tests, once per
+# target): off by default, since the unity batches already parse them once per batch. Measured
+# on the 2-core CI machine kind, clean trees, `ninja -j2`: Release (GCC) 326 s and 4.2 GB with
+# them against 270 s and 0.1 GB without (each of 23 targets wrote a 114-171 MB header image);
+# the clang ASan+UBSan build 354 s and 1.6 GB against 353 s and 0.7 GB. They still help a
+# file-by-file build (-DCMAKE_UNITY_BUILD=OFF: 22 % less CPU on 56 files, README.md).
+option(LOCOID_PRECOMPILED_HEADERS "Precompile Eigen, the STL and the test frameworks per target"
+       OFF)
 # Every dependency is a Debian package; nothing is downloaded (scripts/bootstrap.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)  # Eigen3::Eigen
 set(BLA_VENDOR OpenBLAS)
