@@ -41,8 +41,9 @@ void print_summary(const app::LearnRequest& r, const LocomotionModel& model) {
     const SubModel& s = model.models[k];
     const char* name = to_string(static_cast<SubModelId>(k));
     std::cerr << "  " << name << ": n " << s.model.states() << ", s " << s.block_rows << ", m "
-              << s.model.inputs() << ", p " << s.model.outputs() << ", rho "
-              << spectral_radius(s.model.A) << ", " << s.status << "\n";
+              << s.model.inputs() << ", p " << s.model.outputs();
+    if (s.principal_outputs > 0) std::cerr << " (" << s.principal_outputs << " principal)";
+    std::cerr << ", rho " << spectral_radius(s.model.A) << ", " << s.status << "\n";
     if (s.status != "success")
       std::cerr << "locoid: warning: " << name << ": " << s.message << "\n";
   }

@@ -84,6 +84,7 @@ void write_sub_model(const Hdf5Node& root, SubModelId id, const SubModel& s) {
   detail::write_vector(op, "y_mean", s.operating_point.y_mean);
   detail::write_attribute(g, "block_rows", static_cast<std::int64_t>(s.block_rows));
   detail::write_attribute(g, "order", static_cast<std::int64_t>(s.model.states()));
+  detail::write_attribute(g, "principal_outputs", static_cast<std::int64_t>(s.principal_outputs));
   detail::write_attribute(g, "status", s.status);
   detail::write_attribute(g, "message", s.message);
 }
@@ -104,6 +105,9 @@ SubModel read_sub_model(const Hdf5Node& root, SubModelId id) {
   s.operating_point.u_mean = detail::read_vector(op, "u_mean", "(m,)");
   s.operating_point.y_mean = detail::read_vector(op, "y_mean", "(p,)");
   s.block_rows = static_cast<Eigen::Index>(required_integer(g, "block_rows"));
+  // Optional: a file written before principal outputs was identified on every output.
+  if (detail::read_attribute(g, "principal_outputs"))
+    s.principal_outputs = static_cast<Eigen::Index>(required_integer(g, "principal_outputs"));
   s.status =
       detail::read_string_attribute(g, "status", "the identification status, e.g. 'success'");
   s.message = detail::read_string_attribute(g, "message", "may be empty");

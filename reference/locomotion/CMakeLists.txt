@@ -14,6 +14,7 @@ locoid_add_library(locomotion
     initial_states.cpp
     turn_response.cpp
     sub_model_exchange.cpp
+    principal_outputs.cpp
     sub_model_identification.cpp
     learn.cpp
     path.cpp

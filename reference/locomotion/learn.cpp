@@ -187,8 +187,10 @@ LocomotionModel learn_locomotion(
   LocomotionModel model = model_frame(captures.front(), options);
   std::vector<PreparedCapture> prepared;
   for (const Capture& c : captures)
-    for (PreparedCapture& part : walking_parts(
-             pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "learn: " + c.name))
+    for (PreparedCapture& part : walking_parts(pose_pelvis(c, model.chains.pelvis),
+                                               model.chains,
+                                               model.meters_per_unit,
+                                               "learn: " + c.name))
       prepared.push_back(std::move(part));
   estimate_gait_rates(model, prepared);
   TrainingSet set = training_set(model, prepared);

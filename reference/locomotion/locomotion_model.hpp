@@ -46,6 +46,8 @@ struct SubModel {
   std::vector<Eigen::VectorXd> x0;  ///< one initial state per training trial
   Eigen::VectorXd singular_values;
   Eigen::Index block_rows = 0;  ///< s used (eq. 16 needs s frames of a start clip)
+  /// The leading principal outputs it was identified on (principal_outputs.hpp); 0: every output.
+  Eigen::Index principal_outputs = 0;
   std::string status = "success";
   std::string message;
 };

@@ -70,6 +70,7 @@ std::vector<double> encode_sub_model(const SubModel& m) {
   for (const Eigen::VectorXd& x0 : m.x0) w.matrix(x0);
   w.matrix(m.singular_values);
   w.number(static_cast<double>(m.block_rows));
+  w.number(static_cast<double>(m.principal_outputs));
   w.text(m.status);
   w.text(m.message);
   return w.take();
@@ -87,6 +88,7 @@ SubModel decode_sub_model(std::span<const double> values) {
   for (Eigen::VectorXd& x0 : m.x0) x0 = r.matrix();
   m.singular_values = r.matrix();
   m.block_rows = r.count();
+  m.principal_outputs = r.count();
   m.status = r.text();
   m.message = r.text();
   r.expect_end();

@@ -10,6 +10,7 @@
 #include "reference/ident/detail/message_text.hpp"
 #include "reference/ident/state_space.hpp"
 #include "reference/locomotion/cascade.hpp"
+#include "reference/locomotion/principal_outputs.hpp"
 #include "reference/locomotion/sub_model_exchange.hpp"
 #include "reference/locomotion/walking_part.hpp"
 
@@ -19,23 +20,48 @@ namespace {
 // The least block rows an automatic size goes down to: s = 3, n = 2 (one oscillatory mode).
 constexpr Eigen::Index kMinBlockRows = 3;
 
-// Whether every capture has 2s frames and all give 2s(m + p) Hankel columns (identify's checks).
-bool fits(const std::vector<Experiment>& experiments, Eigen::Index s) {
+// The Hankel columns the captures give at block rows s, or -1 where a capture has fewer than 2s
+// frames (identify's checks).
+Eigen::Index hankel_columns(const std::vector<Experiment>& experiments, Eigen::Index s) {
   Eigen::Index K = 0;
   for (const Experiment& e : experiments) {
-    if (e.samples() < 2 * s) return false;
+    if (e.samples() < 2 * s) return -1;
     K += e.samples() - 2 * s + 1;
   }
-  const Eigen::Index width = experiments.front().u.rows() + experiments.front().y.rows();
-  return K >= 2 * s * width;
+  return K;
 }
 
+// The most outputs the captures support at block rows s beside their m inputs: K >= 2s(m + p).
+Eigen::Index outputs_that_fit(const std::vector<Experiment>& experiments, Eigen::Index s) {
+  const Eigen::Index K = hankel_columns(experiments, s);
+  return K < 0 ? -1 : K / (2 * s) - experiments.front().u.rows();
+}
+
+// The fewest leading principal outputs that hold kPrincipalVariance of the outputs' variance.
+Eigen::Index principal_outputs_needed(const std::vector<Experiment>& experiments) {
+  const Eigen::Index p = experiments.front().y.rows();
+  const PrincipalOutputs all = principal_outputs(experiments, p);
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(p);
+  for (const Experiment& e : project_outputs(experiments, all))
+    variance += e.y.rowwise().squaredNorm();
+  const double total = variance.sum();
+  double kept = 0;
+  for (Eigen::Index k = 0; k < p; ++k) {
+    kept += variance(k);
+    if (kept >= kPrincipalVariance * total) return k + 1;
+  }
+  return p;
+}
+
+// `outputs`: the fewest a model of these captures can have (their principal outputs holding
+// kPrincipalVariance).
 [[noreturn]] void too_short(SubModelId id,
                             const std::vector<Experiment>& experiments,
+                            Eigen::Index outputs,
                             const LocomotionModel& model) {
   const double dt = model.frame_time_s;
   const Eigen::Index s = kMinBlockRows;
-  const Eigen::Index width = experiments.front().u.rows() + experiments.front().y.rows();
+  const Eigen::Index width = experiments.front().u.rows() + outputs;
   std::ostringstream o;
   o << std::fixed << std::setprecision(2) << "learn: " << to_string(id)
     << ": the captures are too short for even an order-2 model (s = " << s << " block rows): ";
@@ -69,9 +95,10 @@ SubModel identify_sub_model(SubModelId id,
                             const SubModelSizes& sizes,
                             double state_memory_s,
                             const LocomotionModel& model) {
-  const auto [n, s] = sub_model_size(id, experiments, sizes, model);
+  const SubModelSize size = sub_model_size(id, experiments, sizes, model);
+  const Eigen::Index s = size.block_rows;
   IdentifyOptions o;
-  o.order = n;
+  o.order = size.order;
   o.block_rows = s;
   o.remove_operating_point = true;
   if (cascade_link(id).input != CascadeInput::kNone)
@@ -83,13 +110,18 @@ SubModel identify_sub_model(SubModelId id,
           std::to_string(experiments[j].samples()) + " frames, expected at least 2 s = " +
           std::to_string(2 * s) + " (s = " + std::to_string(s) +
           " block rows) (hint: lower --block-rows, or leave the short capture out)");
+  const bool principal = size.outputs < experiments.front().y.rows();
+  const PrincipalOutputs basis =
+      principal ? principal_outputs(experiments, size.outputs) : PrincipalOutputs{};
   IdentifyResult r;
   try {
-    r = identify(experiments, o);
+    r = identify(principal ? project_outputs(experiments, basis) : experiments, o);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("learn: ") + to_string(id) + ": " + e.what());
   }
+  if (principal) expand_outputs(r.model, r.operating_point, basis);
   SubModel m;
+  m.principal_outputs = principal ? size.outputs : 0;
   m.model = std::move(r.model);
   m.operating_point = std::move(r.operating_point);
   m.x0 = std::move(r.x0);
@@ -116,29 +148,31 @@ double identify_cost(SubModelId id,
                      const std::vector<Experiment>& experiments,
                      const SubModelSizes& sizes,
                      const LocomotionModel& model) {
-  const Eigen::Index s = sub_model_size(id, experiments, sizes, model).second;
+  const SubModelSize size = sub_model_size(id, experiments, sizes, model);
   double samples = 0;
   for (const Experiment& e : experiments) samples += static_cast<double>(e.samples());
   const auto r =
-      static_cast<double>(2 * s * (experiments.front().u.rows() + experiments.front().y.rows()));
+      static_cast<double>(2 * size.block_rows * (experiments.front().u.rows() + size.outputs));
   return samples * r * r;
 }
 
 }  // namespace
 
-std::pair<Eigen::Index, Eigen::Index> sub_model_size(SubModelId id,
-                                                     const std::vector<Experiment>& experiments,
-                                                     const SubModelSizes& sizes,
-                                                     const LocomotionModel& model) {
+SubModelSize sub_model_size(SubModelId id,
+                            const std::vector<Experiment>& experiments,
+                            const SubModelSizes& sizes,
+                            const LocomotionModel& model) {
   const std::size_t k = static_cast<std::size_t>(id);
   const Eigen::Index cap = sizes.orders[k];
-  if (sizes.block_rows[k] > 0) return {cap, sizes.block_rows[k]};
+  const Eigen::Index p = experiments.front().y.rows();
+  if (sizes.block_rows[k] > 0) return {cap, sizes.block_rows[k], p};
   // identify's default (s = 2n up to its cap of 20) where the data allow it, else the largest s
   // that fits.
-  Eigen::Index s = block_rows_default(experiments, cap);
-  while (s >= kMinBlockRows && !fits(experiments, s)) --s;
-  if (s < kMinBlockRows) too_short(id, experiments, model);
-  return {std::min(cap, s - 1), s};
+  const Eigen::Index needed = principal_outputs_needed(experiments);
+  for (Eigen::Index s = block_rows_default(experiments, cap); s >= kMinBlockRows; --s)
+    if (const Eigen::Index fit = outputs_that_fit(experiments, s); fit >= needed)
+      return {std::min(cap, s - 1), s, std::min(fit, p)};
+  too_short(id, experiments, needed, model);
 }
 
 void identify_cascade_step(int step,

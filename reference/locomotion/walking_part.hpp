@@ -26,6 +26,13 @@ inline constexpr double kProgressWindowS = 1.0;
 /// accelerates from 0.24 to 1.2 m/s over its first 1.5 s).
 inline constexpr double kMinWalkingSpeedMS = 0.2;
 
+/// A frame walks forward where its pelvis faces within this of the direction it progresses in,
+/// degrees: in forward walking the pelvis's yaw swings 4-8 degrees about the travel and leads into
+/// a turn by at most 20 (issue 25's captures: 4-19 on 1 m arcs), a side step is 90 off and walking
+/// backwards 180 (CMU 131_01 backs 0.3 m away from its start, facing away, before it turns and
+/// walks).
+inline constexpr double kMaxFacingOffDeg = 60.0;
+
 /// Frames [first, first + count) of a capture.
 struct FrameSpan {
   int first = 0;
@@ -36,21 +43,31 @@ struct FrameSpan {
 /// stride lasts 0.9-1.4 s).
 inline constexpr double kMinWalkingRunS = 2.0;
 
-/// The walking runs of a pelvis path (3 x N world positions in metres, every frame_time_s): a
-/// frame walks where the horizontal distance covered in the kProgressWindowS around it (shortened
-/// at the ends) is at least kMinWalkingSpeedMS per second. Every run of at least kMinWalkingRunS,
+/// The walking runs of a pelvis path (3 x N world positions in metres, every frame_time_s) whose
+/// pelvis faces `facing` (3 x N world directions; their horizontal part counts): a frame walks
+/// where the horizontal distance covered in the kProgressWindowS around it (shortened at the
+/// ends) is at least kMinWalkingSpeedMS per second, in a direction within kMaxFacingOffDeg of the
+/// pelvis's facing. Every run of at least kMinWalkingRunS,
 /// in order; where none is that long, the longest run alone (learn's model-size check then says
 /// how much is missing); none where no frame walks. The whole path where every frame walks.
-std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m, double frame_time_s);
+std::vector<FrameSpan> walking_spans(const Eigen::Matrix3Xd& pelvis_m,
+                                     const Eigen::Matrix3Xd& facing,
+                                     double frame_time_s);
+
+/// The horizontal direction the pelvis of a prepared capture faces at each frame: the line from
+/// its right hip to its left (the legs' first joints, posed by forward kinematics) turned a
+/// quarter towards the front, whatever axes the skeleton's joint frames use.
+Eigen::Matrix3Xd pelvis_facing(const PreparedCapture& capture, const ChainAssignment& chains);
 
 /// The frames `span` of a prepared capture (motion, pelvis positions and rotations).
 PreparedCapture crop(PreparedCapture capture, FrameSpan span);
 
 /// The walking parts of a prepared capture (its pelvis in file units, meters_per_unit to
-/// metres), walking_spans cropped: a capture that walks across the room, turns round on the spot
-/// and walks back gives two. Throws std::invalid_argument ("<who>: ...", with the capture's best
-/// progress and a hint) where no frame walks.
+/// metres; its hips from `chains`), walking_spans cropped: a capture that walks across the room,
+/// turns round on the spot and walks back gives two. Throws std::invalid_argument ("<who>: ...",
+/// with the capture's best progress and a hint) where no frame walks.
 std::vector<PreparedCapture> walking_parts(const PreparedCapture& capture,
+                                           const ChainAssignment& chains,
                                            double meters_per_unit,
                                            const std::string& who);
 

@@ -220,8 +220,10 @@ std::vector<Capture> walking_parts(const LocomotionModel& model,
                                    const std::vector<Capture>& captures) {
   std::vector<Capture> parts;
   for (const Capture& c : captures) {
-    std::vector<PreparedCapture> of_c = locoid::walking_parts(
-        pose_pelvis(c, model.chains.pelvis), model.meters_per_unit, "generality: " + c.name);
+    std::vector<PreparedCapture> of_c = locoid::walking_parts(pose_pelvis(c, model.chains.pelvis),
+                                                              model.chains,
+                                                              model.meters_per_unit,
+                                                              "generality: " + c.name);
     for (std::size_t k = 0; k < of_c.size(); ++k) {
       parts.push_back(std::move(of_c[k].capture));
       // One name per part: the replay scores and the report's files are keyed by it.

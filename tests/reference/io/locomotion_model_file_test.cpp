@@ -72,6 +72,7 @@ TEST(LocomotionModelFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.models[k].operating_point.y_mean, m.models[k].operating_point.y_mean);
     EXPECT_EQ(r.models[k].x0.size(), m.models[k].x0.size());
     EXPECT_EQ(r.models[k].block_rows, m.models[k].block_rows);
+    EXPECT_EQ(r.models[k].principal_outputs, m.models[k].principal_outputs);
   }
   ASSERT_EQ(r.trials.size(), m.trials.size());
   EXPECT_EQ(r.trials[0].chains[Chain::kSpine], m.trials[0].chains[Chain::kSpine]);

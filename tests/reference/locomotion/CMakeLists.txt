@@ -10,6 +10,7 @@ add_executable(locomotion_tests
   gait_oscillator_test.cpp
   gait_signals_test.cpp
   learn_ranks_test.cpp
+  principal_outputs_test.cpp
   sub_model_identification_test.cpp
   leg_kinematics_test.cpp
   locomotion_model_test.cpp

@@ -39,6 +39,7 @@ inline void expect_same_sub_models(const LocomotionModel& one,
     ASSERT_EQ(a.x0.size(), b.x0.size()) << who;
     for (std::size_t j = 0; j < a.x0.size(); ++j) expect_close(a.x0[j], b.x0[j], who + ": x0");
     EXPECT_EQ(a.block_rows, b.block_rows) << who;
+    EXPECT_EQ(a.principal_outputs, b.principal_outputs) << who;
     EXPECT_EQ(a.status, b.status) << who;
     EXPECT_EQ(a.message, b.message) << who;
   }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +39,29 @@ TEST(ModelSizes, AShortSetLearnsAtTheDefaultsWithSmallerModels) {
   EXPECT_LT(s1.model.states(), kPaperOrders[static_cast<std::size_t>(SubModelId::kS1)]);
   EXPECT_EQ(s1.model.states(), s1.block_rows - 1);
   for (const SubModel& s : m.models) EXPECT_LT(s.model.states(), s.block_rows);
+}
+
+TEST(ModelSizes, AChainTooShortForItsFullOutputIsIdentifiedOnItsPrincipalOutputs) {
+  // One 2.5 s walk (75 frames): the legs' 12 outputs with their 3 inputs would need 2s x 15
+  // Hankel columns, which leaves at most s = 2 (76 - 2s >= 30s); their principal outputs fit a
+  // larger s. The model still has every output, its C of the kept rank.
+  const std::vector<Capture> captures = short_captures(1, 2.5);
+  const LocomotionModel m = learn_locomotion(captures, {});
+  const SubModel& s1 = m.sub(SubModelId::kS1);
+  ASSERT_GT(s1.principal_outputs, 0);
+  EXPECT_LT(s1.principal_outputs, s1.model.outputs());
+  EXPECT_EQ(s1.model.outputs(),
+            3 * static_cast<Eigen::Index>(m.chains.chain(Chain::kRightLeg).size()));
+  EXPECT_GE(s1.block_rows, 3);
+  EXPECT_EQ(s1.model.states(), s1.block_rows - 1);
+  const Eigen::Index frames = captures.front().motion.frames();
+  EXPECT_GE(frames - 2 * s1.block_rows + 1, 2 * s1.block_rows * (3 + s1.principal_outputs));
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(s1.model.C);
+  svd.setThreshold(1e-12);  // the expansion's rounding, relative to C's largest singular value
+  EXPECT_LE(svd.rank(), s1.principal_outputs);
+  // The sizes of the whole set: where the full output fits, every output is identified.
+  const LocomotionModel full = learn_locomotion(test::procedural_captures(6, 5), {});
+  for (const SubModel& s : full.models) EXPECT_EQ(s.principal_outputs, 0);
 }
 
 TEST(ModelSizes, GivenBlockRowsAreUsedAsGiven) {

@@ -32,9 +32,14 @@ Eigen::Matrix3Xd stand_walk_stand(double stand_s, double walk_s, double after_s,
   return p;
 }
 
+/// A pelvis facing +Z at every frame of `p`.
+Eigen::Matrix3Xd facing_z(const Eigen::Matrix3Xd& p) {
+  return Eigen::Vector3d::UnitZ().replicate(1, p.cols());
+}
+
 TEST(WalkingPart, AWalkFromEndToEndIsKeptWhole) {
   const Eigen::Matrix3Xd p = stand_walk_stand(0, 6, 0, 1.0);
-  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  const std::vector<FrameSpan> spans = walking_spans(p, facing_z(p), kDt);
   ASSERT_EQ(spans.size(), 1u);
   EXPECT_EQ(spans[0].first, 0);
   EXPECT_EQ(spans[0].count, p.cols());
@@ -44,7 +49,7 @@ TEST(WalkingPart, TheStandsBeforeAndAfterAreCut) {
   // At 1 m/s a frame walks once 0.2 s of the walk lies in its 1 s window: the span is the walk
   // and 0.3 s of each stand beside it (the window's half less 0.2 s), within a frame.
   const Eigen::Matrix3Xd p = stand_walk_stand(2, 4, 2, 1.0);
-  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  const std::vector<FrameSpan> spans = walking_spans(p, facing_z(p), kDt);
   ASSERT_EQ(spans.size(), 1u);
   EXPECT_NEAR(spans[0].first * kDt, 2 - 0.3, 1.5 * kDt);
   EXPECT_NEAR((spans[0].first + spans[0].count) * kDt, 6 + 0.3, 1.5 * kDt);
@@ -60,7 +65,7 @@ Eigen::Matrix3Xd joined(const Eigen::Matrix3Xd& first, const Eigen::Matrix3Xd& s
 
 TEST(WalkingPart, WalksOnEitherSideOfAStandAreTwoParts) {
   const Eigen::Matrix3Xd p = joined(stand_walk_stand(0, 3, 1, 1.0), stand_walk_stand(1, 3, 0, 1.2));
-  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  const std::vector<FrameSpan> spans = walking_spans(p, facing_z(p), kDt);
   ASSERT_EQ(spans.size(), 2u);
   EXPECT_EQ(spans[0].first, 0);
   EXPECT_NEAR(spans[0].count * kDt, 3 + 0.3, 1.5 * kDt);
@@ -72,24 +77,47 @@ TEST(WalkingPart, WalksOnEitherSideOfAStandAreTwoParts) {
 TEST(WalkingPart, AWalkOfUnderTwoStridesIsLeftOutBesideALongerOne) {
   // 1 s of walking (1.6 s with the window's edges) before a stand, then 3 s.
   const Eigen::Matrix3Xd p = joined(stand_walk_stand(1, 1, 2, 1.0), stand_walk_stand(0, 3, 1, 1.2));
-  const std::vector<FrameSpan> spans = walking_spans(p, kDt);
+  const std::vector<FrameSpan> spans = walking_spans(p, facing_z(p), kDt);
   ASSERT_EQ(spans.size(), 1u);
   EXPECT_GT(spans[0].first * kDt, 3.0);
   // Alone, the short walk is the capture's part (learn's size check then judges its length).
-  const std::vector<FrameSpan> alone = walking_spans(stand_walk_stand(1, 1, 1, 1.0), kDt);
+  const std::vector<FrameSpan> alone =
+      walking_spans(stand_walk_stand(1, 1, 1, 1.0), facing_z(stand_walk_stand(1, 1, 1, 1.0)), kDt);
   ASSERT_EQ(alone.size(), 1u);
   EXPECT_NEAR(alone[0].count * kDt, 1 + 2 * 0.3, 2 * kDt);
 }
 
+TEST(WalkingPart, WalkingBackwardsOrSidewaysIsNotAWalkingPart) {
+  // 2 s backing away (+Z travel, facing -Z), then 4 s forwards; and a side step all along.
+  const Eigen::Matrix3Xd p = joined(stand_walk_stand(0, 2, 0, 0.6), stand_walk_stand(0, 4, 0, 1.0));
+  Eigen::Matrix3Xd facing = facing_z(p);
+  const auto backing = static_cast<Eigen::Index>(std::lround(2 / kDt));
+  facing.leftCols(backing) *= -1;
+  const std::vector<FrameSpan> spans = walking_spans(p, facing, kDt);
+  ASSERT_EQ(spans.size(), 1u);
+  // The frames whose 1 s window holds more forward than backward travel, within two frames.
+  EXPECT_NEAR(spans[0].first * kDt, 2.0, 0.5 + 2 * kDt);
+  EXPECT_GE(spans[0].first * kDt, 1.5);
+  EXPECT_EQ(spans[0].first + spans[0].count, p.cols());
+  const Eigen::Matrix3Xd sideways = Eigen::Vector3d::UnitX().replicate(1, p.cols());
+  EXPECT_TRUE(walking_spans(p, sideways, kDt).empty());
+  // 50 deg off the travel (a walk leaning into a turn, or an awkward skeleton) still walks.
+  const Eigen::Matrix3Xd turned =
+      Eigen::Vector3d(
+          std::sin(50 * std::numbers::pi / 180), 0, std::cos(50 * std::numbers::pi / 180))
+          .replicate(1, p.cols());
+  ASSERT_EQ(walking_spans(p, turned, kDt).size(), 1u);
+}
+
 TEST(WalkingPart, StandingIsRefusedWithItsBestProgress) {
-  PreparedCapture c;
-  c.capture.name = "stand.bvh";
-  c.capture.motion.frame_time_s = kDt;
-  c.pelvis_position = stand_walk_stand(3, 0, 0, 1.0) * 100;  // cm
-  c.capture.motion.values = Eigen::MatrixXd::Zero(c.pelvis_position.cols(), 6);
-  c.pelvis_rotation.assign(static_cast<std::size_t>(c.pelvis_position.cols()), {1, 0, 0, 0});
+  // A procedural walker's first pose held for 3 s.
+  Capture standing = test::procedural_captures(1, 3).front();
+  standing.name = "stand.bvh";
+  standing.motion.values = standing.motion.values.row(0).replicate(90, 1).eval();
+  const ChainAssignment chains = assign_chains(standing.skeleton, &standing.motion);
+  const PreparedCapture c = pose_pelvis(standing, chains.pelvis);
   try {
-    walking_parts(c, 0.01, "learn: stand.bvh");
+    walking_parts(c, chains, 1.0, "learn: stand.bvh");
     FAIL() << "standing was taken for a walk";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
