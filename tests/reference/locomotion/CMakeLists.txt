@@ -10,13 +10,13 @@ add_executable(locomotion_tests
   gait_oscillator_test.cpp
   gait_signals_test.cpp
   learn_ranks_test.cpp
-  principal_outputs_test.cpp
   sub_model_identification_test.cpp
   leg_kinematics_test.cpp
   locomotion_model_test.cpp
   lowpass_test.cpp
   path_test.cpp
   pelvis_drive_test.cpp
+  principal_outputs_test.cpp
   synthesis_test.cpp
   speed_law_test.cpp
   synthesize_test.cpp

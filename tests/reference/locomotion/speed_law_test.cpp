@@ -14,15 +14,15 @@
 namespace locoid {
 namespace {
 
-const LocomotionModel& model() {
+const LocomotionModel& six_walk_model() {
   static const LocomotionModel m = learn_locomotion(test::procedural_captures(6, 5), {});
   return m;
 }
 
-Path line(double length_m) { return {{}, {LineSegment{length_m}}}; }
+Path straight_line(double length_m) { return {{}, {LineSegment{length_m}}}; }
 
 TEST(SpeedLaw, TheRangeIsTheTrainingTrialsAndThePlanClampsToIt) {
-  const LocomotionModel& m = model();
+  const LocomotionModel& m = six_walk_model();
   const SpeedRange r = training_speed_range(m);
   EXPECT_LT(r.min_m_s, m.mean_speed_m_s);
   EXPECT_GT(r.max_m_s, m.mean_speed_m_s);
@@ -40,8 +40,8 @@ TEST(SpeedLaw, TheRangeIsTheTrainingTrialsAndThePlanClampsToIt) {
 }
 
 TEST(SpeedLaw, PlayingAtSpeedScalesTheDurationAndKeepsTheFrameTime) {
-  const LocomotionModel& m = model();
-  const Motion walk = synthesize_along_path(m, line(6), {});
+  const LocomotionModel& m = six_walk_model();
+  const Motion walk = synthesize_along_path(m, straight_line(6), {});
   const Motion fast = play_at_speed(m, walk, {.cascade_speed_m_s = 1, .time_scale = 0.5});
   EXPECT_DOUBLE_EQ(fast.frame_time_s, m.frame_time_s);
   // Half the duration: (N - 1) / 2 frame times, rounded down by the resampling.
@@ -52,8 +52,8 @@ TEST(SpeedLaw, PlayingAtSpeedScalesTheDurationAndKeepsTheFrameTime) {
 }
 
 TEST(SpeedLaw, AWalkWalksAndAFrozenOrHoppingPoseDoesNot) {
-  const LocomotionModel& m = model();
-  const Motion walk = synthesize_along_path(m, line(8), {});
+  const LocomotionModel& m = six_walk_model();
+  const Motion walk = synthesize_along_path(m, straight_line(8), {});
   EXPECT_TRUE(is_walking(m, walk, m.mean_speed_m_s));
   // The first pose gliding along the walk's pelvis path: the feet slide, never in contact.
   Motion frozen = walk;
@@ -74,10 +74,10 @@ TEST(SpeedLaw, AWalkWalksAndAFrozenOrHoppingPoseDoesNot) {
 TEST(SynthesizeAlongPath, BeyondTheTrainingSpeedsTheWalkStillWalks) {
   // Twice the fastest training speed, made by the cascade at that speed or by the walk at the
   // fastest one played twice as fast (whichever is_walking accepts): it walks, in the asked time.
-  const LocomotionModel& m = model();
+  const LocomotionModel& m = six_walk_model();
   const double speed = 2 * training_speed_range(m).max_m_s;
   SpeedChoice chosen;
-  const Motion w = synthesize_along_path(m, line(10), {.speed_m_s = speed}, &chosen);
+  const Motion w = synthesize_along_path(m, straight_line(10), {.speed_m_s = speed}, &chosen);
   EXPECT_NEAR(static_cast<double>(w.frames() - 1) * w.frame_time_s, 10 / speed, 0.5);
   EXPECT_TRUE(is_walking(m, w, speed));
   // The user is told: the asked speed, the training range, how the walk was made.
@@ -86,7 +86,7 @@ TEST(SynthesizeAlongPath, BeyondTheTrainingSpeedsTheWalkStillWalks) {
   EXPECT_NE(note.find("beyond the training speeds"), std::string::npos) << note;
   EXPECT_EQ(note.find('\n'), std::string::npos) << note;
   SpeedChoice within{{}, SpeedWalked::kWarped};
-  synthesize_along_path(m, line(4), {.speed_m_s = m.mean_speed_m_s}, &within);
+  synthesize_along_path(m, straight_line(4), {.speed_m_s = m.mean_speed_m_s}, &within);
   EXPECT_EQ(within.walked, SpeedWalked::kWithinTraining);
   EXPECT_EQ(describe_speed(m, m.mean_speed_m_s, within), "");
 }
@@ -95,7 +95,7 @@ TEST(SpeedLaw, AWalkThatDoesNotWalkIsMadeFromOneThatDoes) {
   // choose_speed with a probe that says which speed walks: the asked speed where it walks;
   // beyond the range the edge's walk played faster or slower; within it the mean's where the
   // asked one does not walk, else the asked one (nothing walks better).
-  const LocomotionModel& m = model();
+  const LocomotionModel& m = six_walk_model();
   const SpeedRange range = training_speed_range(m);
   const double mean = m.mean_speed_m_s, slow = 0.5 * range.min_m_s;
   const double inside = 0.5 * (range.min_m_s + mean);
