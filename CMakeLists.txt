@@ -82,6 +82,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LocoidLibrary)
+include(LocoidHdf5)  # locoid_hdf5: static HDF5 for executables
 include(LocoidPython)  # LOCOID_PYTHON, the interpreter and pybind11 for python/
 
 if(LOCOID_TESTS)

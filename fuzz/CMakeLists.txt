@@ -16,5 +16,5 @@ target_link_libraries(path_json_fuzzer PRIVATE locoid::io locoid::locomotion loc
 target_link_options(path_json_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 add_executable(hdf5_files_fuzzer hdf5_files_fuzzer.cpp)
 target_compile_options(hdf5_files_fuzzer PRIVATE ${LOCOID_FUZZ_FLAGS})
-target_link_libraries(hdf5_files_fuzzer PRIVATE locoid::io hdf5::hdf5 locoid_warnings)
+target_link_libraries(hdf5_files_fuzzer PRIVATE locoid::io locoid_hdf5 locoid_warnings)
 target_link_options(hdf5_files_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -14,4 +14,4 @@ locoid_add_library(io
     path_json.cpp
   PUBLIC locoid::ident locoid::locomotion locoid::skeleton locoid::rotation Eigen3::Eigen
          nlohmann_json::nlohmann_json
-  PRIVATE hdf5::hdf5)
+  PRIVATE $<BUILD_INTERFACE:locoid_hdf5> $<INSTALL_INTERFACE:hdf5::hdf5>)

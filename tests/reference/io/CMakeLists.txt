@@ -14,9 +14,9 @@ add_executable(io_tests
   locomotion_model_file_test.cpp
   path_json_test.cpp
 )
-# hdf5::hdf5 for the malformed files; locomotion and synthetic for the model file's test model.
+# locoid_hdf5 for the malformed files; locomotion and synthetic for the model file's test model.
 target_link_libraries(io_tests PRIVATE
-  locoid::io locoid::locomotion locoid::synthetic hdf5::hdf5
+  locoid::io locoid::locomotion locoid::synthetic locoid_hdf5
   locoid_test_support)
 target_compile_definitions(io_tests PRIVATE
   LOCOID_DATA_DIR="${LOCOID_DATA_DIR}"
