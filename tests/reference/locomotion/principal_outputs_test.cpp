@@ -15,7 +15,7 @@ namespace locoid {
 namespace {
 
 // Rounding of sums over a few thousand samples of unit-size values.
-constexpr double kTol = 1e-10;
+constexpr double kRoundingTol = 1e-10;
 
 // Outputs y = mean + M z of rank k (M: p x k), z a random walk of a stable 2-state system driven
 // by a random input: a few experiments of `samples` each.
@@ -49,13 +49,13 @@ TEST(PrincipalOutputs, TheBasisIsOrthonormalAndKeepsOutputsOfItsRank) {
   ASSERT_EQ(principal.basis.rows(), 9);
   ASSERT_EQ(principal.basis.cols(), 3);
   EXPECT_TRUE(
-      (principal.basis.transpose() * principal.basis).isApprox(Eigen::Matrix3d::Identity(), kTol));
+      (principal.basis.transpose() * principal.basis).isApprox(Eigen::Matrix3d::Identity(), kRoundingTol));
   const std::vector<Experiment> projected = project_outputs(experiments, principal);
   for (std::size_t j = 0; j < experiments.size(); ++j) {
     ASSERT_EQ(projected[j].y.rows(), 3);
     EXPECT_EQ(projected[j].u, experiments[j].u);
     const Eigen::MatrixXd back = (principal.basis * projected[j].y).colwise() + principal.mean;
-    EXPECT_LT((back - experiments[j].y).norm(), kTol * experiments[j].y.norm()) << j;
+    EXPECT_LT((back - experiments[j].y).norm(), kRoundingTol * experiments[j].y.norm()) << j;
   }
   // Largest variance first.
   const Eigen::VectorXd variance = projected[0].y.rowwise().squaredNorm();
