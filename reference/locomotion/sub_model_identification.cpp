@@ -168,8 +168,11 @@ SubModelSize sub_model_size(SubModelId id,
   if (sizes.block_rows[k] > 0) return {cap, sizes.block_rows[k], p};
   // identify's default (s = 2n up to its cap of 20) where the data allow it, else the largest s
   // that fits.
+  const Eigen::Index s_default = block_rows_default(experiments, cap);
+  for (Eigen::Index s = s_default; s >= kMinBlockRows; --s)
+    if (outputs_that_fit(experiments, s) >= p) return {std::min(cap, s - 1), s, p};
   const Eigen::Index needed = principal_outputs_needed(experiments);
-  for (Eigen::Index s = block_rows_default(experiments, cap); s >= kMinBlockRows; --s)
+  for (Eigen::Index s = s_default; s >= kMinBlockRows; --s)
     if (const Eigen::Index fit = outputs_that_fit(experiments, s); fit >= needed)
       return {std::min(cap, s - 1), s, std::min(fit, p)};
   too_short(id, experiments, needed, model);

@@ -43,7 +43,10 @@ inline constexpr double kPrincipalVariance = 0.99;
 /// factor needs. So the paper's orders hold where the data allow them (the Bandai walks: every
 /// sub-model at its paper order), and a short set gets smaller models instead of a refusal.
 /// Where not even s = 3 (n = 2) fits the full output, the largest s >= 3 at which the principal
-/// outputs holding kPrincipalVariance fit, with as many principal outputs as fit there. Throws
+/// outputs holding kPrincipalVariance fit, with as many principal outputs as fit there: only a
+/// set that would be refused is identified on principal outputs (trading outputs for order
+/// wherever the full output fits a small s made larger models on the same few samples, whose
+/// arms left their training range on three 2.5 s clips). Throws
 /// std::invalid_argument ("learn: <sub-model>: ...", each capture's length in seconds, the
 /// minimum, a hint) when neither fits.
 SubModelSize sub_model_size(SubModelId id,
