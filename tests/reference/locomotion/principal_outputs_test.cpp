@@ -48,8 +48,8 @@ TEST(PrincipalOutputs, TheBasisIsOrthonormalAndKeepsOutputsOfItsRank) {
   const PrincipalOutputs principal = principal_outputs(experiments, 3);
   ASSERT_EQ(principal.basis.rows(), 9);
   ASSERT_EQ(principal.basis.cols(), 3);
-  EXPECT_TRUE(
-      (principal.basis.transpose() * principal.basis).isApprox(Eigen::Matrix3d::Identity(), kRoundingTol));
+  EXPECT_TRUE((principal.basis.transpose() * principal.basis)
+                  .isApprox(Eigen::Matrix3d::Identity(), kRoundingTol));
   const std::vector<Experiment> projected = project_outputs(experiments, principal);
   for (std::size_t j = 0; j < experiments.size(); ++j) {
     ASSERT_EQ(projected[j].y.rows(), 3);
